@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(vulkan_chapters VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VKT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(VKT_BUILD_TESTS "Build the tests" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+find_package(Vulkan 1.3 REQUIRED)
+
+# Every target of the project compiles with these warnings.
+add_library(vkt_warnings INTERFACE)
+target_compile_options(vkt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                               -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+                                               -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+# Create-info structs are written with designated initializers naming only the fields that matter
+# (design.md); the rest are zero by the language rules, which is what Vulkan wants.
+target_compile_options(vkt_warnings INTERFACE -Wno-missing-field-initializers)
+# GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(vkt_warnings INTERFACE -Wno-restrict)
+endif()
+if(VKT_WERROR)
+  target_compile_options(vkt_warnings INTERFACE -Werror)
+endif()
+
+include(VktLayering)
+
+if(VKT_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(common)
+add_subdirectory(chapters)
+add_subdirectory(docs)
+
+if(VKT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+vkt_write_layering_report()

@@ -1,0 +1,2 @@
+vkt_add_chapter(01_instance SOURCES 01_instance/main.cpp MODULES base instance)
+vkt_add_chapter(02_device SOURCES 02_device/main.cpp MODULES base instance device)

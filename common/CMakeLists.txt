@@ -1,0 +1,6 @@
+# The shared library of the chapters: one target per concept, introduced by the chapter named.
+# README.md beside this file is the map.
+
+vkt_add_module(base CHAPTER 01 SOURCES error.cpp options.cpp app.cpp LIBS Vulkan::Vulkan)
+vkt_add_module(instance CHAPTER 01 SOURCES instance.cpp DEPS base)
+vkt_add_module(device CHAPTER 02 SOURCES device.cpp device_scoring.cpp DEPS instance)

@@ -1,0 +1,51 @@
+#include "app.hpp"
+
+#include "error.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+ValidationCounters& validationCounters() {
+    static ValidationCounters counters;
+    return counters;
+}
+
+//> run-chapter
+int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::function<void(const Options&)>& body) {
+    Options options;
+    try {
+        options = parseOptions(chapter, std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: error: %s\n\n%s", chapter.name.c_str(), e.what(), usage(chapter).c_str());
+        return 2;
+    }
+    if (options.help) {
+        std::fputs(usage(chapter).c_str(), stdout);
+        return 0;
+    }
+    try {
+        body(options);
+    } catch (const UsageError& e) { // a chapter flag whose value the chapter itself rejected
+        std::fprintf(stderr, "%s: error: %s\n\n%s", chapter.name.c_str(), e.what(), usage(chapter).c_str());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "%s: error: %s\n", chapter.name.c_str(), e.what());
+        return 1;
+    }
+    const ValidationCounters& counts = validationCounters();
+    const uint32_t messages = counts.errors + counts.warnings;
+    if (options.validation == ValidationMode::Strict && messages > 0) {
+        std::fprintf(stderr, "%s: error: validation reported %u error(s) and %u warning(s) under --validation strict\n",
+                     chapter.name.c_str(), counts.errors.load(), counts.warnings.load());
+        return 3;
+    }
+    return 0;
+}
+//< run-chapter
+
+} // namespace vkt

@@ -1,0 +1,27 @@
+// The one entry point of every chapter: parse the flags, run the chapter, map errors to exit codes.
+//
+//   0 success, 1 runtime error (one line naming what failed), 2 bad command line (with the usage),
+//   3 validation messages were reported under --validation strict.
+#pragma once
+
+#include "options.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+namespace vkt {
+
+// Validation messages seen so far, by severity. The debug messenger (instance.cpp) counts here;
+// runChapter reads the counts after the chapter has torn everything down, so messages raised
+// while destroying objects count too.
+struct ValidationCounters {
+    std::atomic<uint32_t> errors{0};
+    std::atomic<uint32_t> warnings{0};
+    std::atomic<uint32_t> infos{0};
+};
+ValidationCounters& validationCounters();
+
+int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::function<void(const Options&)>& body);
+
+} // namespace vkt

@@ -1,0 +1,261 @@
+#include "device.hpp"
+
+#include "error.hpp"
+
+#include <cstring>
+#include <set>
+#include <utility>
+
+namespace vkt {
+
+//> feature-chain
+FeatureChain::FeatureChain(uint32_t deviceApiVersion) {
+    // Chain only the structs the device's version defines: a 1.1 device must not see Vulkan12Features.
+    void** tail = &core_.pNext;
+    if (deviceApiVersion >= VK_API_VERSION_1_2) {
+        *tail = &v11_;
+        v11_.pNext = &v12_;
+        tail = &v12_.pNext;
+    }
+    if (deviceApiVersion >= VK_API_VERSION_1_3) *tail = &v13_;
+}
+
+VkBool32& FeatureChain::operator[](Feature feature) {
+    unsupported_ = VK_FALSE;
+    const bool has12 = core_.pNext != nullptr, has13 = v12_.pNext != nullptr;
+    switch (feature) {
+    case Feature::SamplerAnisotropy: return core_.features.samplerAnisotropy;
+    case Feature::FillModeNonSolid: return core_.features.fillModeNonSolid;
+    case Feature::SampleRateShading: return core_.features.sampleRateShading;
+    case Feature::ShaderFloat64: return core_.features.shaderFloat64;
+    case Feature::ShaderInt64: return core_.features.shaderInt64;
+    case Feature::ShaderFloat16: return has12 ? v12_.shaderFloat16 : unsupported_;
+    case Feature::TimelineSemaphore: return has12 ? v12_.timelineSemaphore : unsupported_;
+    case Feature::DescriptorIndexing: return has12 ? v12_.descriptorIndexing : unsupported_;
+    case Feature::BufferDeviceAddress: return has12 ? v12_.bufferDeviceAddress : unsupported_;
+    case Feature::Synchronization2: return has13 ? v13_.synchronization2 : unsupported_;
+    case Feature::DynamicRendering: return has13 ? v13_.dynamicRendering : unsupported_;
+    case Feature::Count: break;
+    }
+    return unsupported_;
+}
+//< feature-chain
+
+std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> devices(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    devices.resize(count);
+    return devices;
+}
+
+PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
+    PhysicalDeviceInfo info;
+    info.index = index;
+
+    VkPhysicalDeviceProperties props{};
+    vkGetPhysicalDeviceProperties(device, &props);
+    info.name = props.deviceName;
+    info.type = props.deviceType;
+    info.apiVersion = props.apiVersion;
+    info.driverVersion = props.driverVersion;
+    info.vendorID = props.vendorID;
+    info.deviceID = props.deviceID;
+    if (props.apiVersion >= VK_API_VERSION_1_2) {
+        VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+        VkPhysicalDeviceProperties2 props2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &driver};
+        vkGetPhysicalDeviceProperties2(device, &props2);
+        info.driverName = driver.driverName;
+        info.driverInfo = driver.driverInfo;
+    }
+    const VkPhysicalDeviceLimits& l = props.limits;
+    info.limits = DeviceLimits{
+        .maxImageDimension2D = l.maxImageDimension2D,
+        .maxPushConstantsSize = l.maxPushConstantsSize,
+        .maxBoundDescriptorSets = l.maxBoundDescriptorSets,
+        .maxUniformBufferRange = l.maxUniformBufferRange,
+        .maxStorageBufferRange = l.maxStorageBufferRange,
+        .maxComputeWorkGroupInvocations = l.maxComputeWorkGroupInvocations,
+        .maxComputeWorkGroupSize = {l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1], l.maxComputeWorkGroupSize[2]},
+        .maxSamplerAnisotropy = l.maxSamplerAnisotropy,
+        .timestampPeriod = l.timestampPeriod,
+        .timestampComputeAndGraphics = l.timestampComputeAndGraphics == VK_TRUE,
+        .framebufferColorSampleCounts = l.framebufferColorSampleCounts,
+        .framebufferDepthSampleCounts = l.framebufferDepthSampleCounts,
+        .minUniformBufferOffsetAlignment = l.minUniformBufferOffsetAlignment,
+        .nonCoherentAtomSize = l.nonCoherentAtomSize,
+    };
+
+    FeatureChain chain(props.apiVersion);
+    vkGetPhysicalDeviceFeatures2(device, chain.head());
+    for (size_t f = 0; f < kFeatureCount; ++f) info.features[f] = chain[static_cast<Feature>(f)] == VK_TRUE;
+
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, families.data());
+    for (uint32_t i = 0; i < familyCount; ++i) {
+        VkBool32 present = VK_FALSE;
+        if (surface != VK_NULL_HANDLE) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present));
+        info.queueFamilies.push_back({families[i].queueFlags, families[i].queueCount, families[i].timestampValidBits, present == VK_TRUE});
+    }
+
+    VkPhysicalDeviceMemoryProperties memory{};
+    vkGetPhysicalDeviceMemoryProperties(device, &memory);
+    info.memoryHeaps.assign(memory.memoryHeaps, memory.memoryHeaps + memory.memoryHeapCount);
+    info.memoryTypes.assign(memory.memoryTypes, memory.memoryTypes + memory.memoryTypeCount);
+
+    uint32_t extCount = 0;
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &extCount, nullptr));
+    std::vector<VkExtensionProperties> exts(extCount);
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &extCount, exts.data()));
+    for (uint32_t i = 0; i < extCount; ++i) info.extensions.emplace_back(exts[i].extensionName);
+    return info;
+}
+
+//> create-device
+Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, const DeviceRequirements& requirements,
+                    const QueueChoice& queues) {
+    Device d;
+    d.physical = physical;
+    d.info = info;
+    d.families = queues;
+
+    // One queue from each distinct family; Vulkan forbids naming a family twice.
+    std::set<uint32_t> unique{queues.graphics};
+    for (const auto& f : {queues.present, queues.compute, queues.transfer})
+        if (f) unique.insert(*f);
+    const float priority = 1.0f;
+    std::vector<VkDeviceQueueCreateInfo> queueInfos;
+    for (uint32_t family : unique)
+        queueInfos.push_back({.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
+                              .queueFamilyIndex = family,
+                              .queueCount = 1,
+                              .pQueuePriorities = &priority});
+
+    // Turn on exactly what is required (scoring guaranteed support) and what is optional and present.
+    FeatureChain enable(info.apiVersion);
+    for (Feature f : requirements.requiredFeatures) {
+        if (!info.features[static_cast<size_t>(f)]) throw Error(info.name + " lacks the required feature " + featureName(f));
+        enable[f] = VK_TRUE;
+    }
+    for (Feature f : requirements.optionalFeatures)
+        if (info.features[static_cast<size_t>(f)]) enable[f] = VK_TRUE;
+    for (size_t f = 0; f < kFeatureCount; ++f) d.enabled[f] = enable[static_cast<Feature>(f)] == VK_TRUE;
+
+    std::vector<const char*> extensions;
+    for (const std::string& e : requirements.extensions) {
+        extensions.push_back(e.c_str());
+        d.enabledExtensions.push_back(e);
+    }
+    const VkDeviceCreateInfo createInfo{
+        .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+        .pNext = enable.head(), // VkPhysicalDeviceFeatures2 replaces pEnabledFeatures
+        .queueCreateInfoCount = static_cast<uint32_t>(queueInfos.size()),
+        .pQueueCreateInfos = queueInfos.data(),
+        .enabledExtensionCount = static_cast<uint32_t>(extensions.size()),
+        .ppEnabledExtensionNames = extensions.data(),
+    };
+    VK_CHECK(vkCreateDevice(physical, &createInfo, nullptr, &d.handle));
+
+    vkGetDeviceQueue(d.handle, queues.graphics, 0, &d.graphics);
+    if (queues.present) vkGetDeviceQueue(d.handle, *queues.present, 0, &d.present);
+    vkGetDeviceQueue(d.handle, d.computeFamily(), 0, &d.compute);
+    vkGetDeviceQueue(d.handle, d.transferFamily(), 0, &d.transfer);
+    return d;
+}
+//< create-device
+
+Device selectAndCreateDevice(VkInstance instance, VkSurfaceKHR surface, const DeviceRequirements& requirements,
+                             std::optional<uint32_t> requested) {
+    const std::vector<VkPhysicalDevice> handles = enumeratePhysicalDevices(instance);
+    std::vector<PhysicalDeviceInfo> infos;
+    std::vector<DeviceScore> scores;
+    for (uint32_t i = 0; i < handles.size(); ++i) {
+        infos.push_back(describePhysicalDevice(handles[i], i, surface));
+        scores.push_back(scoreDevice(infos.back(), requirements));
+    }
+    const size_t chosen = chooseDevice(infos, scores, requested);
+    return createDevice(handles[chosen], infos[chosen], requirements, *chooseQueues(infos[chosen], requirements.needPresent));
+}
+
+Device& Device::operator=(Device&& other) noexcept {
+    if (this != &other) {
+        reset();
+        handle = std::exchange(other.handle, VK_NULL_HANDLE);
+        physical = other.physical;
+        info = std::move(other.info);
+        families = other.families;
+        graphics = other.graphics;
+        present = other.present;
+        compute = other.compute;
+        transfer = other.transfer;
+        enabled = other.enabled;
+        enabledExtensions = std::move(other.enabledExtensions);
+    }
+    return *this;
+}
+
+void Device::reset() {
+    if (handle == VK_NULL_HANDLE) return;
+    vkDeviceWaitIdle(handle); // nothing may still run on the queues of a destroyed device
+    vkDestroyDevice(handle, nullptr);
+    handle = VK_NULL_HANDLE;
+}
+
+Device::~Device() { reset(); }
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+    }
+}
+
+std::string driverVersionString(uint32_t vendorID, uint32_t v) {
+    if (vendorID == 0x10DE) // NVIDIA packs 10.8.8.6 bits
+        return std::to_string(v >> 22) + "." + std::to_string((v >> 14) & 0xff) + "." + std::to_string((v >> 6) & 0xff);
+    return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+           std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+namespace {
+std::string flagNames(uint32_t flags, std::initializer_list<std::pair<uint32_t, const char*>> names) {
+    std::string text;
+    for (const auto& [bit, name] : names)
+        if (flags & bit) text += (text.empty() ? "" : "|") + std::string(name);
+    return text.empty() ? "none" : text;
+}
+} // namespace
+
+std::string queueFlagsString(VkQueueFlags flags) {
+    return flagNames(flags, {{VK_QUEUE_GRAPHICS_BIT, "graphics"},
+                             {VK_QUEUE_COMPUTE_BIT, "compute"},
+                             {VK_QUEUE_TRANSFER_BIT, "transfer"},
+                             {VK_QUEUE_SPARSE_BINDING_BIT, "sparse"},
+                             {VK_QUEUE_PROTECTED_BIT, "protected"},
+                             {0x20 /* VIDEO_DECODE */, "video-decode"},
+                             {0x40 /* VIDEO_ENCODE */, "video-encode"}});
+}
+
+std::string memoryPropertyString(VkMemoryPropertyFlags flags) {
+    return flagNames(flags, {{VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "device-local"},
+                             {VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT, "host-visible"},
+                             {VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, "host-coherent"},
+                             {VK_MEMORY_PROPERTY_HOST_CACHED_BIT, "host-cached"},
+                             {VK_MEMORY_PROPERTY_LAZILY_ALLOCATED_BIT, "lazily-allocated"},
+                             {VK_MEMORY_PROPERTY_PROTECTED_BIT, "protected"}});
+}
+
+std::string sampleCountsString(VkSampleCountFlags counts) {
+    std::string text;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+        if (counts & n) text += (text.empty() ? "" : ",") + std::to_string(n);
+    return text.empty() ? "none" : text;
+}
+
+} // namespace vkt

@@ -1,0 +1,241 @@
+#include "instance.hpp"
+
+#include "app.hpp"
+#include "error.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+
+namespace vkt {
+
+namespace {
+
+bool contains(const std::vector<VkExtensionProperties>& list, const std::string& name) {
+    return std::any_of(list.begin(), list.end(), [&](const VkExtensionProperties& e) { return name == e.extensionName; });
+}
+
+//> debug-callback
+struct Message {
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
+    const char* kind; // validation, performance or general
+    std::string text;
+};
+
+// Messages that arrive while vkCreateInstance runs are held back: if creation fails, one error
+// line names the cause and quotes the loader's first message instead of a cascade of lines.
+struct CreationLog {
+    std::vector<Message> held;
+};
+
+// Prints one message as "[<kind> <level>] text" and counts it by severity.
+void report(const Message& m) {
+    ValidationCounters& counts = validationCounters();
+    const char* level = "info";
+    if (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+        level = "error";
+        ++counts.errors;
+    } else if (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+        level = "warning";
+        ++counts.warnings;
+    } else {
+        ++counts.infos;
+    }
+    std::fprintf(stderr, "[%s %s] %s\n", m.kind, level, m.text.c_str());
+}
+
+// It never aborts: the chapter goes on and runChapter decides the exit code (3 under strict)
+// once everything is torn down.
+VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                             VkDebugUtilsMessageTypeFlagsEXT types,
+                                             const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    Message m{severity,
+              (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)    ? "validation"
+              : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
+                                                                           : "general",
+              data->pMessage ? data->pMessage : "(no message)"};
+    if (user) static_cast<CreationLog*>(user)->held.push_back(std::move(m));
+    else report(m);
+    return VK_FALSE; // never make the call itself fail
+}
+//< debug-callback
+
+} // namespace
+
+VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo() {
+    // Verbose and info severities are left out: they describe normal operation and drown the rest.
+    return VkDebugUtilsMessengerCreateInfoEXT{
+        .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+        .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+        .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
+        .pfnUserCallback = debugCallback,
+    };
+}
+
+uint32_t loaderVersion() {
+    uint32_t version = VK_API_VERSION_1_0; // a 1.0 loader has no vkEnumerateInstanceVersion
+    auto enumerate = reinterpret_cast<PFN_vkEnumerateInstanceVersion>(
+        vkGetInstanceProcAddr(VK_NULL_HANDLE, "vkEnumerateInstanceVersion"));
+    if (enumerate) VK_CHECK(enumerate(&version));
+    return version;
+}
+
+std::vector<VkLayerProperties> availableLayers() {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+    std::vector<VkLayerProperties> layers(count);
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+    layers.resize(count);
+    return layers;
+}
+
+std::vector<VkExtensionProperties> availableInstanceExtensions(const char* layerName) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(layerName, &count, nullptr));
+    std::vector<VkExtensionProperties> extensions(count);
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(layerName, &count, extensions.data()));
+    extensions.resize(count);
+    return extensions;
+}
+
+std::string versionString(uint32_t version) {
+    return std::to_string(VK_API_VERSION_MAJOR(version)) + "." + std::to_string(VK_API_VERSION_MINOR(version)) + "." +
+           std::to_string(VK_API_VERSION_PATCH(version));
+}
+
+//> create-instance
+Instance createInstance(const InstanceConfig& config) {
+    Instance instance;
+    const std::vector<VkExtensionProperties> available = availableInstanceExtensions();
+    for (const std::string& name : config.extensions) {
+        if (!contains(available, name)) throw Error("required instance extension " + name + " is not available");
+        instance.enabledExtensions.push_back(name);
+    }
+
+    // Validation: the layer, debug utils for the messenger, validation features for sync checks.
+    bool useValidation = config.validation != ValidationMode::Off;
+    bool syncValidation = false;
+    if (useValidation) {
+        const auto layers = availableLayers();
+        const bool haveLayer = std::any_of(layers.begin(), layers.end(),
+                                           [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+        const bool haveDebugUtils = contains(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        if (!haveLayer || !haveDebugUtils) {
+            const std::string missing = !haveLayer ? std::string("the validation layer ") + kValidationLayer +
+                                                         " is not installed (Debian: vulkan-validationlayers)"
+                                                   : std::string("the instance extension VK_EXT_debug_utils is missing");
+            if (config.validation == ValidationMode::Strict) throw Error(missing + "; --validation strict needs it");
+            std::fprintf(stderr, "warning: %s; running without validation\n", missing.c_str());
+            useValidation = false;
+        } else {
+            instance.enabledLayers.push_back(kValidationLayer);
+            instance.enabledExtensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+            if (contains(availableInstanceExtensions(kValidationLayer), VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME)) {
+                instance.enabledExtensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+                syncValidation = true;
+            } else if (config.validation == ValidationMode::Strict) {
+                throw Error("the validation layer lacks VK_EXT_validation_features; synchronization validation is unavailable");
+            }
+        }
+    }
+    // Portability drivers (MoltenVK) are only listed when the application says it can handle them.
+    VkInstanceCreateFlags flags = 0;
+    if (contains(available, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+        instance.enabledExtensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+        flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
+    }
+
+    const uint32_t loader = loaderVersion();
+    if (loader < VK_API_VERSION_1_3)
+        throw Error("the Vulkan loader is version " + versionString(loader) + "; these chapters need 1.3");
+    instance.apiVersion = VK_API_VERSION_1_3;
+
+    const VkApplicationInfo appInfo{
+        .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
+        .pApplicationName = config.appName.c_str(),
+        .applicationVersion = VK_MAKE_API_VERSION(0, 1, 0, 0),
+        .pEngineName = "vkt",
+        .engineVersion = VK_MAKE_API_VERSION(0, 1, 0, 0),
+        .apiVersion = instance.apiVersion,
+    };
+    // Chained into vkCreateInstance, the messenger also reports on instance creation and destruction.
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
+    CreationLog creationLog;
+    messengerInfo.pUserData = &creationLog;
+    const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+    const VkValidationFeaturesEXT validationFeatures{
+        .sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
+        .pNext = &messengerInfo,
+        .enabledValidationFeatureCount = 1,
+        .pEnabledValidationFeatures = enables,
+    };
+    const void* next = nullptr;
+    if (useValidation) next = syncValidation ? static_cast<const void*>(&validationFeatures) : &messengerInfo;
+
+    std::vector<const char*> layerNames, extensionNames;
+    for (const auto& l : instance.enabledLayers) layerNames.push_back(l.c_str());
+    for (const auto& e : instance.enabledExtensions) extensionNames.push_back(e.c_str());
+    const VkInstanceCreateInfo createInfo{
+        .sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
+        .pNext = next,
+        .flags = flags,
+        .pApplicationInfo = &appInfo,
+        .enabledLayerCount = static_cast<uint32_t>(layerNames.size()),
+        .ppEnabledLayerNames = layerNames.data(),
+        .enabledExtensionCount = static_cast<uint32_t>(extensionNames.size()),
+        .ppEnabledExtensionNames = extensionNames.data(),
+    };
+    const VkResult result = vkCreateInstance(&createInfo, nullptr, &instance.handle);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
+        const std::string said = creationLog.held.empty() ? "" : "; the loader said: " + creationLog.held.front().text;
+        throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
+                    "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" + said);
+    }
+    for (const Message& m : creationLog.held) report(m);
+    creationLog.held.clear();
+    VK_CHECK(result);
+    messengerInfo.pUserData = nullptr; // the long-lived messenger prints as messages arrive
+
+    if (useValidation) {
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create) throw Error("vkCreateDebugUtilsMessengerEXT is not exported although VK_EXT_debug_utils is enabled");
+        VK_CHECK(create(instance.handle, &messengerInfo, nullptr, &instance.messenger));
+        instance.validationEnabled = true;
+    }
+    return instance;
+}
+//< create-instance
+
+Instance& Instance::operator=(Instance&& other) noexcept {
+    if (this != &other) {
+        reset();
+        handle = std::exchange(other.handle, VK_NULL_HANDLE);
+        messenger = std::exchange(other.messenger, VK_NULL_HANDLE);
+        apiVersion = other.apiVersion;
+        validationEnabled = other.validationEnabled;
+        enabledLayers = std::move(other.enabledLayers);
+        enabledExtensions = std::move(other.enabledExtensions);
+    }
+    return *this;
+}
+
+void Instance::reset() {
+    if (handle == VK_NULL_HANDLE) return;
+    if (messenger != VK_NULL_HANDLE) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(handle, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(handle, messenger, nullptr);
+        messenger = VK_NULL_HANDLE;
+    }
+    vkDestroyInstance(handle, nullptr);
+    handle = VK_NULL_HANDLE;
+}
+
+} // namespace vkt
+
+namespace vkt {
+Instance::~Instance() { reset(); }
+} // namespace vkt

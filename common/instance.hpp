@@ -1,0 +1,55 @@
+// Chapter 01's concept: the instance, its layers and extensions, and validation that reports.
+#pragma once
+
+#include "options.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+inline constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+struct InstanceConfig {
+    std::string appName;
+    ValidationMode validation = ValidationMode::On;
+    std::vector<std::string> extensions; // required, e.g. the window system's surface extensions
+};
+
+// Owns a VkInstance and its debug messenger. Move-only; destroys both in its destructor.
+class Instance {
+public:
+    Instance() = default;
+    Instance(const Instance&) = delete;
+    Instance& operator=(const Instance&) = delete;
+    Instance(Instance&& other) noexcept { *this = std::move(other); }
+    Instance& operator=(Instance&& other) noexcept;
+    ~Instance();
+
+    VkInstance handle = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    uint32_t apiVersion = 0;       // the version the instance was created for
+    bool validationEnabled = false; // the layer is loaded and the messenger reports
+    std::vector<std::string> enabledLayers;
+    std::vector<std::string> enabledExtensions;
+
+private:
+    void reset();
+};
+
+// Creates the instance. With validation on or strict it loads the Khronos layer with
+// synchronization validation and a messenger that prints and counts warnings and errors.
+// A missing layer is a warning under `on` and an error (vkt::Error) under `strict`.
+Instance createInstance(const InstanceConfig& config);
+
+uint32_t loaderVersion();
+std::vector<VkLayerProperties> availableLayers();
+std::vector<VkExtensionProperties> availableInstanceExtensions(const char* layerName = nullptr);
+std::string versionString(uint32_t version); // "1.3.239"
+
+// The create info of the messenger used for the instance and, chained, during vkCreateInstance.
+VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo();
+
+} // namespace vkt

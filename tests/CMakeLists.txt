@@ -1,0 +1,105 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Runtime folder for the window system (silences Mesa's XDG_RUNTIME_DIR warning); must be 0700.
+set(VKT_TEST_RUNTIME_DIR "${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
+file(MAKE_DIRECTORY "${VKT_TEST_RUNTIME_DIR}")
+file(CHMOD "${VKT_TEST_RUNTIME_DIR}" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+set(VKT_TEST_OUT "${CMAKE_CURRENT_BINARY_DIR}/out")
+file(MAKE_DIRECTORY "${VKT_TEST_OUT}")
+set(VKT_XVFB_DIR "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
+
+# vkt_test(NAME LABEL <label> CMD <program args...> [EXIT n] [STDOUT_HAS re...] [STDERR_HAS re...]
+#          [STDERR_LACKS re...] [STDERR_LINES_MAX n] [ENV NAME=VALUE...] [WINDOWED] [ALLOW_VALIDATION])
+# WINDOWED tests run on the Xvfb fixture's display; the others have DISPLAY unset, so they are headless.
+function(vkt_test name)
+  cmake_parse_arguments(T "WINDOWED;ALLOW_VALIDATION" "LABEL;EXIT;STDERR_LINES_MAX" "CMD;STDOUT_HAS;STDERR_HAS;STDERR_LACKS;ENV" ${ARGN})
+  set(args "")
+  foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV)
+    if(T_${var})
+      string(REPLACE ";" "|SEMI|" joined "${T_${var}}")
+      list(APPEND args "-D${var}=${joined}")
+    endif()
+  endforeach()
+  if(DEFINED T_EXIT)
+    list(APPEND args "-DEXIT=${T_EXIT}")
+  endif()
+  if(DEFINED T_STDERR_LINES_MAX)
+    list(APPEND args "-DSTDERR_LINES_MAX=${T_STDERR_LINES_MAX}")
+  endif()
+  if(T_ALLOW_VALIDATION)
+    list(APPEND args "-DALLOW_VALIDATION=1")
+  endif()
+  if(T_WINDOWED)
+    list(APPEND args "-DDISPLAY_FILE=${VKT_XVFB_DIR}/display")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT 600
+    ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+  if(T_WINDOWED)
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb_display)
+  endif()
+endfunction()
+
+# A machine without a Vulkan driver: the loader is pointed at a driver manifest that does not exist.
+set(VKT_NO_DRIVER_ENV "VK_DRIVER_FILES=${CMAKE_CURRENT_BINARY_DIR}/no-such-driver.json"
+                      "VK_ICD_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-driver.json")
+
+# ---- Xvfb fixture: one server on its own display for all windowed tests, stopped by PID ----
+add_test(NAME xvfb_start COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh" start "${VKT_XVFB_DIR}")
+add_test(NAME xvfb_stop COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh" stop "${VKT_XVFB_DIR}")
+set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb LABELS "xvfb")
+set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb LABELS "xvfb")
+find_program(VKT_XDPYINFO xdpyinfo)
+if(VKT_XDPYINFO)
+  vkt_test(xvfb_display_answers LABEL xvfb WINDOWED CMD ${VKT_XDPYINFO} STDOUT_HAS "dimensions: +1280x1024")
+endif()
+
+# ---- build structure ----
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_BINARY_DIR}/layering.txt
+                                -P "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake")
+set_tests_properties(layering PROPERTIES LABELS "build")
+
+# ---- unit tests: no GPU needed ----
+add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp)
+target_link_libraries(unit_tests PRIVATE vkt::device GTest::gtest_main vkt_warnings)
+gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
+
+# ---- chapter 01 ----
+set(ch01 $<TARGET_FILE:01_instance>)
+vkt_test(01_instance_strict LABEL 01_instance CMD ${ch01} --validation strict
+         STDOUT_HAS "Vulkan loader: 1\\.[0-9]+\\.[0-9]+" "\\* VK_LAYER_KHRONOS_validation" "\\* VK_EXT_debug_utils"
+                    "VK_EXT_validation_features .*from VK_LAYER_KHRONOS_validation" "synchronization validation")
+vkt_test(01_instance_validation_off LABEL 01_instance CMD ${ch01} --validation off STDOUT_HAS "validation: off")
+vkt_test(01_instance_demo_error_strict LABEL 01_instance EXIT 3 CMD ${ch01} --validation strict --demo-validation-error
+         STDERR_HAS "\\[validation error\\].*messageSeverity-requiredbitmask" "validation reported 1 error")
+vkt_test(01_instance_demo_error_on LABEL 01_instance EXIT 0 CMD ${ch01} --validation on --demo-validation-error
+         STDERR_HAS "messageSeverity-requiredbitmask" ALLOW_VALIDATION)
+vkt_test(01_instance_no_driver LABEL 01_instance EXIT 1 CMD ${ch01} --validation strict ENV ${VKT_NO_DRIVER_ENV}
+         STDERR_HAS "^01_instance: error: no Vulkan driver found" STDERR_LINES_MAX 1)
+vkt_test(01_instance_bad_flag LABEL 01_instance EXIT 2 CMD ${ch01} --frobnicate STDERR_HAS "unknown option '--frobnicate'" "usage: 01_instance")
+vkt_test(01_instance_bad_validation LABEL 01_instance EXIT 2 CMD ${ch01} --validation loud STDERR_HAS "--validation expects off, on or strict")
+vkt_test(01_instance_render_flag_refused LABEL 01_instance EXIT 2 CMD ${ch01} --frames 3 STDERR_HAS "unknown option '--frames'")
+vkt_test(01_instance_help LABEL 01_instance CMD ${ch01} --help STDOUT_HAS "--demo-validation-error" "exit codes")
+
+# ---- chapter 02 ----
+set(ch02 $<TARGET_FILE:02_device>)
+vkt_test(02_device_strict LABEL 02_device CMD ${ch02} --validation strict
+         STDOUT_HAS "\\[0\\] llvmpipe" "type CPU" "family 0: [0-9]+ queue\\(s\\), graphics\\|compute\\|transfer"
+                    "heap 0: " "type 0: heap 0, " "score [0-9]+:" "chosen: \\[[0-9]+\\] llvmpipe"
+                    "queues: graphics family 0" "enabled features:.* synchronization2" "logical device created")
+vkt_test(02_device_explicit_index LABEL 02_device CMD ${ch02} --validation strict --device 0 STDOUT_HAS "chosen: \\[0\\] .*\\(from --device\\)")
+vkt_test(02_device_index_out_of_range LABEL 02_device EXIT 1 CMD ${ch02} --validation strict --device 99
+         STDERR_HAS "--device 99: there are only [0-9]+ physical device" STDERR_LINES_MAX 1)
+vkt_test(02_device_no_driver LABEL 02_device EXIT 1 CMD ${ch02} --validation strict ENV ${VKT_NO_DRIVER_ENV}
+         STDERR_HAS "no Vulkan driver found" STDERR_LINES_MAX 1)
+vkt_test(02_device_bad_index LABEL 02_device EXIT 2 CMD ${ch02} --device first STDERR_HAS "--device expects an integer")
+vkt_test(02_device_missing_value LABEL 02_device EXIT 2 CMD ${ch02} --device STDERR_HAS "--device needs a value")
+
+# ---- docs: the snippet check must be able to fail ----
+add_test(NAME docs_missing_tag_fails COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:docsnip>|SEMI|--root|SEMI|${PROJECT_SOURCE_DIR}|SEMI|--check|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/doc_with_missing_tag.md"
+         -DEXIT=1 "-DSTDERR_HAS=doc_with_missing_tag.md:3: tag 'no-such-tag' not found in common/error.hpp"
+         -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
+set_tests_properties(docs_missing_tag_fails PROPERTIES LABELS "docs")
