@@ -14,6 +14,9 @@ option(VKT_BUILD_TESTS "Build the tests" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 find_package(Vulkan 1.3 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 # Every target of the project compiles with these warnings.
 add_library(vkt_warnings INTERFACE)

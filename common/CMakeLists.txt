@@ -4,3 +4,6 @@
 vkt_add_module(base CHAPTER 01 SOURCES error.cpp options.cpp app.cpp LIBS Vulkan::Vulkan)
 vkt_add_module(instance CHAPTER 01 SOURCES instance.cpp DEPS base)
 vkt_add_module(device CHAPTER 02 SOURCES device.cpp device_scoring.cpp DEPS instance)
+
+vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp image_io.cpp swapchain.cpp gpu.cpp frames.cpp render_app.cpp
+               DEPS device LIBS glfw PkgConfig::STB)

@@ -103,3 +103,46 @@ add_test(NAME docs_missing_tag_fails COMMAND ${CMAKE_COMMAND}
          -DEXIT=1 "-DSTDERR_HAS=doc_with_missing_tag.md:3: tag 'no-such-tag' not found in common/error.hpp"
          -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
 set_tests_properties(docs_missing_tag_fails PROPERTIES LABELS "docs")
+
+# ---- tools for the rendering chapters' tests ----
+pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
+add_executable(imgcheck tools/imgcheck.cpp)
+target_link_libraries(imgcheck PRIVATE PkgConfig::STB vkt_warnings)
+add_executable(xshot tools/xshot.cpp)
+target_link_libraries(xshot PRIVATE PkgConfig::STB PkgConfig::X11)
+
+# vkt_render_test(NAME LABEL l CMD chapter args... CHECK imgcheck-args... [STDOUT_HAS ...])
+# Runs the chapter headless under strict validation, then checks its image with imgcheck.
+function(vkt_render_test name)
+  cmake_parse_arguments(R "" "LABEL" "CMD;CHECK;STDOUT_HAS" ${ARGN})
+  string(REPLACE ";" "|SEMI|" check "$<TARGET_FILE:imgcheck>;${R_CHECK}")
+  vkt_test(${name} LABEL ${R_LABEL} CMD ${R_CMD} --headless --validation strict STDOUT_HAS ${R_STDOUT_HAS} "wrote ")
+  set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "VKT_THEN=${check}")
+endfunction()
+
+# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...])
+function(vkt_windowed_test name)
+  cmake_parse_arguments(W "" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
+  vkt_test(${name} LABEL "${W_LABEL};windowed" WINDOWED
+           CMD "${CMAKE_CURRENT_SOURCE_DIR}/windowed.sh" $<TARGET_FILE:${W_PROGRAM}> $<TARGET_FILE:xshot>
+               $<TARGET_FILE:imgcheck> "${VKT_TEST_OUT}/${name}" ${W_SIZE} ${W_ARGS}
+           STDOUT_HAS "windowed run ok")
+endfunction()
+
+# ---- chapter 03 ----
+set(ch03 $<TARGET_FILE:03_swapchain>)
+vkt_render_test(03_swapchain_clear_t0 LABEL 03_swapchain CMD ${ch03} --size 64x48 --dt 0 --output ${VKT_TEST_OUT}/03_t0.png
+                CHECK clear ${VKT_TEST_OUT}/03_t0.png 0)
+vkt_render_test(03_swapchain_clear_animated LABEL 03_swapchain
+                CMD ${ch03} --size 97x61 --frames 7 --dt 0.37 --output ${VKT_TEST_OUT}/03_t6.png --timings ${VKT_TEST_OUT}/03_timings.json
+                CHECK clear ${VKT_TEST_OUT}/03_t6.png 2.22 STDOUT_HAS "frames rendered: 7")
+vkt_test(03_swapchain_timings_json LABEL 03_swapchain CMD ${ch03} --headless --validation strict --frames 12 --dt 0.01
+         --size 32x32 --timings ${VKT_TEST_OUT}/03_timings_b.json STDOUT_HAS "wrote .*03_timings_b.json")
+set_property(TEST 03_swapchain_timings_json APPEND PROPERTY ENVIRONMENT
+             "VKT_THEN=${CMAKE_COMMAND}|SEMI|-DFILE=${VKT_TEST_OUT}/03_timings_b.json|SEMI|-P|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/check_timings.cmake")
+vkt_windowed_test(03_swapchain_windowed LABEL 03_swapchain PROGRAM 03_swapchain SIZE 320x240)
+vkt_test(03_swapchain_bad_present_mode LABEL 03_swapchain EXIT 2 CMD ${ch03} --present-mode vsync
+         STDERR_HAS "--present-mode expects fifo, mailbox or immediate")
+vkt_test(03_swapchain_bad_size LABEL 03_swapchain EXIT 2 CMD ${ch03} --size 0x10 STDERR_HAS "--size expects WxH")
+vkt_test(03_swapchain_unwritable_output LABEL 03_swapchain EXIT 1 CMD ${ch03} --headless --validation strict
+         --output /nonexistent-dir/x.png STDERR_HAS "cannot write /nonexistent-dir/x.png" STDERR_LINES_MAX 1)

@@ -1,0 +1,341 @@
+#include "frames.hpp"
+
+#include "error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace vkt {
+
+namespace {
+constexpr uint32_t kMaxPasses = 8; // timed passes per frame
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t rank = static_cast<size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    return out + "\"";
+}
+
+std::string stats(const std::vector<double>& v) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p95\": %.6f, \"samples\": %zu}", percentile(v, 0.5), percentile(v, 0.95), v.size());
+    return buf;
+}
+} // namespace
+
+FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), window_(config.window), config_(config) {
+    const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                           .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+                                           .queueFamilyIndex = device_.families.graphics};
+    VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_));
+    const QueueFamilyInfo& family = device_.info.queueFamilies[device_.families.graphics];
+    timestampsSupported_ = family.timestampValidBits > 0 && device_.info.limits.timestampPeriod > 0;
+
+    //> frames-in-flight
+    // Per frame in flight: a command buffer, a fence the CPU waits on before reusing them, and the
+    // semaphore the acquire signals. The render-finished semaphores belong to the images instead.
+    slots_.resize(kFramesInFlight);
+    for (Slot& s : slots_) {
+        const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                                .commandPool = pool_,
+                                                .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                                .commandBufferCount = 1};
+        VK_CHECK(vkAllocateCommandBuffers(device_.handle, &alloc, &s.cmd));
+        const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
+                                          .flags = VK_FENCE_CREATE_SIGNALED_BIT}; // the first wait returns at once
+        VK_CHECK(vkCreateFence(device_.handle, &fenceInfo, nullptr, &s.inFlight));
+        const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable));
+        if (timestampsSupported_) {
+            const VkQueryPoolCreateInfo q{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                          .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                                          .queryCount = 2 * kMaxPasses};
+            VK_CHECK(vkCreateQueryPool(device_.handle, &q, nullptr, &s.queries));
+        }
+    }
+    //< frames-in-flight
+    createTarget();
+}
+
+FrameLoop::~FrameLoop() {
+    vkDeviceWaitIdle(device_.handle);
+    destroyTarget();
+    for (Slot& s : slots_) {
+        if (s.queries) vkDestroyQueryPool(device_.handle, s.queries, nullptr);
+        vkDestroySemaphore(device_.handle, s.imageAvailable, nullptr);
+        vkDestroyFence(device_.handle, s.inFlight, nullptr);
+    }
+    slots_.clear(); // releases the read-back buffers
+    vkDestroyCommandPool(device_.handle, pool_, nullptr);
+}
+
+VkFormat FrameLoop::format() const { return headless() ? config_.headlessFormat : swapchain_.format; }
+VkExtent2D FrameLoop::extent() const { return headless() ? offscreen_.front().extent : swapchain_.extent; }
+uint32_t FrameLoop::imageCount() const {
+    return static_cast<uint32_t>(headless() ? offscreen_.size() : swapchain_.images.size());
+}
+VkImageView FrameLoop::view(uint32_t image) const { return headless() ? offscreen_[image].view : swapchain_.views[image]; }
+VkImageLayout FrameLoop::finalLayout() const {
+    return headless() ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+}
+
+ImageState FrameLoop::finalState() const {
+    if (headless()) return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+    // Presentation is ordered by the render-finished semaphore; no stage of ours follows.
+    return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+}
+
+void FrameLoop::createTarget() {
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    if (headless()) {
+        for (uint32_t i = 0; i < kFramesInFlight; ++i)
+            offscreen_.push_back(createImage2D(device_, {config_.size.width, config_.size.height}, config_.headlessFormat, usage));
+    } else {
+        //> recreate-swapchain
+        // The old swapchain is handed over, and destroyed only after the new one exists.
+        swapchain_ = createSwapchain({.physical = device_.physical,
+                                      .device = device_.handle,
+                                      .surface = window_->surface,
+                                      .framebuffer = window_->framebufferSize(),
+                                      .presentMode = config_.presentMode,
+                                      .graphicsFamily = device_.families.graphics,
+                                      .presentFamily = *device_.families.present,
+                                      .oldSwapchain = swapchain_.handle});
+        //< recreate-swapchain
+    }
+    const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    renderDone_.resize(headless() ? 0 : imageCount());
+    for (VkSemaphore& s : renderDone_) VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s));
+}
+
+void FrameLoop::destroyTarget() {
+    for (VkSemaphore s : renderDone_) vkDestroySemaphore(device_.handle, s, nullptr);
+    renderDone_.clear();
+    offscreen_.clear();
+}
+
+void FrameLoop::recreate() {
+    while (window_->minimized() && !window_->shouldClose()) window_->waitEvents(); // nothing to draw into
+    if (window_->shouldClose()) return;
+    // Idle: no frame still uses the old images or their semaphores.
+    VK_CHECK(vkDeviceWaitIdle(device_.handle));
+    for (VkSemaphore s : renderDone_) vkDestroySemaphore(device_.handle, s, nullptr);
+    renderDone_.clear();
+    createTarget();
+    ++generation_;
+    ++recreations_;
+    needRecreate_ = false;
+    std::printf("swapchain recreated: %ux%u\n", swapchain_.extent.width, swapchain_.extent.height);
+}
+
+//> begin-frame
+std::optional<Frame> FrameLoop::begin() {
+    if (window_) {
+        window_->pollEvents();
+        if (window_->takeResized() || window_->minimized()) needRecreate_ = true;
+        if (needRecreate_) recreate();
+        if (window_->shouldClose()) return std::nullopt;
+    }
+    Slot& slot = slots_[frameCounter_ % kFramesInFlight];
+    VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight, VK_TRUE, UINT64_MAX));
+    collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight));
+
+    const auto now = std::chrono::steady_clock::now();
+    if (lastBegin_) cpuFrameMs_.push_back(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
+    lastBegin_ = now;
+
+    Frame f{.number = frameCounter_, .slot = static_cast<uint32_t>(frameCounter_ % kFramesInFlight)};
+    if (headless()) {
+        f.imageIndex = f.slot; // the slot's fence also guards its offscreen image
+    } else {
+        for (;;) {
+            const VkResult r = vkAcquireNextImageKHR(device_.handle, swapchain_.handle, UINT64_MAX, slot.imageAvailable,
+                                                     VK_NULL_HANDLE, &f.imageIndex);
+            if (r == VK_ERROR_OUT_OF_DATE_KHR) { // cannot render into this swapchain at all
+                recreate();
+                if (window_->shouldClose()) return std::nullopt;
+                continue;
+            }
+            if (r == VK_SUBOPTIMAL_KHR) needRecreate_ = true; // still usable: render, present, then recreate
+            else VK_CHECK(r);
+            break;
+        }
+    }
+    // Reset only now: had the acquire thrown, a reset fence would never be signalled again.
+    VK_CHECK(vkResetFences(device_.handle, 1, &slot.inFlight));
+    VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
+    const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                             .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+    VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
+    if (slot.queries) vkCmdResetQueryPool(slot.cmd, slot.queries, 0, 2 * kMaxPasses);
+    slot.passes.clear();
+    slot.frameNumber = f.number;
+
+    f.cmd = slot.cmd;
+    f.image = headless() ? offscreen_[f.imageIndex].handle : swapchain_.images[f.imageIndex];
+    f.view = view(f.imageIndex);
+    f.extent = extent();
+    return f;
+}
+//< begin-frame
+
+void FrameLoop::beginPass(const Frame& frame, const std::string& name) {
+    Slot& slot = slots_[frame.slot];
+    if (!slot.queries || slot.passes.size() >= kMaxPasses) return;
+    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, slot.queries, uint32_t(2 * slot.passes.size()));
+    slot.passes.push_back(name);
+}
+
+void FrameLoop::endPass(const Frame& frame) {
+    Slot& slot = slots_[frame.slot];
+    if (!slot.queries || slot.passes.empty()) return;
+    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, slot.queries, uint32_t(2 * slot.passes.size() - 1));
+    slot.pendingQueries = true;
+}
+
+void FrameLoop::collectTimestamps(uint32_t slotIndex) {
+    Slot& slot = slots_[slotIndex];
+    if (!slot.pendingQueries) return;
+    slot.pendingQueries = false;
+    std::vector<uint64_t> ticks(2 * slot.passes.size());
+    VK_CHECK(vkGetQueryPoolResults(device_.handle, slot.queries, 0, uint32_t(ticks.size()), ticks.size() * sizeof(uint64_t),
+                                   ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const uint32_t bits = device_.info.queueFamilies[device_.families.graphics].timestampValidBits;
+    const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
+    const double period = static_cast<double>(device_.info.limits.timestampPeriod);
+    for (size_t p = 0; p < slot.passes.size(); ++p) {
+        const uint64_t delta = ((ticks[2 * p + 1] & mask) - (ticks[2 * p] & mask)) & mask;
+        gpuMs_[slot.passes[p]].push_back(static_cast<double>(delta) * period * 1e-6);
+    }
+}
+
+//> end-frame
+void FrameLoop::end(const Frame& frame, const ImageState& last, bool readback) {
+    Slot& slot = slots_[frame.slot];
+    if (last.layout != finalLayout())
+        throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
+    if (readback) {
+        const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * 4;
+        if (slot.readback.size < bytes)
+            slot.readback = createBuffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+        const ImageState copySrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+        imageBarrier(frame.cmd, frame.image, last, copySrc);
+        copyImageToBuffer(frame.cmd, frame.image, frame.extent, slot.readback.handle);
+        // The host reads the buffer after the fence: make the copy's writes visible to it.
+        const VkMemoryBarrier2 toHost{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                      .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                      .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                      .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                      .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
+        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
+        vkCmdPipelineBarrier2(frame.cmd, &dep);
+        if (last.layout != copySrc.layout) // back to PRESENT_SRC for the presentation engine
+            imageBarrier(frame.cmd, frame.image, {copySrc.layout, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE},
+                         {last.layout, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, VK_ACCESS_2_NONE});
+        slot.readbackExtent = frame.extent;
+        slot.hasReadback = true;
+        lastReadbackSlot_ = frame.slot;
+    }
+    VK_CHECK(vkEndCommandBuffer(frame.cmd));
+
+    const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = frame.cmd};
+    const VkSemaphoreSubmitInfo wait{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                                     .semaphore = slot.imageAvailable,
+                                     .stageMask = kAcquireWaitStages};
+    const VkSemaphoreSubmitInfo signal{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                                       .semaphore = headless() ? VK_NULL_HANDLE : renderDone_[frame.imageIndex],
+                                       .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
+    const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                               .waitSemaphoreInfoCount = headless() ? 0u : 1u,
+                               .pWaitSemaphoreInfos = &wait,
+                               .commandBufferInfoCount = 1,
+                               .pCommandBufferInfos = &cmdInfo,
+                               .signalSemaphoreInfoCount = headless() ? 0u : 1u,
+                               .pSignalSemaphoreInfos = &signal};
+    VK_CHECK(vkQueueSubmit2(device_.graphics, 1, &submit, slot.inFlight));
+    ++frameCounter_;
+    if (headless()) return;
+
+    // The present waits on the semaphore of *this image*. A per-frame semaphore could still be
+    // pending in an earlier present of another image when the next frame signals it again.
+    const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
+                                   .waitSemaphoreCount = 1,
+                                   .pWaitSemaphores = &renderDone_[frame.imageIndex],
+                                   .swapchainCount = 1,
+                                   .pSwapchains = &swapchain_.handle,
+                                   .pImageIndices = &frame.imageIndex};
+    const VkResult r = vkQueuePresentKHR(device_.present, &present);
+    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) needRecreate_ = true;
+    else VK_CHECK(r);
+}
+//< end-frame
+
+void FrameLoop::waitIdle() const { VK_CHECK(vkDeviceWaitIdle(device_.handle)); }
+
+Image8 FrameLoop::lastImage() {
+    waitIdle();
+    if (!lastReadbackSlot_) throw Error("no frame was read back");
+    const Slot& slot = slots_[*lastReadbackSlot_];
+    slot.readback.invalidate();
+    Image8 img{slot.readbackExtent.width, slot.readbackExtent.height, {}};
+    const auto* src = static_cast<const uint8_t*>(slot.readback.mapped);
+    img.rgba.assign(src, src + size_t(img.width) * img.height * 4);
+    const VkFormat f = format();
+    if (f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM)
+        for (size_t i = 0; i < img.rgba.size(); i += 4) std::swap(img.rgba[i], img.rgba[i + 2]);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255; // the window shows opaque colour
+    return img;
+}
+
+std::vector<float> FrameLoop::lastImageLinear() {
+    const Image8 img = lastImage();
+    std::vector<float> rgb;
+    rgb.reserve(size_t(img.width) * img.height * 3);
+    for (size_t i = 0; i < img.rgba.size(); i += 4)
+        for (size_t c = 0; c < 3; ++c) rgb.push_back(static_cast<float>(srgbToLinear(img.rgba[i + c] / 255.0)));
+    return rgb;
+}
+
+void FrameLoop::writeTimings(const std::string& path) {
+    waitIdle();
+    for (uint32_t s = 0; s < slots_.size(); ++s) collectTimestamps(s);
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        if (!out) throw Error("cannot write " + path);
+        out << "{\n  \"device\": " << jsonString(device_.info.name) << ",\n";
+        out << "  \"driver\": " << jsonString(device_.info.driverName + " " + device_.info.driverInfo) << ",\n";
+        out << "  \"mode\": \"" << (headless() ? "headless" : "windowed") << "\",\n";
+        out << "  \"size\": [" << extent().width << ", " << extent().height << "],\n";
+        out << "  \"frames\": " << frameCounter_ << ",\n";
+        out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
+        out << "  \"cpu_frame_ms\": " << stats(cpuFrameMs_) << ",\n";
+        out << "  \"gpu_ms\": {";
+        bool first = true;
+        for (const auto& [name, samples] : gpuMs_) {
+            out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << stats(samples);
+            first = false;
+        }
+        out << (first ? "" : "\n  ") << "}\n}\n";
+        if (!out) throw Error("cannot write " + path);
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw Error("cannot write " + path + ": " + ec.message());
+}
+
+} // namespace vkt

@@ -1,0 +1,154 @@
+#include "swapchain.hpp"
+
+#include "error.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace vkt {
+
+SurfaceSupport querySurfaceSupport(VkPhysicalDevice device, VkSurfaceKHR surface) {
+    SurfaceSupport s;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device, surface, &s.capabilities));
+    uint32_t n = 0;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, &n, nullptr));
+    s.formats.resize(n);
+    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, &n, s.formats.data()));
+    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, &n, nullptr));
+    s.presentModes.resize(n);
+    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, &n, s.presentModes.data()));
+    if (s.formats.empty() || s.presentModes.empty()) throw Error("the surface offers no formats or no present modes");
+    return s;
+}
+
+//> choose-format
+VkSurfaceFormatKHR chooseSurfaceFormat(const std::vector<VkSurfaceFormatKHR>& formats) {
+    // An _SRGB format makes the hardware encode linear shader output to sRGB on every write.
+    for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
+        for (const VkSurfaceFormatKHR& f : formats)
+            if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
+    return formats.front();
+}
+//< choose-format
+
+VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted, std::string* note) {
+    if (std::find(modes.begin(), modes.end(), wanted) != modes.end()) return wanted;
+    if (note) *note = std::string("present mode ") + presentModeName(wanted) + " is not offered; using fifo";
+    return VK_PRESENT_MODE_FIFO_KHR; // the one mode every implementation must offer
+}
+
+//> choose-extent
+VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, Extent2D framebuffer) {
+    // 0xFFFFFFFF means "the surface takes the swapchain's size": then the framebuffer size decides.
+    if (caps.currentExtent.width != UINT32_MAX) return caps.currentExtent;
+    return {std::clamp(framebuffer.width, caps.minImageExtent.width, caps.maxImageExtent.width),
+            std::clamp(framebuffer.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+}
+//< choose-extent
+
+uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps) {
+    // One more than the minimum, so we never wait on the driver for an image to render into.
+    uint32_t count = caps.minImageCount + 1;
+    if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount); // 0: no upper limit
+    return count;
+}
+
+VkPresentModeKHR parsePresentMode(const std::string& name) {
+    if (name == "fifo") return VK_PRESENT_MODE_FIFO_KHR;
+    if (name == "mailbox") return VK_PRESENT_MODE_MAILBOX_KHR;
+    if (name == "immediate") return VK_PRESENT_MODE_IMMEDIATE_KHR;
+    throw UsageError("--present-mode expects fifo, mailbox or immediate, got '" + name + "'");
+}
+
+const char* presentModeName(VkPresentModeKHR mode) {
+    switch (mode) {
+    case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
+    case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
+    case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
+    case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo-relaxed";
+    default: return "other";
+    }
+}
+
+VkImageView createColorView(VkDevice device, VkImage image, VkFormat format) {
+    const VkImageViewCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+        .image = image,
+        .viewType = VK_IMAGE_VIEW_TYPE_2D,
+        .format = format,
+        .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1},
+    };
+    VkImageView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+    return view;
+}
+
+//> create-swapchain
+Swapchain createSwapchain(const SwapchainRequest& r) {
+    const SurfaceSupport support = querySurfaceSupport(r.physical, r.surface);
+    const VkSurfaceFormatKHR format = chooseSurfaceFormat(support.formats);
+    Swapchain s;
+    s.device = r.device;
+    s.format = format.format;
+    s.extent = chooseExtent(support.capabilities, r.framebuffer);
+    s.presentMode = r.presentMode;
+
+    const uint32_t families[] = {r.graphicsFamily, r.presentFamily};
+    const bool shared = r.graphicsFamily != r.presentFamily; // two families: let both use the images
+    const VkSwapchainCreateInfoKHR info{
+        .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
+        .surface = r.surface,
+        .minImageCount = chooseImageCount(support.capabilities),
+        .imageFormat = format.format,
+        .imageColorSpace = format.colorSpace,
+        .imageExtent = s.extent,
+        .imageArrayLayers = 1,
+        // TRANSFER_DST for clears, TRANSFER_SRC to read the last frame back for --output.
+        .imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+        .imageSharingMode = shared ? VK_SHARING_MODE_CONCURRENT : VK_SHARING_MODE_EXCLUSIVE,
+        .queueFamilyIndexCount = shared ? 2u : 0u,
+        .pQueueFamilyIndices = shared ? families : nullptr,
+        .preTransform = support.capabilities.currentTransform,
+        .compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR,
+        .presentMode = r.presentMode,
+        .clipped = VK_TRUE,
+        .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
+    };
+    if ((support.capabilities.supportedUsageFlags & info.imageUsage) != info.imageUsage)
+        throw Error("the surface does not support colour-attachment and transfer usage for swapchain images");
+    VK_CHECK(vkCreateSwapchainKHR(r.device, &info, nullptr, &s.handle));
+
+    uint32_t count = 0;
+    VK_CHECK(vkGetSwapchainImagesKHR(r.device, s.handle, &count, nullptr));
+    s.images.resize(count);
+    VK_CHECK(vkGetSwapchainImagesKHR(r.device, s.handle, &count, s.images.data()));
+    for (VkImage image : s.images) s.views.push_back(createColorView(r.device, image, s.format));
+    return s;
+}
+//< create-swapchain
+
+Swapchain& Swapchain::operator=(Swapchain&& o) noexcept {
+    if (this != &o) {
+        reset();
+        device = o.device;
+        handle = std::exchange(o.handle, VK_NULL_HANDLE);
+        format = o.format;
+        extent = o.extent;
+        presentMode = o.presentMode;
+        images = std::move(o.images);
+        views = std::move(o.views);
+        o.views.clear();
+    }
+    return *this;
+}
+
+void Swapchain::reset() {
+    for (VkImageView v : views) vkDestroyImageView(device, v, nullptr);
+    views.clear();
+    if (handle != VK_NULL_HANDLE) vkDestroySwapchainKHR(device, handle, nullptr);
+    handle = VK_NULL_HANDLE;
+}
+
+Swapchain::~Swapchain() { reset(); }
+
+} // namespace vkt

@@ -1,0 +1,66 @@
+// Chapter 03: the swapchain, and the pure choices behind it (format, present mode, extent, count).
+#pragma once
+
+#include "options.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+struct SurfaceSupport {
+    VkSurfaceCapabilitiesKHR capabilities{};
+    std::vector<VkSurfaceFormatKHR> formats;
+    std::vector<VkPresentModeKHR> presentModes;
+};
+SurfaceSupport querySurfaceSupport(VkPhysicalDevice device, VkSurfaceKHR surface);
+
+VkSurfaceFormatKHR chooseSurfaceFormat(const std::vector<VkSurfaceFormatKHR>& formats);
+// The requested mode if offered, else FIFO (always offered); `note` says when it fell back.
+VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted, std::string* note);
+VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, Extent2D framebuffer);
+uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps);
+VkPresentModeKHR parsePresentMode(const std::string& name); // fifo | mailbox | immediate; UsageError else
+const char* presentModeName(VkPresentModeKHR mode);
+
+// Owns a swapchain and its image views. Move-only.
+class Swapchain {
+public:
+    Swapchain() = default;
+    Swapchain(const Swapchain&) = delete;
+    Swapchain& operator=(const Swapchain&) = delete;
+    Swapchain(Swapchain&& other) noexcept { *this = std::move(other); }
+    Swapchain& operator=(Swapchain&& other) noexcept;
+    ~Swapchain();
+
+    VkDevice device = VK_NULL_HANDLE;
+    VkSwapchainKHR handle = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
+    std::vector<VkImage> images;
+    std::vector<VkImageView> views;
+
+private:
+    void reset();
+};
+
+struct SwapchainRequest {
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    Extent2D framebuffer;
+    VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
+    uint32_t graphicsFamily = 0;
+    uint32_t presentFamily = 0;
+    VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE; // handed over on recreation
+};
+Swapchain createSwapchain(const SwapchainRequest& request);
+
+// A 2D colour image view of `image`, used for swapchain and offscreen images alike.
+VkImageView createColorView(VkDevice device, VkImage image, VkFormat format);
+
+} // namespace vkt

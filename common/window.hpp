@@ -1,0 +1,47 @@
+// Chapter 03: a GLFW window without a client API, and its VkSurfaceKHR.
+#pragma once
+
+#include "options.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace vkt {
+
+// True when a window system is reachable (DISPLAY or WAYLAND_DISPLAY set and GLFW initialises).
+bool displayAvailable();
+
+// The instance extensions the window system needs (VK_KHR_surface plus the platform's).
+std::vector<std::string> windowInstanceExtensions();
+
+// Decides the mode of a rendering chapter: --headless, or no display, means headless.
+bool useHeadless(const Options& options);
+
+// Owns the GLFW window and its surface. Move-only. The surface must go before the instance.
+class Window {
+public:
+    Window(const std::string& title, Extent2D size, VkInstance instance);
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+    ~Window();
+
+    GLFWwindow* glfw = nullptr;
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+
+    Extent2D framebufferSize() const;  // 0x0 while minimized on some platforms
+    bool minimized() const;            // iconified, or a zero-sized framebuffer
+    bool shouldClose() const;
+    bool takeResized();                // true once after the framebuffer size callback fired
+    void pollEvents() const;
+    void waitEvents() const;           // blocks briefly; used while minimized
+
+private:
+    VkInstance instance_ = VK_NULL_HANDLE;
+    bool resized_ = false;
+};
+
+} // namespace vkt

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# A windowed run as a person would do it, under the Xvfb fixture's display:
+#   windowed.sh PROGRAM XSHOT IMGCHECK OUTDIR WxH [chapter flags...]
+# renders the same frame headless first, starts the program in a window, resizes it several times,
+# unmaps and maps it (the minimize/restore of a window-manager-less X server) and iconifies it,
+# takes a screenshot, closes it (WM_DELETE_WINDOW, as a close button does), and checks: exit 0, no validation message, at least one
+# swapchain recreation, and the screenshot matches the headless image.
+set -euo pipefail
+prog=$1 xshot=$2 imgcheck=$3 out=$4 size=$5
+shift 5
+name=$(basename "$prog")
+mkdir -p "$out"
+w=${size%x*} h=${size#*x}
+
+"$prog" --headless --validation strict --size "$size" --dt 0 --output "$out/headless.png" "$@" >"$out/headless.log" 2>&1 \
+  || { cat "$out/headless.log"; echo "headless run failed"; exit 1; }
+
+"$prog" --validation strict --size "$size" --dt 0 --frames 100000 "$@" >"$out/window.log" 2>"$out/window.err" &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$name\$" | head -1)
+[ -n "$wid" ] || { echo "no window appeared"; exit 1; }
+sleep 1
+for s in 400x300 640x480 300x200 "$w"x"$h"; do
+  xdotool windowsize "$wid" "${s%x*}" "${s#*x}"
+  sleep 0.4
+done
+xdotool windowminimize "$wid" || true
+sleep 0.4
+xdotool windowunmap "$wid"
+sleep 0.4
+xdotool windowmap "$wid"
+sleep 0.4
+xdotool windowsize "$wid" "$w" "$h"
+sleep 1.5
+"$xshot" "$wid" "$out/window.png"
+"$xshot" --close "$wid"
+for _ in $(seq 1 150); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
+if kill -0 $pid 2>/dev/null; then echo "the program did not close when asked"; exit 1; fi
+trap - EXIT
+rc=0
+wait $pid || rc=$?
+cat "$out/window.log"
+cat "$out/window.err" >&2
+[ "$rc" -eq 0 ] || { echo "windowed run exited $rc"; exit 1; }
+if grep -qE '\[(validation|general|performance) (error|warning)\]' "$out/window.err"; then echo "validation messages"; exit 1; fi
+n=$(sed -n 's/^swapchain recreations: //p' "$out/window.log")
+[ "${n:-0}" -ge 1 ] || { echo "no swapchain recreation was logged"; exit 1; }
+"$imgcheck" compare "$out/window.png" "$out/headless.png" 2 0.001
+echo "windowed run ok: $n recreation(s), screenshot matches the headless image"
