@@ -88,14 +88,20 @@ uint32_t FrameLoop::imageCount() const {
     return static_cast<uint32_t>(headless() ? offscreen_.size() : swapchain_.images.size());
 }
 VkImageView FrameLoop::view(uint32_t image) const { return headless() ? offscreen_[image].view : swapchain_.views[image]; }
+std::vector<VkImageView> FrameLoop::views() const {
+    std::vector<VkImageView> all;
+    for (uint32_t i = 0; i < imageCount(); ++i) all.push_back(view(i));
+    return all;
+}
 VkImageLayout FrameLoop::finalLayout() const {
     return headless() ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
 }
 
 ImageState FrameLoop::finalState() const {
     if (headless()) return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
-    // Presentation is ordered by the render-finished semaphore; no stage of ours follows.
-    return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+    // Presentation is ordered by the render-finished semaphore and needs no access of ours. The
+    // stage is ALL_COMMANDS, not NONE, so that end()'s optional read-back barrier chains to it.
+    return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE};
 }
 
 void FrameLoop::createTarget() {

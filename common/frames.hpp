@@ -61,6 +61,7 @@ public:
     VkExtent2D extent() const;
     uint32_t imageCount() const;
     VkImageView view(uint32_t image) const;
+    std::vector<VkImageView> views() const;
     // The layout a frame's image must be in when end() is called: PRESENT_SRC_KHR for a swapchain,
     // TRANSFER_SRC_OPTIMAL for an offscreen image (ready to be read back).
     VkImageLayout finalLayout() const;

@@ -3,6 +3,7 @@
 #include "error.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace vkt {
@@ -33,6 +34,12 @@ RenderSetup createRenderSetup(const ChapterInfo& chapter, const Options& options
     std::printf("%s on %s, %ux%u, %s\n", chapter.name.c_str(), s.device.info.name.c_str(), s.loop->extent().width,
                 s.loop->extent().height, headless ? "headless" : presentModeName(presentMode));
     return s;
+}
+
+VkClearColorValue animatedClearColour(double seconds) {
+    const double third = 2.0943951023931953; // 2*pi/3
+    return {{static_cast<float>(0.5 + 0.5 * std::sin(seconds)), static_cast<float>(0.5 + 0.5 * std::sin(seconds + third)),
+             static_cast<float>(0.5 + 0.5 * std::sin(seconds + 2 * third)), 1.0f}};
 }
 
 //> run-frames

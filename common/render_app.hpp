@@ -26,6 +26,12 @@ struct RenderSetup {
 RenderSetup createRenderSetup(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements,
                               VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR);
 
+//> clear-colour
+// The clear colour of chapters 03 and 04 at time `seconds`, linear RGB: three sines a third of a
+// turn apart, so the colour cycles smoothly. The tests compute it independently.
+VkClearColorValue animatedClearColour(double seconds);
+//< clear-colour
+
 // Records one frame into frame.cmd at animation time `seconds`; returns how it left frame.image
 // (which must be loop.finalState()).
 using RecordFrame = std::function<ImageState(const Frame& frame, double seconds)>;

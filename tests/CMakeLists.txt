@@ -146,3 +146,12 @@ vkt_test(03_swapchain_bad_present_mode LABEL 03_swapchain EXIT 2 CMD ${ch03} --p
 vkt_test(03_swapchain_bad_size LABEL 03_swapchain EXIT 2 CMD ${ch03} --size 0x10 STDERR_HAS "--size expects WxH")
 vkt_test(03_swapchain_unwritable_output LABEL 03_swapchain EXIT 1 CMD ${ch03} --headless --validation strict
          --output /nonexistent-dir/x.png STDERR_HAS "cannot write /nonexistent-dir/x.png" STDERR_LINES_MAX 1)
+
+# ---- chapter 04 ----
+set(ch04 $<TARGET_FILE:04_render_pass>)
+vkt_render_test(04_render_pass_clear_t0 LABEL 04_render_pass CMD ${ch04} --size 64x48 --dt 0 --output ${VKT_TEST_OUT}/04_t0.png
+                CHECK clear ${VKT_TEST_OUT}/04_t0.png 0)
+vkt_render_test(04_render_pass_clear_animated LABEL 04_render_pass
+                CMD ${ch04} --size 80x50 --frames 5 --dt 1.3 --output ${VKT_TEST_OUT}/04_t4.png
+                CHECK clear ${VKT_TEST_OUT}/04_t4.png 5.2)
+vkt_windowed_test(04_render_pass_windowed LABEL 04_render_pass PROGRAM 04_render_pass SIZE 320x240)

@@ -5,11 +5,11 @@
 // time, through explicit synchronization2 layout transitions. Headless, offscreen images of the same
 // format stand in for the swapchain and the last frame is read back.
 // New common/ calls: vkt::createRenderSetup and vkt::runFrames (render_app.hpp), vkt::FrameLoop
-// (frames.hpp), vkt::imageBarrier (gpu.hpp), vkt::parsePresentMode (swapchain.hpp).
+// (frames.hpp), vkt::imageBarrier (gpu.hpp), vkt::parsePresentMode (swapchain.hpp),
+// vkt::animatedClearColour (render_app.hpp).
 #include "app.hpp"
 #include "render_app.hpp"
 
-#include <cmath>
 
 namespace {
 
@@ -20,14 +20,6 @@ const vkt::ChapterInfo kChapter{
     .extraFlags = {{"--present-mode", "fifo|mailbox|immediate", "how presented images reach the screen (default fifo)"}},
 };
 
-//> clear-colour
-// Linear RGB: three sines a third of a turn apart, so the colour cycles smoothly.
-VkClearColorValue clearColour(double seconds) {
-    const double twoThirdsPi = 2.0943951023931953;
-    return {{static_cast<float>(0.5 + 0.5 * std::sin(seconds)), static_cast<float>(0.5 + 0.5 * std::sin(seconds + twoThirdsPi)),
-             static_cast<float>(0.5 + 0.5 * std::sin(seconds + 2 * twoThirdsPi)), 1.0f}};
-}
-//< clear-colour
 
 void run(const vkt::Options& options) {
     const VkPresentModeKHR presentMode = vkt::parsePresentMode(options.value("--present-mode", "fifo"));
@@ -43,7 +35,7 @@ void run(const vkt::Options& options) {
                                       VK_ACCESS_2_TRANSFER_WRITE_BIT};
         loop.beginPass(frame, "clear");
         vkt::imageBarrier(frame.cmd, frame.image, undefined, cleared);
-        const VkClearColorValue colour = clearColour(seconds);
+        const VkClearColorValue colour = vkt::animatedClearColour(seconds);
         const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         vkCmdClearColorImage(frame.cmd, frame.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &all);
         vkt::imageBarrier(frame.cmd, frame.image, cleared, loop.finalState()); // to present, or to the read-back

@@ -1,0 +1,74 @@
+// Chapter 04: render pass, attachment load/store ops and layouts, framebuffers.
+//
+// Adds: the clear of chapter 03 done by a render pass instead of vkCmdClearColorImage. The render
+// pass names the layouts, so the two hand-written barriers of chapter 03 disappear: the initial and
+// final layouts and the subpass dependencies express them. One framebuffer per target image,
+// rebuilt whenever the swapchain is.
+// New common/ calls: vkt::createRenderPass, vkt::createFramebuffers (render_pass.hpp).
+#include "app.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "04_render_pass",
+    .summary = "Clears the window (or an offscreen image) through a render pass.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+};
+
+void run(const vkt::Options& options) {
+    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = *setup.loop;
+    const VkDevice device = setup.device.handle;
+
+    //> objects
+    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
+    std::vector<VkFramebuffer> framebuffers;
+    uint64_t framebufferGeneration = ~0ull;
+    //< objects
+
+    try {
+        vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+            //> record
+            if (framebufferGeneration != loop.generation()) { // the swapchain was recreated: new views, new size
+                loop.waitIdle();
+                vkt::destroyFramebuffers(device, framebuffers);
+                framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
+                framebufferGeneration = loop.generation();
+            }
+            const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
+            const VkRenderPassBeginInfo begin{
+                .sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                .renderPass = renderPass,
+                .framebuffer = framebuffers[frame.imageIndex],
+                .renderArea = {{0, 0}, frame.extent},
+                .clearValueCount = 1,
+                .pClearValues = &clear,
+            };
+            loop.beginPass(frame, "render pass");
+            vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+            vkCmdEndRenderPass(frame.cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
+            loop.endPass(frame);
+            // The pass left the image in finalLayout, last touched by colour-attachment writes.
+            return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+            //< record
+        });
+    } catch (...) {
+        loop.waitIdle();
+        vkt::destroyFramebuffers(device, framebuffers);
+        vkDestroyRenderPass(device, renderPass, nullptr);
+        throw;
+    }
+
+    //> teardown
+    loop.waitIdle();
+    vkt::destroyFramebuffers(device, framebuffers);
+    vkDestroyRenderPass(device, renderPass, nullptr);
+    //< teardown
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
