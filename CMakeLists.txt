@@ -35,11 +35,13 @@ if(VKT_WERROR)
 endif()
 
 include(VktLayering)
+include(VktShaders)
 
 if(VKT_BUILD_TESTS)
   enable_testing()
 endif()
 
+add_subdirectory(shaders)
 add_subdirectory(common)
 add_subdirectory(chapters)
 add_subdirectory(docs)

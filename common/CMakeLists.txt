@@ -8,3 +8,4 @@ vkt_add_module(device CHAPTER 02 SOURCES device.cpp device_scoring.cpp DEPS inst
 vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp image_io.cpp swapchain.cpp gpu.cpp frames.cpp render_app.cpp
                DEPS device LIBS glfw PkgConfig::STB)
 vkt_add_module(render_pass CHAPTER 04 SOURCES render_pass.cpp DEPS swapchain)
+vkt_add_module(shaders CHAPTER 05 SOURCES shader.cpp DEPS render_pass)

@@ -155,3 +155,30 @@ vkt_render_test(04_render_pass_clear_animated LABEL 04_render_pass
                 CMD ${ch04} --size 80x50 --frames 5 --dt 1.3 --output ${VKT_TEST_OUT}/04_t4.png
                 CHECK clear ${VKT_TEST_OUT}/04_t4.png 5.2)
 vkt_windowed_test(04_render_pass_windowed LABEL 04_render_pass PROGRAM 04_render_pass SIZE 320x240)
+
+# ---- chapter 05 ----
+set(ch05 $<TARGET_FILE:05_shaders>)
+foreach(p IN ITEMS "checker;0;16" "rings;1;20" "gradient;2;16")
+  list(GET p 0 pname)
+  list(GET p 1 pindex)
+  list(GET p 2 cell)
+  vkt_render_test(05_shaders_${pname} LABEL 05_shaders
+                  CMD ${ch05} --pattern ${pname} --cell ${cell} --size 100x75 --output ${VKT_TEST_OUT}/05_${pname}.png
+                  CHECK pattern ${VKT_TEST_OUT}/05_${pname}.png ${pindex} ${cell})
+endforeach()
+vkt_test(05_shaders_bad_pattern LABEL 05_shaders EXIT 2 CMD ${ch05} --pattern stripes STDERR_HAS "--pattern expects")
+
+# Bad SPIR-V: made from the real shader by a setup fixture, one directory per case.
+set(VKT_BAD_SPV "${CMAKE_CURRENT_BINARY_DIR}/bad-spv")
+add_test(NAME bad_spv_make COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/make_bad_spv.sh" "${PROJECT_BINARY_DIR}/shaders/pattern.comp.spv"
+                                   "${VKT_BAD_SPV}/pattern" pattern.comp.spv)
+set_tests_properties(bad_spv_make PROPERTIES FIXTURES_SETUP bad_spv LABELS "05_shaders")
+foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;size 5 bytes is not a multiple of 4"
+                   "wrong-magic;not SPIR-V \\(magic number 0x73696874, expected 0x07230203\\)"
+                   "short-header;12 bytes is shorter than the 20-byte SPIR-V header" "truncated;truncated \\(the instruction at word")
+  list(GET c 0 case)
+  list(GET c 1 message)
+  vkt_test(05_shaders_spv_${case} LABEL 05_shaders EXIT 1 CMD ${ch05} --validation strict --shader-dir ${VKT_BAD_SPV}/pattern/${case}
+           STDERR_HAS "^05_shaders: error: shader .*/${case}/pattern.comp.spv: ${message}" STDERR_LINES_MAX 1)
+  set_tests_properties(05_shaders_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv)
+endforeach()

@@ -83,12 +83,39 @@ int clear(const Img& img, double t) {
     return bad == 0 ? 0 : fail("pixels differ from the clear colour");
 }
 
+// Chapter 05's patterns, from their definition in the chapter's doc, in double precision.
+std::array<double, 3> patternColour(int pattern, int cell, int x, int y, int w, int h) {
+    if (pattern == 0) {
+        const bool odd = ((x / cell + y / cell) & 1) == 1;
+        return odd ? std::array<double, 3>{0.9, 0.3, 0.15} : std::array<double, 3>{0.1, 0.25, 0.8};
+    }
+    if (pattern == 1) {
+        const double d = std::hypot(x + 0.5 - w * 0.5, y + 0.5 - h * 0.5);
+        const double v = 0.5 + 0.5 * std::cos(d * 2.0 * M_PI / cell);
+        return {v, 0.5 * v, 1.0 - v};
+    }
+    return {double(x) / std::max(w - 1, 1), double(y) / std::max(h - 1, 1), 0.5};
+}
+
+int pattern(const Img& img, int kind, int cell) {
+    size_t bad = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            const auto want = patternColour(kind, cell, x, y, img.w, img.h);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(img.at(x, y)[c] - toByte(want[c])) > 1) ++bad;
+        }
+    std::printf("pattern %d cell %d: %zu channel(s) off by more than 1 of %d pixels\n", kind, cell, bad, img.w * img.h);
+    return bad == 0 ? 0 : fail("pixels differ from the pattern");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "compare" && argc == 6) return compare(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "clear" && argc == 4) return clear(load(argv[2]), std::atof(argv[3]));
+    if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     std::fprintf(stderr, "usage: see the comment at the top of imgcheck.cpp\n");
     return 2;
 }

@@ -1,0 +1,143 @@
+// Chapter 05: GLSL to SPIR-V, shader modules, specialization constants.
+//
+// Adds: SPIR-V compiled at build time (cmake/VktShaders.cmake), loaded and checked before use,
+// a shader module, and a compute pipeline whose pattern is chosen by specialization constants.
+// The compute shader writes into a storage image that is read back to PNG: the shader path proven
+// end to end before graphics pipelines arrive. Always headless; it needs no window.
+// New common/ calls: vkt::loadSpirv, vkt::createShaderModule, vkt::Specialization, vkt::shaderDirectory
+// (shader.hpp).
+#include "app.hpp"
+#include "device.hpp"
+#include "error.hpp"
+#include "gpu.hpp"
+#include "image_io.hpp"
+#include "instance.hpp"
+#include "shader.hpp"
+
+#include <cstdio>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "05_shaders",
+    .summary = "Runs a compute shader that writes a pattern (chosen by specialization constants) and saves it as PNG.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--pattern", "checker|rings|gradient", "which pattern the shader writes (default checker)"},
+                   {"--cell", "N", "checker cell size or ring period in pixels, 1..4096 (default 16)"},
+                   {"--shader-dir", "DIR", "where to find pattern.comp.spv (default: next to the build)"}},
+};
+
+int patternIndex(const std::string& name) {
+    if (name == "checker") return 0;
+    if (name == "rings") return 1;
+    if (name == "gradient") return 2;
+    throw vkt::UsageError("--pattern expects checker, rings or gradient, got '" + name + "'");
+}
+
+void run(const vkt::Options& options) {
+    const int pattern = patternIndex(options.value("--pattern", "checker"));
+    const int cell = static_cast<int>(options.uintValue("--cell", 16, 1, 4096));
+    const vkt::Extent2D size = options.size.value_or(vkt::Extent2D{256, 256});
+    const std::string output = options.output.empty() ? "05_shaders.png" : options.output;
+
+    //> load
+    // Check the SPIR-V before any Vulkan object exists: a bad file is one clear error.
+    const std::string spvPath = vkt::shaderDirectory(options) + "/pattern.comp.spv";
+    const std::vector<uint32_t> spirv = vkt::loadSpirv(spvPath);
+    //< load
+
+    vkt::Instance instance = vkt::createInstance({.appName = kChapter.name, .validation = options.validation});
+    vkt::Device device = vkt::selectAndCreateDevice(instance.handle, VK_NULL_HANDLE,
+                                                    {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
+    const VkDevice dev = device.handle;
+    vkt::Image image = vkt::createImage2D(device, {size.width, size.height}, VK_FORMAT_R8G8B8A8_UNORM,
+                                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    vkt::Buffer readback = vkt::createBuffer(device, VkDeviceSize(size.width) * size.height * 4,
+                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+
+    //> pipeline
+    // The shader sees one storage image at binding 0 (descriptors get their own chapter, 07).
+    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding};
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev, &setLayoutInfo, nullptr, &setLayout));
+    const VkPipelineLayoutCreateInfo layoutInfo{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, .setLayoutCount = 1, .pSetLayouts = &setLayout};
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout));
+
+    const VkShaderModule module = vkt::createShaderModule(dev, spirv);
+    vkt::Specialization constants;
+    constants.set(0, pattern).set(1, cell); // constant_id 0 = PATTERN, 1 = CELL
+    const VkComputePipelineCreateInfo pipelineInfo{
+        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                  .module = module,
+                  .pName = "main",
+                  .pSpecializationInfo = constants.info()},
+        .layout = layout,
+    };
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+    vkDestroyShaderModule(dev, module, nullptr); // the pipeline keeps what it needs
+    //< pipeline
+
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1};
+    const VkDescriptorPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool));
+    const VkDescriptorSetAllocateInfo allocInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, .descriptorPool = pool, .descriptorSetCount = 1, .pSetLayouts = &setLayout};
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateDescriptorSets(dev, &allocInfo, &set));
+    const VkDescriptorImageInfo imageInfo{VK_NULL_HANDLE, image.view, VK_IMAGE_LAYOUT_GENERAL};
+    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                     .dstSet = set,
+                                     .dstBinding = 0,
+                                     .descriptorCount = 1,
+                                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                     .pImageInfo = &imageInfo};
+    vkUpdateDescriptorSets(dev, 1, &write, 0, nullptr);
+
+    //> dispatch
+    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
+        // Storage images are written in GENERAL layout.
+        vkt::imageBarrier(cmd, image.handle, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE},
+                          {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdDispatch(cmd, (size.width + 15) / 16, (size.height + 15) / 16, 1); // 16x16 invocations per group
+        vkt::imageBarrier(cmd, image.handle,
+                          {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                          {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        vkt::copyImageToBuffer(cmd, image.handle, image.extent, readback.handle);
+        const VkMemoryBarrier2 toHost{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                      .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                      .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                      .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                      .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
+        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    //< dispatch
+
+    readback.invalidate();
+    const auto* bytes = static_cast<const uint8_t*>(readback.mapped);
+    vkt::writePng(output, {size.width, size.height, std::vector<uint8_t>(bytes, bytes + readback.size)});
+    std::printf("pattern %s, cell %d, %ux%u: wrote %s\n", options.value("--pattern", "checker").c_str(), cell, size.width,
+                size.height, output.c_str());
+
+    //> teardown
+    vkDestroyDescriptorPool(dev, pool, nullptr);
+    vkDestroyPipeline(dev, pipeline, nullptr);
+    vkDestroyPipelineLayout(dev, layout, nullptr);
+    vkDestroyDescriptorSetLayout(dev, setLayout, nullptr);
+    //< teardown
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }

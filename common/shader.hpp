@@ -1,0 +1,48 @@
+// Chapter 05: SPIR-V loaded and checked, shader modules, specialization constants.
+#pragma once
+
+#include "options.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+// Reads a SPIR-V file and checks it: it exists, is not empty, its size is a multiple of 4, it
+// starts with the SPIR-V magic number and a version up to 1.6, and no instruction runs past the
+// end. Each failure is a vkt::Error naming the file and the problem.
+std::vector<uint32_t> loadSpirv(const std::string& path);
+
+// Where the build put the compiled shaders: --shader-dir when given, else <exe>/../shaders.
+std::string shaderDirectory(const Options& options);
+
+VkShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code);
+
+//> specialization
+// Specialization constants: values fixed when the pipeline is created, so the compiler folds them
+// like literals. Each entry maps a constant_id to bytes in one data block.
+class Specialization {
+public:
+    template <typename T>
+    Specialization& set(uint32_t constantId, T value) {
+        static_assert(sizeof(T) == 4, "GLSL int, uint, float and bool constants are 4 bytes");
+        entries_.push_back({constantId, static_cast<uint32_t>(data_.size()), sizeof(T)});
+        data_.resize(data_.size() + sizeof(T));
+        std::memcpy(data_.data() + entries_.back().offset, &value, sizeof(T));
+        info_ = {static_cast<uint32_t>(entries_.size()), entries_.data(), data_.size(), data_.data()};
+        return *this;
+    }
+    const VkSpecializationInfo* info() const { return entries_.empty() ? nullptr : &info_; }
+
+private:
+    std::vector<VkSpecializationMapEntry> entries_;
+    std::vector<uint8_t> data_;
+    VkSpecializationInfo info_{};
+};
+//< specialization
+
+} // namespace vkt

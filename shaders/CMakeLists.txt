@@ -1,0 +1,1 @@
+vkt_add_shaders(spirv SOURCES pattern.comp triangle.vert triangle.frag)
