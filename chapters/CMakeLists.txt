@@ -4,3 +4,5 @@ vkt_add_chapter(03_swapchain SOURCES 03_swapchain/main.cpp MODULES base instance
 vkt_add_chapter(04_render_pass SOURCES 04_render_pass/main.cpp MODULES base instance device swapchain render_pass)
 vkt_add_chapter(05_shaders SOURCES 05_shaders/main.cpp MODULES base instance device swapchain render_pass shaders)
 add_dependencies(05_shaders spirv)
+vkt_add_chapter(06_pipeline SOURCES 06_pipeline/main.cpp MODULES base instance device swapchain render_pass shaders pipeline)
+add_dependencies(06_pipeline spirv)

@@ -9,3 +9,4 @@ vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp image_io.cpp swapchain.cp
                DEPS device LIBS glfw PkgConfig::STB)
 vkt_add_module(render_pass CHAPTER 04 SOURCES render_pass.cpp DEPS swapchain)
 vkt_add_module(shaders CHAPTER 05 SOURCES shader.cpp DEPS render_pass)
+vkt_add_module(pipeline CHAPTER 06 SOURCES pipeline.cpp DEPS shaders)

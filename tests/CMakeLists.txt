@@ -182,3 +182,37 @@ foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;si
            STDERR_HAS "^05_shaders: error: shader .*/${case}/pattern.comp.spv: ${message}" STDERR_LINES_MAX 1)
   set_tests_properties(05_shaders_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv)
 endforeach()
+
+# ---- chapter 06 ----
+set(ch06 $<TARGET_FILE:06_pipeline>)
+set(VKT_CACHE_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+vkt_render_test(06_pipeline_triangle LABEL 06_pipeline CMD ${ch06} --size 320x240 --output ${VKT_TEST_OUT}/06_1x.png
+                CHECK triangle ${VKT_TEST_OUT}/06_1x.png)
+vkt_render_test(06_pipeline_triangle_msaa4 LABEL 06_pipeline CMD ${ch06} --size 320x240 --msaa 4 --output ${VKT_TEST_OUT}/06_4x.png
+                CHECK msaa ${VKT_TEST_OUT}/06_1x.png ${VKT_TEST_OUT}/06_4x.png)
+set_tests_properties(06_pipeline_triangle_msaa4 PROPERTIES DEPENDS 06_pipeline_triangle)
+vkt_render_test(06_pipeline_triangle_odd_size LABEL 06_pipeline CMD ${ch06} --size 201x157 --output ${VKT_TEST_OUT}/06_odd.png
+                CHECK triangle ${VKT_TEST_OUT}/06_odd.png)
+vkt_test(06_pipeline_msaa_unsupported LABEL 06_pipeline EXIT 1 CMD ${ch06} --headless --validation strict --msaa 16
+         STDERR_HAS "--msaa 16: .* offers" STDERR_LINES_MAX 1)
+vkt_test(06_pipeline_msaa_not_power_of_two LABEL 06_pipeline EXIT 2 CMD ${ch06} --msaa 3 STDERR_HAS "power of two")
+vkt_windowed_test(06_pipeline_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240)
+
+# The pipeline cache: a corrupt file and a foreign one are ignored with a warning; a good one is used.
+add_test(NAME 06_pipeline_cache_files COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.sh" ${ch06} "${CMAKE_CURRENT_BINARY_DIR}/cache-test")
+set_tests_properties(06_pipeline_cache_files PROPERTIES LABELS 06_pipeline ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR}"
+                     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+make_directory("${VKT_BAD_SPV}")
+add_test(NAME bad_spv_make_triangle COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/make_bad_spv.sh" "${PROJECT_BINARY_DIR}/shaders/triangle.vert.spv"
+                                   "${VKT_BAD_SPV}/triangle" triangle.vert.spv)
+set_tests_properties(bad_spv_make_triangle PROPERTIES FIXTURES_SETUP bad_spv_triangle LABELS "06_pipeline")
+foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;size 5 bytes is not a multiple of 4"
+                   "wrong-magic;not SPIR-V" "short-header;12 bytes is shorter than the 20-byte SPIR-V header" "truncated;truncated")
+  list(GET c 0 case)
+  list(GET c 1 message)
+  vkt_test(06_pipeline_spv_${case} LABEL 06_pipeline EXIT 1 CMD ${ch06} --headless --validation strict
+           --shader-dir ${VKT_BAD_SPV}/triangle/${case}
+           STDERR_HAS "^06_pipeline: error: shader .*/${case}/triangle.vert.spv: ${message}" STDERR_LINES_MAX 1)
+  set_tests_properties(06_pipeline_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv_triangle)
+endforeach()

@@ -109,6 +109,75 @@ int pattern(const Img& img, int kind, int cell) {
     return bad == 0 ? 0 : fail("pixels differ from the pattern");
 }
 
+// Chapter 06's triangle in pixel coordinates (NDC (0,-0.6), (0.6,0.6), (-0.6,0.6); +Y down),
+// vertex colours red, green, blue, background linear 0.1.
+struct Tri {
+    double x[3], y[3];
+    Tri(int w, int h) {
+        const double nx[3] = {0.0, 0.6, -0.6}, ny[3] = {-0.6, 0.6, 0.6};
+        for (int i = 0; i < 3; ++i) x[i] = (nx[i] + 1) * 0.5 * w, y[i] = (ny[i] + 1) * 0.5 * h;
+    }
+    // Barycentrics of point (px, py) and its distance in pixels to the nearest edge line.
+    void at(double px, double py, double l[3], double& edgeDist) const {
+        const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        edgeDist = 1e9;
+        for (int i = 0; i < 3; ++i) {
+            const int a = (i + 1) % 3, b = (i + 2) % 3;
+            const double e = (x[b] - x[a]) * (py - y[a]) - (y[b] - y[a]) * (px - x[a]);
+            l[i] = e / area;
+            edgeDist = std::min(edgeDist, std::abs(e) / std::hypot(x[b] - x[a], y[b] - y[a]));
+        }
+    }
+    double area() const { return std::abs((x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])) / 2; }
+};
+
+int triangle(const Img& img) {
+    const Tri t(img.w, img.h);
+    const int bg = toByte(encodeSrgb(0.1));
+    size_t insideBad = 0, outsideBad = 0, covered = 0, insideChecked = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            const unsigned char* p = img.at(x, y);
+            const bool isBg = std::abs(p[0] - bg) <= 1 && std::abs(p[1] - bg) <= 1 && std::abs(p[2] - bg) <= 1;
+            if (!isBg) ++covered;
+            double l[3], d;
+            t.at(x + 0.5, y + 0.5, l, d);
+            const bool inside = l[0] > 0 && l[1] > 0 && l[2] > 0;
+            if (d < 1.5) continue; // edge pixels: coverage depends on the rasterizer's rules
+            if (inside) {
+                ++insideChecked;
+                for (int c = 0; c < 3; ++c)
+                    if (std::abs(p[c] - toByte(encodeSrgb(l[c]))) > 2) { ++insideBad; break; }
+            } else if (!isBg) {
+                ++outsideBad;
+            }
+        }
+    const double area = t.area();
+    const double areaError = std::abs(double(covered) - area) / area;
+    std::printf("triangle: %zu interior pixels checked, %zu wrong; %zu outside pixels not background; covered %zu vs analytic %.1f (%.3f%%)\n",
+                insideChecked, insideBad, outsideBad, covered, area, 100 * areaError);
+    if (insideChecked == 0 || insideBad || outsideBad) return fail("triangle pixels differ from the barycentric interpolation");
+    return areaError <= 0.01 ? 0 : fail("covered area differs from the analytic area by more than 1%");
+}
+
+int msaa(const Img& one, const Img& four) {
+    if (one.w != four.w || one.h != four.h) return fail("sizes differ");
+    const Tri t(one.w, one.h);
+    size_t interiorDiff = 0, edgeDiff = 0;
+    for (int y = 0; y < one.h; ++y)
+        for (int x = 0; x < one.w; ++x) {
+            int diff = 0;
+            for (int c = 0; c < 3; ++c) diff = std::max(diff, std::abs(one.at(x, y)[c] - four.at(x, y)[c]));
+            double l[3], d;
+            t.at(x + 0.5, y + 0.5, l, d);
+            if (d >= 1.5 && diff > 2) ++interiorDiff;
+            if (d < 1.5 && diff > 2) ++edgeDiff;
+        }
+    std::printf("msaa: %zu edge pixels differ, %zu pixels away from edges differ\n", edgeDiff, interiorDiff);
+    if (interiorDiff) return fail("4x differs from 1x away from the edges");
+    return edgeDiff > 0 ? 0 : fail("4x does not differ from 1x at the edges: no multisampling happened");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +185,8 @@ int main(int argc, char** argv) {
     if (cmd == "compare" && argc == 6) return compare(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "clear" && argc == 4) return clear(load(argv[2]), std::atof(argv[3]));
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
+    if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
+    if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
     std::fprintf(stderr, "usage: see the comment at the top of imgcheck.cpp\n");
     return 2;
 }

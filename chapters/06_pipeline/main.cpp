@@ -1,0 +1,113 @@
+// Chapter 06: the graphics pipeline — the first triangle.
+//
+// Adds: a complete graphics pipeline (shader stages, input assembly, dynamic viewport and scissor,
+// rasterization with back-face culling, multisampling with a resolve, colour blending, pipeline
+// layout) created through a pipeline cache stored in the user's cache folder, and one draw.
+// New common/ calls: vkt::createGraphicsPipeline, vkt::PipelineCache (pipeline.hpp).
+#include "app.hpp"
+#include "error.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "shader.hpp"
+
+#include <cstdio>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "06_pipeline",
+    .summary = "Draws the first triangle through a graphics pipeline, optionally with MSAA.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--msaa", "N", "samples per pixel: 1, 2, 4, 8 ... as the device offers (lavapipe: 1 or 4)"},
+                   {"--shader-dir", "DIR", "where to find triangle.vert.spv and triangle.frag.spv"}},
+};
+
+// Linear; the tests' oracle uses the same documented value.
+constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
+
+void run(const vkt::Options& options) {
+    const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
+    if ((msaa & (msaa - 1)) != 0) throw vkt::UsageError("--msaa expects a power of two, got " + std::to_string(msaa));
+    const std::string dir = vkt::shaderDirectory(options);
+    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv");
+    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv");
+
+    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = *setup.loop;
+    const VkDevice device = setup.device.handle;
+    const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
+    if ((setup.device.info.limits.framebufferColorSampleCounts & samples) == 0)
+        throw vkt::Error("--msaa " + std::to_string(msaa) + ": " + setup.device.info.name + " offers " +
+                         vkt::sampleCountsString(setup.device.info.limits.framebufferColorSampleCounts) + " samples");
+
+    //> pipeline
+    vkt::PipelineCache cache(setup.device);
+    std::printf("pipeline cache %s: %s\n", cache.path.c_str(), cache.loaded ? "loaded" : "new");
+    const VkRenderPass renderPass =
+        vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .samples = samples});
+    const VkPipelineLayoutCreateInfo layoutInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO}; // no inputs yet
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const VkPipeline pipeline = vkt::createGraphicsPipeline(
+        device, cache.handle,
+        {.vertex = vertex, .fragment = fragment, .samples = samples, .layout = layout, .renderPass = renderPass});
+    vkDestroyShaderModule(device, fragment, nullptr); // the pipeline holds its own copy
+    vkDestroyShaderModule(device, vertex, nullptr);
+    //< pipeline
+
+    vkt::Image msaaTarget; // the multisampled colour image, when --msaa > 1
+    std::vector<VkFramebuffer> framebuffers;
+    uint64_t generation = ~0ull;
+    auto teardown = [&] {
+        loop.waitIdle();
+        vkt::destroyFramebuffers(device, framebuffers);
+        vkDestroyPipeline(device, pipeline, nullptr);
+        vkDestroyPipelineLayout(device, layout, nullptr);
+        vkDestroyRenderPass(device, renderPass, nullptr);
+    };
+    try {
+        vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
+            if (generation != loop.generation()) { // new swapchain: new size, new views
+                loop.waitIdle();
+                vkt::destroyFramebuffers(device, framebuffers);
+                if (msaa > 1)
+                    msaaTarget = vkt::createImage2D(setup.device, loop.extent(), loop.format(),
+                                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
+                framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent(), msaa > 1 ? msaaTarget.view : VK_NULL_HANDLE);
+                generation = loop.generation();
+            }
+            //> draw
+            const VkClearValue clear{.color = kBackground};
+            const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                              .renderPass = renderPass,
+                                              .framebuffer = framebuffers[frame.imageIndex],
+                                              .renderArea = {{0, 0}, frame.extent},
+                                              .clearValueCount = 1,
+                                              .pClearValues = &clear};
+            loop.beginPass(frame, "triangle");
+            vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+            vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
+            const VkRect2D scissor{{0, 0}, frame.extent};
+            vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+            vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+            vkCmdDraw(frame.cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
+            vkCmdEndRenderPass(frame.cmd);
+            loop.endPass(frame);
+            //< draw
+            return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        });
+    } catch (...) {
+        teardown();
+        throw;
+    }
+    teardown();
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }

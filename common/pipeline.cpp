@@ -1,0 +1,153 @@
+#include "pipeline.hpp"
+
+#include "device.hpp"
+#include "error.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace vkt {
+
+//> create-pipeline
+VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
+    const VkPipelineShaderStageCreateInfo stages[] = {
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = d.vertex, .pName = "main"},
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+         .module = d.fragment,
+         .pName = "main",
+         .pSpecializationInfo = d.fragmentConstants},
+    };
+    const VkPipelineVertexInputStateCreateInfo vertexInput{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+        .vertexBindingDescriptionCount = static_cast<uint32_t>(d.bindings.size()),
+        .pVertexBindingDescriptions = d.bindings.data(),
+        .vertexAttributeDescriptionCount = static_cast<uint32_t>(d.attributes.size()),
+        .pVertexAttributeDescriptions = d.attributes.data(),
+    };
+    const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO, .topology = d.topology};
+    // Viewport and scissor are dynamic: a resized window needs no new pipeline.
+    const VkPipelineViewportStateCreateInfo viewport{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
+    const VkPipelineRasterizationStateCreateInfo raster{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+        .polygonMode = d.polygonMode,
+        .cullMode = d.cullMode,
+        .frontFace = d.frontFace,
+        .lineWidth = 1.0f,
+    };
+    const VkPipelineMultisampleStateCreateInfo multisample{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO, .rasterizationSamples = d.samples};
+    const VkPipelineColorBlendAttachmentState blendAttachment{
+        .blendEnable = d.blend ? VK_TRUE : VK_FALSE,
+        .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+        .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+        .colorBlendOp = VK_BLEND_OP_ADD,
+        .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+        .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+        .alphaBlendOp = VK_BLEND_OP_ADD,
+        .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT,
+    };
+    const VkPipelineColorBlendStateCreateInfo blend{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO, .attachmentCount = 1, .pAttachments = &blendAttachment};
+    const VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    const VkPipelineDynamicStateCreateInfo dynamic{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO, .dynamicStateCount = 2, .pDynamicStates = dynamics};
+    const VkGraphicsPipelineCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+        .stageCount = 2,
+        .pStages = stages,
+        .pVertexInputState = &vertexInput,
+        .pInputAssemblyState = &inputAssembly,
+        .pViewportState = &viewport,
+        .pRasterizationState = &raster,
+        .pMultisampleState = &multisample,
+        .pColorBlendState = &blend,
+        .pDynamicState = &dynamic,
+        .layout = d.layout,
+        .renderPass = d.renderPass,
+        .subpass = 0,
+    };
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateGraphicsPipelines(device, cache, 1, &info, nullptr, &pipeline));
+    return pipeline;
+}
+//< create-pipeline
+
+std::string userCacheDirectory() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return xdg;
+    if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.cache";
+    return {};
+}
+
+//> cache-header
+PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
+    VkPhysicalDeviceProperties props{};
+    vkGetPhysicalDeviceProperties(device.physical, &props);
+    const std::string dir = userCacheDirectory();
+    if (!dir.empty()) {
+        char name[64];
+        std::snprintf(name, sizeof name, "pipeline-%04x-%04x.bin", props.vendorID, props.deviceID);
+        path = dir + "/vulkan-chapters/" + name;
+    }
+    std::vector<char> data;
+    if (!path.empty()) {
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(path, ec);
+        std::ifstream in(path, std::ios::binary);
+        if (!ec && in) {
+            data.resize(bytes);
+            if (!in.read(data.data(), static_cast<std::streamsize>(bytes))) data.clear();
+        }
+    }
+    // The header (VkPipelineCacheHeaderVersionOne) says whose cache it is. A driver must reject a
+    // foreign cache itself, but checking first gives a clear warning instead of silent slowness.
+    if (!data.empty()) {
+        VkPipelineCacheHeaderVersionOne header{};
+        const char* problem = nullptr;
+        if (data.size() < sizeof header) problem = "shorter than its header";
+        else {
+            std::memcpy(&header, data.data(), sizeof header);
+            if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE) problem = "corrupt header";
+            else if (header.vendorID != props.vendorID || header.deviceID != props.deviceID) problem = "made for another device";
+            else if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0) problem = "made by another driver version";
+        }
+        if (problem) {
+            std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", path.c_str(), problem);
+            data.clear();
+        }
+    }
+    loaded = !data.empty();
+    const VkPipelineCacheCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO, .initialDataSize = data.size(), .pInitialData = data.data()};
+    VK_CHECK(vkCreatePipelineCache(device_, &info, nullptr, &handle));
+}
+//< cache-header
+
+PipelineCache::~PipelineCache() {
+    size_t size = 0;
+    std::vector<char> data;
+    if (!path.empty() && vkGetPipelineCacheData(device_, handle, &size, nullptr) == VK_SUCCESS && size > 0) {
+        data.resize(size);
+        if (vkGetPipelineCacheData(device_, handle, &size, data.data()) != VK_SUCCESS) data.clear();
+    }
+    vkDestroyPipelineCache(device_, handle, nullptr);
+    if (data.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+    const std::string tmp = path + ".tmp";
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(data.data(), static_cast<std::streamsize>(size));
+    out.close();
+    if (out) std::filesystem::rename(tmp, path, ec);
+    if (!out || ec) {
+        std::filesystem::remove(tmp, ec);
+        std::fprintf(stderr, "warning: could not save the pipeline cache to %s\n", path.c_str());
+    }
+}
+
+} // namespace vkt
