@@ -242,13 +242,7 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readback) {
         imageBarrier(frame.cmd, frame.image, last, copySrc);
         copyImageToBuffer(frame.cmd, frame.image, frame.extent, slot.readback.handle);
         // The host reads the buffer after the fence: make the copy's writes visible to it.
-        const VkMemoryBarrier2 toHost{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
-                                      .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
-                                      .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                      .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
-                                      .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
-        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
-        vkCmdPipelineBarrier2(frame.cmd, &dep);
+        copyToHostBarrier(frame.cmd);
         if (last.layout != copySrc.layout) // back to PRESENT_SRC for the presentation engine
             imageBarrier(frame.cmd, frame.image, {copySrc.layout, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE},
                          {last.layout, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, VK_ACCESS_2_NONE});

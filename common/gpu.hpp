@@ -78,6 +78,9 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
                   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
 //< image-barrier
 
+// Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
+void copyToHostBarrier(VkCommandBuffer cmd);
+
 // Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
 void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
 
