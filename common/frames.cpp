@@ -301,15 +301,6 @@ Image8 FrameLoop::lastImage() {
     return img;
 }
 
-std::vector<float> FrameLoop::lastImageLinear() {
-    const Image8 img = lastImage();
-    std::vector<float> rgb;
-    rgb.reserve(size_t(img.width) * img.height * 3);
-    for (size_t i = 0; i < img.rgba.size(); i += 4)
-        for (size_t c = 0; c < 3; ++c) rgb.push_back(static_cast<float>(srgbToLinear(img.rgba[i + c] / 255.0)));
-    return rgb;
-}
-
 void FrameLoop::writeTimings(const std::string& path) {
     waitIdle();
     for (uint32_t s = 0; s < slots_.size(); ++s) collectTimestamps(s);

@@ -84,8 +84,6 @@ public:
 
     // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
     Image8 lastImage();
-    // Linear float RGB of the last read-back frame (decoded from the 8-bit sRGB target).
-    std::vector<float> lastImageLinear();
     void writeTimings(const std::string& path);
     void waitIdle() const;
 

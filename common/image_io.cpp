@@ -51,6 +51,14 @@ void writePfm(const std::string& path, uint32_t width, uint32_t height, const st
     });
 }
 
+std::vector<float> decodeToLinear(const Image8& image) {
+    std::vector<float> rgb;
+    rgb.reserve(size_t(image.width) * image.height * 3);
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+        for (size_t c = 0; c < 3; ++c) rgb.push_back(static_cast<float>(srgbToLinear(image.rgba[i + c] / 255.0)));
+    return rgb;
+}
+
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 double linearToSrgb(double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
 

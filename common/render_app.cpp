@@ -56,20 +56,24 @@ uint64_t runFrames(RenderSetup& s, const Options& options, const RecordFrame& re
         const double seconds = options.dt ? static_cast<double>(frame->number) * *options.dt
                                           : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const ImageState last = record(*frame, seconds);
-        // Without a frame count, any frame may be the last one: read each back.
-        const bool readback = wantImage && (frames == 0 || rendered + 1 == frames);
+        // A window can be closed at any frame, so windowed every frame may be the last: read each
+        // back. Headless, only the last one is.
+        const bool readback = wantImage && (!loop.headless() || rendered + 1 == frames);
         loop.end(*frame, last, readback);
         ++rendered;
     }
     loop.waitIdle();
-    if (rendered > 0 && !options.output.empty()) {
-        writePng(options.output, loop.lastImage());
-        std::printf("wrote %s\n", options.output.c_str());
-    }
-    if (rendered > 0 && !options.outputFloat.empty()) {
-        const Image8 size = loop.lastImage();
-        writePfm(options.outputFloat, size.width, size.height, loop.lastImageLinear());
-        std::printf("wrote %s\n", options.outputFloat.c_str());
+    if (rendered > 0 && wantImage) {
+        const Image8 image = loop.lastImage();
+        if (!options.output.empty()) {
+            writePng(options.output, image);
+            std::printf("wrote %s\n", options.output.c_str());
+        }
+        if (!options.outputFloat.empty()) {
+            // Chapters 03-06 render into an 8-bit sRGB target: this is that image, decoded to linear.
+            writePfm(options.outputFloat, image.width, image.height, decodeToLinear(image));
+            std::printf("wrote %s\n", options.outputFloat.c_str());
+        }
     }
     if (!options.timings.empty()) {
         loop.writeTimings(options.timings);

@@ -17,6 +17,9 @@ namespace vkt {
 // end. Each failure is a vkt::Error naming the file and the problem.
 std::vector<uint32_t> loadSpirv(const std::string& path);
 
+// The flag of every chapter that loads shaders; shaderDirectory() reads it.
+inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR", "where to find the compiled .spv files (default: the build's shaders/)"};
+
 // Where the build put the compiled shaders: --shader-dir when given, else <exe>/../shaders.
 std::string shaderDirectory(const Options& options);
 

@@ -135,9 +135,8 @@ Swapchain& Swapchain::operator=(Swapchain&& o) noexcept {
         format = o.format;
         extent = o.extent;
         presentMode = o.presentMode;
-        images = std::move(o.images);
-        views = std::move(o.views);
-        o.views.clear();
+        images = std::exchange(o.images, {});
+        views = std::exchange(o.views, {});
     }
     return *this;
 }

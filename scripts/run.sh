@@ -14,6 +14,6 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
 fi
 mkdir -p "$root/out"
 args=("$@")
-printf '%s\n' "${args[@]}" | grep -q -- '^--output$' || args+=(--output "$root/out/main.png")
-printf '%s\n' "${args[@]}" | grep -q -- '^--frames$' || [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] || args+=(--frames 600)
+printf '%s\n' "${args[@]}" | grep -qE -- '^--output(=|$)' || args+=(--output "$root/out/main.png")
+printf '%s\n' "${args[@]}" | grep -qE -- '^--frames(=|$)' || [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] || args+=(--frames 600)
 exec "$root/build/release/bin/$main" "${args[@]}"

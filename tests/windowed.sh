@@ -4,7 +4,8 @@
 # renders the same frame headless first, starts the program in a window, resizes it several times,
 # unmaps and maps it (the minimize/restore of a window-manager-less X server) and iconifies it,
 # takes a screenshot, closes it (WM_DELETE_WINDOW, as a close button does), and checks: exit 0, no validation message, at least one
-# swapchain recreation, and the screenshot matches the headless image.
+# swapchain recreation, and both the screenshot and the frame read back from the swapchain
+# (--output) match the headless image.
 set -euo pipefail
 prog=$1 xshot=$2 imgcheck=$3 out=$4 size=$5
 shift 5
@@ -15,7 +16,7 @@ w=${size%x*} h=${size#*x}
 "$prog" --headless --validation strict --size "$size" --dt 0 --output "$out/headless.png" "$@" >"$out/headless.log" 2>&1 \
   || { cat "$out/headless.log"; echo "headless run failed"; exit 1; }
 
-"$prog" --validation strict --size "$size" --dt 0 --frames 100000 "$@" >"$out/window.log" 2>"$out/window.err" &
+"$prog" --validation strict --size "$size" --dt 0 --frames 100000 --output "$out/window-readback.png" "$@" >"$out/window.log" 2>"$out/window.err" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$name\$" | head -1)
@@ -47,4 +48,6 @@ if grep -qE '\[(validation|general|performance) (error|warning)\]' "$out/window.
 n=$(sed -n 's/^swapchain recreations: //p' "$out/window.log")
 [ "${n:-0}" -ge 1 ] || { echo "no swapchain recreation was logged"; exit 1; }
 "$imgcheck" compare "$out/window.png" "$out/headless.png" 2 0.001
-echo "windowed run ok: $n recreation(s), screenshot matches the headless image"
+# The frame read back from the swapchain (--output, windowed) is the same image too.
+"$imgcheck" compare "$out/window-readback.png" "$out/headless.png" 2 0.001
+echo "windowed run ok: $n recreation(s), screenshot and read-back match the headless image"

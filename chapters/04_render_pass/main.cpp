@@ -4,10 +4,11 @@
 // pass names the layouts, so the two hand-written barriers of chapter 03 disappear: the initial and
 // final layouts and the subpass dependencies express them. One framebuffer per target image,
 // rebuilt whenever the swapchain is.
-// New common/ calls: vkt::createRenderPass, vkt::createFramebuffers (render_pass.hpp).
+// New common/ calls: vkt::createRenderPass, vkt::createFramebuffers (render_pass.hpp), vkt::OnExit (scope.hpp).
 #include "app.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "scope.hpp"
 
 namespace {
 
@@ -23,50 +24,44 @@ void run(const vkt::Options& options) {
     const VkDevice device = setup.device.handle;
 
     //> objects
+    // Each object is released by a guard written next to its creation; guards run in reverse
+    // order when run() ends, normally or through an error.
     const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
+    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
     std::vector<VkFramebuffer> framebuffers;
+    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
     uint64_t framebufferGeneration = ~0ull;
+    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
     //< objects
 
-    try {
-        vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
-            //> record
-            if (framebufferGeneration != loop.generation()) { // the swapchain was recreated: new views, new size
-                loop.waitIdle();
-                vkt::destroyFramebuffers(device, framebuffers);
-                framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
-                framebufferGeneration = loop.generation();
-            }
-            const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
-            const VkRenderPassBeginInfo begin{
-                .sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                .renderPass = renderPass,
-                .framebuffer = framebuffers[frame.imageIndex],
-                .renderArea = {{0, 0}, frame.extent},
-                .clearValueCount = 1,
-                .pClearValues = &clear,
-            };
-            loop.beginPass(frame, "render pass");
-            vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-            vkCmdEndRenderPass(frame.cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
-            loop.endPass(frame);
-            // The pass left the image in finalLayout, last touched by colour-attachment writes.
-            return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-            //< record
-        });
-    } catch (...) {
-        loop.waitIdle();
-        vkt::destroyFramebuffers(device, framebuffers);
-        vkDestroyRenderPass(device, renderPass, nullptr);
-        throw;
-    }
-
-    //> teardown
-    loop.waitIdle();
-    vkt::destroyFramebuffers(device, framebuffers);
-    vkDestroyRenderPass(device, renderPass, nullptr);
-    //< teardown
+    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+        //> record
+        if (framebufferGeneration != loop.generation()) { // the swapchain was recreated: new views, new size
+            loop.waitIdle();
+            vkt::destroyFramebuffers(device, framebuffers);
+            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
+            framebufferGeneration = loop.generation();
+        }
+        const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
+        const VkRenderPassBeginInfo begin{
+            .sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+            .renderPass = renderPass,
+            .framebuffer = framebuffers[frame.imageIndex],
+            .renderArea = {{0, 0}, frame.extent},
+            .clearValueCount = 1,
+            .pClearValues = &clear,
+        };
+        loop.beginPass(frame, "render pass");
+        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdEndRenderPass(frame.cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
+        loop.endPass(frame);
+        // The pass left the image in finalLayout, last touched by colour-attachment writes.
+        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        //< record
+    });
+    // Leaving run(): framebuffers, then the render pass, after the GPU is idle; then the frame
+    // loop, device, window and instance held by `setup`.
 }
 
 } // namespace

@@ -5,13 +5,15 @@
 // The compute shader writes into a storage image that is read back to PNG: the shader path proven
 // end to end before graphics pipelines arrive. Always headless; it needs no window.
 // New common/ calls: vkt::loadSpirv, vkt::createShaderModule, vkt::Specialization, vkt::shaderDirectory
-// (shader.hpp).
+// (shader.hpp); vkt::OnExit
+// (scope.hpp) releases what the chapter creates, on every path.
 #include "app.hpp"
 #include "device.hpp"
 #include "error.hpp"
 #include "gpu.hpp"
 #include "image_io.hpp"
 #include "instance.hpp"
+#include "scope.hpp"
 #include "shader.hpp"
 
 #include <cstdio>
@@ -24,7 +26,7 @@ const vkt::ChapterInfo kChapter{
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
     .extraFlags = {{"--pattern", "checker|rings|gradient", "which pattern the shader writes (default checker)"},
                    {"--cell", "N", "checker cell size or ring period in pixels, 1..4096 (default 16)"},
-                   {"--shader-dir", "DIR", "where to find pattern.comp.spv (default: next to the build)"}},
+                   vkt::kShaderDirFlag},
 };
 
 int patternIndex(const std::string& name) {
@@ -62,12 +64,15 @@ void run(const vkt::Options& options) {
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding};
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(dev, &setLayoutInfo, nullptr, &setLayout));
+    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(dev, setLayout, nullptr); });
     const VkPipelineLayoutCreateInfo layoutInfo{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, .setLayoutCount = 1, .pSetLayouts = &setLayout};
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout));
+    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(dev, layout, nullptr); });
 
     const VkShaderModule module = vkt::createShaderModule(dev, spirv);
+    const vkt::OnExit destroyModule([&] { vkDestroyShaderModule(dev, module, nullptr); });
     vkt::Specialization constants;
     constants.set(0, pattern).set(1, cell); // constant_id 0 = PATTERN, 1 = CELL
     const VkComputePipelineCreateInfo pipelineInfo{
@@ -81,7 +86,7 @@ void run(const vkt::Options& options) {
     };
     VkPipeline pipeline = VK_NULL_HANDLE;
     VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-    vkDestroyShaderModule(dev, module, nullptr); // the pipeline keeps what it needs
+    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(dev, pipeline, nullptr); });
     //< pipeline
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1};
@@ -89,6 +94,7 @@ void run(const vkt::Options& options) {
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize};
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool));
+    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(dev, pool, nullptr); }); // frees its sets too
     const VkDescriptorSetAllocateInfo allocInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, .descriptorPool = pool, .descriptorSetCount = 1, .pSetLayouts = &setLayout};
     VkDescriptorSet set = VK_NULL_HANDLE;
@@ -124,12 +130,8 @@ void run(const vkt::Options& options) {
     std::printf("pattern %s, cell %d, %ux%u: wrote %s\n", options.value("--pattern", "checker").c_str(), cell, size.width,
                 size.height, output.c_str());
 
-    //> teardown
-    vkDestroyDescriptorPool(dev, pool, nullptr);
-    vkDestroyPipeline(dev, pipeline, nullptr);
-    vkDestroyPipelineLayout(dev, layout, nullptr);
-    vkDestroyDescriptorSetLayout(dev, setLayout, nullptr);
-    //< teardown
+    // Leaving run(): the guards release pool, pipeline, module, layouts in reverse order of
+    // creation (submitAndWait left the GPU idle); then the buffer, image, device and instance.
 }
 
 } // namespace

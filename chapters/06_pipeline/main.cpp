@@ -9,6 +9,7 @@
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "scope.hpp"
 #include "shader.hpp"
 
 #include <cstdio>
@@ -20,7 +21,7 @@ const vkt::ChapterInfo kChapter{
     .summary = "Draws the first triangle through a graphics pipeline, optionally with MSAA.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
     .extraFlags = {{"--msaa", "N", "samples per pixel: 1, 2, 4, 8 ... as the device offers (lavapipe: 1 or 4)"},
-                   {"--shader-dir", "DIR", "where to find triangle.vert.spv and triangle.frag.spv"}},
+                   vkt::kShaderDirFlag},
 };
 
 // Linear; the tests' oracle uses the same documented value.
@@ -46,66 +47,58 @@ void run(const vkt::Options& options) {
     std::printf("pipeline cache %s: %s\n", cache.path.c_str(), cache.loaded ? "loaded" : "new");
     const VkRenderPass renderPass =
         vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .samples = samples});
+    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
     const VkPipelineLayoutCreateInfo layoutInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO}; // no inputs yet
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
     const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
     const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
     const VkPipeline pipeline = vkt::createGraphicsPipeline(
         device, cache.handle,
         {.vertex = vertex, .fragment = fragment, .samples = samples, .layout = layout, .renderPass = renderPass});
-    vkDestroyShaderModule(device, fragment, nullptr); // the pipeline holds its own copy
-    vkDestroyShaderModule(device, vertex, nullptr);
+    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
     //< pipeline
 
     vkt::Image msaaTarget; // the multisampled colour image, when --msaa > 1
     std::vector<VkFramebuffer> framebuffers;
+    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
     uint64_t generation = ~0ull;
-    auto teardown = [&] {
-        loop.waitIdle();
-        vkt::destroyFramebuffers(device, framebuffers);
-        vkDestroyPipeline(device, pipeline, nullptr);
-        vkDestroyPipelineLayout(device, layout, nullptr);
-        vkDestroyRenderPass(device, renderPass, nullptr);
-    };
-    try {
-        vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
-            if (generation != loop.generation()) { // new swapchain: new size, new views
-                loop.waitIdle();
-                vkt::destroyFramebuffers(device, framebuffers);
-                if (msaa > 1)
-                    msaaTarget = vkt::createImage2D(setup.device, loop.extent(), loop.format(),
-                                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
-                framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent(), msaa > 1 ? msaaTarget.view : VK_NULL_HANDLE);
-                generation = loop.generation();
-            }
-            //> draw
-            const VkClearValue clear{.color = kBackground};
-            const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                                              .renderPass = renderPass,
-                                              .framebuffer = framebuffers[frame.imageIndex],
-                                              .renderArea = {{0, 0}, frame.extent},
-                                              .clearValueCount = 1,
-                                              .pClearValues = &clear};
-            loop.beginPass(frame, "triangle");
-            vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-            vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, frame.extent};
-            vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
-            vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
-            vkCmdDraw(frame.cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
-            vkCmdEndRenderPass(frame.cmd);
-            loop.endPass(frame);
-            //< draw
-            return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-        });
-    } catch (...) {
-        teardown();
-        throw;
-    }
-    teardown();
+    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
+    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
+        if (generation != loop.generation()) { // new swapchain: new size, new views
+            loop.waitIdle();
+            vkt::destroyFramebuffers(device, framebuffers);
+            if (msaa > 1)
+                msaaTarget = vkt::createImage2D(setup.device, loop.extent(), loop.format(),
+                                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
+            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent(), msaa > 1 ? msaaTarget.view : VK_NULL_HANDLE);
+            generation = loop.generation();
+        }
+        //> draw
+        const VkClearValue clear{.color = kBackground};
+        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                          .renderPass = renderPass,
+                                          .framebuffer = framebuffers[frame.imageIndex],
+                                          .renderArea = {{0, 0}, frame.extent},
+                                          .clearValueCount = 1,
+                                          .pClearValues = &clear};
+        loop.beginPass(frame, "triangle");
+        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, frame.extent};
+        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkCmdDraw(frame.cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+        //< draw
+        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    });
 }
 
 } // namespace
