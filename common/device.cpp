@@ -1,5 +1,6 @@
 #include "device.hpp"
 
+#include "enumerate.hpp"
 #include "error.hpp"
 
 #include <cstring>
@@ -42,12 +43,8 @@ VkBool32& FeatureChain::operator[](Feature feature) {
 //< feature-chain
 
 std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance) {
-    uint32_t count = 0;
-    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
-    std::vector<VkPhysicalDevice> devices(count);
-    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
-    devices.resize(count);
-    return devices;
+    return enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices",
+                                       [&](uint32_t* n, VkPhysicalDevice* d) { return vkEnumeratePhysicalDevices(instance, n, d); });
 }
 
 PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
@@ -91,11 +88,10 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
     vkGetPhysicalDeviceFeatures2(device, chain.head());
     for (size_t f = 0; f < kFeatureCount; ++f) info.features[f] = chain[static_cast<Feature>(f)] == VK_TRUE;
 
-    uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, nullptr);
-    std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, families.data());
-    for (uint32_t i = 0; i < familyCount; ++i) {
+    const auto families = enumerate<VkQueueFamilyProperties>(
+        "vkGetPhysicalDeviceQueueFamilyProperties",
+        [&](uint32_t* n, VkQueueFamilyProperties* f) { vkGetPhysicalDeviceQueueFamilyProperties(device, n, f); });
+    for (uint32_t i = 0; i < families.size(); ++i) {
         VkBool32 present = VK_FALSE;
         if (surface != VK_NULL_HANDLE) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present));
         info.queueFamilies.push_back({families[i].queueFlags, families[i].queueCount, families[i].timestampValidBits, present == VK_TRUE});
@@ -106,11 +102,10 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
     info.memoryHeaps.assign(memory.memoryHeaps, memory.memoryHeaps + memory.memoryHeapCount);
     info.memoryTypes.assign(memory.memoryTypes, memory.memoryTypes + memory.memoryTypeCount);
 
-    uint32_t extCount = 0;
-    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &extCount, nullptr));
-    std::vector<VkExtensionProperties> exts(extCount);
-    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &extCount, exts.data()));
-    for (uint32_t i = 0; i < extCount; ++i) info.extensions.emplace_back(exts[i].extensionName);
+    for (const VkExtensionProperties& e : enumerate<VkExtensionProperties>(
+             "vkEnumerateDeviceExtensionProperties",
+             [&](uint32_t* n, VkExtensionProperties* p) { return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p); }))
+        info.extensions.emplace_back(e.extensionName);
     return info;
 }
 

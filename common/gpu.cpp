@@ -102,15 +102,21 @@ Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, Vk
     vkGetImageMemoryRequirements(device.handle, img.handle, &req);
     img.memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, nullptr, "image");
     VK_CHECK(vkBindImageMemory(device.handle, img.handle, img.memory, 0));
-    const VkImageViewCreateInfo viewInfo{
+    img.view = createImageView(device.handle, img.handle, format, aspect);
+    return img;
+}
+
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect) {
+    const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-        .image = img.handle,
+        .image = image,
         .viewType = VK_IMAGE_VIEW_TYPE_2D,
         .format = format,
         .subresourceRange = {aspect, 0, 1, 0, 1},
     };
-    VK_CHECK(vkCreateImageView(device.handle, &viewInfo, nullptr, &img.view));
-    return img;
+    VkImageView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+    return view;
 }
 
 Image& Image::operator=(Image&& o) noexcept {

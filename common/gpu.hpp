@@ -17,6 +17,9 @@ class Device;
 std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                                        VkMemoryPropertyFlags required);
 
+// A 2D view of one mip level and layer of `image`: for swapchain and our own images alike.
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+
 // A buffer and its memory, mapped when host-visible. Move-only.
 struct Buffer {
     Buffer() = default;

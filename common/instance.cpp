@@ -1,6 +1,7 @@
 #include "instance.hpp"
 
 #include "app.hpp"
+#include "enumerate.hpp"
 #include "error.hpp"
 
 #include <algorithm>
@@ -83,21 +84,13 @@ uint32_t loaderVersion() {
 }
 
 std::vector<VkLayerProperties> availableLayers() {
-    uint32_t count = 0;
-    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
-    std::vector<VkLayerProperties> layers(count);
-    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
-    layers.resize(count);
-    return layers;
+    return enumerate<VkLayerProperties>("vkEnumerateInstanceLayerProperties", vkEnumerateInstanceLayerProperties);
 }
 
 std::vector<VkExtensionProperties> availableInstanceExtensions(const char* layerName) {
-    uint32_t count = 0;
-    VK_CHECK(vkEnumerateInstanceExtensionProperties(layerName, &count, nullptr));
-    std::vector<VkExtensionProperties> extensions(count);
-    VK_CHECK(vkEnumerateInstanceExtensionProperties(layerName, &count, extensions.data()));
-    extensions.resize(count);
-    return extensions;
+    return enumerate<VkExtensionProperties>("vkEnumerateInstanceExtensionProperties", [&](uint32_t* n, VkExtensionProperties* p) {
+        return vkEnumerateInstanceExtensionProperties(layerName, n, p);
+    });
 }
 
 std::string versionString(uint32_t version) {

@@ -1,6 +1,8 @@
 #include "swapchain.hpp"
 
+#include "enumerate.hpp"
 #include "error.hpp"
+#include "gpu.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -10,13 +12,12 @@ namespace vkt {
 SurfaceSupport querySurfaceSupport(VkPhysicalDevice device, VkSurfaceKHR surface) {
     SurfaceSupport s;
     VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device, surface, &s.capabilities));
-    uint32_t n = 0;
-    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, &n, nullptr));
-    s.formats.resize(n);
-    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, &n, s.formats.data()));
-    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, &n, nullptr));
-    s.presentModes.resize(n);
-    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, &n, s.presentModes.data()));
+    s.formats = enumerate<VkSurfaceFormatKHR>("vkGetPhysicalDeviceSurfaceFormatsKHR", [&](uint32_t* n, VkSurfaceFormatKHR* f) {
+        return vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, n, f);
+    });
+    s.presentModes = enumerate<VkPresentModeKHR>("vkGetPhysicalDeviceSurfacePresentModesKHR", [&](uint32_t* n, VkPresentModeKHR* m) {
+        return vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, n, m);
+    });
     if (s.formats.empty() || s.presentModes.empty()) throw Error("the surface offers no formats or no present modes");
     return s;
 }
@@ -70,19 +71,6 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-VkImageView createColorView(VkDevice device, VkImage image, VkFormat format) {
-    const VkImageViewCreateInfo info{
-        .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-        .image = image,
-        .viewType = VK_IMAGE_VIEW_TYPE_2D,
-        .format = format,
-        .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1},
-    };
-    VkImageView view = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
-    return view;
-}
-
 //> create-swapchain
 Swapchain createSwapchain(const SwapchainRequest& r) {
     const SurfaceSupport support = querySurfaceSupport(r.physical, r.surface);
@@ -118,11 +106,9 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
         throw Error("the surface does not support colour-attachment and transfer usage for swapchain images");
     VK_CHECK(vkCreateSwapchainKHR(r.device, &info, nullptr, &s.handle));
 
-    uint32_t count = 0;
-    VK_CHECK(vkGetSwapchainImagesKHR(r.device, s.handle, &count, nullptr));
-    s.images.resize(count);
-    VK_CHECK(vkGetSwapchainImagesKHR(r.device, s.handle, &count, s.images.data()));
-    for (VkImage image : s.images) s.views.push_back(createColorView(r.device, image, s.format));
+    s.images = enumerate<VkImage>("vkGetSwapchainImagesKHR",
+                                  [&](uint32_t* n, VkImage* images) { return vkGetSwapchainImagesKHR(r.device, s.handle, n, images); });
+    for (VkImage image : s.images) s.views.push_back(createImageView(r.device, image, s.format));
     return s;
 }
 //< create-swapchain

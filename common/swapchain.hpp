@@ -60,7 +60,4 @@ struct SwapchainRequest {
 };
 Swapchain createSwapchain(const SwapchainRequest& request);
 
-// A 2D colour image view of `image`, used for swapchain and offscreen images alike.
-VkImageView createColorView(VkDevice device, VkImage image, VkFormat format);
-
 } // namespace vkt
