@@ -6,3 +6,5 @@ vkt_add_chapter(05_shaders SOURCES 05_shaders/main.cpp MODULES base instance dev
 add_dependencies(05_shaders spirv)
 vkt_add_chapter(06_pipeline SOURCES 06_pipeline/main.cpp MODULES base instance device swapchain render_pass shaders pipeline)
 add_dependencies(06_pipeline spirv)
+vkt_add_chapter(07_buffers SOURCES 07_buffers/main.cpp MODULES base instance device swapchain render_pass shaders pipeline buffers)
+add_dependencies(07_buffers spirv)

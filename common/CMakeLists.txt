@@ -10,3 +10,8 @@ vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp image_io.cpp swapchain.cp
 vkt_add_module(render_pass CHAPTER 04 SOURCES render_pass.cpp DEPS swapchain)
 vkt_add_module(shaders CHAPTER 05 SOURCES shader.cpp DEPS render_pass)
 vkt_add_module(pipeline CHAPTER 06 SOURCES pipeline.cpp DEPS shaders)
+find_package(glm REQUIRED)
+vkt_add_module(buffers CHAPTER 07 SOURCES buffers.cpp DEPS pipeline LIBS glm::glm)
+# One convention for every user of GLM: radians, and Vulkan's 0..1 depth range.
+target_compile_definitions(vkt_buffers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE)
+target_include_directories(vkt_buffers PUBLIC "${PROJECT_SOURCE_DIR}/shaders") # shared.h

@@ -16,18 +16,25 @@ std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& p
 }
 //< find-memory-type
 
+uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits, VkMemoryPropertyFlags required,
+                          const char* what) {
+    if (const auto type = findMemoryType(props, typeBits, required)) return *type;
+    std::string allowed;
+    for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
+        if (typeBits & (1u << i)) allowed += (allowed.empty() ? "" : ", ") + std::to_string(i) + " (" + memoryPropertyString(props.memoryTypes[i].propertyFlags) + ")";
+    throw Error(std::string("no memory type for the ") + what + " is " + memoryPropertyString(required) +
+                "; the types it may use: " + (allowed.empty() ? "none" : allowed));
+}
+
 namespace {
 VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags properties,
                         VkMemoryPropertyFlags* actual, const char* what) {
     VkPhysicalDeviceMemoryProperties props{};
     vkGetPhysicalDeviceMemoryProperties(device.physical, &props);
-    const auto type = findMemoryType(props, req.memoryTypeBits, properties);
-    if (!type)
-        throw Error(std::string("no memory type for the ") + what + " has the properties " + memoryPropertyString(properties) +
-                    " (memoryTypeBits " + std::to_string(req.memoryTypeBits) + ")");
-    if (actual) *actual = props.memoryTypes[*type].propertyFlags;
+    const uint32_t type = chooseMemoryType(props, req.memoryTypeBits, properties, what);
+    if (actual) *actual = props.memoryTypes[type].propertyFlags;
     const VkMemoryAllocateInfo info{
-        .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = *type};
+        .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type};
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VK_CHECK(vkAllocateMemory(device.handle, &info, nullptr, &memory));
     return memory;
@@ -144,9 +151,13 @@ void Image::reset() {
 Image::~Image() { reset(); }
 
 void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record) {
+    submitAndWait(device, device.families.graphics, device.graphics, record);
+}
+
+void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record) {
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                           .queueFamilyIndex = device.families.graphics};
+                                           .queueFamilyIndex = family};
     VkCommandPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateCommandPool(device.handle, &poolInfo, nullptr, &pool));
     VkFence fence = VK_NULL_HANDLE;
@@ -166,7 +177,7 @@ void submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
         VK_CHECK(vkCreateFence(device.handle, &fenceInfo, nullptr, &fence));
         const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd};
         const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
-        VK_CHECK(vkQueueSubmit2(device.graphics, 1, &submit, fence));
+        VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
         VK_CHECK(vkWaitForFences(device.handle, 1, &fence, VK_TRUE, UINT64_MAX));
     } catch (...) {
         vkDeviceWaitIdle(device.handle);

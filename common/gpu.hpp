@@ -16,6 +16,9 @@ class Device;
 // `required`; empty when none does. Pure: unit-testable with made-up properties.
 std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                                        VkMemoryPropertyFlags required);
+// findMemoryType, or a vkt::Error naming `what`, the properties wanted and the types allowed.
+uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits, VkMemoryPropertyFlags required,
+                          const char* what);
 
 // A 2D view of one mip level and layer of `image`: for swapchain and our own images alike.
 VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
@@ -63,9 +66,10 @@ private:
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
 
-// Records with `record`, submits to the graphics queue and waits: for uploads and read-backs
-// outside the frame loop.
+// Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
+// uploads and read-backs outside the frame loop.
 void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record);
+void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record);
 
 // Where an image was last used: the layout it is in and the stage/access of that use.
 struct ImageState {

@@ -62,8 +62,8 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_BINARY_DIR}/l
 set_tests_properties(layering PROPERTIES LABELS "build")
 
 # ---- unit tests: no GPU needed ----
-add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp)
-target_link_libraries(unit_tests PRIVATE vkt::device GTest::gtest_main vkt_warnings)
+add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp)
+target_link_libraries(unit_tests PRIVATE vkt::swapchain GTest::gtest_main vkt_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
 # ---- chapter 01 ----
@@ -216,3 +216,19 @@ foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;si
            STDERR_HAS "^06_pipeline: error: shader .*/${case}/triangle.vert.spv: ${message}" STDERR_LINES_MAX 1)
   set_tests_properties(06_pipeline_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv_triangle)
 endforeach()
+
+# ---- chapter 07 ----
+set(ch07 $<TARGET_FILE:07_buffers>)
+foreach(f IN ITEMS "0;0;1" "3;1.5;1" "6;3;0.8" "9;4.5;1")
+  list(GET f 0 frameIndex)
+  list(GET f 1 seconds)
+  list(GET f 2 exposure)
+  math(EXPR frames "${frameIndex} + 1")
+  vkt_render_test(07_buffers_cube_t${frameIndex} LABEL 07_buffers
+                  CMD ${ch07} --size 320x240 --frames ${frames} --dt 0.5 --exposure ${exposure} --output ${VKT_TEST_OUT}/07_t${frameIndex}.png
+                  CHECK cube ${VKT_TEST_OUT}/07_t${frameIndex}.png ${seconds} ${exposure} STDOUT_HAS "uploaded 24 vertices and 36 indices")
+endforeach()
+vkt_render_test(07_buffers_cube_wide LABEL 07_buffers CMD ${ch07} --size 400x150 --frames 2 --dt 0.7 --output ${VKT_TEST_OUT}/07_wide.png
+                CHECK cube ${VKT_TEST_OUT}/07_wide.png 0.7 1)
+vkt_windowed_test(07_buffers_windowed LABEL 07_buffers PROGRAM 07_buffers SIZE 320x240)
+vkt_test(07_buffers_bad_exposure LABEL 07_buffers EXIT 2 CMD ${ch07} --exposure bright STDERR_HAS "--exposure expects")

@@ -6,6 +6,8 @@
 //   imgcheck pattern IMG.png PATTERN CELL       chapter 05: every pixel is the compute pattern
 //   imgcheck triangle IMG.png                   chapter 06: interior, outside and area of the triangle
 //   imgcheck msaa ONE.png FOUR.png              chapter 06: 4x differs from 1x only on edge pixels
+//   imgcheck cube IMG.png SECONDS EXPOSURE      chapter 07: the cube covers the hull of its projected
+//                                               corners, nothing outside it, and shows its front face
 #include <stb_image.h>
 
 #include <algorithm>
@@ -178,6 +180,96 @@ int msaa(const Img& one, const Img& four) {
     return edgeDiff > 0 ? 0 : fail("4x does not differ from 1x at the edges: no multisampling happened");
 }
 
+// ---- chapter 07: the cube's transforms as its doc specifies them, in double precision ----
+struct V3 {
+    double x, y, z;
+    V3 operator-(const V3& o) const { return {x - o.x, y - o.y, z - o.z}; }
+    V3 operator*(double s) const { return {x * s, y * s, z * s}; }
+};
+double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 normalize(const V3& a) { return a * (1.0 / std::sqrt(dot(a, a))); }
+
+struct CubeCamera {
+    double angle, w, h;
+    V3 eye{0, 1.2, 3};
+    V3 model(V3 p) const { // rotate 0.4 rad about X, then `angle` about Y
+        const double c = std::cos(0.4), s = std::sin(0.4);
+        p = {p.x, p.y * c - p.z * s, p.y * s + p.z * c};
+        const double ca = std::cos(angle), sa = std::sin(angle);
+        return {p.x * ca + p.z * sa, p.y, -p.x * sa + p.z * ca};
+    }
+    std::array<double, 2> pixel(const V3& world) const { // lookAt, perspective 50 deg, Vulkan viewport
+        const V3 f = normalize(V3{0, 0, 0} - eye), side = normalize(cross(f, {0, 1, 0})), up = cross(side, f);
+        const V3 d = world - eye;
+        const double xv = dot(side, d), yv = dot(up, d), zv = -dot(f, d);
+        const double focal = 1.0 / std::tan(50.0 * M_PI / 360.0);
+        const double ndcX = focal / (w / h) * xv / -zv, ndcY = -focal * yv / -zv;
+        return {(ndcX + 1) * 0.5 * w, (ndcY + 1) * 0.5 * h};
+    }
+};
+
+int cube(const Img& img, double seconds, double exposure) {
+    const CubeCamera cam{seconds * 0.9, double(img.w), double(img.h)};
+    std::vector<std::array<double, 2>> pts;
+    for (int i = 0; i < 8; ++i) pts.push_back(cam.pixel(cam.model({i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5})));
+    // Convex hull (monotone chain), counter-clockwise in pixel coordinates.
+    std::sort(pts.begin(), pts.end());
+    std::vector<std::array<double, 2>> hull;
+    auto turn = [](const auto& o, const auto& a, const auto& b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
+    for (int pass = 0; pass < 2; ++pass) {
+        const size_t start = hull.size();
+        for (const auto& p : pts) {
+            while (hull.size() >= start + 2 && turn(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+            hull.push_back(p);
+        }
+        hull.pop_back();
+        std::reverse(pts.begin(), pts.end());
+    }
+    // Signed distance to the hull: positive inside.
+    auto inside = [&](double x, double y) {
+        double d = 1e9;
+        for (size_t i = 0; i < hull.size(); ++i) {
+            const auto& a = hull[i];
+            const auto& b = hull[(i + 1) % hull.size()];
+            d = std::min(d, turn(a, b, std::array<double, 2>{x, y}) / std::hypot(b[0] - a[0], b[1] - a[1]));
+        }
+        return d;
+    };
+    const int bg = toByte(encodeSrgb(0.1));
+    size_t holes = 0, spill = 0, inner = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            const unsigned char* p = img.at(x, y);
+            const bool isBg = std::abs(p[0] - bg) <= 1 && std::abs(p[1] - bg) <= 1 && std::abs(p[2] - bg) <= 1;
+            const double d = inside(x + 0.5, y + 0.5);
+            if (d > 1.5) {
+                ++inner;
+                if (isBg) ++holes;
+            } else if (d < -1.5 && !isBg) {
+                ++spill;
+            }
+        }
+    // The face turned most towards the eye is drawn at its projected centre.
+    const V3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const double colours[6][3] = {{0.9, 0.2, 0.2}, {0.2, 0.8, 0.8}, {0.2, 0.8, 0.2}, {0.8, 0.2, 0.8}, {0.2, 0.3, 0.9}, {0.9, 0.8, 0.2}};
+    int best = 0;
+    double bestFacing = -2;
+    for (int f = 0; f < 6; ++f) {
+        const V3 centre = cam.model(normals[f] * 0.5), n = cam.model(normals[f]);
+        const double facing = dot(n, normalize(cam.eye - centre));
+        if (facing > bestFacing) bestFacing = facing, best = f;
+    }
+    const auto c = cam.pixel(cam.model(normals[best] * 0.5));
+    const unsigned char* p = img.at(int(c[0]), int(c[1]));
+    int faceErr = 0;
+    for (int k = 0; k < 3; ++k) faceErr = std::max(faceErr, std::abs(p[k] - toByte(encodeSrgb(colours[best][k] * exposure))));
+    std::printf("cube: hull of %zu corners; %zu of %zu interior pixels empty, %zu drawn outside; front face %d at (%.0f, %.0f) off by %d\n",
+                hull.size(), holes, inner, spill, best, c[0], c[1], faceErr);
+    if (inner == 0 || holes || spill) return fail("the silhouette is not the convex hull of the projected corners");
+    return faceErr <= 2 ? 0 : fail("the face turned towards the camera does not show its colour");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -187,6 +279,7 @@ int main(int argc, char** argv) {
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
     if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
+    if (cmd == "cube" && argc == 5) return cube(load(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     std::fprintf(stderr, "usage: see the comment at the top of imgcheck.cpp\n");
     return 2;
 }

@@ -1,0 +1,194 @@
+// Chapter 07: vertex, index and uniform buffers, staging, descriptors, push constants.
+//
+// Adds: a cube as an indexed mesh in device-local vertex and index buffers, uploaded through a
+// staging buffer (on the dedicated transfer queue, with an ownership transfer, where one exists);
+// a uniform buffer per frame in flight with the model, view and projection matrices; a descriptor
+// set per frame pointing at it; push constants for a per-draw tint and exposure. --dt makes the
+// spin deterministic.
+// New common/ calls: vkt::Vertex, vkt::uploadBuffer, vkt::createSetLayout, vkt::createPoolFor,
+// vkt::allocateSets, vkt::perspectiveVulkan (buffers.hpp); shared.h (shaders/) for the layouts.
+#include "app.hpp"
+#include "buffers.hpp"
+#include "error.hpp"
+#include "options.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "scope.hpp"
+#include "shader.hpp"
+#include "shared.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "07_buffers",
+    .summary = "A spinning cube from vertex, index and uniform buffers.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--exposure", "X", "push-constant multiplier of the colour, 0..4 (default 1)"}, vkt::kShaderDirFlag},
+};
+
+constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
+
+//> cube
+// Six faces, four vertices each (a face has its own normal and colour), wound counter-clockwise
+// as seen from outside. 24 vertices, 36 indices instead of 36 vertices.
+std::vector<vkt::Vertex> cubeVertices() {
+    struct Face { glm::vec3 normal, u, v, colour; };
+    const Face faces[] = {
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {0.9f, 0.2f, 0.2f}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0.2f, 0.8f, 0.8f}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {0.2f, 0.8f, 0.2f}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {0.8f, 0.2f, 0.8f}},
+        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0.2f, 0.3f, 0.9f}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0.9f, 0.8f, 0.2f}},
+    };
+    std::vector<vkt::Vertex> vertices;
+    for (const Face& f : faces)
+        for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+            vertices.push_back({0.5f * (f.normal + c.x * f.u + c.y * f.v), f.normal, 0.5f * (c + 1.0f), f.colour});
+    return vertices;
+}
+std::vector<uint16_t> cubeIndices() {
+    std::vector<uint16_t> indices;
+    for (uint16_t f = 0; f < 6; ++f)
+        for (uint16_t i : {0, 1, 2, 2, 3, 0}) indices.push_back(static_cast<uint16_t>(4 * f + i));
+    return indices;
+}
+//< cube
+
+//> transforms
+// The tests compute the same transforms independently: they are the chapter's specification.
+vkt::shared::FrameUniforms transforms(double seconds, VkExtent2D extent) {
+    const float angle = static_cast<float>(seconds * 0.9);
+    return {
+        .model = glm::rotate(glm::mat4(1), angle, {0, 1, 0}) * glm::rotate(glm::mat4(1), 0.4f, {1, 0, 0}),
+        .view = glm::lookAt(glm::vec3(0, 1.2f, 3), glm::vec3(0), glm::vec3(0, 1, 0)),
+        .projection = vkt::perspectiveVulkan(glm::radians(50.0f), float(extent.width) / float(extent.height), 0.1f, 10.0f),
+    };
+}
+//< transforms
+
+void run(const vkt::Options& options) {
+    const auto exposure = vkt::parseDouble(options.value("--exposure", "1"));
+    if (!exposure || *exposure < 0 || *exposure > 4) throw vkt::UsageError("--exposure expects a number in [0, 4]");
+    const std::string dir = vkt::shaderDirectory(options);
+    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv");
+    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/mesh.frag.spv");
+
+    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = *setup.loop;
+    const VkDevice device = setup.device.handle;
+
+    //> buffers
+    const std::vector<vkt::Vertex> vertices = cubeVertices();
+    const std::vector<uint16_t> indices = cubeIndices();
+    const vkt::Buffer vertexBuffer = vkt::uploadBuffer(setup.device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                       VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+    const vkt::Buffer indexBuffer = vkt::uploadBuffer(setup.device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                                      VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+    // One uniform buffer per frame in flight: the CPU writes frame N+1's while the GPU reads frame N's.
+    std::vector<vkt::Buffer> uniforms;
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i)
+        uniforms.push_back(vkt::createBuffer(setup.device, sizeof(vkt::shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
+    std::printf("uploaded %zu vertices and %zu indices%s\n", vertices.size(), indices.size(),
+                setup.device.families.transfer ? " on the dedicated transfer queue" : "");
+    //< buffers
+
+    //> descriptors
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+    const VkDescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
+    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(device, setLayout, nullptr); });
+    const VkDescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
+    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(device, pool, nullptr); });
+    const std::vector<VkDescriptorSet> sets = vkt::allocateSets(device, pool, setLayout, vkt::kFramesInFlight);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
+        const VkDescriptorBufferInfo info{uniforms[i].handle, 0, sizeof(vkt::shared::FrameUniforms)};
+        const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                         .dstSet = sets[i],
+                                         .dstBinding = 0,
+                                         .descriptorCount = 1,
+                                         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                         .pBufferInfo = &info};
+        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    }
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DrawPush)};
+    const VkPipelineLayoutCreateInfo layoutInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                                .setLayoutCount = 1,
+                                                .pSetLayouts = &setLayout,
+                                                .pushConstantRangeCount = 1,
+                                                .pPushConstantRanges = &pushRange};
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+    //< descriptors
+
+    vkt::PipelineCache cache(setup.device);
+    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
+    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
+    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
+    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    const auto attributes = vkt::Vertex::attributes();
+    const VkPipeline pipeline = vkt::createGraphicsPipeline(
+        device, cache.handle,
+        {.vertex = vertex,
+         .fragment = fragment,
+         .bindings = {vkt::Vertex::binding()},
+         .attributes = {attributes.begin(), attributes.end()},
+         .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE, // the projection's Y flip keeps outward faces counter-clockwise on screen
+         .layout = layout,
+         .renderPass = renderPass});
+    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
+
+    std::vector<VkFramebuffer> framebuffers;
+    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
+    uint64_t generation = ~0ull;
+    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
+    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+        if (generation != loop.generation()) {
+            loop.waitIdle();
+            vkt::destroyFramebuffers(device, framebuffers);
+            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
+            generation = loop.generation();
+        }
+        //> draw
+        // This slot's fence was waited on in begin(): the GPU is done with this uniform buffer.
+        const vkt::shared::FrameUniforms frameData = transforms(seconds, frame.extent);
+        std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
+        const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = static_cast<float>(*exposure)};
+
+        const VkClearValue clear{.color = kBackground};
+        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                          .renderPass = renderPass,
+                                          .framebuffer = framebuffers[frame.imageIndex],
+                                          .renderArea = {{0, 0}, frame.extent},
+                                          .clearValueCount = 1,
+                                          .pClearValues = &clear};
+        loop.beginPass(frame, "cube");
+        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, frame.extent};
+        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
+        vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
+        vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+        vkCmdDrawIndexed(frame.cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+        //< draw
+        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    });
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }

@@ -1,0 +1,99 @@
+#include "buffers.hpp"
+
+#include "device.hpp"
+#include "error.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+
+namespace vkt {
+
+//> upload
+Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    if (size == 0) throw Error("uploadBuffer: nothing to upload");
+    Buffer staging = createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    std::memcpy(staging.mapped, bytes, size);
+    Buffer buffer = createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+
+    const VkBufferCopy region{0, 0, size};
+    auto bufferBarrier = [&](VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                             VkPipelineStageFlags2 stage, VkAccessFlags2 access, uint32_t fromFamily, uint32_t toFamily) {
+        const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+                                       .srcStageMask = srcStage,
+                                       .srcAccessMask = srcAccess,
+                                       .dstStageMask = stage,
+                                       .dstAccessMask = access,
+                                       .srcQueueFamilyIndex = fromFamily,
+                                       .dstQueueFamilyIndex = toFamily,
+                                       .buffer = buffer.handle,
+                                       .offset = 0,
+                                       .size = VK_WHOLE_SIZE};
+        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .bufferMemoryBarrierCount = 1, .pBufferMemoryBarriers = &b};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    };
+    if (!device.families.transfer) {
+        // One queue does everything: copy, then make the copy visible to the first use.
+        submitAndWait(device, [&](VkCommandBuffer cmd) {
+            vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
+            bufferBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, dstStage, dstAccess,
+                          VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED);
+        });
+        return buffer;
+    }
+    // A dedicated transfer family: the buffer is EXCLUSIVE to one family at a time, so the transfer
+    // queue releases it and the graphics queue acquires it, with matching barriers on both sides.
+    const uint32_t from = *device.families.transfer, to = device.families.graphics;
+    submitAndWait(device, from, device.transfer, [&](VkCommandBuffer cmd) {
+        vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
+        bufferBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
+                      VK_ACCESS_2_NONE, from, to); // release: the destination scope is ignored here
+    });
+    submitAndWait(device, to, device.graphics, [&](VkCommandBuffer cmd) {
+        bufferBarrier(cmd, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, dstStage, dstAccess, from, to); // acquire
+    });
+    return buffer;
+}
+//< upload
+
+VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+    const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                               .bindingCount = static_cast<uint32_t>(bindings.size()),
+                                               .pBindings = bindings.data()};
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+    return layout;
+}
+
+VkDescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets) {
+    std::vector<VkDescriptorPoolSize> sizes;
+    for (const auto& b : bindings) sizes.push_back({b.descriptorType, b.descriptorCount * sets});
+    const VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                          .maxSets = sets,
+                                          .poolSizeCount = static_cast<uint32_t>(sizes.size()),
+                                          .pPoolSizes = sizes.data()};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    return pool;
+}
+
+std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count) {
+    const std::vector<VkDescriptorSetLayout> layouts(count, layout);
+    const VkDescriptorSetAllocateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                           .descriptorPool = pool,
+                                           .descriptorSetCount = count,
+                                           .pSetLayouts = layouts.data()};
+    std::vector<VkDescriptorSet> sets(count);
+    VK_CHECK(vkAllocateDescriptorSets(device, &info, sets.data()));
+    return sets;
+}
+
+glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float zFar) {
+    glm::mat4 p = glm::perspective(fovyRadians, aspect, zNear, zFar);
+    p[1][1] *= -1.0f;
+    return p;
+}
+
+} // namespace vkt

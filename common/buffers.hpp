@@ -1,0 +1,61 @@
+// Chapter 07: vertex, index and uniform buffers, staging uploads (with a queue-family ownership
+// transfer when a dedicated transfer queue exists), descriptor sets, and the camera transforms.
+#pragma once
+
+#include "gpu.hpp"
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace vkt {
+
+class Device;
+
+//> vertex
+// The vertex of chapters 07-09. Binding 0, one struct per vertex; each attribute a location.
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec3 colour;
+
+    static VkVertexInputBindingDescription binding() { return {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}; }
+    static std::array<VkVertexInputAttributeDescription, 4> attributes() {
+        return {{{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                 {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                 {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+                 {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, colour)}}};
+    }
+    bool operator==(const Vertex&) const = default;
+};
+//< vertex
+static_assert(sizeof(Vertex) == 44, "tightly packed: the attribute offsets above assume it");
+
+// A device-local buffer filled with `bytes` through a host-visible staging buffer. With a dedicated
+// transfer family the copy runs there and ownership moves to the graphics family (release on the
+// transfer queue, acquire on the graphics queue); `dstStage`/`dstAccess` name the first use.
+Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+template <typename T>
+Buffer uploadBuffer(const Device& device, const std::vector<T>& items, VkBufferUsageFlags usage,
+                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    return uploadBuffer(device, items.data(), sizeof(T) * items.size(), usage, dstStage, dstAccess);
+}
+
+// Descriptor plumbing: a set layout from bindings, and a pool sized for `sets` copies of it.
+VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+VkDescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets);
+std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count);
+
+//> projection
+// GLM's perspective is OpenGL's: depth -1..1 and +Y up. Built with GLM_FORCE_DEPTH_ZERO_TO_ONE the
+// depth is Vulkan's 0..1; flipping the Y scale makes +Y point up on screen in Vulkan's clip space.
+glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float zFar);
+//< projection
+
+} // namespace vkt

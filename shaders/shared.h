@@ -1,0 +1,39 @@
+// Layouts shared by GLSL and C++: one definition, included by the shaders and by common/. The C++
+// side checks sizes and offsets against the std140 (uniform) and std430 (push constant) rules.
+#ifndef VKT_SHARED_H
+#define VKT_SHARED_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+
+#include <cstddef>
+namespace vkt::shared {
+using glm::mat4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+#endif
+
+// Set 0, binding 0: one buffer per frame in flight, rewritten by the CPU every frame.
+struct FrameUniforms {
+    mat4 model;
+    mat4 view;
+    mat4 projection; // Vulkan's clip space: depth 0..1, +Y down (the Y flip lives here)
+};
+
+// Push constants: a few bytes recorded straight into the command buffer, per draw.
+struct DrawPush {
+    vec4 tint;      // multiplies the vertex colour
+    float exposure; // multiplies the result (1 = unchanged)
+    float pad0;     // vec4 alignment: the block's size is a multiple of 16 bytes
+    float pad1;
+    float pad2;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 && offsetof(FrameUniforms, projection) == 128);
+static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
+} // namespace vkt::shared
+#endif
+
+#endif
