@@ -58,6 +58,25 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
 }
 //< upload
 
+std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count) {
+    std::vector<Buffer> buffers;
+    for (uint32_t i = 0; i < count; ++i)
+        buffers.push_back(createBuffer(device, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
+    return buffers;
+}
+
+void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer) {
+    const VkDescriptorBufferInfo info{buffer.handle, 0, buffer.size};
+    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                     .dstSet = set,
+                                     .dstBinding = binding,
+                                     .descriptorCount = 1,
+                                     .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                     .pBufferInfo = &info};
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
 VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
     const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
                                                .bindingCount = static_cast<uint32_t>(bindings.size()),

@@ -47,6 +47,12 @@ Buffer uploadBuffer(const Device& device, const std::vector<T>& items, VkBufferU
     return uploadBuffer(device, items.data(), sizeof(T) * items.size(), usage, dstStage, dstAccess);
 }
 
+// Host-visible, coherent, mapped uniform buffers: one per frame in flight, so that the CPU writes
+// frame N+1's while the GPU still reads frame N's.
+std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count);
+// Points `binding` of `set` at the whole of `buffer`, a uniform buffer.
+void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer);
+
 // Descriptor plumbing: a set layout from bindings, and a pool sized for `sets` copies of it.
 VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
 VkDescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets);

@@ -87,17 +87,18 @@ void Buffer::reset() {
 Buffer::~Buffer() { reset(); }
 
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkSampleCountFlagBits samples, VkImageAspectFlags aspect) {
+                    VkSampleCountFlagBits samples, VkImageAspectFlags aspect, uint32_t mipLevels) {
     Image img;
     img.device = device.handle;
     img.format = format;
     img.extent = extent;
+    img.mipLevels = mipLevels;
     const VkImageCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
         .imageType = VK_IMAGE_TYPE_2D,
         .format = format,
         .extent = {extent.width, extent.height, 1},
-        .mipLevels = 1,
+        .mipLevels = mipLevels,
         .arrayLayers = 1,
         .samples = samples,
         .tiling = VK_IMAGE_TILING_OPTIMAL,
@@ -109,17 +110,17 @@ Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, Vk
     vkGetImageMemoryRequirements(device.handle, img.handle, &req);
     img.memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, nullptr, "image");
     VK_CHECK(vkBindImageMemory(device.handle, img.handle, img.memory, 0));
-    img.view = createImageView(device.handle, img.handle, format, aspect);
+    img.view = createImageView(device.handle, img.handle, format, aspect, mipLevels);
     return img;
 }
 
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect) {
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect, uint32_t mipLevels) {
     const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = image,
         .viewType = VK_IMAGE_VIEW_TYPE_2D,
         .format = format,
-        .subresourceRange = {aspect, 0, 1, 0, 1},
+        .subresourceRange = {aspect, 0, mipLevels, 0, 1},
     };
     VkImageView view = VK_NULL_HANDLE;
     VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
@@ -135,6 +136,7 @@ Image& Image::operator=(Image&& o) noexcept {
         view = std::exchange(o.view, VK_NULL_HANDLE);
         format = o.format;
         extent = o.extent;
+        mipLevels = o.mipLevels;
     }
     return *this;
 }
@@ -190,6 +192,11 @@ void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const s
 }
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to, VkImageAspectFlags aspect) {
+    imageBarrier(cmd, image, from, to, {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS});
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
+                  const VkImageSubresourceRange& range) {
     const VkImageMemoryBarrier2 barrier{
         .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
         .srcStageMask = from.stage,
@@ -201,7 +208,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
         .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
         .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
         .image = image,
-        .subresourceRange = {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS},
+        .subresourceRange = range,
     };
     const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
     vkCmdPipelineBarrier2(cmd, &dep);
@@ -217,9 +224,9 @@ void copyToHostBarrier(VkCommandBuffer cmd) {
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer) {
+void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel) {
     const VkBufferImageCopy region{
-        .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+        .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mipLevel, 0, 1},
         .imageExtent = {extent.width, extent.height, 1},
     };
     vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);

@@ -21,7 +21,8 @@ uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_
                           const char* what);
 
 // A 2D view of one mip level and layer of `image`: for swapchain and our own images alike.
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
+                            uint32_t mipLevels = 1);
 
 // A buffer and its memory, mapped when host-visible. Move-only.
 struct Buffer {
@@ -60,11 +61,14 @@ struct Image {
     VkImageView view = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
+    uint32_t mipLevels = 1;
 private:
     void reset();
 };
+// The view covers every mip level.
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
+                    uint32_t mipLevels = 1);
 
 // Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
 // uploads and read-backs outside the frame loop.
@@ -83,12 +87,15 @@ struct ImageState {
 // available, move to `to.layout`, and make them visible to `to`'s stage and access.
 void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
                   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+// The same for some mip levels only (mip generation moves one level at a time).
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
+                  const VkImageSubresourceRange& range);
 //< image-barrier
 
 // Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
 void copyToHostBarrier(VkCommandBuffer cmd);
 
 // Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
-void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
+void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
 
 } // namespace vkt

@@ -78,6 +78,18 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
 }
 //< create-pipeline
 
+VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
+                                      const std::vector<VkPushConstantRange>& pushRanges) {
+    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                          .setLayoutCount = static_cast<uint32_t>(setLayouts.size()),
+                                          .pSetLayouts = setLayouts.data(),
+                                          .pushConstantRangeCount = static_cast<uint32_t>(pushRanges.size()),
+                                          .pPushConstantRanges = pushRanges.data()};
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
+    return layout;
+}
+
 std::string userCacheDirectory() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return xdg;
     if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.cache";

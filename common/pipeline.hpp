@@ -30,6 +30,10 @@ struct GraphicsPipelineDesc {
 //< builder
 VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
 
+// What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
+VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
+                                      const std::vector<VkPushConstantRange>& pushRanges = {});
+
 // A VkPipelineCache loaded from and saved to <cache dir>/vulkan-chapters/pipeline-<vendor>-<device>.bin.
 // A file whose header belongs to another device or driver, or is corrupt, is ignored with a warning.
 class PipelineCache {

@@ -4,7 +4,7 @@
 // pass names the layouts, so the two hand-written barriers of chapter 03 disappear: the initial and
 // final layouts and the subpass dependencies express them. One framebuffer per target image,
 // rebuilt whenever the swapchain is.
-// New common/ calls: vkt::createRenderPass, vkt::createFramebuffers (render_pass.hpp), vkt::OnExit (scope.hpp).
+// New common/ calls: vkt::createRenderPass, vkt::FramebufferSet (render_pass.hpp), vkt::OnExit (scope.hpp).
 #include "app.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
@@ -28,25 +28,17 @@ void run(const vkt::Options& options) {
     // order when run() ends, normally or through an error.
     const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
     const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
-    std::vector<VkFramebuffer> framebuffers;
-    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
-    uint64_t framebufferGeneration = ~0ull;
+    vkt::FramebufferSet framebuffers(device, renderPass); // one per target image, rebuilt with the swapchain
     const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
     //< objects
 
     vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
         //> record
-        if (framebufferGeneration != loop.generation()) { // the swapchain was recreated: new views, new size
-            loop.waitIdle();
-            vkt::destroyFramebuffers(device, framebuffers);
-            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
-            framebufferGeneration = loop.generation();
-        }
         const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
         const VkRenderPassBeginInfo begin{
             .sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
             .renderPass = renderPass,
-            .framebuffer = framebuffers[frame.imageIndex],
+            .framebuffer = framebuffers.get(loop, frame.imageIndex),
             .renderArea = {{0, 0}, frame.extent},
             .clearValueCount = 1,
             .pClearValues = &clear,
@@ -60,7 +52,7 @@ void run(const vkt::Options& options) {
                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
         //< record
     });
-    // Leaving run(): framebuffers, then the render pass, after the GPU is idle; then the frame
+    // Leaving run(): after the GPU is idle, the framebuffers, then the render pass; then the frame
     // loop, device, window and instance held by `setup`.
 }
 

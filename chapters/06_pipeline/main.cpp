@@ -48,9 +48,7 @@ void run(const vkt::Options& options) {
     const VkRenderPass renderPass =
         vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .samples = samples});
     const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
-    const VkPipelineLayoutCreateInfo layoutInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO}; // no inputs yet
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    const VkPipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
     const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
     const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
@@ -62,26 +60,26 @@ void run(const vkt::Options& options) {
     const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
     //< pipeline
 
-    vkt::Image msaaTarget; // the multisampled colour image, when --msaa > 1
-    std::vector<VkFramebuffer> framebuffers;
-    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
-    uint64_t generation = ~0ull;
+    //> msaa-target
+    // With MSAA the pass draws into a multisampled image of the target's size (recreated with the
+    // swapchain) and resolves it into the target: attachment 0 multisampled, attachment 1 the target.
+    vkt::Image msaaTarget;
+    vkt::FramebufferSet framebuffers(
+        device, renderPass,
+        [&](VkExtent2D extent) {
+            if (msaa > 1)
+                msaaTarget = vkt::createImage2D(setup.device, extent, loop.format(),
+                                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
+        },
+        [&](VkImageView target) { return msaa > 1 ? std::vector<VkImageView>{msaaTarget.view, target} : std::vector<VkImageView>{target}; });
+    //< msaa-target
     const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
     vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
-        if (generation != loop.generation()) { // new swapchain: new size, new views
-            loop.waitIdle();
-            vkt::destroyFramebuffers(device, framebuffers);
-            if (msaa > 1)
-                msaaTarget = vkt::createImage2D(setup.device, loop.extent(), loop.format(),
-                                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
-            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent(), msaa > 1 ? msaaTarget.view : VK_NULL_HANDLE);
-            generation = loop.generation();
-        }
         //> draw
         const VkClearValue clear{.color = kBackground};
         const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
                                           .renderPass = renderPass,
-                                          .framebuffer = framebuffers[frame.imageIndex],
+                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
                                           .renderArea = {{0, 0}, frame.extent},
                                           .clearValueCount = 1,
                                           .pClearValues = &clear};

@@ -6,7 +6,8 @@
 // set per frame pointing at it; push constants for a per-draw tint and exposure. --dt makes the
 // spin deterministic.
 // New common/ calls: vkt::Vertex, vkt::uploadBuffer, vkt::createSetLayout, vkt::createPoolFor,
-// vkt::allocateSets, vkt::perspectiveVulkan (buffers.hpp); shared.h (shaders/) for the layouts.
+// vkt::allocateSets, vkt::createUniformBuffers, vkt::writeUniformDescriptor, vkt::perspectiveVulkan
+// (buffers.hpp); vkt::createPipelineLayout (pipeline.hpp); shared.h (shaders/) for the layouts.
 #include "app.hpp"
 #include "buffers.hpp"
 #include "error.hpp"
@@ -88,10 +89,8 @@ void run(const vkt::Options& options) {
     const vkt::Buffer indexBuffer = vkt::uploadBuffer(setup.device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                                       VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
     // One uniform buffer per frame in flight: the CPU writes frame N+1's while the GPU reads frame N's.
-    std::vector<vkt::Buffer> uniforms;
-    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i)
-        uniforms.push_back(vkt::createBuffer(setup.device, sizeof(vkt::shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
+    const std::vector<vkt::Buffer> uniforms =
+        vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
     std::printf("uploaded %zu vertices and %zu indices%s\n", vertices.size(), indices.size(),
                 setup.device.families.transfer ? " on the dedicated transfer queue" : "");
     //< buffers
@@ -104,24 +103,10 @@ void run(const vkt::Options& options) {
     const VkDescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
     const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(device, pool, nullptr); });
     const std::vector<VkDescriptorSet> sets = vkt::allocateSets(device, pool, setLayout, vkt::kFramesInFlight);
-    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
-        const VkDescriptorBufferInfo info{uniforms[i].handle, 0, sizeof(vkt::shared::FrameUniforms)};
-        const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                         .dstSet = sets[i],
-                                         .dstBinding = 0,
-                                         .descriptorCount = 1,
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                         .pBufferInfo = &info};
-        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-    }
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) vkt::writeUniformDescriptor(device, sets[i], 0, uniforms[i]);
+    // The push-constant range must cover the shader's block: the C++ struct is that block (shared.h).
     const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DrawPush)};
-    const VkPipelineLayoutCreateInfo layoutInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                                .setLayoutCount = 1,
-                                                .pSetLayouts = &setLayout,
-                                                .pushConstantRangeCount = 1,
-                                                .pPushConstantRanges = &pushRange};
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
     const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
     //< descriptors
 
@@ -144,17 +129,9 @@ void run(const vkt::Options& options) {
          .renderPass = renderPass});
     const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
 
-    std::vector<VkFramebuffer> framebuffers;
-    const vkt::OnExit destroyFramebuffers([&] { vkt::destroyFramebuffers(device, framebuffers); });
-    uint64_t generation = ~0ull;
+    vkt::FramebufferSet framebuffers(device, renderPass);
     const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
     vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
-        if (generation != loop.generation()) {
-            loop.waitIdle();
-            vkt::destroyFramebuffers(device, framebuffers);
-            framebuffers = vkt::createFramebuffers(device, renderPass, loop.views(), loop.extent());
-            generation = loop.generation();
-        }
         //> draw
         // This slot's fence was waited on in begin(): the GPU is done with this uniform buffer.
         const vkt::shared::FrameUniforms frameData = transforms(seconds, frame.extent);
@@ -164,7 +141,7 @@ void run(const vkt::Options& options) {
         const VkClearValue clear{.color = kBackground};
         const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
                                           .renderPass = renderPass,
-                                          .framebuffer = framebuffers[frame.imageIndex],
+                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
                                           .renderArea = {{0, 0}, frame.extent},
                                           .clearValueCount = 1,
                                           .pClearValues = &clear};

@@ -1,0 +1,46 @@
+// Chapter 08: images from files, textures with mipmaps, samplers.
+#pragma once
+
+#include "gpu.hpp"
+#include "image_io.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+
+namespace vkt {
+
+class Device;
+
+// Reads a PNG, JPEG, BMP, TGA, ... file into RGBA8 with stb_image. vkt::Error naming the file and
+// the problem when it is missing, not an image, truncated or corrupt, or has no pixels.
+Image8 loadImageFile(const std::string& path);
+
+struct TextureOptions {
+    bool srgb = true;    // colour data: the sampler decodes sRGB to linear exactly, per texel
+    bool mipmaps = true; // generate the full chain with vkCmdBlitImage, if the format can be blitted
+};
+
+struct Texture {
+    Image image; // SHADER_READ_ONLY_OPTIMAL, every level
+    bool mipmapsGenerated = false;
+};
+
+// Uploads `pixels` through a staging buffer and generates the mip chain on the GPU. Prints why
+// when mipmaps were wanted but the format does not support linear-filtered blits.
+Texture createTexture(const Device& device, const Image8& pixels, const TextureOptions& options);
+
+struct SamplerOptions {
+    VkFilter filter = VK_FILTER_LINEAR;
+    float anisotropy = 1; // > 1 needs the samplerAnisotropy feature; clamped to the device's limit
+    uint32_t mipLevels = 1;
+    VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+};
+VkSampler createSampler(const Device& device, const SamplerOptions& options);
+
+// Reads mip level `level` back (for the tests of the mip chain). The texture stays readable.
+Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level);
+
+uint32_t mipLevelCount(VkExtent2D extent); // floor(log2(max(w, h))) + 1
+
+} // namespace vkt
