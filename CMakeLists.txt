@@ -51,3 +51,7 @@ if(VKT_BUILD_TESTS)
 endif()
 
 vkt_write_layering_report()
+
+# The chapters find assets next to their build: <build>/assets, a copy of assets/.
+add_custom_target(assets ALL COMMAND ${CMAKE_COMMAND} -E copy_directory "${PROJECT_SOURCE_DIR}/assets" "${PROJECT_BINARY_DIR}/assets"
+                  COMMENT "Copying assets into the build tree")

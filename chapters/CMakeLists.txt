@@ -8,3 +8,5 @@ vkt_add_chapter(06_pipeline SOURCES 06_pipeline/main.cpp MODULES base instance d
 add_dependencies(06_pipeline spirv)
 vkt_add_chapter(07_buffers SOURCES 07_buffers/main.cpp MODULES base instance device swapchain render_pass shaders pipeline buffers)
 add_dependencies(07_buffers spirv)
+vkt_add_chapter(08_textures SOURCES 08_textures/main.cpp MODULES base instance device swapchain render_pass shaders pipeline buffers textures)
+add_dependencies(08_textures spirv assets)

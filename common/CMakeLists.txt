@@ -15,3 +15,4 @@ vkt_add_module(buffers CHAPTER 07 SOURCES buffers.cpp DEPS pipeline LIBS glm::gl
 # One convention for every user of GLM: radians, and Vulkan's 0..1 depth range.
 target_compile_definitions(vkt_buffers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_include_directories(vkt_buffers PUBLIC "${PROJECT_SOURCE_DIR}/shaders") # shared.h
+vkt_add_module(textures CHAPTER 08 SOURCES texture.cpp DEPS buffers)

@@ -4,10 +4,18 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace vkt {
+
+std::string buildDirectory() {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) throw Error("cannot locate the executable (/proc/self/exe) to find its data files");
+    return exe.parent_path().parent_path().string();
+}
 
 ValidationCounters& validationCounters() {
     static ValidationCounters counters;

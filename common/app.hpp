@@ -22,6 +22,9 @@ struct ValidationCounters {
 };
 ValidationCounters& validationCounters();
 
+// <build>/ for an executable in <build>/bin: where the build put shaders/ and assets/.
+std::string buildDirectory();
+
 int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::function<void(const Options&)>& body);
 
 } // namespace vkt

@@ -1,5 +1,6 @@
 #include "shader.hpp"
 
+#include "app.hpp"
 #include "error.hpp"
 
 #include <filesystem>
@@ -44,10 +45,7 @@ std::vector<uint32_t> loadSpirv(const std::string& path) {
 
 std::string shaderDirectory(const Options& options) {
     if (options.has("--shader-dir")) return options.value("--shader-dir", "");
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) throw Error("cannot locate the executable to find its shaders; pass --shader-dir");
-    return (exe.parent_path().parent_path() / "shaders").string();
+    return buildDirectory() + "/shaders";
 }
 
 VkShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code) {

@@ -20,7 +20,16 @@ Image8 loadImageFile(const std::string& path) {
     if (std::filesystem::file_size(path, ec) == 0) throw Error("image " + path + ": the file is empty");
     int w = 0, h = 0, channels = 0;
     stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
-    if (!data) throw Error("image " + path + ": cannot decode it (" + stbi_failure_reason() + ")");
+    if (!data) {
+        // stb_image's reasons are terse: say what they mean.
+        const std::string reason = stbi_failure_reason();
+        std::string meaning = "cannot decode it (" + reason + ")";
+        if (reason == "unknown image type") meaning = "not an image in a format stb_image reads (PNG, JPEG, BMP, TGA, ...)";
+        else if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
+            meaning = "the file is truncated or corrupt (" + reason + ")";
+        else if (reason == "0-pixel image" || reason == "0-sized image") meaning = "it has no pixels (" + reason + ")";
+        throw Error("image " + path + ": " + meaning);
+    }
     if (w <= 0 || h <= 0) {
         stbi_image_free(data);
         throw Error("image " + path + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
@@ -104,8 +113,11 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
 
 //> sampler
 VkSampler createSampler(const Device& device, const SamplerOptions& o) {
-    const bool anisotropic = o.anisotropy > 1.0f && device.has(Feature::SamplerAnisotropy);
-    if (o.anisotropy > 1.0f && !anisotropic) std::printf("anisotropic filtering is not available on this device\n");
+    // Anisotropic filtering takes several linear samples along the pixel's footprint: it belongs
+    // to linear filtering (with nearest, lavapipe would still blur a 1:1 texture).
+    const bool wanted = o.anisotropy > 1.0f && o.filter == VK_FILTER_LINEAR;
+    const bool anisotropic = wanted && device.has(Feature::SamplerAnisotropy);
+    if (wanted && !anisotropic) std::printf("anisotropic filtering is not available on this device\n");
     const VkSamplerCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
         .magFilter = o.filter,
@@ -124,6 +136,17 @@ VkSampler createSampler(const Device& device, const SamplerOptions& o) {
     return sampler;
 }
 //< sampler
+
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler) {
+    const VkDescriptorImageInfo info{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                     .dstSet = set,
+                                     .dstBinding = binding,
+                                     .descriptorCount = 1,
+                                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                     .pImageInfo = &info};
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
 
 Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level) {
     const VkExtent2D e{std::max(texture.image.extent.width >> level, 1u), std::max(texture.image.extent.height >> level, 1u)};

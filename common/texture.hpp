@@ -32,11 +32,14 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
 
 struct SamplerOptions {
     VkFilter filter = VK_FILTER_LINEAR;
-    float anisotropy = 1; // > 1 needs the samplerAnisotropy feature; clamped to the device's limit
+    float anisotropy = 1; // > 1: with a linear filter and the samplerAnisotropy feature; clamped to the limit
     uint32_t mipLevels = 1;
     VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
 };
 VkSampler createSampler(const Device& device, const SamplerOptions& options);
+
+// Points `binding` of `set` at a texture and its sampler (a combined image sampler).
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
 
 // Reads mip level `level` back (for the tests of the mip chain). The texture stays readable.
 Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level);

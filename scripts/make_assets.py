@@ -5,6 +5,7 @@
                               orientation mark (an "L" in the top-left tile) that shows any flip
   assets/models/torus.obj     a torus with positions, UVs and normals, one group, one material
   assets/models/torus.mtl     its material, using tiles.png
+  tests/data/odd_size.png     a 97x61 test image
 
 Only the Python standard library is used.
 """
@@ -78,6 +79,14 @@ def torus():
         f.write("# Made by scripts/make_assets.py\nnewmtl tiles\nKd 1 1 1\nmap_Kd ../textures/tiles.png\n")
 
 
+def odd_size_test_image():
+    """tests/data/odd_size.png: 97x61, every pixel different, to test 1:1 drawing of the user's image."""
+    w, h = 97, 61
+    rows = [[v for x in range(w) for v in ((x * 255) // (w - 1), (y * 255) // (h - 1), (x * 7 + y * 13) % 256, 255)] for y in range(h)]
+    write_png(os.path.join(ROOT, "..", "tests", "data", "odd_size.png"), w, h, rows)
+
+
 if __name__ == "__main__":
     tiles()
     torus()
+    odd_size_test_image()

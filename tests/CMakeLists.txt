@@ -10,12 +10,13 @@ file(MAKE_DIRECTORY "${VKT_TEST_OUT}")
 set(VKT_XVFB_DIR "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
 
 # vkt_test(NAME LABEL <label> CMD <program args...> [EXIT n] [STDOUT_HAS re...] [STDERR_HAS re...]
-#          [STDERR_LACKS re...] [STDERR_LINES_MAX n] [ENV NAME=VALUE...] [WINDOWED] [ALLOW_VALIDATION])
+#          [STDERR_LACKS re...] [STDERR_LINES_MAX n] [ENV NAME=VALUE...] [ABSENT file...] [WINDOWED] [ALLOW_VALIDATION])
+# ABSENT: files the run must not leave behind (a failed run writes nothing half-done).
 # WINDOWED tests run on the Xvfb fixture's display; the others have DISPLAY unset, so they are headless.
 function(vkt_test name)
-  cmake_parse_arguments(T "WINDOWED;ALLOW_VALIDATION" "LABEL;EXIT;STDERR_LINES_MAX" "CMD;STDOUT_HAS;STDERR_HAS;STDERR_LACKS;ENV" ${ARGN})
+  cmake_parse_arguments(T "WINDOWED;ALLOW_VALIDATION" "LABEL;EXIT;STDERR_LINES_MAX" "CMD;STDOUT_HAS;STDERR_HAS;STDERR_LACKS;ENV;ABSENT" ${ARGN})
   set(args "")
-  foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV)
+  foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV ABSENT)
     if(T_${var})
       string(REPLACE ";" "|SEMI|" joined "${T_${var}}")
       list(APPEND args "-D${var}=${joined}")
@@ -145,7 +146,7 @@ vkt_test(03_swapchain_bad_present_mode LABEL 03_swapchain EXIT 2 CMD ${ch03} --p
          STDERR_HAS "--present-mode expects fifo, mailbox or immediate")
 vkt_test(03_swapchain_bad_size LABEL 03_swapchain EXIT 2 CMD ${ch03} --size 0x10 STDERR_HAS "--size expects WxH")
 vkt_test(03_swapchain_unwritable_output LABEL 03_swapchain EXIT 1 CMD ${ch03} --headless --validation strict
-         --output /nonexistent-dir/x.png STDERR_HAS "cannot write /nonexistent-dir/x.png" STDERR_LINES_MAX 1)
+         --output /nonexistent-dir/x.png STDERR_HAS "cannot write /nonexistent-dir/x.png" STDERR_LINES_MAX 1 ABSENT /nonexistent-dir/x.png)
 
 # ---- chapter 04 ----
 set(ch04 $<TARGET_FILE:04_render_pass>)
@@ -179,7 +180,9 @@ foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;si
   list(GET c 0 case)
   list(GET c 1 message)
   vkt_test(05_shaders_spv_${case} LABEL 05_shaders EXIT 1 CMD ${ch05} --validation strict --shader-dir ${VKT_BAD_SPV}/pattern/${case}
-           STDERR_HAS "^05_shaders: error: shader .*/${case}/pattern.comp.spv: ${message}" STDERR_LINES_MAX 1)
+           --output ${VKT_TEST_OUT}/05_bad_${case}.png
+           STDERR_HAS "^05_shaders: error: shader .*/${case}/pattern.comp.spv: ${message}" STDERR_LINES_MAX 1
+           ABSENT ${VKT_TEST_OUT}/05_bad_${case}.png)
   set_tests_properties(05_shaders_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv)
 endforeach()
 
@@ -232,3 +235,38 @@ vkt_render_test(07_buffers_cube_wide LABEL 07_buffers CMD ${ch07} --size 400x150
                 CHECK cube ${VKT_TEST_OUT}/07_wide.png 0.7 1)
 vkt_windowed_test(07_buffers_windowed LABEL 07_buffers PROGRAM 07_buffers SIZE 320x240)
 vkt_test(07_buffers_bad_exposure LABEL 07_buffers EXIT 2 CMD ${ch07} --exposure bright STDERR_HAS "--exposure expects")
+
+# ---- chapter 08 ----
+set(ch08 $<TARGET_FILE:08_textures>)
+set(VKT_TILES "${PROJECT_SOURCE_DIR}/assets/textures/tiles.png")
+vkt_render_test(08_textures_one_to_one LABEL 08_textures
+                CMD ${ch08} --view flat --filter nearest --no-mipmaps --output ${VKT_TEST_OUT}/08_flat.png
+                CHECK compare ${VKT_TEST_OUT}/08_flat.png ${VKT_TILES} 1 0)
+vkt_render_test(08_textures_one_to_one_user_image LABEL 08_textures
+                CMD ${ch08} --view flat --filter nearest --no-mipmaps --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/odd_size.png
+                    --output ${VKT_TEST_OUT}/08_flat_odd.png
+                CHECK compare ${VKT_TEST_OUT}/08_flat_odd.png ${CMAKE_CURRENT_SOURCE_DIR}/data/odd_size.png 1 0 STDOUT_HAS "97x61")
+file(MAKE_DIRECTORY "${VKT_TEST_OUT}/08_mips")
+vkt_render_test(08_textures_mip_chain LABEL 08_textures CMD ${ch08} --size 64x64 --dump-mips ${VKT_TEST_OUT}/08_mips
+                    --output ${VKT_TEST_OUT}/08_mips.png
+                CHECK mips ${VKT_TEST_OUT}/08_mips 9 STDOUT_HAS "9 mip level")
+vkt_test(08_textures_grazing_isotropic LABEL 08_textures CMD ${ch08} --headless --validation strict --anisotropy 1
+         --output ${VKT_TEST_OUT}/08_grazing_a1.png STDOUT_HAS "anisotropy 1")
+vkt_render_test(08_textures_anisotropy_changes_grazing LABEL 08_textures CMD ${ch08} --anisotropy 16 --output ${VKT_TEST_OUT}/08_grazing_a16.png
+                CHECK differ ${VKT_TEST_OUT}/08_grazing_a1.png ${VKT_TEST_OUT}/08_grazing_a16.png 4 0.02 STDOUT_HAS "anisotropy 16")
+set_tests_properties(08_textures_anisotropy_changes_grazing PROPERTIES DEPENDS 08_textures_grazing_isotropic)
+vkt_render_test(08_textures_mipmaps_change_grazing LABEL 08_textures CMD ${ch08} --anisotropy 1 --no-mipmaps --output ${VKT_TEST_OUT}/08_grazing_nomips.png
+                CHECK differ ${VKT_TEST_OUT}/08_grazing_a1.png ${VKT_TEST_OUT}/08_grazing_nomips.png 4 0.02 STDOUT_HAS "1 mip level")
+set_tests_properties(08_textures_mipmaps_change_grazing PROPERTIES DEPENDS 08_textures_grazing_isotropic)
+vkt_windowed_test(08_textures_windowed LABEL 08_textures PROGRAM 08_textures SIZE 320x240)
+foreach(c IN ITEMS "missing.png;no such file" "empty.png;the file is empty" "truncated.png;the file is truncated or corrupt"
+                   "not_an_image.png;not an image in a format stb_image reads" "zero_size.png;it has no pixels")
+  list(GET c 0 file)
+  list(GET c 1 message)
+  string(REPLACE ".png" "" case "${file}")
+  vkt_test(08_textures_bad_${case} LABEL 08_textures EXIT 1 CMD ${ch08} --headless --validation strict --output ${VKT_TEST_OUT}/08_bad_${case}.png
+           --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/${file}
+           STDERR_HAS "^08_textures: error: image .*/${file}: ${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/08_bad_${case}.png)
+endforeach()
+vkt_test(08_textures_bad_filter LABEL 08_textures EXIT 2 CMD ${ch08} --filter cubic STDERR_HAS "--filter expects nearest or linear")
+vkt_test(08_textures_bad_view LABEL 08_textures EXIT 2 CMD ${ch08} --view sideways STDERR_HAS "--view expects flat or grazing")

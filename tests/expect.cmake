@@ -3,13 +3,13 @@
 #
 #   cmake -DCMD=<program;args...> [-DEXIT=0] [-DSTDOUT_HAS=<regex;...>] [-DSTDERR_HAS=<regex;...>]
 #         [-DSTDERR_LACKS=<regex;...>] [-DSTDERR_LINES_MAX=n] [-DDISPLAY_FILE=<file>]
-#         [-DENV=<NAME=VALUE;...>] -P expect.cmake
+#         [-DENV=<NAME=VALUE;...>] [-DABSENT=<file;...>] -P expect.cmake
 #
 # Unless EXIT is 3 or ALLOW_VALIDATION is set, any "[validation" or "[general" line on stderr fails.
 if(NOT DEFINED EXIT)
   set(EXIT 0)
 endif()
-foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV)
+foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV ABSENT)
   if(DEFINED ${var})
     string(REPLACE "|SEMI|" ";" ${var} "${${var}}")
   endif()
@@ -28,6 +28,9 @@ if(DEFINED DISPLAY_FILE)
   set(ENV{DISPLAY} ":${display}")
 endif()
 
+foreach(f IN LISTS ABSENT) # files a failing run must not leave behind: remove old ones first
+  file(REMOVE "${f}" "${f}.tmp")
+endforeach()
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 message("---- command: ${CMD}\n---- exit: ${rc}\n---- stdout:\n${out}\n---- stderr:\n${err}")
 
@@ -52,6 +55,11 @@ list(APPEND STDERR_LACKS "Segmentation fault|Aborted|terminate called|core dumpe
 foreach(re IN LISTS STDERR_LACKS)
   if(err MATCHES "${re}")
     list(APPEND problems "stderr has /${re}/")
+  endif()
+endforeach()
+foreach(f IN LISTS ABSENT)
+  if(EXISTS "${f}" OR EXISTS "${f}.tmp")
+    list(APPEND problems "the run left ${f} behind")
   endif()
 endforeach()
 if(DEFINED STDERR_LINES_MAX)

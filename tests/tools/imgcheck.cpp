@@ -6,6 +6,8 @@
 //   imgcheck pattern IMG.png PATTERN CELL       chapter 05: every pixel is the compute pattern
 //   imgcheck triangle IMG.png                   chapter 06: interior, outside and area of the triangle
 //   imgcheck msaa ONE.png FOUR.png              chapter 06: 4x differs from 1x only on edge pixels
+//   imgcheck differ A.png B.png TOL FRACTION    at least FRACTION of pixels differ by more than TOL
+//   imgcheck mips DIR LEVELS                    chapter 08: each DIR/mipN.png is the 2x2 average of mipN-1
 //   imgcheck cube IMG.png SECONDS EXPOSURE      chapter 07: the cube covers the hull of its projected
 //                                               corners, nothing outside it, and shows its front face
 #include <stb_image.h>
@@ -65,6 +67,51 @@ int compare(const Img& a, const Img& b, int tol, double fraction) {
     const size_t budget = static_cast<size_t>(fraction * a.w * a.h);
     std::printf("compare: %zu of %d pixels differ by more than %d (budget %zu), worst %d\n", bad, a.w * a.h, tol, budget, worst);
     return bad <= budget ? 0 : fail("too many differing pixels");
+}
+
+int differ(const Img& a, const Img& b, int tol, double fraction) {
+    if (a.w != b.w || a.h != b.h) return fail("sizes differ");
+    size_t count = 0;
+    for (int y = 0; y < a.h; ++y)
+        for (int x = 0; x < a.w; ++x)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(a.at(x, y)[c] - b.at(x, y)[c]) > tol) {
+                    ++count;
+                    break;
+                }
+    std::printf("differ: %zu of %d pixels differ by more than %d (at least %.0f wanted)\n", count, a.w * a.h, tol, fraction * a.w * a.h);
+    return count >= fraction * a.w * a.h ? 0 : fail("the images are too alike");
+}
+
+double decodeSrgb(int byte) {
+    const double c = byte / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// Chapter 08: level i is the box filter of level i-1, averaged in linear light (the images are
+// sRGB), within 2 LSB after encoding.
+int mips(const std::string& dir, int levels) {
+    int worst = 0;
+    for (int i = 1; i < levels; ++i) {
+        const Img up = load((dir + "/mip" + std::to_string(i - 1) + ".png").c_str());
+        const Img down = load((dir + "/mip" + std::to_string(i) + ".png").c_str());
+        if (down.w != std::max(up.w / 2, 1) || down.h != std::max(up.h / 2, 1)) return fail("level " + std::to_string(i) + " has the wrong size");
+        for (int y = 0; y < down.h; ++y)
+            for (int x = 0; x < down.w; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    double sum = 0;
+                    int n = 0;
+                    for (int dy = 0; dy < 2; ++dy)
+                        for (int dx = 0; dx < 2; ++dx) {
+                            const int sx = std::min(2 * x + dx, up.w - 1), sy = std::min(2 * y + dy, up.h - 1);
+                            sum += decodeSrgb(up.at(sx, sy)[c]);
+                            ++n;
+                        }
+                    worst = std::max(worst, std::abs(down.at(x, y)[c] - toByte(encodeSrgb(sum / n))));
+                }
+    }
+    std::printf("mips: %d levels, worst difference from the 2x2 linear average %d\n", levels, worst);
+    return worst <= 2 ? 0 : fail("a mip level is not the 2x2 average of the level above");
 }
 
 // Chapter 03's clear colour: three sines a third of a turn apart, linear, then sRGB-encoded.
@@ -279,6 +326,8 @@ int main(int argc, char** argv) {
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
     if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
+    if (cmd == "differ" && argc == 6) return differ(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
+    if (cmd == "mips" && argc == 4) return mips(argv[2], std::atoi(argv[3]));
     if (cmd == "cube" && argc == 5) return cube(load(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     std::fprintf(stderr, "usage: see the comment at the top of imgcheck.cpp\n");
     return 2;

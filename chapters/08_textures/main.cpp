@@ -1,0 +1,186 @@
+// Chapter 08: images, staging, layout transitions, mipmaps, samplers.
+//
+// Adds: an image file decoded with stb_image into an _SRGB texture (colour data), uploaded through
+// a staging buffer with synchronization2 layout transitions, a mip chain generated on the GPU with
+// vkCmdBlitImage (when the format supports linear blits), and a sampler with the filter and
+// anisotropy asked for. It draws a textured quad: flat, one texel per pixel, or seen at a grazing
+// angle where mipmaps and anisotropic filtering make their difference.
+// New common/ calls: vkt::loadImageFile, vkt::createTexture, vkt::createSampler,
+// vkt::writeSamplerDescriptor, vkt::readTextureLevel (texture.hpp).
+#include "app.hpp"
+#include "buffers.hpp"
+#include "error.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "scope.hpp"
+#include "shader.hpp"
+#include "shared.h"
+#include "texture.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "08_textures",
+    .summary = "A textured quad: image loading, mipmaps generated on the GPU, samplers.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--texture", "FILE", "the image to draw (default: assets/textures/tiles.png)"},
+                   {"--view", "flat|grazing", "flat: one texel per pixel, size = the image's; grazing: a floor to the horizon (default)"},
+                   {"--filter", "nearest|linear", "texture filter (default linear)"},
+                   {"--anisotropy", "N", "maximum anisotropy, 1 = off (default: the device's maximum, when it has the feature)"},
+                   {"--no-mipmaps", "", "sample level 0 only"},
+                   {"--dump-mips", "DIR", "write every mip level as DIR/mipN.png"},
+                   vkt::kShaderDirFlag},
+};
+
+constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
+
+//> quads
+// The flat quad covers clip space exactly, so with identity matrices and a framebuffer of the
+// image's size each pixel centre samples one texel centre. The grazing quad is a floor 32 units
+// deep with the texture repeated 3 x 16 times: far away many texels fall into one pixel.
+struct View {
+    std::vector<vkt::Vertex> vertices;
+    vkt::shared::FrameUniforms transforms;
+};
+View makeView(bool flat, VkExtent2D extent) {
+    const glm::vec3 white{1, 1, 1}, up{0, 1, 0};
+    if (flat)
+        return {{{{-1, -1, 0}, {0, 0, 1}, {0, 0}, white}, {{1, -1, 0}, {0, 0, 1}, {1, 0}, white},
+                 {{1, 1, 0}, {0, 0, 1}, {1, 1}, white}, {{-1, 1, 0}, {0, 0, 1}, {0, 1}, white}},
+                {glm::mat4(1), glm::mat4(1), glm::mat4(1)}};
+    return {{{{-3, 0, 2}, up, {0, 16}, white}, {{3, 0, 2}, up, {3, 16}, white},
+             {{3, 0, -30}, up, {3, 0}, white}, {{-3, 0, -30}, up, {0, 0}, white}},
+            {glm::mat4(1), glm::lookAt(glm::vec3(0, 0.4f, 2.5f), glm::vec3(0, 0, -10), up),
+             vkt::perspectiveVulkan(glm::radians(60.0f), float(extent.width) / float(extent.height), 0.1f, 100.0f)}};
+}
+//< quads
+
+void run(const vkt::Options& options) {
+    const std::string viewName = options.value("--view", "grazing");
+    if (viewName != "flat" && viewName != "grazing") throw vkt::UsageError("--view expects flat or grazing, got '" + viewName + "'");
+    const std::string filterName = options.value("--filter", "linear");
+    if (filterName != "nearest" && filterName != "linear")
+        throw vkt::UsageError("--filter expects nearest or linear, got '" + filterName + "'");
+    const bool flat = viewName == "flat";
+    const std::string dir = vkt::shaderDirectory(options);
+    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv");
+    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/textured.frag.spv");
+
+    //> load
+    // Decode the file before any Vulkan object exists: a bad file is one clear error.
+    const std::string path = options.value("--texture", vkt::buildDirectory() + "/assets/textures/tiles.png");
+    const vkt::Image8 pixels = vkt::loadImageFile(path);
+    std::printf("texture %s: %ux%u\n", path.c_str(), pixels.width, pixels.height);
+    //< load
+
+    vkt::Options sized = options; // the flat view draws one texel per pixel
+    if (flat && !sized.size) sized.size = vkt::Extent2D{pixels.width, pixels.height};
+    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, sized, {.requiredFeatures = {vkt::Feature::Synchronization2},
+                                                                      .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::FrameLoop& loop = *setup.loop;
+    const VkDevice device = setup.device.handle;
+
+    //> texture
+    const vkt::Texture texture = vkt::createTexture(setup.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
+    const float maxAnisotropy = setup.device.has(vkt::Feature::SamplerAnisotropy) ? setup.device.info.limits.maxSamplerAnisotropy : 1.0f;
+    const float anisotropy = static_cast<float>(options.uintValue("--anisotropy", static_cast<uint32_t>(maxAnisotropy), 1, 64));
+    const VkSampler sampler = vkt::createSampler(setup.device, {.filter = filterName == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
+                                                                .anisotropy = anisotropy,
+                                                                .mipLevels = texture.image.mipLevels});
+    const vkt::OnExit destroySampler([&] { vkDestroySampler(device, sampler, nullptr); });
+    std::printf("%u mip level(s), %s filter, anisotropy %g\n", texture.image.mipLevels, filterName.c_str(),
+                filterName == "linear" ? static_cast<double>(std::min(anisotropy, maxAnisotropy)) : 1.0);
+    //< texture
+    if (options.has("--dump-mips"))
+        for (uint32_t level = 0; level < texture.image.mipLevels; ++level)
+            vkt::writePng(options.value("--dump-mips", "") + "/mip" + std::to_string(level) + ".png",
+                          vkt::readTextureLevel(setup.device, texture, level));
+
+    View view = makeView(flat, loop.extent());
+    const std::vector<uint16_t> indices = {0, 1, 2, 2, 3, 0};
+    const vkt::Buffer vertexBuffer = vkt::uploadBuffer(setup.device, view.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                       VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+    const vkt::Buffer indexBuffer = vkt::uploadBuffer(setup.device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                                      VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+    const std::vector<vkt::Buffer> uniforms =
+        vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+
+    //> descriptors
+    // Binding 1 is new: a combined image sampler, read by the fragment shader.
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    const VkDescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
+    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(device, setLayout, nullptr); });
+    const VkDescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
+    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(device, pool, nullptr); });
+    const std::vector<VkDescriptorSet> sets = vkt::allocateSets(device, pool, setLayout, vkt::kFramesInFlight);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
+        vkt::writeUniformDescriptor(device, sets[i], 0, uniforms[i]);
+        vkt::writeSamplerDescriptor(device, sets[i], 1, texture.image.view, sampler);
+    }
+    //< descriptors
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DrawPush)};
+    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
+    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+
+    vkt::PipelineCache cache(setup.device);
+    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
+    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
+    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
+    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    const auto attributes = vkt::Vertex::attributes();
+    const VkPipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+                                                            {.vertex = vertex,
+                                                             .fragment = fragment,
+                                                             .bindings = {vkt::Vertex::binding()},
+                                                             .attributes = {attributes.begin(), attributes.end()},
+                                                             .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side
+                                                             .layout = layout,
+                                                             .renderPass = renderPass});
+    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
+
+    vkt::FramebufferSet framebuffers(device, renderPass);
+    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
+    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
+        view.transforms = makeView(flat, frame.extent).transforms; // the aspect ratio follows the window
+        std::memcpy(uniforms[frame.slot].mapped, &view.transforms, sizeof view.transforms);
+        const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f};
+        const VkClearValue clear{.color = kBackground};
+        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                          .renderPass = renderPass,
+                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
+                                          .renderArea = {{0, 0}, frame.extent},
+                                          .clearValueCount = 1,
+                                          .pClearValues = &clear};
+        loop.beginPass(frame, "textured quad");
+        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, frame.extent};
+        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
+        vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
+        vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+        vkCmdDrawIndexed(frame.cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    });
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
