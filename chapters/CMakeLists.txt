@@ -10,3 +10,5 @@ vkt_add_chapter(07_buffers SOURCES 07_buffers/main.cpp MODULES base instance dev
 add_dependencies(07_buffers spirv)
 vkt_add_chapter(08_textures SOURCES 08_textures/main.cpp MODULES base instance device swapchain render_pass shaders pipeline buffers textures)
 add_dependencies(08_textures spirv assets)
+vkt_add_chapter(09_depth SOURCES 09_depth/main.cpp MODULES base instance device swapchain render_pass shaders pipeline buffers textures depth model)
+add_dependencies(09_depth spirv assets)

@@ -16,3 +16,6 @@ vkt_add_module(buffers CHAPTER 07 SOURCES buffers.cpp DEPS pipeline LIBS glm::gl
 target_compile_definitions(vkt_buffers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_include_directories(vkt_buffers PUBLIC "${PROJECT_SOURCE_DIR}/shaders") # shared.h
 vkt_add_module(textures CHAPTER 08 SOURCES texture.cpp DEPS buffers)
+find_package(tinyobjloader REQUIRED)
+vkt_add_module(depth CHAPTER 09 SOURCES depth.cpp DEPS textures)
+vkt_add_module(model CHAPTER 09 SOURCES model.cpp DEPS depth LIBS tinyobjloader::tinyobjloader)

@@ -52,6 +52,12 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
         .alphaBlendOp = VK_BLEND_OP_ADD,
         .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT,
     };
+    const VkPipelineDepthStencilStateCreateInfo depth{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+        .depthTestEnable = d.depthTest ? VK_TRUE : VK_FALSE,
+        .depthWriteEnable = d.depthTest ? VK_TRUE : VK_FALSE,
+        .depthCompareOp = d.depthCompare,
+    };
     const VkPipelineColorBlendStateCreateInfo blend{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO, .attachmentCount = 1, .pAttachments = &blendAttachment};
     const VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -66,6 +72,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
         .pViewportState = &viewport,
         .pRasterizationState = &raster,
         .pMultisampleState = &multisample,
+        .pDepthStencilState = d.depthTest ? &depth : nullptr,
         .pColorBlendState = &blend,
         .pDynamicState = &dynamic,
         .layout = d.layout,

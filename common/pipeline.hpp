@@ -24,6 +24,10 @@ struct GraphicsPipelineDesc {
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool blend = false; // premultiplied-free "over" alpha blending when true
+    // Chapter 09: the depth test. Standard depth: LESS against a buffer cleared to 1; reverse-Z:
+    // GREATER against a buffer cleared to 0.
+    bool depthTest = false;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
 };

@@ -13,6 +13,7 @@ packages=(
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libx11-dev
   libgtest-dev
   xvfb xdotool x11-utils
+  assimp-testmodels
 )
 missing=()
 for p in "${packages[@]}"; do

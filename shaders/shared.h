@@ -25,7 +25,8 @@ struct FrameUniforms {
 struct DrawPush {
     vec4 tint;      // multiplies the vertex colour
     float exposure; // multiplies the result (1 = unchanged)
-    float pad0;     // vec4 alignment: the block's size is a multiple of 16 bytes
+    float lighting; // chapter 09: 0 = flat colour, 1 = diffuse lighting
+    // vec4 alignment: the block's size is a multiple of 16 bytes
     float pad1;
     float pad2;
 };

@@ -63,8 +63,9 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_BINARY_DIR}/l
 set_tests_properties(layering PROPERTIES LABELS "build")
 
 # ---- unit tests: no GPU needed ----
-add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp)
-target_link_libraries(unit_tests PRIVATE vkt::swapchain GTest::gtest_main vkt_warnings)
+add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
+                          unit/test_model.cpp)
+target_link_libraries(unit_tests PRIVATE vkt::model GTest::gtest_main vkt_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
 # ---- chapter 01 ----
@@ -270,3 +271,52 @@ foreach(c IN ITEMS "missing.png;no such file" "empty.png;the file is empty" "tru
 endforeach()
 vkt_test(08_textures_bad_filter LABEL 08_textures EXIT 2 CMD ${ch08} --filter cubic STDERR_HAS "--filter expects nearest or linear")
 vkt_test(08_textures_bad_view LABEL 08_textures EXIT 2 CMD ${ch08} --view sideways STDERR_HAS "--view expects flat or grazing")
+
+# ---- chapter 09 ----
+set(ch09 $<TARGET_FILE:09_depth>)
+foreach(mode IN ITEMS "standard" "reverse" "reverse_infinite")
+  set(flags "")
+  if(mode STREQUAL "reverse")
+    set(flags --reverse-z)
+  elseif(mode STREQUAL "reverse_infinite")
+    set(flags --reverse-z --infinite-far)
+  endif()
+  foreach(demo IN ITEMS "overlap;A" "overlap-swapped;B")
+    list(GET demo 0 name)
+    list(GET demo 1 nearer)
+    vkt_render_test(09_depth_${name}_${mode} LABEL 09_depth CMD ${ch09} --size 320x240 ${flags} --demo ${name}
+                    --output ${VKT_TEST_OUT}/09_${name}_${mode}.png CHECK overlap ${VKT_TEST_OUT}/09_${name}_${mode}.png ${nearer})
+  endforeach()
+endforeach()
+vkt_test(09_depth_sweep LABEL 09_depth CMD ${ch09} --validation strict --depth-sweep ${VKT_TEST_OUT}/09_sweep.csv
+         STDOUT_HAS "standard z = 1000 " "reverse  z = 1000 " "wrote .*09_sweep.csv")
+set_property(TEST 09_depth_sweep APPEND PROPERTY ENVIRONMENT "VKT_THEN=$<TARGET_FILE:imgcheck>|SEMI|sweep|SEMI|${VKT_TEST_OUT}/09_sweep.csv|SEMI|1000|SEMI|100")
+vkt_render_test(09_depth_model LABEL 09_depth CMD ${ch09} --size 320x240 --frames 3 --dt 0.4 --output ${VKT_TEST_OUT}/09_torus.png
+                CHECK coverage ${VKT_TEST_OUT}/09_torus.png 0.1 STDOUT_HAS "model: 561 vertices .* 1024 triangles, 1 group\\(s\\), 1 material")
+vkt_render_test(09_depth_model_reverse_z LABEL 09_depth CMD ${ch09} --size 320x240 --reverse-z --infinite-far --output ${VKT_TEST_OUT}/09_torus_rz.png
+                CHECK compare ${VKT_TEST_OUT}/09_torus_rz.png ${VKT_TEST_OUT}/09_torus_t0.png 2 0.002)
+vkt_test(09_depth_model_t0 LABEL 09_depth CMD ${ch09} --headless --validation strict --size 320x240 --output ${VKT_TEST_OUT}/09_torus_t0.png)
+set_tests_properties(09_depth_model_reverse_z PROPERTIES DEPENDS 09_depth_model_t0)
+vkt_render_test(09_depth_user_texture LABEL 09_depth CMD ${ch09} --size 320x240 --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/odd_size.png
+                --output ${VKT_TEST_OUT}/09_torus_odd.png CHECK differ ${VKT_TEST_OUT}/09_torus_odd.png ${VKT_TEST_OUT}/09_torus_t0.png 8 0.05)
+set_tests_properties(09_depth_user_texture PROPERTIES DEPENDS 09_depth_model_t0)
+# A real-world OBJ: Debian's assimp-testmodels spider, 19 groups, 5 materials, textures named with
+# Windows paths (".\\tex.jpg").
+set(VKT_SPIDER /usr/share/assimp/models/OBJ/spider.obj)
+vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x240 --model ${VKT_SPIDER} --output ${VKT_TEST_OUT}/09_spider.png
+                CHECK coverage ${VKT_TEST_OUT}/09_spider.png 0.05 STDOUT_HAS "19 group\\(s\\), 5 material\\(s\\)")
+set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDOUT=warning: material")
+vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
+foreach(c IN ITEMS "missing.obj;no such file" "empty.obj;the file is empty" "corrupt.obj;Failed parse `f' line"
+                   "no_faces.obj;it has no faces" "out_of_range.obj;a face refers to vertex 7, but the file has 3")
+  list(GET c 0 file)
+  list(GET c 1 message)
+  string(REPLACE ".obj" "" case "${file}")
+  vkt_test(09_depth_bad_${case} LABEL 09_depth EXIT 1 CMD ${ch09} --headless --validation strict --output ${VKT_TEST_OUT}/09_bad_${case}.png
+           --model ${CMAKE_CURRENT_SOURCE_DIR}/data/${file}
+           STDERR_HAS "^09_depth: error: model .*/${file}: ${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/09_bad_${case}.png)
+endforeach()
+vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --validation strict --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.png
+         STDERR_HAS "image .*truncated.png: the file is truncated or corrupt" STDERR_LINES_MAX 1)
+vkt_test(09_depth_infinite_without_reverse LABEL 09_depth EXIT 2 CMD ${ch09} --infinite-far STDERR_HAS "--infinite-far needs --reverse-z")
+vkt_test(09_depth_bad_demo LABEL 09_depth EXIT 2 CMD ${ch09} --demo stack STDERR_HAS "--demo expects overlap or overlap-swapped")

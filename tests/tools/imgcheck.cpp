@@ -8,6 +8,9 @@
 //   imgcheck msaa ONE.png FOUR.png              chapter 06: 4x differs from 1x only on edge pixels
 //   imgcheck differ A.png B.png TOL FRACTION    at least FRACTION of pixels differ by more than TOL
 //   imgcheck mips DIR LEVELS                    chapter 08: each DIR/mipN.png is the 2x2 average of mipN-1
+//   imgcheck coverage IMG.png FRACTION          at least FRACTION of pixels are not the background
+//   imgcheck overlap IMG.png A|B                chapter 09: the nearer quad (A or B) fills the overlap
+//   imgcheck sweep FILE.csv Z RATIO             chapter 09: at distance Z reverse-Z resolves RATIO x finer
 //   imgcheck cube IMG.png SECONDS EXPOSURE      chapter 07: the cube covers the hull of its projected
 //                                               corners, nothing outside it, and shows its front face
 #include <stb_image.h>
@@ -317,6 +320,69 @@ int cube(const Img& img, double seconds, double exposure) {
     return faceErr <= 2 ? 0 : fail("the face turned towards the camera does not show its colour");
 }
 
+int coverage(const Img& img, double fraction) {
+    const int bg = toByte(encodeSrgb(0.1));
+    size_t drawn = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            const unsigned char* p = img.at(x, y);
+            if (std::abs(p[0] - bg) > 1 || std::abs(p[1] - bg) > 1 || std::abs(p[2] - bg) > 1) ++drawn;
+        }
+    std::printf("coverage: %zu of %d pixels drawn (at least %.0f wanted)\n", drawn, img.w * img.h, fraction * img.w * img.h);
+    return drawn >= fraction * img.w * img.h ? 0 : fail("too little was drawn");
+}
+
+// Chapter 09's overlap demo: quad A (red) covers NDC [-0.6,0.2]x[-0.5,0.3], quad B (green)
+// [-0.2,0.6]x[-0.3,0.5]; `nearer` names the one in front. Pixels 1.5 px inside each region are checked.
+int overlap(const Img& img, char nearer) {
+    const int red[3] = {toByte(encodeSrgb(0.9)), toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.1))};
+    const int green[3] = {toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.8)), toByte(encodeSrgb(0.1))};
+    const int bg[3] = {toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.1))};
+    auto inRect = [&](double px, double py, double x0, double y0, double x1, double y1, double margin) {
+        const double nx0 = (x0 + 1) / 2 * img.w, nx1 = (x1 + 1) / 2 * img.w, ny0 = (y0 + 1) / 2 * img.h, ny1 = (y1 + 1) / 2 * img.h;
+        return px > nx0 + margin && px < nx1 - margin && py > ny0 + margin && py < ny1 - margin;
+    };
+    auto nearRect = [&](double px, double py, double x0, double y0, double x1, double y1) {
+        return inRect(px, py, x0, y0, x1, y1, -1.5) && !inRect(px, py, x0, y0, x1, y1, 1.5);
+    };
+    size_t bad = 0, checked = 0, overlapPixels = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            const double px = x + 0.5, py = y + 0.5;
+            if (nearRect(px, py, -0.6, -0.5, 0.2, 0.3) || nearRect(px, py, -0.2, -0.3, 0.6, 0.5)) continue; // edges
+            const bool a = inRect(px, py, -0.6, -0.5, 0.2, 0.3, 0), b = inRect(px, py, -0.2, -0.3, 0.6, 0.5, 0);
+            const int* want = (a && b) ? (nearer == 'A' ? red : green) : a ? red : b ? green : bg;
+            overlapPixels += (a && b) ? 1 : 0;
+            ++checked;
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(img.at(x, y)[c] - want[c]) > 2) {
+                    ++bad;
+                    break;
+                }
+        }
+    std::printf("overlap: %zu pixels checked (%zu in the overlap, %c in front), %zu wrong\n", checked, overlapPixels, nearer, bad);
+    return bad == 0 && overlapPixels > 0 ? 0 : fail("the nearer quad does not win everywhere in the overlap");
+}
+
+// Chapter 09's depth sweep: the CSV's smallest resolved separations at distance z.
+int sweep(const std::string& path, double z, double ratio) {
+    FILE* f = std::fopen(path.c_str(), "r");
+    if (!f) return fail("cannot read " + path);
+    char line[256];
+    double standard = 0, reverse = 0;
+    while (std::fgets(line, sizeof line, f)) {
+        char mode[32];
+        double lz = 0, delta = 0, rel = 0;
+        if (std::sscanf(line, "%31[^,],%lf,%lf,%lf", mode, &lz, &delta, &rel) == 4 && lz == z)
+            (std::string(mode) == "standard" ? standard : reverse) = delta;
+    }
+    std::fclose(f);
+    std::printf("sweep: at z = %g standard resolves %g, reverse-Z %g: %.0fx finer (at least %gx wanted)\n", z, standard, reverse,
+                standard / reverse, ratio);
+    if (!(standard > 0 && reverse > 0)) return fail("no measurement for z = " + std::to_string(z));
+    return standard / reverse >= ratio ? 0 : fail("reverse-Z is not enough finer");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -328,6 +394,9 @@ int main(int argc, char** argv) {
     if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
     if (cmd == "differ" && argc == 6) return differ(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "mips" && argc == 4) return mips(argv[2], std::atoi(argv[3]));
+    if (cmd == "coverage" && argc == 4) return coverage(load(argv[2]), std::atof(argv[3]));
+    if (cmd == "overlap" && argc == 4) return overlap(load(argv[2]), argv[3][0]);
+    if (cmd == "sweep" && argc == 5) return sweep(argv[2], std::atof(argv[3]), std::atof(argv[4]));
     if (cmd == "cube" && argc == 5) return cube(load(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     std::fprintf(stderr, "usage: see the comment at the top of imgcheck.cpp\n");
     return 2;

@@ -1,0 +1,322 @@
+// Chapter 09: the depth buffer, reverse-Z, OBJ models.
+//
+// Adds: a depth attachment (D32_SFLOAT first, with fallbacks) cleared every frame and tested per
+// fragment; --reverse-z (clear to 0, compare GREATER, near mapped to 1, optionally an infinite far
+// plane); OBJ models loaded with tinyobjloader (deduplicated vertices, computed normals when the
+// file has none, one draw per material with its texture). Two test scenes show depth itself:
+// --demo overlap draws two quads nearest first, and --depth-sweep measures the smallest depth
+// separation that standard depth and reverse-Z resolve at 10, 100, 1000 and 10000 units.
+// New common/ calls: vkt::chooseDepthFormat, vkt::createDepthImage, vkt::DepthMode,
+// vkt::perspectiveDepth (depth.hpp); vkt::loadObj (model.hpp).
+#include "app.hpp"
+#include "buffers.hpp"
+#include "depth.hpp"
+#include "error.hpp"
+#include "model.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "scope.hpp"
+#include "shader.hpp"
+#include "shared.h"
+#include "texture.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "09_depth",
+    .summary = "A textured OBJ model drawn with a depth buffer; standard depth or reverse-Z.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--model", "FILE.obj", "the model to draw (default: assets/models/torus.obj)"},
+                   {"--texture", "FILE", "use this image instead of the materials' textures"},
+                   {"--reverse-z", "", "near maps to 1, far to 0; clear to 0 and keep the GREATER depth"},
+                   {"--infinite-far", "", "with --reverse-z: no far plane at all"},
+                   {"--demo", "overlap|overlap-swapped", "two overlapping quads at known depths instead of the model"},
+                   {"--depth-sweep", "FILE.csv", "measure the smallest resolved separation per distance, write it, exit"},
+                   vkt::kShaderDirFlag},
+};
+
+constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
+const glm::vec3 kNearColour{0.9f, 0.1f, 0.1f}, kFarColour{0.1f, 0.8f, 0.1f};
+constexpr float kQuadFovy = 1.0471975512f; // 60 degrees
+
+//> screen-quad
+// A quad facing the camera at distance z that covers the NDC rectangle [x0,x1] x [y0,y1] for the
+// projection of kQuadFovy (Vulkan NDC: y = -1 is the top). Computed in double, rounded once.
+void addScreenQuad(std::vector<vkt::Vertex>& out, double x0, double y0, double x1, double y1, double z, double aspect, glm::vec3 colour) {
+    const double t = std::tan(double(kQuadFovy) / 2.0);
+    auto corner = [&](double x, double y) {
+        return vkt::Vertex{{float(x * z * t * aspect), float(-y * z * t), float(-z)}, {0, 0, 1}, {0, 0}, colour};
+    };
+    // Top-left, bottom-left, bottom-right, top-right: counter-clockwise on screen.
+    const vkt::Vertex tl = corner(x0, y0), bl = corner(x0, y1), br = corner(x1, y1), tr = corner(x1, y0);
+    for (const vkt::Vertex& v : {tl, bl, br, br, tr, tl}) out.push_back(v);
+}
+//< screen-quad
+
+// The model, its materials' textures, and where to look at it from.
+struct Model {
+    vkt::Mesh mesh;
+    std::vector<vkt::Image8> images; // one per material (white when it has none), or the --texture
+};
+
+Model loadModel(const vkt::Options& options) {
+    Model m;
+    m.mesh = vkt::loadObj(options.value("--model", vkt::buildDirectory() + "/assets/models/torus.obj"));
+    const vkt::Image8 white{1, 1, {255, 255, 255, 255}};
+    if (options.has("--texture")) {
+        m.images.push_back(vkt::loadImageFile(options.value("--texture", "")));
+        return m;
+    }
+    for (const vkt::Material& mat : m.mesh.materials) {
+        if (mat.diffuseTexture.empty()) {
+            m.images.push_back(white);
+            continue;
+        }
+        try {
+            m.images.push_back(vkt::loadImageFile(mat.diffuseTexture));
+        } catch (const vkt::Error& e) { // a model with a missing texture still draws
+            std::printf("warning: material %s: %s; drawing it untextured\n", mat.name.c_str(), e.what());
+            m.images.push_back(white);
+        }
+    }
+    m.images.push_back(white); // for triangles without a material
+    return m;
+}
+
+void run(const vkt::Options& options) {
+    const bool reverseZ = options.has("--reverse-z");
+    if (options.has("--infinite-far") && !reverseZ) throw vkt::UsageError("--infinite-far needs --reverse-z");
+    const std::string demo = options.value("--demo", "");
+    if (!demo.empty() && demo != "overlap" && demo != "overlap-swapped")
+        throw vkt::UsageError("--demo expects overlap or overlap-swapped, got '" + demo + "'");
+    const bool sweep = options.has("--depth-sweep");
+    const bool quads = sweep || !demo.empty();
+    const std::string dir = vkt::shaderDirectory(options);
+    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/model.vert.spv");
+    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/model.frag.spv");
+
+    // Files first, before any Vulkan object: a bad model or image is one clear error.
+    const Model model = quads ? Model{{}, {vkt::Image8{1, 1, {255, 255, 255, 255}}}} : loadModel(options);
+    if (!quads)
+        std::printf("model: %zu vertices (%zu corners before deduplication), %zu triangles, %zu group(s), %zu material(s)%s\n",
+                    model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
+                    model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
+
+    vkt::Options renderOptions = options;
+    if (sweep) { // a small offscreen target: only the colours matter
+        renderOptions.headless = true;
+        renderOptions.size = vkt::Extent2D{32, 32};
+    }
+    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, renderOptions, {.requiredFeatures = {vkt::Feature::Synchronization2},
+                                                                              .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::FrameLoop& loop = *setup.loop;
+    const VkDevice device = setup.device.handle;
+
+    //> depth-setup
+    const VkFormat depthFormat = vkt::chooseDepthFormat(setup.device);
+    std::printf("depth format %s, %s%s\n", depthFormat == VK_FORMAT_D32_SFLOAT ? "D32_SFLOAT" : "a fallback",
+                reverseZ ? "reverse-Z" : "standard depth", options.has("--infinite-far") ? " with an infinite far plane" : "");
+    vkt::Image depthImage; // one for all frames in flight: the render pass orders their use of it
+    const VkRenderPass renderPass = vkt::createRenderPass(
+        device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .depthFormat = depthFormat});
+    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
+    vkt::FramebufferSet framebuffers(
+        device, renderPass, [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(setup.device, extent, depthFormat); },
+        [&](VkImageView target) { return std::vector<VkImageView>{target, depthImage.view}; });
+    //< depth-setup
+
+    // Textures: one per material. Set 0 holds the per-frame uniforms, set 1 a material's texture.
+    std::vector<vkt::Texture> textures;
+    for (const vkt::Image8& image : model.images) textures.push_back(vkt::createTexture(setup.device, image, {}));
+    const VkSampler sampler = vkt::createSampler(setup.device, {.anisotropy = setup.device.info.limits.maxSamplerAnisotropy,
+                                                                .mipLevels = textures.front().image.mipLevels + 16});
+    const vkt::OnExit destroySampler([&] { vkDestroySampler(device, sampler, nullptr); });
+    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+    const std::vector<VkDescriptorSetLayoutBinding> materialBindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    const VkDescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
+    const vkt::OnExit destroyFrameLayout([&] { vkDestroyDescriptorSetLayout(device, frameLayout, nullptr); });
+    const VkDescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
+    const vkt::OnExit destroyMaterialLayout([&] { vkDestroyDescriptorSetLayout(device, materialLayout, nullptr); });
+    const VkDescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
+    const vkt::OnExit destroyFramePool([&] { vkDestroyDescriptorPool(device, framePool, nullptr); });
+    const VkDescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, uint32_t(textures.size()));
+    const vkt::OnExit destroyMaterialPool([&] { vkDestroyDescriptorPool(device, materialPool, nullptr); });
+    const std::vector<vkt::Buffer> uniforms = vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+    const std::vector<VkDescriptorSet> frameSets = vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
+    const std::vector<VkDescriptorSet> materialSets = vkt::allocateSets(device, materialPool, materialLayout, uint32_t(textures.size()));
+    for (size_t i = 0; i < textures.size(); ++i) vkt::writeSamplerDescriptor(device, materialSets[i], 0, textures[i].image.view, sampler);
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(vkt::shared::DrawPush)};
+    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
+    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+
+    //> pipelines
+    vkt::PipelineCache cache(setup.device);
+    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
+    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    const auto attributes = vkt::Vertex::attributes();
+    auto makePipeline = [&](vkt::DepthMode mode) {
+        return vkt::createGraphicsPipeline(device, cache.handle,
+                                           {.vertex = vertex,
+                                            .fragment = fragment,
+                                            .bindings = {vkt::Vertex::binding()},
+                                            .attributes = {attributes.begin(), attributes.end()},
+                                            .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                                            .depthTest = true,
+                                            .depthCompare = mode.compare(),
+                                            .layout = layout,
+                                            .renderPass = renderPass});
+    };
+    // The sweep compares both modes in one run; otherwise only the mode asked for is built.
+    const VkPipeline standardPipeline = sweep || !reverseZ ? makePipeline({false}) : VK_NULL_HANDLE;
+    const vkt::OnExit destroyStandard([&] { vkDestroyPipeline(device, standardPipeline, nullptr); });
+    const VkPipeline reversePipeline = sweep || reverseZ ? makePipeline({true}) : VK_NULL_HANDLE;
+    const vkt::OnExit destroyReverse([&] { vkDestroyPipeline(device, reversePipeline, nullptr); });
+    //< pipelines
+
+    // The model's buffers are uploaded once; the quads change every frame, so each frame in
+    // flight has a host-visible vertex buffer of its own.
+    vkt::Buffer modelVertices, modelIndices;
+    if (!quads) {
+        modelVertices = vkt::uploadBuffer(setup.device, model.mesh.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                          VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+        modelIndices = vkt::uploadBuffer(setup.device, model.mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                         VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+    }
+    std::vector<vkt::Buffer> quadVertices;
+    for (uint32_t i = 0; quads && i < vkt::kFramesInFlight; ++i)
+        quadVertices.push_back(vkt::createBuffer(setup.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
+
+    //> record
+    // One frame: clear colour and depth, then either the model (one draw per material) or the
+    // quads written this frame, nearest first, so that only the depth test can hide the far one.
+    auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms, vkt::DepthMode mode,
+                      const std::vector<vkt::Vertex>& quadList) {
+        std::memcpy(uniforms[frame.slot].mapped, &transforms, sizeof transforms);
+        const VkClearValue clears[] = {{.color = kBackground}, {.depthStencil = {mode.clearValue(), 0}}};
+        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                          .renderPass = renderPass,
+                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
+                                          .renderArea = {{0, 0}, frame.extent},
+                                          .clearValueCount = 2,
+                                          .pClearValues = clears};
+        loop.beginPass(frame, "depth pass");
+        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mode.reverseZ ? reversePipeline : standardPipeline);
+        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, frame.extent};
+        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
+        const VkDeviceSize offset = 0;
+        if (quads) {
+            std::memcpy(quadVertices[frame.slot].mapped, quadList.data(), quadList.size() * sizeof(vkt::Vertex));
+            const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f, .lighting = 0.0f};
+            vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
+            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[0], 0, nullptr);
+            vkCmdBindVertexBuffers(frame.cmd, 0, 1, &quadVertices[frame.slot].handle, &offset);
+            vkCmdDraw(frame.cmd, static_cast<uint32_t>(quadList.size()), 1, 0, 0);
+        } else {
+            vkCmdBindVertexBuffers(frame.cmd, 0, 1, &modelVertices.handle, &offset);
+            vkCmdBindIndexBuffer(frame.cmd, modelIndices.handle, 0, VK_INDEX_TYPE_UINT32);
+            for (const vkt::Submesh& part : model.mesh.submeshes) {
+                const bool single = options.has("--texture");
+                const size_t texture = single ? 0 : (part.material >= 0 ? size_t(part.material) : textures.size() - 1);
+                const glm::vec3 kd = part.material >= 0 ? model.mesh.materials[part.material].diffuse : glm::vec3(1.0f);
+                const vkt::shared::DrawPush push{.tint = {kd, 1}, .exposure = 1.0f, .lighting = 1.0f};
+                vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
+                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[texture], 0, nullptr);
+                vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
+            }
+        }
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    };
+    //< record
+    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
+
+    auto quadProjection = [&](VkExtent2D e, bool reverse, float zFar) {
+        return vkt::shared::FrameUniforms{glm::mat4(1), glm::mat4(1),
+                                          vkt::perspectiveDepth(kQuadFovy, float(e.width) / float(e.height), 0.1f, zFar, reverse)};
+    };
+
+    if (sweep) {
+        //> sweep
+        // Near quad (red) at z, far quad (green) at z + delta, both filling the screen. Resolved:
+        // no green pixel whichever is drawn first (with equal depths the first drawn would win one
+        // of the two orders). Halve delta until it fails; keep the last one that passed.
+        // Standard depth uses near 0.1 and far 100000; reverse-Z near 0.1 and no far plane.
+        std::ofstream csv(options.value("--depth-sweep", ""));
+        if (!csv) throw vkt::Error("cannot write " + options.value("--depth-sweep", ""));
+        csv << "mode,z,smallest_resolved_delta,relative\n";
+        for (const bool reverse : {false, true}) {
+            for (const double z : {10.0, 100.0, 1000.0, 10000.0}) {
+                double resolved = std::nan("");
+                for (int k = 1; k <= 48; ++k) {
+                    const double delta = z * std::ldexp(1.0, -k);
+                    bool farShows = false;
+                    for (const bool nearFirst : {true, false}) {
+                        std::vector<vkt::Vertex> pair;
+                        addScreenQuad(pair, -1.5, -1.5, 1.5, 1.5, nearFirst ? z : z + delta, 1.0, nearFirst ? kNearColour : kFarColour);
+                        addScreenQuad(pair, -1.5, -1.5, 1.5, 1.5, nearFirst ? z + delta : z, 1.0, nearFirst ? kFarColour : kNearColour);
+                        const auto frame = loop.begin();
+                        const auto projection = quadProjection(frame->extent, reverse, reverse ? 0.0f : 1e5f);
+                        loop.end(*frame, record(*frame, projection, {reverse}, pair), true);
+                        const vkt::Image8 image = loop.lastImage();
+                        for (size_t p = 0; p < image.rgba.size(); p += 4) farShows = farShows || image.rgba[p + 1] > image.rgba[p];
+                    }
+                    if (farShows) break;
+                    resolved = delta;
+                }
+                std::printf("%-8s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n", reverse ? "reverse" : "standard", z,
+                            resolved, resolved / z);
+                csv << (reverse ? "reverse-z" : "standard") << "," << z << "," << resolved << "," << resolved / z << "\n";
+            }
+        }
+        if (!csv) throw vkt::Error("cannot write " + options.value("--depth-sweep", ""));
+        std::printf("wrote %s\n", options.value("--depth-sweep", "").c_str());
+        return;
+        //< sweep
+    }
+
+    const float radius = quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
+    const glm::vec3 centre = quads ? glm::vec3(0) : (model.mesh.boundsMin + model.mesh.boundsMax) * 0.5f;
+    const float zFar = reverseZ && options.has("--infinite-far") ? 0.0f : radius * 20.0f;
+    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+        if (quads) { // --demo: A at NDC [-0.6,0.2]x[-0.5,0.3], B at [-0.2,0.6]x[-0.3,0.5]; A first
+            const bool swapped = demo == "overlap-swapped";
+            const double aspect = double(frame.extent.width) / frame.extent.height;
+            std::vector<vkt::Vertex> pair;
+            addScreenQuad(pair, -0.6, -0.5, 0.2, 0.3, swapped ? 5.0 : 3.0, aspect, kNearColour);
+            addScreenQuad(pair, -0.2, -0.3, 0.6, 0.5, swapped ? 3.0 : 5.0, aspect, kFarColour);
+            return record(frame, quadProjection(frame.extent, reverseZ, reverseZ && options.has("--infinite-far") ? 0.0f : 100.0f), {reverseZ}, pair);
+        }
+        //> camera
+        // Orbit the model's bounding sphere at 2.5 radii, slightly from above.
+        const float angle = static_cast<float>(seconds * 0.5);
+        const glm::vec3 eye = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
+        const vkt::shared::FrameUniforms transforms{
+            glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
+            vkt::perspectiveDepth(glm::radians(45.0f), float(frame.extent.width) / float(frame.extent.height), radius * 0.05f, zFar, reverseZ)};
+        //< camera
+        return record(frame, transforms, {reverseZ}, {});
+    });
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }

@@ -1,0 +1,56 @@
+#include "depth.hpp"
+
+#include "device.hpp"
+#include "error.hpp"
+
+#include <cmath>
+
+namespace vkt {
+
+VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::function<bool(VkFormat)>& canAttach) {
+    for (VkFormat f : candidates)
+        if (canAttach(f)) return f;
+    return VK_FORMAT_UNDEFINED;
+}
+
+VkFormat chooseDepthFormat(const Device& device) {
+    const VkFormat f = chooseDepthFormat(
+        {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}, [&](VkFormat format) {
+            VkFormatProperties props{};
+            vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
+            return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) != 0;
+        });
+    if (f == VK_FORMAT_UNDEFINED) throw Error(device.info.name + " supports none of the depth formats D32, D32S8, D24S8, D16 as attachments");
+    return f;
+}
+
+Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {
+    // Only the depth aspect is viewed, also for the combined depth-stencil formats.
+    return createImage2D(device, extent, format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                         samples, VK_IMAGE_ASPECT_DEPTH_BIT);
+}
+
+//> projection
+glm::mat4 perspectiveDepth(float fovyRadians, float aspect, float n, float f, bool reverseZ) {
+    // With z the distance in front of the camera (view-space -z), clip.w = z and
+    // depth = clip.z / z = A + B / z. Two conditions fix A and B.
+    const float focal = 1.0f / std::tan(fovyRadians / 2.0f);
+    glm::mat4 m(0.0f);
+    m[0][0] = focal / aspect;
+    m[1][1] = -focal; // Vulkan's +Y points down: flip so that +Y is up on screen
+    m[2][3] = -1.0f;  // clip.w = -view.z = z
+    if (!reverseZ) {  // depth(n) = 0, depth(f) = 1
+        m[2][2] = f / (n - f);
+        m[3][2] = -(f * n) / (f - n);
+    } else if (f > 0.0f) { // depth(n) = 1, depth(f) = 0
+        m[2][2] = n / (f - n);
+        m[3][2] = (n * f) / (f - n);
+    } else { // depth(n) = 1, depth -> 0 as z -> infinity
+        m[2][2] = 0.0f;
+        m[3][2] = n;
+    }
+    return m;
+}
+//< projection
+
+} // namespace vkt

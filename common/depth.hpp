@@ -1,0 +1,39 @@
+// Chapter 09: the depth buffer — its format, its image, and the projections of standard depth and
+// reverse-Z.
+#pragma once
+
+#include "gpu.hpp"
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include <functional>
+#include <vector>
+
+namespace vkt {
+
+class Device;
+
+// The first candidate that `canAttach` accepts as an optimal-tiling depth attachment, or
+// VK_FORMAT_UNDEFINED. Pure, so the fallbacks are unit-tested.
+VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::function<bool(VkFormat)>& canAttach);
+// D32_SFLOAT first (the precision reverse-Z needs), then D32_SFLOAT_S8_UINT, D24_UNORM_S8_UINT, D16_UNORM.
+VkFormat chooseDepthFormat(const Device& device);
+
+Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format,
+                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+
+//> depth-modes
+struct DepthMode {
+    bool reverseZ = false;
+    float clearValue() const { return reverseZ ? 0.0f : 1.0f; }      // the far end of the range
+    VkCompareOp compare() const { return reverseZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS; }
+};
+
+// A Vulkan projection (depth 0..1, +Y up on screen). Standard: near -> 0, far -> 1. Reverse-Z:
+// near -> 1, far -> 0, where floating point's dense values near 0 meet the far distances that
+// need them; zFar = 0 there means an infinite far plane.
+glm::mat4 perspectiveDepth(float fovyRadians, float aspect, float zNear, float zFar, bool reverseZ);
+//< depth-modes
+
+} // namespace vkt

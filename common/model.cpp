@@ -1,0 +1,139 @@
+#include "model.hpp"
+
+#include "error.hpp"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <unordered_map>
+
+namespace vkt {
+
+namespace {
+
+//> vertex-hash
+// Identical corners (same position, normal, UV and colour) become one vertex: hash the bytes.
+struct VertexHash {
+    size_t operator()(const Vertex& v) const {
+        uint32_t words[sizeof(Vertex) / 4];
+        std::memcpy(words, &v, sizeof words);
+        size_t h = 1469598103934665603ull; // FNV-1a over the 32-bit words
+        for (uint32_t w : words) h = (h ^ w) * 1099511628211ull;
+        return h;
+    }
+};
+//< vertex-hash
+
+std::string firstLine(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    return line;
+}
+
+} // namespace
+
+//> load-obj
+Mesh loadObj(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error("model " + path + ": no such file");
+    if (std::filesystem::file_size(path, ec) == 0) throw Error("model " + path + ": the file is empty");
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true; // quads and polygons become triangles
+    config.mtl_search_path = std::filesystem::path(path).parent_path().string();
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config))
+        throw Error("model " + path + ": " + (reader.Error().empty() ? "cannot parse it" : firstLine(reader.Error())));
+    if (!reader.Warning().empty()) std::printf("model %s: %s\n", path.c_str(), firstLine(reader.Warning()).c_str());
+
+    const tinyobj::attrib_t& a = reader.GetAttrib();
+    const size_t positions = a.vertices.size() / 3, normals = a.normals.size() / 3, uvs = a.texcoords.size() / 2;
+    Mesh mesh;
+    mesh.groups = reader.GetShapes().size();
+    for (const tinyobj::material_t& m : reader.GetMaterials()) {
+        Material mat{m.name, {m.diffuse[0], m.diffuse[1], m.diffuse[2]}, {}};
+        if (!m.diffuse_texname.empty()) {
+            std::string name = m.diffuse_texname; // files written on Windows say ".\\tex.jpg"
+            std::replace(name.begin(), name.end(), '\\', '/');
+            mat.diffuseTexture = (std::filesystem::path(config.mtl_search_path) / name).lexically_normal().string();
+        }
+        mesh.materials.push_back(mat);
+    }
+
+    // Check every index before using any: a corrupt file must not read past the arrays.
+    bool anyMissingNormal = false;
+    for (const tinyobj::shape_t& shape : reader.GetShapes())
+        for (const tinyobj::index_t& i : shape.mesh.indices) {
+            if (i.vertex_index < 0 || size_t(i.vertex_index) >= positions)
+                throw Error("model " + path + ": a face" + (shape.name.empty() ? "" : " of '" + shape.name + "'") + " refers to vertex " +
+                            std::to_string(i.vertex_index + 1) +
+                            ", but the file has " + std::to_string(positions));
+            if (i.normal_index >= 0 && size_t(i.normal_index) >= normals)
+                throw Error("model " + path + ": a face refers to normal " + std::to_string(i.normal_index + 1) + " of " + std::to_string(normals));
+            if (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= uvs)
+                throw Error("model " + path + ": a face refers to UV " + std::to_string(i.texcoord_index + 1) + " of " + std::to_string(uvs));
+            anyMissingNormal = anyMissingNormal || i.normal_index < 0;
+        }
+
+    auto position = [&](int v) { return glm::vec3(a.vertices[3 * v], a.vertices[3 * v + 1], a.vertices[3 * v + 2]); };
+    // Without normals in the file: sum each triangle's (area-weighted) normal into its corners'
+    // positions, then normalize. Smooth where positions are shared, which is what OBJ means.
+    std::vector<glm::vec3> computed;
+    if (anyMissingNormal) {
+        mesh.normalsComputed = true;
+        computed.assign(positions, glm::vec3(0.0f));
+        for (const tinyobj::shape_t& shape : reader.GetShapes())
+            for (size_t t = 0; t + 2 < shape.mesh.indices.size(); t += 3) {
+                const int i0 = shape.mesh.indices[t].vertex_index, i1 = shape.mesh.indices[t + 1].vertex_index,
+                          i2 = shape.mesh.indices[t + 2].vertex_index;
+                const glm::vec3 n = glm::cross(position(i1) - position(i0), position(i2) - position(i0)); // |n| = 2 x area
+                computed[i0] += n;
+                computed[i1] += n;
+                computed[i2] += n;
+            }
+    }
+
+    std::map<int, std::vector<uint32_t>> byMaterial; // triangles grouped by material, in file order
+    std::unordered_map<Vertex, uint32_t, VertexHash> unique;
+    for (const tinyobj::shape_t& shape : reader.GetShapes())
+        for (size_t c = 0; c < shape.mesh.indices.size(); ++c) {
+            const tinyobj::index_t& i = shape.mesh.indices[c];
+            const int face = static_cast<int>(c / 3);
+            const int material = face < int(shape.mesh.material_ids.size()) ? shape.mesh.material_ids[face] : -1;
+            Vertex v{};
+            v.position = position(i.vertex_index);
+            if (i.normal_index >= 0)
+                v.normal = glm::vec3(a.normals[3 * i.normal_index], a.normals[3 * i.normal_index + 1], a.normals[3 * i.normal_index + 2]);
+            else {
+                const glm::vec3 n = computed[i.vertex_index];
+                v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0); // degenerate: any unit vector
+            }
+            // OBJ puts v = 0 at the bottom of the image; images are stored top row first.
+            if (i.texcoord_index >= 0) v.uv = glm::vec2(a.texcoords[2 * i.texcoord_index], 1.0f - a.texcoords[2 * i.texcoord_index + 1]);
+            v.colour = a.colors.size() >= 3 * positions
+                           ? glm::vec3(a.colors[3 * i.vertex_index], a.colors[3 * i.vertex_index + 1], a.colors[3 * i.vertex_index + 2])
+                           : glm::vec3(1.0f);
+            const auto [it, inserted] = unique.try_emplace(v, static_cast<uint32_t>(mesh.vertices.size()));
+            if (inserted) mesh.vertices.push_back(v);
+            byMaterial[material < int(mesh.materials.size()) ? material : -1].push_back(it->second);
+            ++mesh.faceCorners;
+        }
+    if (mesh.faceCorners == 0) throw Error("model " + path + ": it has no faces");
+
+    for (const auto& [material, indices] : byMaterial) {
+        mesh.submeshes.push_back({static_cast<uint32_t>(mesh.indices.size()), static_cast<uint32_t>(indices.size()), material});
+        mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
+    }
+    mesh.boundsMin = mesh.boundsMax = mesh.vertices.front().position;
+    for (const Vertex& v : mesh.vertices) {
+        mesh.boundsMin = glm::min(mesh.boundsMin, v.position);
+        mesh.boundsMax = glm::max(mesh.boundsMax, v.position);
+    }
+    return mesh;
+}
+//< load-obj
+
+} // namespace vkt
