@@ -85,6 +85,14 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
 }
 //< create-pipeline
 
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
+    // Depth range 0..1: the full range of Vulkan's depth. The viewport maps NDC to pixels.
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
                                       const std::vector<VkPushConstantRange>& pushRanges) {
     const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,

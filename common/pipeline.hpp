@@ -34,6 +34,9 @@ struct GraphicsPipelineDesc {
 //< builder
 VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
 
+// Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
+
 // What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
 VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
                                       const std::vector<VkPushConstantRange>& pushRanges = {});

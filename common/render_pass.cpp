@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 #include "frames.hpp"
+#include "gpu.hpp"
 
 #include <utility>
 
@@ -92,6 +93,23 @@ VkRenderPass createRenderPass(VkDevice device, const RenderPassConfig& c) {
     return pass;
 }
 //< create-render-pass
+
+//> begin-render-pass-impl
+void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
+                     std::initializer_list<VkClearValue> clears) {
+    const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                      .renderPass = pass,
+                                      .framebuffer = framebuffer,
+                                      .renderArea = {{0, 0}, extent},
+                                      .clearValueCount = static_cast<uint32_t>(clears.size()),
+                                      .pClearValues = clears.begin()};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+}
+//< begin-render-pass-impl
+
+ImageState renderPassResult(VkImageLayout finalLayout) {
+    return {finalLayout, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+}
 
 FramebufferSet::FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize, Attachments attachments)
     : device_(device), pass_(pass), resize_(std::move(resize)), attachments_(std::move(attachments)) {}

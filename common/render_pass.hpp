@@ -6,11 +6,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <vector>
 
 namespace vkt {
 
 class FrameLoop;
+struct ImageState;
 
 // Attachment order: 0 colour; then depth (when depthFormat is set); then the resolve target (MSAA).
 struct RenderPassConfig {
@@ -20,6 +22,15 @@ struct RenderPassConfig {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;                  // chapter 09: a depth buffer, cleared every frame
 };
 VkRenderPass createRenderPass(VkDevice device, const RenderPassConfig& config);
+
+//> begin-render-pass
+// Begins `pass` on `framebuffer` over the whole image, with one clear value per attachment that is
+// cleared (colour first, then depth), recording inline (no secondary command buffers).
+void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
+                     std::initializer_list<VkClearValue> clears);
+// How a render pass leaves the target image: in its final layout, last written by colour output.
+ImageState renderPassResult(VkImageLayout finalLayout);
+//< begin-render-pass
 
 //> framebuffer-set
 // One framebuffer per target image, rebuilt whenever the frame loop recreated its images (a new

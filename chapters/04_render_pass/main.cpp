@@ -35,21 +35,12 @@ void run(const vkt::Options& options) {
     vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
         //> record
         const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
-        const VkRenderPassBeginInfo begin{
-            .sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-            .renderPass = renderPass,
-            .framebuffer = framebuffers.get(loop, frame.imageIndex),
-            .renderArea = {{0, 0}, frame.extent},
-            .clearValueCount = 1,
-            .pClearValues = &clear,
-        };
         loop.beginPass(frame, "render pass");
-        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdEndRenderPass(frame.cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
         loop.endPass(frame);
         // The pass left the image in finalLayout, last touched by colour-attachment writes.
-        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        return vkt::renderPassResult(loop.finalLayout());
         //< record
     });
     // Leaving run(): after the GPU is idle, the framebuffers, then the render pass; then the frame

@@ -77,25 +77,15 @@ void run(const vkt::Options& options) {
     vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
         //> draw
         const VkClearValue clear{.color = kBackground};
-        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                                          .renderPass = renderPass,
-                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
-                                          .renderArea = {{0, 0}, frame.extent},
-                                          .clearValueCount = 1,
-                                          .pClearValues = &clear};
         loop.beginPass(frame, "triangle");
-        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, frame.extent};
-        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
-        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
         vkCmdDraw(frame.cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
         //< draw
-        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        return vkt::renderPassResult(loop.finalLayout());
     });
 }
 

@@ -139,19 +139,10 @@ void run(const vkt::Options& options) {
         const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = static_cast<float>(*exposure)};
 
         const VkClearValue clear{.color = kBackground};
-        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                                          .renderPass = renderPass,
-                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
-                                          .renderArea = {{0, 0}, frame.extent},
-                                          .clearValueCount = 1,
-                                          .pClearValues = &clear};
         loop.beginPass(frame, "cube");
-        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, frame.extent};
-        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
-        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
         vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
@@ -161,8 +152,7 @@ void run(const vkt::Options& options) {
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
         //< draw
-        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        return vkt::renderPassResult(loop.finalLayout());
     });
 }
 

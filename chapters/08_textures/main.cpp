@@ -155,19 +155,10 @@ void run(const vkt::Options& options) {
         std::memcpy(uniforms[frame.slot].mapped, &view.transforms, sizeof view.transforms);
         const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f};
         const VkClearValue clear{.color = kBackground};
-        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                                          .renderPass = renderPass,
-                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
-                                          .renderArea = {{0, 0}, frame.extent},
-                                          .clearValueCount = 1,
-                                          .pClearValues = &clear};
         loop.beginPass(frame, "textured quad");
-        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, frame.extent};
-        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
-        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
         vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
@@ -176,8 +167,7 @@ void run(const vkt::Options& options) {
         vkCmdDrawIndexed(frame.cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
-        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        return vkt::renderPassResult(loop.finalLayout());
     });
 }
 

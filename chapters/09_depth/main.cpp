@@ -205,20 +205,11 @@ void run(const vkt::Options& options) {
     auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms, vkt::DepthMode mode,
                       const std::vector<vkt::Vertex>& quadList) {
         std::memcpy(uniforms[frame.slot].mapped, &transforms, sizeof transforms);
-        const VkClearValue clears[] = {{.color = kBackground}, {.depthStencil = {mode.clearValue(), 0}}};
-        const VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
-                                          .renderPass = renderPass,
-                                          .framebuffer = framebuffers.get(loop, frame.imageIndex),
-                                          .renderArea = {{0, 0}, frame.extent},
-                                          .clearValueCount = 2,
-                                          .pClearValues = clears};
         loop.beginPass(frame, "depth pass");
-        vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent,
+                             {{.color = kBackground}, {.depthStencil = {mode.clearValue(), 0}}});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mode.reverseZ ? reversePipeline : standardPipeline);
-        const VkViewport viewport{0.0f, 0.0f, float(frame.extent.width), float(frame.extent.height), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, frame.extent};
-        vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
-        vkCmdSetScissor(frame.cmd, 0, 1, &scissor);
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
         const VkDeviceSize offset = 0;
         if (quads) {
@@ -243,8 +234,7 @@ void run(const vkt::Options& options) {
         }
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
-        return vkt::ImageState{loop.finalLayout(), VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        return vkt::renderPassResult(loop.finalLayout());
     };
     //< record
     const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
