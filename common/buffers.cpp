@@ -58,6 +58,12 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
 }
 //< upload
 
+void GpuMesh::bind(VkCommandBuffer cmd) const {
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.handle, &offset);
+    vkCmdBindIndexBuffer(cmd, indices.handle, 0, indexType);
+}
+
 std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count) {
     std::vector<Buffer> buffers;
     for (uint32_t i = 0; i < count; ++i)

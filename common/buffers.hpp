@@ -47,6 +47,26 @@ Buffer uploadBuffer(const Device& device, const std::vector<T>& items, VkBufferU
     return uploadBuffer(device, items.data(), sizeof(T) * items.size(), usage, dstStage, dstAccess);
 }
 
+//> gpu-mesh
+// An indexed mesh in device-local vertex and index buffers, ready to bind and draw.
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;
+    uint32_t indexCount = 0;
+    VkIndexType indexType = VK_INDEX_TYPE_UINT32;
+    void bind(VkCommandBuffer cmd) const; // vertex buffer at binding 0, and the index buffer
+};
+template <typename Index>
+GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, const std::vector<Index>& indices) {
+    static_assert(sizeof(Index) == 2 || sizeof(Index) == 4, "Vulkan indices are 16 or 32 bits");
+    return {uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+                         VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
+            uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+                         VK_ACCESS_2_INDEX_READ_BIT),
+            static_cast<uint32_t>(indices.size()), sizeof(Index) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
+}
+//< gpu-mesh
+
 // Host-visible, coherent, mapped uniform buffers: one per frame in flight, so that the CPU writes
 // frame N+1's while the GPU still reads frame N's.
 std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count);

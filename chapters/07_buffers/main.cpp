@@ -5,7 +5,7 @@
 // a uniform buffer per frame in flight with the model, view and projection matrices; a descriptor
 // set per frame pointing at it; push constants for a per-draw tint and exposure. --dt makes the
 // spin deterministic.
-// New common/ calls: vkt::Vertex, vkt::uploadBuffer, vkt::createSetLayout, vkt::createPoolFor,
+// New common/ calls: vkt::Vertex, vkt::uploadBuffer, vkt::uploadMesh, vkt::createSetLayout, vkt::createPoolFor,
 // vkt::allocateSets, vkt::createUniformBuffers, vkt::writeUniformDescriptor, vkt::perspectiveVulkan
 // (buffers.hpp); vkt::createPipelineLayout (pipeline.hpp); shared.h (shaders/) for the layouts.
 #include "app.hpp"
@@ -82,12 +82,10 @@ void run(const vkt::Options& options) {
     const VkDevice device = setup.device.handle;
 
     //> buffers
+    // Vertex and index buffers in device-local memory, each filled through a staging buffer.
     const std::vector<vkt::Vertex> vertices = cubeVertices();
-    const std::vector<uint16_t> indices = cubeIndices();
-    const vkt::Buffer vertexBuffer = vkt::uploadBuffer(setup.device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                                       VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
-    const vkt::Buffer indexBuffer = vkt::uploadBuffer(setup.device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                                      VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+    const std::vector<uint16_t> indices = cubeIndices(); // 16-bit indices: fewer bytes for small meshes
+    const vkt::GpuMesh cube = vkt::uploadMesh(setup.device, vertices, indices);
     // One uniform buffer per frame in flight: the CPU writes frame N+1's while the GPU reads frame N's.
     const std::vector<vkt::Buffer> uniforms =
         vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
@@ -143,12 +141,10 @@ void run(const vkt::Options& options) {
         vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        const VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
-        vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
+        cube.bind(frame.cmd);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
         vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame.cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
+        vkCmdDrawIndexed(frame.cmd, cube.indexCount, 1, 0, 0, 0);
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
         //< draw

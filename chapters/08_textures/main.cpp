@@ -103,11 +103,7 @@ void run(const vkt::Options& options) {
                           vkt::readTextureLevel(setup.device, texture, level));
 
     View view = makeView(flat, loop.extent());
-    const std::vector<uint16_t> indices = {0, 1, 2, 2, 3, 0};
-    const vkt::Buffer vertexBuffer = vkt::uploadBuffer(setup.device, view.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                                       VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
-    const vkt::Buffer indexBuffer = vkt::uploadBuffer(setup.device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                                      VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+    const vkt::GpuMesh quad = vkt::uploadMesh(setup.device, view.vertices, std::vector<uint16_t>{0, 1, 2, 2, 3, 0});
     const std::vector<vkt::Buffer> uniforms =
         vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
 
@@ -159,12 +155,10 @@ void run(const vkt::Options& options) {
         vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        const VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(frame.cmd, 0, 1, &vertexBuffer.handle, &offset);
-        vkCmdBindIndexBuffer(frame.cmd, indexBuffer.handle, 0, VK_INDEX_TYPE_UINT16);
+        quad.bind(frame.cmd);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
         vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame.cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
+        vkCmdDrawIndexed(frame.cmd, quad.indexCount, 1, 0, 0, 0);
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);
         return vkt::renderPassResult(loop.finalLayout());

@@ -187,13 +187,8 @@ void run(const vkt::Options& options) {
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
     // flight has a host-visible vertex buffer of its own.
-    vkt::Buffer modelVertices, modelIndices;
-    if (!quads) {
-        modelVertices = vkt::uploadBuffer(setup.device, model.mesh.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                          VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
-        modelIndices = vkt::uploadBuffer(setup.device, model.mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                         VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
-    }
+    vkt::GpuMesh gpuModel;
+    if (!quads) gpuModel = vkt::uploadMesh(setup.device, model.mesh.vertices, model.mesh.indices);
     std::vector<vkt::Buffer> quadVertices;
     for (uint32_t i = 0; quads && i < vkt::kFramesInFlight; ++i)
         quadVertices.push_back(vkt::createBuffer(setup.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -211,8 +206,8 @@ void run(const vkt::Options& options) {
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mode.reverseZ ? reversePipeline : standardPipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
-        const VkDeviceSize offset = 0;
         if (quads) {
+            const VkDeviceSize offset = 0;
             std::memcpy(quadVertices[frame.slot].mapped, quadList.data(), quadList.size() * sizeof(vkt::Vertex));
             const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f, .lighting = 0.0f};
             vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
@@ -220,8 +215,7 @@ void run(const vkt::Options& options) {
             vkCmdBindVertexBuffers(frame.cmd, 0, 1, &quadVertices[frame.slot].handle, &offset);
             vkCmdDraw(frame.cmd, static_cast<uint32_t>(quadList.size()), 1, 0, 0);
         } else {
-            vkCmdBindVertexBuffers(frame.cmd, 0, 1, &modelVertices.handle, &offset);
-            vkCmdBindIndexBuffer(frame.cmd, modelIndices.handle, 0, VK_INDEX_TYPE_UINT32);
+            gpuModel.bind(frame.cmd);
             for (const vkt::Submesh& part : model.mesh.submeshes) {
                 const bool single = options.has("--texture");
                 const size_t texture = single ? 0 : (part.material >= 0 ? size_t(part.material) : textures.size() - 1);
