@@ -23,6 +23,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -135,9 +136,13 @@ void run(const vkt::Options& options) {
 
     // Textures: one per material. Set 0 holds the per-frame uniforms, set 1 a material's texture.
     std::vector<vkt::Texture> textures;
-    for (const vkt::Image8& image : model.images) textures.push_back(vkt::createTexture(setup.device, image, {}));
+    uint32_t mipLevels = 1; // one sampler for all textures: it must reach the deepest level of any
+    for (const vkt::Image8& image : model.images) {
+        textures.push_back(vkt::createTexture(setup.device, image, {}));
+        mipLevels = std::max(mipLevels, textures.back().image.mipLevels);
+    }
     const VkSampler sampler = vkt::createSampler(setup.device, {.anisotropy = setup.device.info.limits.maxSamplerAnisotropy,
-                                                                .mipLevels = textures.front().image.mipLevels + 16});
+                                                                .mipLevels = mipLevels});
     const vkt::OnExit destroySampler([&] { vkDestroySampler(device, sampler, nullptr); });
     const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const std::vector<VkDescriptorSetLayoutBinding> materialBindings = {
