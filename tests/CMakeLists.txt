@@ -80,6 +80,13 @@ vkt_test(01_instance_demo_error_on LABEL 01_instance EXIT 0 CMD ${ch01} --valida
          STDERR_HAS "messageSeverity-requiredbitmask" ALLOW_VALIDATION)
 vkt_test(01_instance_no_driver LABEL 01_instance EXIT 1 CMD ${ch01} --validation strict ENV ${VKT_NO_DRIVER_ENV}
          STDERR_HAS "^01_instance: error: no Vulkan driver found" STDERR_LINES_MAX 1)
+# A machine without the validation layer: the loader is pointed at an empty layer path.
+vkt_test(01_instance_no_layer_on LABEL 01_instance CMD ${ch01} --validation on ENV "VK_LAYER_PATH=${CMAKE_CURRENT_BINARY_DIR}/no-layers"
+         STDERR_HAS "^warning: the validation layer VK_LAYER_KHRONOS_validation is not installed" STDOUT_HAS "validation: off")
+vkt_test(01_instance_no_layer_strict LABEL 01_instance EXIT 1 CMD ${ch01} --validation strict
+         ENV "VK_LAYER_PATH=${CMAKE_CURRENT_BINARY_DIR}/no-layers"
+         STDERR_HAS "^01_instance: error: the validation layer VK_LAYER_KHRONOS_validation is not installed.*strict needs it"
+         STDERR_LINES_MAX 1)
 vkt_test(01_instance_bad_flag LABEL 01_instance EXIT 2 CMD ${ch01} --frobnicate STDERR_HAS "unknown option '--frobnicate'" "usage: 01_instance")
 vkt_test(01_instance_bad_validation LABEL 01_instance EXIT 2 CMD ${ch01} --validation loud STDERR_HAS "--validation expects off, on or strict")
 vkt_test(01_instance_render_flag_refused LABEL 01_instance EXIT 2 CMD ${ch01} --frames 3 STDERR_HAS "unknown option '--frames'")
