@@ -327,3 +327,4 @@ vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --val
          STDERR_HAS "image .*truncated.png: the file is truncated or corrupt" STDERR_LINES_MAX 1)
 vkt_test(09_depth_infinite_without_reverse LABEL 09_depth EXIT 2 CMD ${ch09} --infinite-far STDERR_HAS "--infinite-far needs --reverse-z")
 vkt_test(09_depth_bad_demo LABEL 09_depth EXIT 2 CMD ${ch09} --demo stack STDERR_HAS "--demo expects overlap or overlap-swapped")
+vkt_windowed_test(03_swapchain_windowed_mailbox LABEL 03_swapchain PROGRAM 03_swapchain SIZE 320x240 ARGS --present-mode mailbox)
