@@ -145,6 +145,8 @@ vkt_render_test(03_swapchain_clear_t0 LABEL 03_swapchain CMD ${ch03} --size 64x4
 vkt_render_test(03_swapchain_clear_animated LABEL 03_swapchain
                 CMD ${ch03} --size 97x61 --frames 7 --dt 0.37 --output ${VKT_TEST_OUT}/03_t6.png --timings ${VKT_TEST_OUT}/03_timings.json
                 CHECK clear ${VKT_TEST_OUT}/03_t6.png 2.22 STDOUT_HAS "frames rendered: 7")
+vkt_render_test(03_swapchain_output_float LABEL 03_swapchain CMD ${ch03} --size 40x30 --frames 4 --dt 0.5
+                --output-float ${VKT_TEST_OUT}/03_t15.pfm CHECK clearpfm ${VKT_TEST_OUT}/03_t15.pfm 1.5)
 vkt_test(03_swapchain_timings_json LABEL 03_swapchain CMD ${ch03} --headless --validation strict --frames 12 --dt 0.01
          --size 32x32 --timings ${VKT_TEST_OUT}/03_timings_b.json STDOUT_HAS "wrote .*03_timings_b.json")
 set_property(TEST 03_swapchain_timings_json APPEND PROPERTY ENVIRONMENT

@@ -3,6 +3,7 @@
 //
 //   imgcheck compare A.png B.png TOL FRACTION   at most FRACTION of pixels differ by more than TOL
 //   imgcheck clear IMG.png SECONDS              chapters 03/04: every pixel is the clear colour
+//   imgcheck clearpfm IMG.pfm SECONDS           the same for --output-float: linear floats, finite
 //   imgcheck pattern IMG.png PATTERN CELL       chapter 05: every pixel is the compute pattern
 //   imgcheck triangle IMG.png                   chapter 06: interior, outside and area of the triangle
 //   imgcheck msaa ONE.png FOUR.png              chapter 06: 4x differs from 1x only on edge pixels
@@ -383,11 +384,36 @@ int sweep(const std::string& path, double z, double ratio) {
     return standard / reverse >= ratio ? 0 : fail("reverse-Z is not enough finer");
 }
 
+// --output-float of chapter 03: a PFM ("PF", width height, -1.0 for little-endian, rows bottom
+// first) whose linear values are the clear colour within the 8-bit target's quantization.
+int clearPfm(const char* path, double t) {
+    FILE* f = std::fopen(path, "rb");
+    if (!f) return fail(std::string("cannot read ") + path);
+    char magic[3] = {};
+    int w = 0, h = 0;
+    double scale = 0;
+    const bool header = std::fscanf(f, "%2s %d %d %lf", magic, &w, &h, &scale) == 4 && std::fgetc(f) == '\n';
+    std::vector<float> data(size_t(std::max(w, 0)) * std::max(h, 0) * 3);
+    const bool body = header && std::fread(data.data(), sizeof(float), data.size(), f) == data.size();
+    std::fclose(f);
+    if (!header || std::string(magic) != "PF" || scale >= 0 || !body) return fail("not a little-endian RGB PFM of the stated size");
+    const double third = 2.0 * M_PI / 3.0;
+    const double want[3] = {0.5 + 0.5 * std::sin(t), 0.5 + 0.5 * std::sin(t + third), 0.5 + 0.5 * std::sin(t + 2 * third)};
+    double worst = 0;
+    for (size_t i = 0; i < data.size(); ++i) {
+        if (!std::isfinite(data[i])) return fail("a value is not finite");
+        worst = std::max(worst, std::abs(double(data[i]) - want[i % 3]));
+    }
+    std::printf("clearpfm: %dx%d, worst linear error %.5f\n", w, h, worst);
+    return worst <= 0.01 ? 0 : fail("the linear values differ from the clear colour"); // half an 8-bit step near 1 is 0.004
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "compare" && argc == 6) return compare(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
+    if (cmd == "clearpfm" && argc == 4) return clearPfm(argv[2], std::atof(argv[3]));
     if (cmd == "clear" && argc == 4) return clear(load(argv[2]), std::atof(argv[3]));
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
