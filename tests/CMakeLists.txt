@@ -330,3 +330,10 @@ vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --val
 vkt_test(09_depth_infinite_without_reverse LABEL 09_depth EXIT 2 CMD ${ch09} --infinite-far STDERR_HAS "--infinite-far needs --reverse-z")
 vkt_test(09_depth_bad_demo LABEL 09_depth EXIT 2 CMD ${ch09} --demo stack STDERR_HAS "--demo expects overlap or overlap-swapped")
 vkt_windowed_test(03_swapchain_windowed_mailbox LABEL 03_swapchain PROGRAM 03_swapchain SIZE 320x240 ARGS --present-mode mailbox)
+
+# No Vulkan driver, for the rendering chapters too: one line, exit 1, nothing written.
+foreach(ch IN ITEMS 03_swapchain 06_pipeline 09_depth)
+  vkt_test(${ch}_no_driver LABEL ${ch} EXIT 1 CMD $<TARGET_FILE:${ch}> --headless --validation strict --output ${VKT_TEST_OUT}/${ch}_no_driver.png
+           ENV ${VKT_NO_DRIVER_ENV} STDERR_HAS "^${ch}: error: no Vulkan driver found" STDERR_LINES_MAX 1
+           ABSENT ${VKT_TEST_OUT}/${ch}_no_driver.png)
+endforeach()
