@@ -24,11 +24,18 @@ struct Message {
     std::string text;
 };
 
+
+} // namespace
+
 // Messages that arrive while vkCreateInstance runs are held back: if creation fails, one error
-// line names the cause and quotes the loader's first message instead of a cascade of lines.
-struct CreationLog {
+// line names the cause and quotes the loader's first message instead of a cascade of lines. From
+// then on, until vkDestroyInstance has returned, every message is printed and counted as it comes.
+struct MessageSink {
+    bool holding = true;
     std::vector<Message> held;
 };
+
+namespace {
 
 // Prints one message as "[<kind> <level>] text" and counts it by severity.
 void report(const Message& m) {
@@ -56,7 +63,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
               : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
                                                                            : "general",
               data->pMessage ? data->pMessage : "(no message)"};
-    if (user) static_cast<CreationLog*>(user)->held.push_back(std::move(m));
+    auto* sink = static_cast<MessageSink*>(user);
+    if (sink && sink->holding) sink->held.push_back(std::move(m));
     else report(m);
     return VK_FALSE; // never make the call itself fail
 }
@@ -153,10 +161,12 @@ Instance createInstance(const InstanceConfig& config) {
         .engineVersion = VK_MAKE_API_VERSION(0, 1, 0, 0),
         .apiVersion = instance.apiVersion,
     };
-    // Chained into vkCreateInstance, the messenger also reports on instance creation and destruction.
+    // Chained into vkCreateInstance, the messenger also reports on instance creation and
+    // destruction: the layer keeps pUserData until vkDestroyInstance, so it points at the sink
+    // the Instance owns, not at anything on this stack frame.
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
-    CreationLog creationLog;
-    messengerInfo.pUserData = &creationLog;
+    MessageSink& sink = *instance.sink_;
+    messengerInfo.pUserData = &sink;
     const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
     const VkValidationFeaturesEXT validationFeatures{
         .sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
@@ -182,14 +192,14 @@ Instance createInstance(const InstanceConfig& config) {
     };
     const VkResult result = vkCreateInstance(&createInfo, nullptr, &instance.handle);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
-        const std::string said = creationLog.held.empty() ? "" : "; the loader said: " + creationLog.held.front().text;
+        const std::string said = sink.held.empty() ? "" : "; the loader said: " + sink.held.front().text;
         throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
                     "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" + said);
     }
-    for (const Message& m : creationLog.held) report(m);
-    creationLog.held.clear();
+    sink.holding = false; // from now on messages are printed as they arrive
+    for (const Message& m : sink.held) report(m);
+    sink.held.clear();
     VK_CHECK(result);
-    messengerInfo.pUserData = nullptr; // the long-lived messenger prints as messages arrive
 
     if (useValidation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -202,9 +212,13 @@ Instance createInstance(const InstanceConfig& config) {
 }
 //< create-instance
 
+Instance::Instance() : sink_(std::make_unique<MessageSink>()) {}
+Instance::Instance(Instance&& other) noexcept { *this = std::move(other); }
+
 Instance& Instance::operator=(Instance&& other) noexcept {
     if (this != &other) {
         reset();
+        sink_ = std::move(other.sink_);
         handle = std::exchange(other.handle, VK_NULL_HANDLE);
         messenger = std::exchange(other.messenger, VK_NULL_HANDLE);
         apiVersion = other.apiVersion;
@@ -223,12 +237,10 @@ void Instance::reset() {
         if (destroy) destroy(handle, messenger, nullptr);
         messenger = VK_NULL_HANDLE;
     }
-    vkDestroyInstance(handle, nullptr);
+    vkDestroyInstance(handle, nullptr); // may still report (leaked objects) through the sink
     handle = VK_NULL_HANDLE;
 }
 
-} // namespace vkt
+Instance::~Instance() { reset(); } // then sink_ goes, after the last message it could receive
 
-namespace vkt {
-Instance::~Instance() { reset(); }
 } // namespace vkt

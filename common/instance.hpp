@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,19 @@ struct InstanceConfig {
     std::vector<std::string> extensions; // required, e.g. the window system's surface extensions
 };
 
-// Owns a VkInstance and its debug messenger. Move-only; destroys both in its destructor.
+// Where the debug messenger delivers messages (instance.cpp). The layer keeps the pointer it was
+// given at vkCreateInstance and uses it until vkDestroyInstance returns, so it lives on the heap,
+// owned by the Instance: moving the Instance moves the owner, never the sink itself.
+struct MessageSink;
+
+// Owns a VkInstance, its debug messenger and their message sink. Move-only; destroys the
+// messenger, then the instance, then the sink.
 class Instance {
 public:
-    Instance() = default;
+    Instance();
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;
-    Instance(Instance&& other) noexcept { *this = std::move(other); }
+    Instance(Instance&& other) noexcept;
     Instance& operator=(Instance&& other) noexcept;
     ~Instance();
 
@@ -36,7 +43,9 @@ public:
     std::vector<std::string> enabledExtensions;
 
 private:
+    friend Instance createInstance(const InstanceConfig& config);
     void reset();
+    std::unique_ptr<MessageSink> sink_; // outlives handle: reset() destroys the instance first
 };
 
 // Creates the instance. With validation on or strict it loads the Khronos layer with

@@ -76,6 +76,10 @@ vkt_test(01_instance_strict LABEL 01_instance CMD ${ch01} --validation strict
 vkt_test(01_instance_validation_off LABEL 01_instance CMD ${ch01} --validation off STDOUT_HAS "validation: off")
 vkt_test(01_instance_demo_error_strict LABEL 01_instance EXIT 3 CMD ${ch01} --validation strict --demo-validation-error
          STDERR_HAS "\\[validation error\\].*messageSeverity-requiredbitmask" "validation reported 1 error")
+# Teardown messages count: a leak reported during vkDestroyInstance reaches the messenger chained
+# into vkCreateInstance (the only one still listening for errors) and makes strict exit 3.
+vkt_test(01_instance_leak_strict LABEL 01_instance EXIT 3 CMD ${ch01} --validation strict --demo-leak
+         STDERR_HAS "\\[validation error\\].*VUID-vkDestroyInstance-instance-00629" "validation reported 1 error")
 vkt_test(01_instance_demo_error_on LABEL 01_instance EXIT 0 CMD ${ch01} --validation on --demo-validation-error
          STDERR_HAS "messageSeverity-requiredbitmask" ALLOW_VALIDATION)
 vkt_test(01_instance_no_driver LABEL 01_instance EXIT 1 CMD ${ch01} --validation strict ENV ${VKT_NO_DRIVER_ENV}

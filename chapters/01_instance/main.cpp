@@ -20,7 +20,8 @@ const vkt::ChapterInfo kChapter{
     .name = "01_instance",
     .summary = "Lists the Vulkan loader version, instance layers and extensions, and creates an instance with validation.",
     .groups = 0,
-    .extraFlags = {{"--demo-validation-error", "", "make one deliberate invalid call, to see validation report it"}},
+    .extraFlags = {{"--demo-validation-error", "", "make one deliberate invalid call, to see validation report it"},
+                   {"--demo-leak", "", "leave one object undestroyed, to see validation report it at vkDestroyInstance"}},
 };
 
 bool enabled(const std::vector<std::string>& list, const char* name) {
@@ -42,6 +43,21 @@ void makeDeliberateInvalidCall(const vkt::Instance& instance) {
     if (create(instance.handle, &info, nullptr, &messenger) == VK_SUCCESS) destroy(instance.handle, messenger, nullptr);
 }
 //< demo-validation-error
+
+//> demo-leak
+// A second messenger that is never destroyed; it listens to verbose messages only, so it does not
+// hear the error itself. The layer reports the leak while vkDestroyInstance runs, after our own
+// messenger is gone: only the messenger chained into vkCreateInstance hears it, through the sink
+// the Instance still owns at that moment, so strict mode counts it.
+void leakOneObject(const vkt::Instance& instance) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));
+    VkDebugUtilsMessengerCreateInfoEXT info = vkt::messengerCreateInfo();
+    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_VERBOSE_BIT_EXT;
+    VkDebugUtilsMessengerEXT leaked = VK_NULL_HANDLE;
+    VK_CHECK(create(instance.handle, &info, nullptr, &leaked));
+}
+//< demo-leak
 
 void run(const vkt::Options& options) {
     std::printf("Vulkan loader: %s\n", vkt::versionString(vkt::loaderVersion()).c_str());
@@ -74,6 +90,11 @@ void run(const vkt::Options& options) {
         if (!instance.validationEnabled) throw vkt::Error("--demo-validation-error needs validation (drop --validation off)");
         std::printf("making one deliberate invalid call...\n");
         makeDeliberateInvalidCall(instance);
+    }
+    if (options.has("--demo-leak")) {
+        if (!instance.validationEnabled) throw vkt::Error("--demo-leak needs validation (drop --validation off)");
+        std::printf("leaving one debug messenger undestroyed...\n");
+        leakOneObject(instance);
     }
     // instance's destructor destroys the messenger, then the instance.
 }
