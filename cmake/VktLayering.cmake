@@ -1,6 +1,8 @@
-# One library target per concept, each introduced by a chapter and allowed to link only the concepts
-# of earlier chapters; chapter N links the modules of chapters 1..N. A test (tests/check_layering.cmake)
-# reads the report written here and fails when a target reaches forward.
+# One library target per concept, built from the files of the chapter folder that teaches it and
+# allowed to link only the concepts of earlier chapters (and vkt::base, from common/, chapter 00).
+# A target's include directory is its own folder, so a chapter sees the headers of the chapters it
+# links and no others. A test (tests/check_layering.cmake) reads the report written here and fails
+# when a target reaches forward; another (tests/check_includes.cmake) does the same for #include.
 
 set_property(GLOBAL PROPERTY VKT_LAYERING_LINES "")
 
@@ -9,7 +11,7 @@ function(vkt_add_module name)
   cmake_parse_arguments(M "" "CHAPTER" "SOURCES;DEPS;LIBS" ${ARGN})
   add_library(vkt_${name} STATIC ${M_SOURCES})
   add_library(vkt::${name} ALIAS vkt_${name})
-  target_include_directories(vkt_${name} PUBLIC "${PROJECT_SOURCE_DIR}/common")
+  target_include_directories(vkt_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   set(deps "")
   foreach(dep IN LISTS M_DEPS)
     list(APPEND deps vkt::${dep})
@@ -19,7 +21,7 @@ function(vkt_add_module name)
   set_property(GLOBAL APPEND PROPERTY VKT_LAYERING_LINES "module ${name} ${M_CHAPTER} ${M_DEPS}")
 endfunction()
 
-# vkt_add_chapter(<nn_name> MODULES module... [SOURCES ...] [LIBS ...])
+# vkt_add_chapter(<nn_name> MODULES module... [SOURCES ...] [LIBS ...]): the chapter's program.
 function(vkt_add_chapter dir)
   cmake_parse_arguments(C "" "" "SOURCES;MODULES;LIBS" ${ARGN})
   string(SUBSTRING "${dir}" 0 2 number)

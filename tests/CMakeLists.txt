@@ -65,7 +65,7 @@ set_tests_properties(layering PROPERTIES LABELS "build")
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
                           unit/test_model.cpp)
-target_link_libraries(unit_tests PRIVATE vkt::model GTest::gtest_main vkt_warnings)
+target_link_libraries(unit_tests PRIVATE vkt::depth GTest::gtest_main vkt_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
 # ---- chapter 01 ----

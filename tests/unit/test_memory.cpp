@@ -1,6 +1,7 @@
 // Memory type choice on made-up memory properties: lavapipe has one type, real GPUs have many.
 #include "error.hpp"
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,8 @@
 #pragma once
 
 #include "device.hpp"
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 #include "image_io.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"

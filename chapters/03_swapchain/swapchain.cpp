@@ -2,7 +2,8 @@
 
 #include "enumerate.hpp"
 #include "error.hpp"
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 
 #include <algorithm>
 #include <utility>

@@ -1,12 +1,13 @@
-// Chapter 03: the small GPU helpers every frame needs — memory type choice, a buffer or image with
-// its memory, one-off command submission, and synchronization2 image barriers.
+// Chapter 03: device memory. The headless target is the first image this project creates itself
+// and the read-back the first buffer, so memory type choice, a buffer or image bound to its own
+// allocation, and image views are taught here. Chapter 07 builds device-local buffers on them.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <functional>
 #include <optional>
+#include <utility>
 
 namespace vkt {
 
@@ -69,33 +70,5 @@ private:
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
                     uint32_t mipLevels = 1);
-
-// Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
-// uploads and read-backs outside the frame loop.
-void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record);
-void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record);
-
-// Where an image was last used: the layout it is in and the stage/access of that use.
-struct ImageState {
-    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 access = VK_ACCESS_2_NONE;
-};
-
-//> image-barrier
-// One synchronization2 barrier on a colour image: wait for `from` to finish, make its writes
-// available, move to `to.layout`, and make them visible to `to`'s stage and access.
-void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
-                  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
-// The same for some mip levels only (mip generation moves one level at a time).
-void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
-                  const VkImageSubresourceRange& range);
-//< image-barrier
-
-// Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
-void copyToHostBarrier(VkCommandBuffer cmd);
-
-// Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
-void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
 
 } // namespace vkt

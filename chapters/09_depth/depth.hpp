@@ -2,7 +2,8 @@
 // reverse-Z.
 #pragma once
 
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>

@@ -1,7 +1,8 @@
 // Chapter 08: images from files, textures with mipmaps, samplers.
 #pragma once
 
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 #include "image_io.hpp"
 
 #include <vulkan/vulkan.h>

@@ -2,7 +2,8 @@
 
 #include "error.hpp"
 #include "frames.hpp"
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 
 #include <utility>
 

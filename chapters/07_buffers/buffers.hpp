@@ -2,7 +2,8 @@
 // transfer when a dedicated transfer queue exists), descriptor sets, and the camera transforms.
 #pragma once
 
-#include "gpu.hpp"
+#include "barriers.hpp"
+#include "memory.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>

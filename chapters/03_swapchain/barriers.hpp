@@ -1,0 +1,42 @@
+// Chapter 03: synchronization2 image barriers (layout transitions with the stages and accesses
+// they order), the copy of an image into a host-visible buffer, and one-off command submission.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+
+namespace vkt {
+
+class Device;
+
+// Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
+// uploads and read-backs outside the frame loop.
+void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record);
+void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record);
+
+// Where an image was last used: the layout it is in and the stage/access of that use.
+struct ImageState {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+};
+
+//> image-barrier
+// One synchronization2 barrier on a colour image: wait for `from` to finish, make its writes
+// available, move to `to.layout`, and make them visible to `to`'s stage and access.
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
+                  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+// The same for some mip levels only (mip generation moves one level at a time).
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
+                  const VkImageSubresourceRange& range);
+//< image-barrier
+
+// Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
+void copyToHostBarrier(VkCommandBuffer cmd);
+
+// Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
+void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
+
+} // namespace vkt
