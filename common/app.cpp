@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -16,6 +17,20 @@ std::string buildDirectory() {
     if (ec) throw Error("cannot locate the executable (/proc/self/exe) to find its data files");
     return exe.parent_path().parent_path().string();
 }
+
+namespace {
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int signal) { stopSignal = signal; }
+
+void installStopHandlers() {
+    struct sigaction action = {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
+}
+} // namespace
+
+bool stopRequested() { return stopSignal != 0; }
 
 ValidationCounters& validationCounters() {
     static ValidationCounters counters;
@@ -35,6 +50,7 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
         std::fputs(usage(chapter).c_str(), stdout);
         return 0;
     }
+    installStopHandlers();
     try {
         body(options);
     } catch (const UsageError& e) { // a chapter flag whose value the chapter itself rejected
@@ -51,6 +67,10 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
         std::fprintf(stderr, "%s: error: validation reported %u error(s) and %u warning(s) under --validation strict\n",
                      chapter.name.c_str(), counts.errors.load(), counts.warnings.load());
         return 3;
+    }
+    if (stopSignal != 0) {
+        std::fprintf(stderr, "%s: stopped by signal %d after a clean teardown\n", chapter.name.c_str(), int(stopSignal));
+        return 128 + int(stopSignal);
     }
     return 0;
 }

@@ -25,6 +25,11 @@ ValidationCounters& validationCounters();
 // <build>/ for an executable in <build>/bin: where the build put shaders/ and assets/.
 std::string buildDirectory();
 
+// True once SIGINT, SIGTERM or SIGHUP arrived. The frame loop then renders one last frame and ends,
+// teardown runs as usual (validation still judges it), the outputs asked for are written, and
+// runChapter exits with 128 + the signal's number (130 for SIGINT, 143 for SIGTERM).
+bool stopRequested();
+
 int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::function<void(const Options&)>& body);
 
 } // namespace vkt

@@ -24,11 +24,13 @@ constexpr SharedFlag kSharedFlags[] = {
     {"--device", "INDEX", kDeviceFlags, "use physical device INDEX (default: the best score)"},
     {"--headless", nullptr, kRenderFlags, "render offscreen, no window (default without a display)"},
     {"--frames", "N", kRenderFlags, "render N frames, then exit (windowed: until closed; headless: 1)"},
-    {"--size", "WxH", kRenderFlags, "framebuffer size in pixels"},
-    {"--output", "FILE.png", kRenderFlags, "write the last frame as 8-bit sRGB PNG"},
+    {"--size", "WxH", kRenderFlags | kImageFlags, "framebuffer size in pixels"},
+    {"--output", "FILE.png", kRenderFlags | kImageFlags, "write the last frame as 8-bit sRGB PNG"},
     {"--output-float", "FILE.pfm", kRenderFlags, "write the last frame's linear colour as float32 PFM"},
     {"--timings", "FILE.json", kRenderFlags, "write GPU pass times and CPU frame times"},
     {"--dt", "SECONDS", kRenderFlags, "fixed time step per frame (deterministic animation)"},
+    {"--present-mode", "fifo|mailbox|immediate", kRenderFlags,
+     "how a window's frames reach the screen (default fifo: every device has it, and it never tears)"},
     {"--scene", "FILE.json", kSceneFlags, "scene file to render"},
     {"--print-plan", nullptr, kSceneFlags, "print which effects are compiled in and why"},
 };
@@ -136,6 +138,11 @@ Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>&
             const auto dt = parseDouble(value);
             if (!dt || *dt < 0.0 || *dt > 10.0) throw UsageError("--dt expects seconds in [0, 10], got '" + value + "'");
             o.dt = dt;
+        }
+        else if (name == "--present-mode") {
+            if (value != "fifo" && value != "mailbox" && value != "immediate")
+                throw UsageError("--present-mode expects fifo, mailbox or immediate, got '" + value + "'");
+            o.presentMode = value;
         }
         else if (name == "--scene") o.scene = value;
         else if (name == "--print-plan") o.printPlan = true;

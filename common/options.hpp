@@ -22,8 +22,9 @@ struct Extent2D {
 // Which of the shared flags a chapter takes. Every chapter takes --help and --validation.
 enum FlagGroup : unsigned {
     kDeviceFlags = 1u << 0, // --device
-    kRenderFlags = 1u << 1, // --headless --frames --size --output --output-float --timings --dt
+    kRenderFlags = 1u << 1, // --headless --frames --size --output --output-float --timings --dt --present-mode
     kSceneFlags = 1u << 2,  // --scene --print-plan
+    kImageFlags = 1u << 3,  // --size --output only: a chapter that writes one image without a frame loop
 };
 
 // A flag of a chapter's own, such as chapter 06's "--msaa".
@@ -50,6 +51,7 @@ struct Options {
     std::string outputFloat;
     std::string timings;
     std::optional<double> dt;
+    std::string presentMode = "fifo";
     std::string scene;
     bool printPlan = false;
     bool help = false;

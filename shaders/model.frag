@@ -5,7 +5,7 @@
 #include "shared.h"
 
 layout(set = 1, binding = 0) uniform sampler2D albedo;
-layout(push_constant) uniform Push { DrawPush push; };
+layout(push_constant) uniform Push { ModelPush push; };
 
 layout(location = 0) in vec3 colour;
 layout(location = 1) in vec2 uv;

@@ -4,7 +4,7 @@
 #include "shared.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(push_constant) uniform Push { DrawPush push; };
+layout(push_constant) uniform Push { ModelPush push; };
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;

@@ -1,4 +1,4 @@
-// Layouts shared by GLSL and C++: one definition, included by the shaders and by common/. The C++
+// Layouts shared by GLSL and C++: one definition, included by the shaders and by the chapters. The C++
 // side checks sizes and offsets against the std140 (uniform) and std430 (push constant) rules.
 #ifndef VKT_SHARED_H
 #define VKT_SHARED_H
@@ -21,19 +21,31 @@ struct FrameUniforms {
     mat4 projection; // Vulkan's clip space: depth 0..1, +Y down (the Y flip lives here)
 };
 
-// Push constants: a few bytes recorded straight into the command buffer, per draw.
+//> push-constants
+// Chapter 07's push constants: a few bytes recorded straight into the command buffer, per draw.
 struct DrawPush {
     vec4 tint;      // multiplies the vertex colour
     float exposure; // multiplies the result (1 = unchanged)
-    float lighting; // chapter 09: 0 = flat colour, 1 = diffuse lighting
     // vec4 alignment: the block's size is a multiple of 16 bytes
     float pad1;
     float pad2;
+    float pad3;
 };
+
+// Chapter 09's: the same fields, and a switch for the diffuse lighting its model shaders add.
+struct ModelPush {
+    vec4 tint;
+    float exposure;
+    float lighting; // 0 = flat colour, 1 = diffuse lighting
+    float pad1;
+    float pad2;
+};
+//< push-constants
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 && offsetof(FrameUniforms, projection) == 128);
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
+static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
 } // namespace vkt::shared
 #endif
 

@@ -64,7 +64,8 @@ set_tests_properties(layering PROPERTIES LABELS "build")
 
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
-                          unit/test_model.cpp)
+                          unit/test_model.cpp
+                          unit/test_lifetimes.cpp)
 target_link_libraries(unit_tests PRIVATE vkt::depth GTest::gtest_main vkt_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
@@ -126,10 +127,15 @@ target_link_libraries(xshot PRIVATE PkgConfig::STB PkgConfig::X11)
 
 # vkt_render_test(NAME LABEL l CMD chapter args... CHECK imgcheck-args... [STDOUT_HAS ...])
 # Runs the chapter headless under strict validation, then checks its image with imgcheck.
+# ALWAYS_HEADLESS: a chapter without a window (05), which takes no --headless flag.
 function(vkt_render_test name)
-  cmake_parse_arguments(R "" "LABEL" "CMD;CHECK;STDOUT_HAS" ${ARGN})
+  cmake_parse_arguments(R "ALWAYS_HEADLESS" "LABEL" "CMD;CHECK;STDOUT_HAS" ${ARGN})
   string(REPLACE ";" "|SEMI|" check "$<TARGET_FILE:imgcheck>;${R_CHECK}")
-  vkt_test(${name} LABEL ${R_LABEL} CMD ${R_CMD} --headless --validation strict STDOUT_HAS ${R_STDOUT_HAS} "wrote ")
+  set(headless --headless)
+  if(R_ALWAYS_HEADLESS)
+    set(headless "")
+  endif()
+  vkt_test(${name} LABEL ${R_LABEL} CMD ${R_CMD} ${headless} --validation strict STDOUT_HAS ${R_STDOUT_HAS} "wrote ")
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "VKT_THEN=${check}")
 endfunction()
 
@@ -177,11 +183,21 @@ foreach(p IN ITEMS "checker;0;16" "rings;1;20" "gradient;2;16")
   list(GET p 0 pname)
   list(GET p 1 pindex)
   list(GET p 2 cell)
-  vkt_render_test(05_shaders_${pname} LABEL 05_shaders
+  vkt_render_test(05_shaders_${pname} LABEL 05_shaders ALWAYS_HEADLESS
                   CMD ${ch05} --pattern ${pname} --cell ${cell} --size 100x75 --output ${VKT_TEST_OUT}/05_${pname}.png
                   CHECK pattern ${VKT_TEST_OUT}/05_${pname}.png ${pindex} ${cell})
 endforeach()
 vkt_test(05_shaders_bad_pattern LABEL 05_shaders EXIT 2 CMD ${ch05} --pattern stripes STDERR_HAS "--pattern expects")
+# Chapter 05 has no frame loop: it rejects the rendering flags it would ignore, and without
+# --output it writes nothing (into the working directory or anywhere else).
+foreach(flag "--frames;2" "--timings;${VKT_TEST_OUT}/05.json" "--output-float;${VKT_TEST_OUT}/05.pfm" "--headless" "--dt;0.1"
+             "--present-mode;fifo")
+  list(GET flag 0 fname)
+  string(REPLACE "--" "" fid "${fname}")
+  vkt_test(05_shaders_rejects_${fid} LABEL 05_shaders EXIT 2 CMD ${ch05} ${flag} STDERR_HAS "unknown option '${fname}'")
+endforeach()
+vkt_test(05_shaders_no_output_writes_nothing LABEL 05_shaders CMD ${ch05} --validation strict
+         STDOUT_HAS "no --output given" ABSENT "${CMAKE_CURRENT_BINARY_DIR}/05_shaders.png")
 
 # Bad SPIR-V: made from the real shader by a setup fixture, one directory per case.
 set(VKT_BAD_SPV "${CMAKE_CURRENT_BINARY_DIR}/bad-spv")
@@ -334,6 +350,24 @@ vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --val
 vkt_test(09_depth_infinite_without_reverse LABEL 09_depth EXIT 2 CMD ${ch09} --infinite-far STDERR_HAS "--infinite-far needs --reverse-z")
 vkt_test(09_depth_bad_demo LABEL 09_depth EXIT 2 CMD ${ch09} --demo stack STDERR_HAS "--demo expects overlap or overlap-swapped")
 vkt_windowed_test(03_swapchain_windowed_mailbox LABEL 03_swapchain PROGRAM 03_swapchain SIZE 320x240 ARGS --present-mode mailbox)
+# Every windowed chapter takes --present-mode (a device without the mode falls back to FIFO).
+vkt_windowed_test(06_pipeline_windowed_immediate LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240 ARGS --present-mode immediate)
+vkt_windowed_test(09_depth_windowed_mailbox LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ARGS --present-mode mailbox)
+foreach(ch IN ITEMS 04_render_pass 06_pipeline 07_buffers 08_textures 09_depth)
+  vkt_test(${ch}_bad_present_mode LABEL ${ch} EXIT 2 CMD $<TARGET_FILE:${ch}> --present-mode vsync
+           STDERR_HAS "--present-mode expects fifo, mailbox or immediate")
+endforeach()
+
+# SIGINT, SIGTERM and SIGHUP end the loop cleanly: the last frame is finished and written, teardown
+# runs under strict validation, and the exit code is 128 + the signal's number.
+foreach(case "03_swapchain;TERM;143" "06_pipeline;INT;130" "09_depth;HUP;129")
+  list(GET case 0 ch)
+  list(GET case 1 sig)
+  list(GET case 2 code)
+  vkt_test(${ch}_signal_${sig} LABEL ${ch} CMD "${CMAKE_CURRENT_SOURCE_DIR}/signal.sh" ${sig} ${code} ${VKT_TEST_OUT}/${ch}_signal.png
+           $<TARGET_FILE:${ch}> --headless --validation strict --frames 1000000 --size 64x48 --output ${VKT_TEST_OUT}/${ch}_signal.png
+           STDOUT_HAS "signal run ok")
+endforeach()
 
 # No Vulkan driver, for the rendering chapters too: one line, exit 1, nothing written.
 foreach(ch IN ITEMS 03_swapchain 06_pipeline 09_depth)

@@ -1,5 +1,6 @@
 #include "frames.hpp"
 
+#include "app.hpp"
 #include "error.hpp"
 
 #include <algorithm>
@@ -29,20 +30,27 @@ std::string jsonString(const std::string& s) {
     return out + "\"";
 }
 
-std::string stats(const std::vector<double>& v) {
+std::string stats(const SampleWindow& w) {
+    const std::vector<double>& v = w.values();
     char buf[160];
     std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p95\": %.6f, \"samples\": %zu}", percentile(v, 0.5), percentile(v, 0.95), v.size());
     return buf;
 }
 } // namespace
 
+void SampleWindow::add(double value) {
+    if (values_.size() < capacity) values_.push_back(value);
+    else values_[next_++ % capacity] = value; // overwrite the oldest
+}
+
 FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), window_(config.window), config_(config) {
+    if (config.frames != 0) lastFrame_ = config.frames - 1;
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                            .queueFamilyIndex = device_.families.graphics};
     VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_));
     const QueueFamilyInfo& family = device_.info.queueFamilies[device_.families.graphics];
-    timestampsSupported_ = family.timestampValidBits > 0 && device_.info.limits.timestampPeriod > 0;
+    timestamps_ = config.timestamps && family.timestampValidBits > 0 && device_.info.limits.timestampPeriod > 0;
 
     //> frames-in-flight
     // Per frame in flight: a command buffer, a fence the CPU waits on before reusing them, and the
@@ -59,11 +67,13 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
         VK_CHECK(vkCreateFence(device_.handle, &fenceInfo, nullptr, &s.inFlight));
         const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable));
-        if (timestampsSupported_) {
+        if (timestamps_) {
             const VkQueryPoolCreateInfo q{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                           .queryType = VK_QUERY_TYPE_TIMESTAMP,
                                           .queryCount = 2 * kMaxPasses};
             VK_CHECK(vkCreateQueryPool(device_.handle, &q, nullptr, &s.queries));
+            s.passes.reserve(kMaxPasses);
+            s.ticks.resize(2 * kMaxPasses);
         }
     }
     //< frames-in-flight
@@ -135,7 +145,7 @@ void FrameLoop::destroyTarget() {
 }
 
 void FrameLoop::recreate() {
-    while (window_->minimized() && !window_->shouldClose()) window_->waitEvents(); // nothing to draw into
+    while (window_->minimized() && !window_->shouldClose() && !stopRequested()) window_->waitEvents(); // nothing to draw into
     if (window_->shouldClose()) return;
     // Idle: no frame still uses the old images or their semaphores.
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
@@ -150,21 +160,34 @@ void FrameLoop::recreate() {
 
 //> begin-frame
 std::optional<Frame> FrameLoop::begin() {
+    if (finished_) return std::nullopt;
+    // SIGINT, SIGTERM or SIGHUP: this frame is the last one, rendered (and read back) in full.
+    if (stopRequested() && (!lastFrame_ || *lastFrame_ > frameCounter_)) lastFrame_ = frameCounter_;
+    const bool countReached = lastFrame_ && frameCounter_ > *lastFrame_;
     if (window_) {
-        window_->pollEvents();
+        window_->pollEvents(); // the size and iconify callbacks run here: no window-system round trip
         if (window_->takeResized() || window_->minimized()) needRecreate_ = true;
-        if (needRecreate_) recreate();
-        if (window_->shouldClose()) return std::nullopt;
+        if (needRecreate_ && !countReached) recreate();
+    }
+    if (countReached || (window_ && window_->shouldClose())) {
+        // The loop is over: let the GPU finish, so the caller may destroy what the frames used.
+        waitIdle();
+        finished_ = true;
+        return std::nullopt;
     }
     Slot& slot = slots_[frameCounter_ % kFramesInFlight];
     VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight, VK_TRUE, UINT64_MAX));
-    collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight));
+    collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight)); // this slot's, just waited for
 
     const auto now = std::chrono::steady_clock::now();
-    if (lastBegin_) cpuFrameMs_.push_back(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
+    if (lastBegin_) cpuFrameMs_.add(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
     lastBegin_ = now;
+    if (!start_) start_ = now;
 
-    Frame f{.number = frameCounter_, .slot = static_cast<uint32_t>(frameCounter_ % kFramesInFlight)};
+    Frame f{.number = frameCounter_,
+            .seconds = config_.dt ? static_cast<double>(frameCounter_) * *config_.dt
+                                  : std::chrono::duration<double>(now - *start_).count(),
+            .slot = static_cast<uint32_t>(frameCounter_ % kFramesInFlight)};
     if (headless()) {
         f.imageIndex = f.slot; // the slot's fence also guards its offscreen image
     } else {
@@ -173,7 +196,11 @@ std::optional<Frame> FrameLoop::begin() {
                                                      VK_NULL_HANDLE, &f.imageIndex);
             if (r == VK_ERROR_OUT_OF_DATE_KHR) { // cannot render into this swapchain at all
                 recreate();
-                if (window_->shouldClose()) return std::nullopt;
+                if (window_->shouldClose()) {
+                    waitIdle();
+                    finished_ = true;
+                    return std::nullopt;
+                }
                 continue;
             }
             if (r == VK_SUBOPTIMAL_KHR) needRecreate_ = true; // still usable: render, present, then recreate
@@ -199,7 +226,7 @@ std::optional<Frame> FrameLoop::begin() {
 }
 //< begin-frame
 
-void FrameLoop::beginPass(const Frame& frame, const std::string& name) {
+void FrameLoop::beginPass(const Frame& frame, const char* name) {
     Slot& slot = slots_[frame.slot];
     if (!slot.queries || slot.passes.size() >= kMaxPasses) return;
     vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, slot.queries, uint32_t(2 * slot.passes.size()));
@@ -217,23 +244,34 @@ void FrameLoop::collectTimestamps(uint32_t slotIndex) {
     Slot& slot = slots_[slotIndex];
     if (!slot.pendingQueries) return;
     slot.pendingQueries = false;
-    std::vector<uint64_t> ticks(2 * slot.passes.size());
-    VK_CHECK(vkGetQueryPoolResults(device_.handle, slot.queries, 0, uint32_t(ticks.size()), ticks.size() * sizeof(uint64_t),
-                                   ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    // Called only once the slot's fence has signalled, so the results are available: no WAIT_BIT,
+    // which could otherwise stall on a frame still in flight.
+    const uint32_t count = uint32_t(2 * slot.passes.size());
+    const VkResult r = vkGetQueryPoolResults(device_.handle, slot.queries, 0, count, count * sizeof(uint64_t), slot.ticks.data(),
+                                             sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
+    if (r == VK_NOT_READY) return; // cannot happen after the fence; never block for it
+    VK_CHECK(r);
+    const std::vector<uint64_t>& ticks = slot.ticks;
     const uint32_t bits = device_.info.queueFamilies[device_.families.graphics].timestampValidBits;
     const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
     const double period = static_cast<double>(device_.info.limits.timestampPeriod);
     for (size_t p = 0; p < slot.passes.size(); ++p) {
         const uint64_t delta = ((ticks[2 * p + 1] & mask) - (ticks[2 * p] & mask)) & mask;
-        gpuMs_[slot.passes[p]].push_back(static_cast<double>(delta) * period * 1e-6);
+        const std::string_view name = slot.passes[p];
+        auto it = gpuMs_.find(name);
+        if (it == gpuMs_.end()) it = gpuMs_.emplace(std::string(name), SampleWindow{}).first;
+        it->second.add(static_cast<double>(delta) * period * 1e-6);
     }
 }
 
 //> end-frame
-void FrameLoop::end(const Frame& frame, const ImageState& last, bool readback) {
+void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlways) {
     Slot& slot = slots_[frame.slot];
     if (last.layout != finalLayout())
         throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
+    // A window can be closed at any frame, so windowed every frame may be the last: read each back.
+    // Headless, only the last one is.
+    const bool readback = readbackAlways || (config_.readback && (!headless() || frame.number == lastFrame_));
     if (readback) {
         const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * 4;
         if (slot.readback.size < bytes)

@@ -14,9 +14,11 @@
 #include "window.hpp"
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vkt {
@@ -37,11 +39,29 @@ struct FrameLoopConfig {
     Extent2D size{800, 600};  // headless image size (a window has its own)
     VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
     VkFormat headlessFormat = VK_FORMAT_B8G8R8A8_SRGB;
+    uint64_t frames = 0;       // begin() ends the loop after this many frames; 0: when the window closes
+    std::optional<double> dt;  // animation time per frame; without it, the time since the first frame
+    bool readback = false;     // keep the last frame for lastImage() (--output, --output-float)
+    bool timestamps = false;   // GPU timestamps around passes: only when something reads them (--timings)
+};
+
+// The last `capacity` samples of a per-frame measurement: a long windowed run keeps a window of
+// them instead of growing without bound.
+class SampleWindow {
+public:
+    static constexpr size_t capacity = 4096;
+    void add(double value);
+    const std::vector<double>& values() const { return values_; }
+
+private:
+    std::vector<double> values_;
+    size_t next_ = 0;
 };
 
 // What a chapter records into for one frame.
 struct Frame {
     uint64_t number = 0;     // 0, 1, 2, ...
+    double seconds = 0;      // animation time: number * dt, or the time since the first frame
     uint32_t slot = 0;       // which frame-in-flight resources (0..kFramesInFlight-1)
     uint32_t imageIndex = 0; // which target image
     VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -71,17 +91,22 @@ public:
     // Changes whenever the target images were recreated: per-image objects (framebuffers) are stale.
     uint64_t generation() const { return generation_; }
     uint32_t recreations() const { return recreations_; }
+    uint64_t framesRendered() const { return frameCounter_; }
+    VkPresentModeKHR presentMode() const { return config_.presentMode; }
 
     // Waits for the slot's previous frame, acquires an image (recreating the swapchain when it is
-    // out of date, waiting while the window is minimized) and begins the command buffer.
-    // Empty when the window was closed.
+    // out of date, waiting while the window is minimized) and begins the command buffer. Empty
+    // when the loop is over (the window was closed or the frame count reached); then the GPU is
+    // idle, so whatever the frames used can be destroyed.
     std::optional<Frame> begin();
-    // GPU timestamps around a named pass; their durations go into writeTimings().
-    void beginPass(const Frame& frame, const std::string& name);
+    // GPU timestamps around a named pass (a string that outlives the loop, such as a literal);
+    // their durations go into writeTimings(). Nothing is recorded unless config.timestamps.
+    void beginPass(const Frame& frame, const char* name);
     void endPass(const Frame& frame);
-    // `last` says how the chapter left the image (its layout must be finalLayout()). With `readback`
-    // the image is also copied to a host buffer (see lastImage()). Submits and presents.
-    void end(const Frame& frame, const ImageState& last, bool readback);
+    // `last` says how the chapter left the image (its layout must be finalLayout()). The image is
+    // copied to a host buffer when config.readback asks for it (every windowed frame, since any can
+    // be the last; the last headless one) or when `readbackAlways`. Submits and presents.
+    void end(const Frame& frame, const ImageState& last, bool readbackAlways = false);
 
     // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
     Image8 lastImage();
@@ -107,7 +132,8 @@ private:
         VkFence inFlight = VK_NULL_HANDLE;
         VkSemaphore imageAvailable = VK_NULL_HANDLE;
         VkQueryPool queries = VK_NULL_HANDLE;
-        std::vector<std::string> passes; // names of the passes timed in this slot's last frame
+        std::vector<const char*> passes; // names of the passes timed in this slot's last frame
+        std::vector<uint64_t> ticks;     // their timestamps, read back after the slot's fence
         bool pendingQueries = false;
         Buffer readback;
         VkExtent2D readbackExtent{};
@@ -120,11 +146,13 @@ private:
     uint32_t recreations_ = 0;
     bool needRecreate_ = false;
     std::optional<uint32_t> lastReadbackSlot_;
+    std::optional<uint64_t> lastFrame_; // the number of the frame that ends the loop
+    bool finished_ = false;
 
-    bool timestampsSupported_ = false;
-    std::map<std::string, std::vector<double>> gpuMs_;
-    std::vector<double> cpuFrameMs_;
-    std::optional<std::chrono::steady_clock::time_point> lastBegin_;
+    bool timestamps_ = false; // asked for, and the queue supports them
+    std::map<std::string, SampleWindow, std::less<>> gpuMs_;
+    SampleWindow cpuFrameMs_;
+    std::optional<std::chrono::steady_clock::time_point> start_, lastBegin_;
 };
 
 } // namespace vkt

@@ -1,15 +1,13 @@
 // Chapter 03: window, surface, swapchain, frames in flight.
 //
-// Adds: a GLFW window and its surface, a swapchain (format, present mode, extent, image count)
-// recreated when the window changes, two frames in flight, and a clear whose colour changes with
-// time, through explicit synchronization2 layout transitions. Headless, offscreen images of the same
-// format stand in for the swapchain and the last frame is read back.
-// New common/ calls: vkt::createRenderSetup and vkt::runFrames (render_app.hpp), vkt::FrameLoop
-// (frames.hpp), vkt::imageBarrier (gpu.hpp), vkt::parsePresentMode (swapchain.hpp),
-// vkt::animatedClearColour (render_app.hpp).
+// Adds: a GLFW window and its surface (window.*), a swapchain whose format, present mode, extent
+// and image count are chosen from what the surface supports (swapchain.*), and the frame loop
+// (frames.*): two frames in flight, acquire, submit, present, recreation when the window changes,
+// and offscreen images that stand in for the swapchain when there is no display. Images, memory
+// and the synchronization2 barriers the clear needs are taught here too (memory.*, barriers.*),
+// and render_app.* bundles the set-up every later chapter repeats. Builds on chapters 01-02.
 #include "app.hpp"
 #include "render_app.hpp"
-
 
 namespace {
 
@@ -17,32 +15,32 @@ const vkt::ChapterInfo kChapter{
     .name = "03_swapchain",
     .summary = "Clears a window (or an offscreen image) to a colour that changes with time.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
-    .extraFlags = {{"--present-mode", "fifo|mailbox|immediate", "how presented images reach the screen (default fifo)"}},
 };
 
-
 void run(const vkt::Options& options) {
-    const VkPresentModeKHR presentMode = vkt::parsePresentMode(options.value("--present-mode", "fifo"));
-    vkt::RenderSetup setup = vkt::createRenderSetup(
-        kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}}, presentMode);
-    vkt::FrameLoop& loop = *setup.loop;
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = app.loop;
 
-    //> record
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+    //> loop
+    // begin(): wait for this slot's previous frame, acquire an image, begin the command buffer.
+    // It returns nothing once the loop is over (window closed, --frames reached, a signal).
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
         // UNDEFINED: the old contents are not needed. The source stages chain to the acquire wait.
         const vkt::ImageState undefined{VK_IMAGE_LAYOUT_UNDEFINED, vkt::kAcquireWaitStages, VK_ACCESS_2_NONE};
         const vkt::ImageState cleared{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                                       VK_ACCESS_2_TRANSFER_WRITE_BIT};
-        loop.beginPass(frame, "clear");
-        vkt::imageBarrier(frame.cmd, frame.image, undefined, cleared);
-        const VkClearColorValue colour = vkt::animatedClearColour(seconds);
+        loop.beginPass(*frame, "clear");
+        vkt::imageBarrier(frame->cmd, frame->image, undefined, cleared);
+        const VkClearColorValue colour = vkt::animatedClearColour(frame->seconds);
         const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(frame.cmd, frame.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &all);
-        vkt::imageBarrier(frame.cmd, frame.image, cleared, loop.finalState()); // to present, or to the read-back
-        loop.endPass(frame);
-        return loop.finalState();
-    });
-    //< record
+        vkCmdClearColorImage(frame->cmd, frame->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &all);
+        vkt::imageBarrier(frame->cmd, frame->image, cleared, loop.finalState()); // to present, or to the read-back
+        loop.endPass(*frame);
+        // end(): end the command buffer, submit it, present (or, headless, keep the image).
+        loop.end(*frame, loop.finalState());
+    }
+    app.finish(); // --output, --output-float, --timings
+    //< loop
 }
 
 } // namespace

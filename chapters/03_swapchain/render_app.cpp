@@ -2,38 +2,64 @@
 
 #include "error.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 namespace vkt {
 
-RenderSetup createRenderSetup(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements,
-                              VkPresentModeKHR presentMode) {
-    RenderSetup s;
-    const bool headless = useHeadless(options);
+namespace {
+
+Instance createAppInstance(const ChapterInfo& chapter, const Options& options, bool headless) {
     InstanceConfig config{.appName = chapter.name, .validation = options.validation};
     if (!headless) config.extensions = windowInstanceExtensions();
-    s.instance = createInstance(config);
+    return createInstance(config);
+}
 
-    const Extent2D size = options.size.value_or(Extent2D{800, 600});
-    if (!headless) {
-        s.window = std::make_unique<Window>(chapter.name, size, s.instance.handle);
+Extent2D requestedSize(const Options& options) { return options.size.value_or(Extent2D{800, 600}); }
+
+std::unique_ptr<Window> createAppWindow(const ChapterInfo& chapter, const Options& options, const Instance& instance,
+                                        bool headless) {
+    if (headless) return nullptr;
+    return std::make_unique<Window>(chapter.name, requestedSize(options), instance.handle);
+}
+
+Device createAppDevice(const Instance& instance, const Window* window, DeviceRequirements requirements, const Options& options) {
+    if (window) {
         requirements.needPresent = true;
         requirements.extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     }
-    s.device = selectAndCreateDevice(s.instance.handle, s.window ? s.window->surface : VK_NULL_HANDLE, requirements,
-                                     options.device);
-    if (s.window) {
+    return selectAndCreateDevice(instance.handle, window ? window->surface : VK_NULL_HANDLE, requirements, options.device);
+}
+
+FrameLoopConfig loopConfig(const Options& options, const Device& device, Window* window) {
+    VkPresentModeKHR presentMode = parsePresentMode(options.presentMode);
+    if (window) {
         std::string note;
-        presentMode = choosePresentMode(querySurfaceSupport(s.device.physical, s.window->surface).presentModes, presentMode, &note);
+        presentMode = choosePresentMode(querySurfaceSupport(device.physical, window->surface).presentModes, presentMode, &note);
         if (!note.empty()) std::printf("%s\n", note.c_str());
     }
-    s.loop = std::make_unique<FrameLoop>(
-        FrameLoopConfig{.device = &s.device, .window = s.window.get(), .size = size, .presentMode = presentMode});
-    std::printf("%s on %s, %ux%u, %s\n", chapter.name.c_str(), s.device.info.name.c_str(), s.loop->extent().width,
-                s.loop->extent().height, headless ? "headless" : presentModeName(presentMode));
-    return s;
+    return {.device = &device,
+            .window = window,
+            .size = requestedSize(options),
+            .presentMode = presentMode,
+            // Headless renders one frame unless told otherwise; a window runs until it is closed.
+            .frames = options.frames.value_or(window ? 0 : 1),
+            .dt = options.dt,
+            .readback = !options.output.empty() || !options.outputFloat.empty(),
+            .timestamps = !options.timings.empty()};
+}
+
+} // namespace
+
+RenderApp::RenderApp(const ChapterInfo& chapter, const Options& opts, DeviceRequirements requirements)
+    : options(opts),
+      headless(useHeadless(options)),
+      instance(createAppInstance(chapter, options, headless)),
+      window(createAppWindow(chapter, options, instance, headless)),
+      device(createAppDevice(instance, window.get(), std::move(requirements), options)),
+      loop(loopConfig(options, device, window.get())) {
+    std::printf("%s on %s, %ux%u, %s\n", chapter.name.c_str(), device.info.name.c_str(), loop.extent().width,
+                loop.extent().height, window ? presentModeName(loop.presentMode()) : "headless");
 }
 
 VkClearColorValue animatedClearColour(double seconds) {
@@ -42,35 +68,17 @@ VkClearColorValue animatedClearColour(double seconds) {
              static_cast<float>(0.5 + 0.5 * std::sin(seconds + 2 * third)), 1.0f}};
 }
 
-//> run-frames
-uint64_t runFrames(RenderSetup& s, const Options& options, const RecordFrame& record) {
-    FrameLoop& loop = *s.loop;
-    // Headless renders one frame unless told otherwise; a window runs until it is closed.
-    const uint64_t frames = options.frames.value_or(loop.headless() ? 1 : 0);
-    const bool wantImage = !options.output.empty() || !options.outputFloat.empty();
-    const auto start = std::chrono::steady_clock::now();
-    uint64_t rendered = 0;
-    while (frames == 0 || rendered < frames) {
-        const std::optional<Frame> frame = loop.begin();
-        if (!frame) break; // the window was closed
-        const double seconds = options.dt ? static_cast<double>(frame->number) * *options.dt
-                                          : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const ImageState last = record(*frame, seconds);
-        // A window can be closed at any frame, so windowed every frame may be the last: read each
-        // back. Headless, only the last one is.
-        const bool readback = wantImage && (!loop.headless() || rendered + 1 == frames);
-        loop.end(*frame, last, readback);
-        ++rendered;
-    }
+//> finish
+void RenderApp::finish() {
     loop.waitIdle();
-    if (rendered > 0 && wantImage) {
+    if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {
         const Image8 image = loop.lastImage();
         if (!options.output.empty()) {
             writePng(options.output, image);
             std::printf("wrote %s\n", options.output.c_str());
         }
         if (!options.outputFloat.empty()) {
-            // Chapters 03-06 render into an 8-bit sRGB target: this is that image, decoded to linear.
+            // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
             writePfm(options.outputFloat, image.width, image.height, decodeToLinear(image));
             std::printf("wrote %s\n", options.outputFloat.c_str());
         }
@@ -79,10 +87,9 @@ uint64_t runFrames(RenderSetup& s, const Options& options, const RecordFrame& re
         loop.writeTimings(options.timings);
         std::printf("wrote %s\n", options.timings.c_str());
     }
-    std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(rendered));
-    if (!loop.headless()) std::printf("swapchain recreations: %u\n", loop.recreations());
-    return rendered;
+    std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(loop.framesRendered()));
+    if (window) std::printf("swapchain recreations: %u\n", loop.recreations());
 }
-//< run-frames
+//< finish
 
 } // namespace vkt

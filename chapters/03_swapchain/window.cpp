@@ -51,8 +51,17 @@ Window::Window(const std::string& title, Extent2D size, VkInstance instance) : i
     glfw = glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
     if (!glfw) throw Error("glfwCreateWindow failed for a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " window");
     glfwSetWindowUserPointer(glfw, this);
-    glfwSetFramebufferSizeCallback(glfw, [](GLFWwindow* w, int, int) {
-        static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true;
+    glfwGetFramebufferSize(glfw, &width_, &height_);
+    iconified_ = glfwGetWindowAttrib(glfw, GLFW_ICONIFIED) == GLFW_TRUE;
+    // GLFW calls these from pollEvents/waitEvents when the state changes.
+    glfwSetFramebufferSizeCallback(glfw, [](GLFWwindow* w, int width, int height) {
+        auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+        self->resized_ = true;
+        self->width_ = width;
+        self->height_ = height;
+    });
+    glfwSetWindowIconifyCallback(glfw, [](GLFWwindow* w, int iconified) {
+        static_cast<Window*>(glfwGetWindowUserPointer(w))->iconified_ = iconified == GLFW_TRUE;
     });
     // Escape closes the window, like the close button.
     glfwSetKeyCallback(glfw, [](GLFWwindow* w, int key, int, int action, int) {
@@ -74,11 +83,6 @@ Extent2D Window::framebufferSize() const {
     int w = 0, h = 0;
     glfwGetFramebufferSize(glfw, &w, &h);
     return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
-}
-
-bool Window::minimized() const {
-    const Extent2D size = framebufferSize();
-    return glfwGetWindowAttrib(glfw, GLFW_ICONIFIED) == GLFW_TRUE || size.width == 0 || size.height == 0;
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(glfw) == GLFW_TRUE; }

@@ -32,8 +32,10 @@ public:
     GLFWwindow* glfw = nullptr;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
 
-    Extent2D framebufferSize() const;  // 0x0 while minimized on some platforms
-    bool minimized() const;            // iconified, or a zero-sized framebuffer
+    Extent2D framebufferSize() const;  // asks the window system; 0x0 while minimized on some platforms
+    // Iconified, or a zero-sized framebuffer: the state the callbacks last reported, so asking
+    // costs no round trip to the window system (the frame loop asks every frame).
+    bool minimized() const { return iconified_ || width_ == 0 || height_ == 0; }
     bool shouldClose() const;
     bool takeResized();                // true once after the framebuffer size callback fired
     void pollEvents() const;
@@ -42,6 +44,8 @@ public:
 private:
     VkInstance instance_ = VK_NULL_HANDLE;
     bool resized_ = false;
+    bool iconified_ = false;
+    int width_ = 0, height_ = 0; // the framebuffer size, kept current by its callback
 };
 
 } // namespace vkt

@@ -1,14 +1,12 @@
 // Chapter 04: render pass, attachment load/store ops and layouts, framebuffers.
 //
-// Adds: the clear of chapter 03 done by a render pass instead of vkCmdClearColorImage. The render
-// pass names the layouts, so the two hand-written barriers of chapter 03 disappear: the initial and
-// final layouts and the subpass dependencies express them. One framebuffer per target image,
-// rebuilt whenever the swapchain is.
-// New common/ calls: vkt::createRenderPass, vkt::FramebufferSet (render_pass.hpp), vkt::OnExit (scope.hpp).
+// Adds (render_pass.*): the clear of chapter 03 done by a render pass instead of
+// vkCmdClearColorImage. The render pass names the layouts, so the two hand-written barriers of
+// chapter 03 disappear: the initial and final layouts and the subpass dependencies express them.
+// One framebuffer per target image, rebuilt whenever the swapchain is. Builds on chapters 01-03.
 #include "app.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
-#include "scope.hpp"
 
 namespace {
 
@@ -19,32 +17,28 @@ const vkt::ChapterInfo kChapter{
 };
 
 void run(const vkt::Options& options) {
-    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
-    vkt::FrameLoop& loop = *setup.loop;
-    const VkDevice device = setup.device.handle;
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
 
     //> objects
-    // Each object is released by a guard written next to its creation; guards run in reverse
-    // order when run() ends, normally or through an error.
-    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
-    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
+    // Owners, declared after the frame loop, go before it: the loop has waited for the GPU by then.
+    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     vkt::FramebufferSet framebuffers(device, renderPass); // one per target image, rebuilt with the swapchain
-    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
     //< objects
 
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> record
-        const VkClearValue clear{.color = vkt::animatedClearColour(seconds)};
-        loop.beginPass(frame, "render pass");
-        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
-        vkCmdEndRenderPass(frame.cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
-        loop.endPass(frame);
+        const VkClearValue clear{.color = vkt::animatedClearColour(frame->seconds)};
+        loop.beginPass(*frame, "render pass");
+        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        vkCmdEndRenderPass(frame->cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
+        loop.endPass(*frame);
         // The pass left the image in finalLayout, last touched by colour-attachment writes.
-        return vkt::renderPassResult(loop.finalLayout());
+        loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
         //< record
-    });
-    // Leaving run(): after the GPU is idle, the framebuffers, then the render pass; then the frame
-    // loop, device, window and instance held by `setup`.
+    }
+    app.finish();
 }
 
 } // namespace

@@ -2,95 +2,66 @@
 
 #include "error.hpp"
 #include "frames.hpp"
-#include "barriers.hpp"
-#include "memory.hpp"
 
 #include <utility>
 
 namespace vkt {
 
+//> colour-pass
+RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
+    RenderPassDesc d;
+    // CLEAR: the old contents are not loaded (cheaper than LOAD). UNDEFINED initial layout: we
+    // don't care what was there. STORE: the result is kept and left in the layout that
+    // presentation or the read-back expects.
+    d.attachments.push_back({.format = format,
+                             .samples = VK_SAMPLE_COUNT_1_BIT,
+                             .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                             .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                             .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                             .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                             .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+                             .finalLayout = finalLayout});
+    // In: the layout transition and our writes wait for (a) the acquire semaphore, whose wait
+    // stage is COLOR_ATTACHMENT_OUTPUT, (b) the previous frame's colour writes to the same image
+    // (write-after-write) and (c) a previous read-back copy of it (write-after-read).
+    d.in = {.srcSubpass = VK_SUBPASS_EXTERNAL,
+            .dstSubpass = 0,
+            .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+            .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+            .dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT};
+    // Out: a read-back copy after the pass sees the finished colour.
+    d.out = {.srcSubpass = 0,
+             .dstSubpass = VK_SUBPASS_EXTERNAL,
+             .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+             .dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT,
+             .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+             .dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT};
+    return d;
+}
+//< colour-pass
+
 //> create-render-pass
-VkRenderPass createRenderPass(VkDevice device, const RenderPassConfig& c) {
-    const bool msaa = c.samples != VK_SAMPLE_COUNT_1_BIT;
-    const bool depth = c.depthFormat != VK_FORMAT_UNDEFINED;
-    std::vector<VkAttachmentDescription> attachments;
-    // The colour attachment is drawn into. CLEAR: its old contents are not loaded (cheaper than
-    // LOAD). UNDEFINED initial layout: we don't care what was there. Without MSAA it is the target
-    // itself, stored and left in the layout that presentation or the read-back expects. With MSAA
-    // it is a multisampled image whose samples are discarded after being resolved.
-    attachments.push_back({.format = c.format,
-                           .samples = c.samples,
-                           .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                           .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
-                           .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                           .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                           .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
-                           .finalLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : c.finalLayout});
-    const VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    const VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-    if (depth) // cleared every frame and never needed afterwards: DONT_CARE saves the store
-        attachments.push_back({.format = c.depthFormat,
-                               .samples = c.samples,
-                               .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                               .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                               .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                               .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                               .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
-                               .finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL});
-    const VkAttachmentReference resolve{static_cast<uint32_t>(attachments.size()), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    if (msaa)
-        attachments.push_back({.format = c.format,
-                               .samples = VK_SAMPLE_COUNT_1_BIT,
-                               .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // every pixel is overwritten by the resolve
-                               .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
-                               .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                               .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                               .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
-                               .finalLayout = c.finalLayout});
+RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
     const VkSubpassDescription subpass{
         .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
         .colorAttachmentCount = 1,
-        .pColorAttachments = &colour,
-        .pResolveAttachments = msaa ? &resolve : nullptr,
-        .pDepthStencilAttachment = depth ? &depthRef : nullptr,
+        .pColorAttachments = &d.colour,
+        .pResolveAttachments = d.resolve ? &*d.resolve : nullptr,      // chapter 06
+        .pDepthStencilAttachment = d.depth ? &*d.depth : nullptr,      // chapter 09
     };
-    //> dependencies
-    const VkPipelineStageFlags depthStages =
-        depth ? VkPipelineStageFlags{VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT} : 0u;
-    const VkAccessFlags depthWrite = depth ? VkAccessFlags{VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT} : 0u;
-    const VkAccessFlags depthReadWrite = depth ? VkAccessFlags{VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT} | depthWrite : 0u;
-    const VkSubpassDependency dependencies[] = {
-        // In: the layout transitions and our writes wait for (a) the acquire semaphore, whose wait
-        // stage is COLOR_ATTACHMENT_OUTPUT, (b) the previous frame's colour writes to the same
-        // image (write-after-write), (c) a previous read-back copy of it (write-after-read) and,
-        // with depth, (d) the previous frame's depth writes: all frames in flight share one depth
-        // image, so its clear must wait for the last frame's depth tests (write-after-write).
-        {.srcSubpass = VK_SUBPASS_EXTERNAL,
-         .dstSubpass = 0,
-         .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | depthStages,
-         .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | depthStages,
-         .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | depthWrite,
-         .dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | depthReadWrite},
-        // Out: a read-back copy after the pass sees the finished (resolved) colour.
-        {.srcSubpass = 0,
-         .dstSubpass = VK_SUBPASS_EXTERNAL,
-         .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-         .dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT,
-         .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-         .dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT},
-    };
-    //< dependencies
+    const VkSubpassDependency dependencies[] = {d.in, d.out};
     const VkRenderPassCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO,
-        .attachmentCount = static_cast<uint32_t>(attachments.size()),
-        .pAttachments = attachments.data(),
+        .attachmentCount = static_cast<uint32_t>(d.attachments.size()),
+        .pAttachments = d.attachments.data(),
         .subpassCount = 1,
         .pSubpasses = &subpass,
         .dependencyCount = 2,
         .pDependencies = dependencies,
     };
-    VkRenderPass pass = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
+    RenderPass pass(device);
+    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass.handle));
     return pass;
 }
 //< create-render-pass
@@ -115,16 +86,21 @@ ImageState renderPassResult(VkImageLayout finalLayout) {
 FramebufferSet::FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize, Attachments attachments)
     : device_(device), pass_(pass), resize_(std::move(resize)), attachments_(std::move(attachments)) {}
 
-FramebufferSet::~FramebufferSet() { destroy(); }
+FramebufferSet::~FramebufferSet() {
+    waitIfUnwinding(device_);
+    destroy();
+}
 
 void FramebufferSet::destroy() {
     for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(device_, f, nullptr);
     framebuffers_.clear();
 }
 
-VkFramebuffer FramebufferSet::get(FrameLoop& loop, uint32_t imageIndex) {
+//> framebuffer-get
+VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
     if (generation_ != loop.generation()) {
-        loop.waitIdle(); // the old framebuffers may still be in use by frames in flight
+        // The loop waited for the device before it recreated its images, and nothing was submitted
+        // since: no frame in flight uses the old framebuffers, and no wait is needed here.
         destroy();
         const VkExtent2D extent = loop.extent();
         if (resize_) resize_(extent);
@@ -146,5 +122,6 @@ VkFramebuffer FramebufferSet::get(FrameLoop& loop, uint32_t imageIndex) {
     }
     return framebuffers_.at(imageIndex);
 }
+//< framebuffer-get
 
 } // namespace vkt

@@ -1,31 +1,46 @@
-// Chapter 04: a render pass with one colour attachment (optionally multisampled with a resolve,
-// optionally with a depth attachment), and the framebuffers of the target images.
+// Chapter 04: a render pass with one colour attachment, the framebuffers of the target images, and
+// the owner of a render pass. Later chapters extend the description before it is created:
+// chapter 06 makes the colour multisampled with a resolve (pipeline.hpp: addMultisampling),
+// chapter 09 adds a depth attachment (depth.hpp: addDepth).
 #pragma once
+
+#include "barriers.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 #include <vector>
 
 namespace vkt {
 
 class FrameLoop;
-struct ImageState;
 
-// Attachment order: 0 colour; then depth (when depthFormat is set); then the resolve target (MSAA).
-struct RenderPassConfig {
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    VkImageLayout finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR; // FrameLoop::finalLayout()
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;       // > 1: render to a multisampled image, resolve into the target
-    VkFormat depthFormat = VK_FORMAT_UNDEFINED;                  // chapter 09: a depth buffer, cleared every frame
+using RenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
+
+//> render-pass-desc
+// Everything vkCreateRenderPass takes for one subpass. Attachments are numbered in the order
+// they are added; a framebuffer lists its views in the same order.
+struct RenderPassDesc {
+    std::vector<VkAttachmentDescription> attachments;   // [0]: the colour attachment (chapter 04)
+    VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    std::optional<VkAttachmentReference> resolve;       // chapter 06: the single-sample target of MSAA
+    std::optional<VkAttachmentReference> depth;         // chapter 09: the depth buffer
+    VkSubpassDependency in{};                           // what the pass waits for (later chapters add stages)
+    VkSubpassDependency out{};                          // what waits for the pass: the read-back copy
 };
-VkRenderPass createRenderPass(VkDevice device, const RenderPassConfig& config);
+//< render-pass-desc
+
+// One colour attachment, cleared, stored, and left in `finalLayout` (FrameLoop::finalLayout()).
+RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout);
+RenderPass createRenderPass(VkDevice device, const RenderPassDesc& desc);
 
 //> begin-render-pass
 // Begins `pass` on `framebuffer` over the whole image, with one clear value per attachment that is
-// cleared (colour first, then depth), recording inline (no secondary command buffers).
+// cleared (in attachment order), recording inline (no secondary command buffers).
 void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
                      std::initializer_list<VkClearValue> clears);
 // How a render pass leaves the target image: in its final layout, last written by colour output.
@@ -46,7 +61,7 @@ public:
     FramebufferSet& operator=(const FramebufferSet&) = delete;
     ~FramebufferSet();
 
-    VkFramebuffer get(FrameLoop& loop, uint32_t imageIndex);
+    VkFramebuffer get(const FrameLoop& loop, uint32_t imageIndex);
 
 private:
     void destroy();

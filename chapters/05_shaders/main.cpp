@@ -3,18 +3,17 @@
 // Adds: SPIR-V compiled at build time (cmake/VktShaders.cmake), loaded and checked before use,
 // a shader module, and a compute pipeline whose pattern is chosen by specialization constants.
 // The compute shader writes into a storage image that is read back to PNG: the shader path proven
-// end to end before graphics pipelines arrive. Always headless; it needs no window.
-// New common/ calls: vkt::loadSpirv, vkt::createShaderModule, vkt::Specialization, vkt::shaderDirectory
-// (shader.hpp); vkt::OnExit
-// (scope.hpp) releases what the chapter creates, on every path.
+// end to end before graphics pipelines arrive. Always headless; it needs no window or frame loop,
+// so it takes only --size and --output of the rendering flags. New here (shader.*): SPIR-V
+// loading, shader modules, specialization constants, and the owners of the objects a pipeline is
+// made of. Builds on chapters 01-04.
 #include "app.hpp"
 #include "device.hpp"
-#include "error.hpp"
 #include "barriers.hpp"
-#include "memory.hpp"
+#include "error.hpp"
 #include "image_io.hpp"
 #include "instance.hpp"
-#include "scope.hpp"
+#include "memory.hpp"
 #include "shader.hpp"
 
 #include <cstdio>
@@ -24,7 +23,7 @@ namespace {
 const vkt::ChapterInfo kChapter{
     .name = "05_shaders",
     .summary = "Runs a compute shader that writes a pattern (chosen by specialization constants) and saves it as PNG.",
-    .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .groups = vkt::kDeviceFlags | vkt::kImageFlags,
     .extraFlags = {{"--pattern", "checker|rings|gradient", "which pattern the shader writes (default checker)"},
                    {"--cell", "N", "checker cell size or ring period in pixels, 1..4096 (default 16)"},
                    vkt::kShaderDirFlag},
@@ -41,7 +40,6 @@ void run(const vkt::Options& options) {
     const int pattern = patternIndex(options.value("--pattern", "checker"));
     const int cell = static_cast<int>(options.uintValue("--cell", 16, 1, 4096));
     const vkt::Extent2D size = options.size.value_or(vkt::Extent2D{256, 256});
-    const std::string output = options.output.empty() ? "05_shaders.png" : options.output;
 
     //> load
     // Check the SPIR-V before any Vulkan object exists: a bad file is one clear error.
@@ -63,17 +61,15 @@ void run(const vkt::Options& options) {
     const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding};
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(dev, &setLayoutInfo, nullptr, &setLayout));
-    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(dev, setLayout, nullptr); });
+    // Each owner is created empty and filled by the create call; it destroys its object when it goes.
+    vkt::DescriptorSetLayout setLayout(dev);
+    VK_CHECK(vkCreateDescriptorSetLayout(dev, &setLayoutInfo, nullptr, &setLayout.handle));
     const VkPipelineLayoutCreateInfo layoutInfo{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, .setLayoutCount = 1, .pSetLayouts = &setLayout};
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout));
-    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(dev, layout, nullptr); });
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, .setLayoutCount = 1, .pSetLayouts = &setLayout.handle};
+    vkt::PipelineLayout layout(dev);
+    VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout.handle));
 
-    const VkShaderModule module = vkt::createShaderModule(dev, spirv);
-    const vkt::OnExit destroyModule([&] { vkDestroyShaderModule(dev, module, nullptr); });
+    const vkt::ShaderModule module = vkt::createShaderModule(dev, spirv);
     vkt::Specialization constants;
     constants.set(0, pattern).set(1, cell); // constant_id 0 = PATTERN, 1 = CELL
     const VkComputePipelineCreateInfo pipelineInfo{
@@ -85,19 +81,19 @@ void run(const vkt::Options& options) {
                   .pSpecializationInfo = constants.info()},
         .layout = layout,
     };
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(dev, pipeline, nullptr); });
+    vkt::Pipeline pipeline(dev);
+    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline.handle));
     //< pipeline
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1};
     const VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool));
-    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(dev, pool, nullptr); }); // frees its sets too
-    const VkDescriptorSetAllocateInfo allocInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, .descriptorPool = pool, .descriptorSetCount = 1, .pSetLayouts = &setLayout};
+    vkt::DescriptorPool pool(dev);
+    VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool.handle));
+    const VkDescriptorSetAllocateInfo allocInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                                .descriptorPool = pool,
+                                                .descriptorSetCount = 1,
+                                                .pSetLayouts = &setLayout.handle};
     VkDescriptorSet set = VK_NULL_HANDLE;
     VK_CHECK(vkAllocateDescriptorSets(dev, &allocInfo, &set));
     const VkDescriptorImageInfo imageInfo{VK_NULL_HANDLE, image.view, VK_IMAGE_LAYOUT_GENERAL};
@@ -125,13 +121,16 @@ void run(const vkt::Options& options) {
     });
     //< dispatch
 
-    readback.invalidate();
-    const auto* bytes = static_cast<const uint8_t*>(readback.mapped);
-    vkt::writePng(output, {size.width, size.height, std::vector<uint8_t>(bytes, bytes + readback.size)});
-    std::printf("pattern %s, cell %d, %ux%u: wrote %s\n", options.value("--pattern", "checker").c_str(), cell, size.width,
-                size.height, output.c_str());
-
-    // Leaving run(): the guards release pool, pipeline, module, layouts in reverse order of
+    std::printf("pattern %s, cell %d, %ux%u\n", options.value("--pattern", "checker").c_str(), cell, size.width, size.height);
+    if (options.output.empty()) {
+        std::printf("no --output given: the image stays on the GPU\n");
+    } else {
+        readback.invalidate();
+        const auto* bytes = static_cast<const uint8_t*>(readback.mapped);
+        vkt::writePng(options.output, {size.width, size.height, std::vector<uint8_t>(bytes, bytes + readback.size)});
+        std::printf("wrote %s\n", options.output.c_str());
+    }
+    // Leaving run(): the owners release pool, pipeline, module and layouts in reverse order of
     // creation (submitAndWait left the GPU idle); then the buffer, image, device and instance.
 }
 

@@ -48,11 +48,11 @@ std::string shaderDirectory(const Options& options) {
     return buildDirectory() + "/shaders";
 }
 
-VkShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code) {
+ShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code) {
     const VkShaderModuleCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = code.size() * 4, .pCode = code.data()};
-    VkShaderModule module = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+    ShaderModule module(device);
+    VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module.handle));
     return module;
 }
 

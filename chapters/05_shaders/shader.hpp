@@ -2,6 +2,7 @@
 #pragma once
 
 #include "options.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -23,7 +24,17 @@ inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR", "where to find the 
 // Where the build put the compiled shaders: --shader-dir when given, else <exe>/../shaders.
 std::string shaderDirectory(const Options& options);
 
-VkShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code);
+//> owners
+// The objects a pipeline is made of, first created in this chapter (its compute pipeline) and
+// used by every later one.
+using ShaderModule = DeviceObject<VkShaderModule, vkDestroyShaderModule>;
+using DescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+using DescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>; // frees its sets too
+using PipelineLayout = DeviceObject<VkPipelineLayout, vkDestroyPipelineLayout>;
+using Pipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
+//< owners
+
+ShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code);
 
 //> specialization
 // Specialization constants: values fixed when the pipeline is created, so the compiler folds them

@@ -3,13 +3,13 @@
 // Adds: a complete graphics pipeline (shader stages, input assembly, dynamic viewport and scissor,
 // rasterization with back-face culling, multisampling with a resolve, colour blending, pipeline
 // layout) created through a pipeline cache stored in the user's cache folder, and one draw.
-// New common/ calls: vkt::createGraphicsPipeline, vkt::PipelineCache (pipeline.hpp).
+// New here (pipeline.*): the pipeline description and creation, MSAA added to chapter 04's render
+// pass, pipeline layouts, the pipeline cache file. Builds on chapters 01-05.
 #include "app.hpp"
 #include "error.hpp"
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
-#include "scope.hpp"
 #include "shader.hpp"
 
 #include <cstdio>
@@ -34,30 +34,26 @@ void run(const vkt::Options& options) {
     const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv");
     const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv");
 
-    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
-    vkt::FrameLoop& loop = *setup.loop;
-    const VkDevice device = setup.device.handle;
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
     const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
-    if ((setup.device.info.limits.framebufferColorSampleCounts & samples) == 0)
-        throw vkt::Error("--msaa " + std::to_string(msaa) + ": " + setup.device.info.name + " offers " +
-                         vkt::sampleCountsString(setup.device.info.limits.framebufferColorSampleCounts) + " samples");
+    if ((app.device.info.limits.framebufferColorSampleCounts & samples) == 0)
+        throw vkt::Error("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
+                         vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) + " samples");
 
     //> pipeline
-    vkt::PipelineCache cache(setup.device);
+    vkt::PipelineCache cache(app.device);
     std::printf("pipeline cache %s: %s\n", cache.path.c_str(), cache.loaded ? "loaded" : "new");
-    const VkRenderPass renderPass =
-        vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .samples = samples});
-    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
-    const VkPipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
-    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
-    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
-    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
-    const VkPipeline pipeline = vkt::createGraphicsPipeline(
+    vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
+    if (msaa > 1) vkt::addMultisampling(passDesc, samples);
+    const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
+    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
         device, cache.handle,
         {.vertex = vertex, .fragment = fragment, .samples = samples, .layout = layout, .renderPass = renderPass});
-    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
     //< pipeline
 
     //> msaa-target
@@ -68,25 +64,25 @@ void run(const vkt::Options& options) {
         device, renderPass,
         [&](VkExtent2D extent) {
             if (msaa > 1)
-                msaaTarget = vkt::createImage2D(setup.device, extent, loop.format(),
+                msaaTarget = vkt::createImage2D(app.device, extent, loop.format(),
                                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
         },
         [&](VkImageView target) { return msaa > 1 ? std::vector<VkImageView>{msaaTarget.view, target} : std::vector<VkImageView>{target}; });
     //< msaa-target
-    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw
         const VkClearValue clear{.color = kBackground};
-        loop.beginPass(frame, "triangle");
-        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
-        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        vkCmdDraw(frame.cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
-        vkCmdEndRenderPass(frame.cmd);
-        loop.endPass(frame);
+        loop.beginPass(*frame, "triangle");
+        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        vkt::setViewportAndScissor(frame->cmd, frame->extent);
+        vkCmdDraw(frame->cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
+        vkCmdEndRenderPass(frame->cmd);
+        loop.endPass(*frame);
         //< draw
-        return vkt::renderPassResult(loop.finalLayout());
-    });
+        loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
+    }
+    app.finish();
 }
 
 } // namespace

@@ -12,7 +12,7 @@
 namespace vkt {
 
 //> create-pipeline
-VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
+Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
     const VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = d.vertex, .pName = "main"},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
@@ -52,12 +52,6 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
         .alphaBlendOp = VK_BLEND_OP_ADD,
         .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT,
     };
-    const VkPipelineDepthStencilStateCreateInfo depth{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-        .depthTestEnable = d.depthTest ? VK_TRUE : VK_FALSE,
-        .depthWriteEnable = d.depthTest ? VK_TRUE : VK_FALSE,
-        .depthCompareOp = d.depthCompare,
-    };
     const VkPipelineColorBlendStateCreateInfo blend{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO, .attachmentCount = 1, .pAttachments = &blendAttachment};
     const VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -72,18 +66,42 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const 
         .pViewportState = &viewport,
         .pRasterizationState = &raster,
         .pMultisampleState = &multisample,
-        .pDepthStencilState = d.depthTest ? &depth : nullptr,
+        .pDepthStencilState = d.depthStencil ? &*d.depthStencil : nullptr, // chapter 09
         .pColorBlendState = &blend,
         .pDynamicState = &dynamic,
         .layout = d.layout,
         .renderPass = d.renderPass,
         .subpass = 0,
     };
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateGraphicsPipelines(device, cache, 1, &info, nullptr, &pipeline));
+    Pipeline pipeline(device);
+    VK_CHECK(vkCreateGraphicsPipelines(device, cache, 1, &info, nullptr, &pipeline.handle));
     return pipeline;
 }
 //< create-pipeline
+
+//> add-multisampling-impl
+uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples) {
+    VkAttachmentDescription& colour = desc.attachments[0];
+    const VkImageLayout targetLayout = colour.finalLayout;
+    // The samples are needed only until the resolve has averaged them into the target: not stored.
+    colour.samples = samples;
+    colour.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    colour.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    const uint32_t index = static_cast<uint32_t>(desc.attachments.size());
+    desc.attachments.push_back({.format = colour.format,
+                                .samples = VK_SAMPLE_COUNT_1_BIT,
+                                .loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE, // every pixel is overwritten by the resolve
+                                .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+                                .finalLayout = targetLayout});
+    // The resolve writes the target in COLOR_ATTACHMENT_OUTPUT, which the chapter 04 dependencies
+    // already order against the acquire, the previous frame and the read-back.
+    desc.resolve = VkAttachmentReference{index, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    return index;
+}
+//< add-multisampling-impl
 
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
     // Depth range 0..1: the full range of Vulkan's depth. The viewport maps NDC to pixels.
@@ -93,15 +111,15 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
+PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
                                       const std::vector<VkPushConstantRange>& pushRanges) {
     const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                           .setLayoutCount = static_cast<uint32_t>(setLayouts.size()),
                                           .pSetLayouts = setLayouts.data(),
                                           .pushConstantRangeCount = static_cast<uint32_t>(pushRanges.size()),
                                           .pPushConstantRanges = pushRanges.data()};
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
+    PipelineLayout layout(device);
+    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout.handle));
     return layout;
 }
 

@@ -1,9 +1,14 @@
-// Chapter 06: the graphics pipeline (one builder for the giant create-info) and a pipeline cache
-// kept in the user's cache folder.
+// Chapter 06: the graphics pipeline (one description for the giant create-info), multisampling
+// with a resolve (added to chapter 04's render pass), and a pipeline cache kept in the user's
+// cache folder.
 #pragma once
+
+#include "render_pass.hpp"
+#include "shader.hpp"
 
 #include <vulkan/vulkan.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,21 +29,26 @@ struct GraphicsPipelineDesc {
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool blend = false; // premultiplied-free "over" alpha blending when true
-    // Chapter 09: the depth test. Standard depth: LESS against a buffer cleared to 1; reverse-Z:
-    // GREATER against a buffer cleared to 0.
-    bool depthTest = false;
-    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    // Chapter 09 fills this (depth.hpp: depthState); without it the pipeline has no depth test.
+    std::optional<VkPipelineDepthStencilStateCreateInfo> depthStencil;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
 };
 //< builder
-VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
+Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
+
+//> add-multisampling
+// Makes attachment 0 of chapter 04's pass multisampled and adds a single-sample resolve target
+// after the attachments already there: the framebuffer then lists the multisampled image first
+// and the target image at the returned index.
+uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
+//< add-multisampling
 
 // Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 
 // What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
-VkPipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
+PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
                                       const std::vector<VkPushConstantRange>& pushRanges = {});
 
 // A VkPipelineCache loaded from and saved to <cache dir>/vulkan-chapters/pipeline-<vendor>-<device>.bin.

@@ -83,24 +83,24 @@ void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindi
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 
-VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+DescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
     const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
                                                .bindingCount = static_cast<uint32_t>(bindings.size()),
                                                .pBindings = bindings.data()};
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+    DescriptorSetLayout layout(device);
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout.handle));
     return layout;
 }
 
-VkDescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets) {
+DescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets) {
     std::vector<VkDescriptorPoolSize> sizes;
     for (const auto& b : bindings) sizes.push_back({b.descriptorType, b.descriptorCount * sets});
     const VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                           .maxSets = sets,
                                           .poolSizeCount = static_cast<uint32_t>(sizes.size()),
                                           .pPoolSizes = sizes.data()};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    DescriptorPool pool(device);
+    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool.handle));
     return pool;
 }
 

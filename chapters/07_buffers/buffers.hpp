@@ -4,6 +4,7 @@
 
 #include "barriers.hpp"
 #include "memory.hpp"
+#include "shader.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -75,8 +76,8 @@ std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer);
 
 // Descriptor plumbing: a set layout from bindings, and a pool sized for `sets` copies of it.
-VkDescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
-VkDescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets);
+DescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+DescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets);
 std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count);
 
 //> projection

@@ -4,10 +4,9 @@
 // staging buffer (on the dedicated transfer queue, with an ownership transfer, where one exists);
 // a uniform buffer per frame in flight with the model, view and projection matrices; a descriptor
 // set per frame pointing at it; push constants for a per-draw tint and exposure. --dt makes the
-// spin deterministic.
-// New common/ calls: vkt::Vertex, vkt::uploadBuffer, vkt::uploadMesh, vkt::createSetLayout, vkt::createPoolFor,
-// vkt::allocateSets, vkt::createUniformBuffers, vkt::writeUniformDescriptor, vkt::perspectiveVulkan
-// (buffers.hpp); vkt::createPipelineLayout (pipeline.hpp); shared.h (shaders/) for the layouts.
+// spin deterministic. New here (buffers.*): the vertex layout, staging uploads, meshes, uniform
+// buffers, descriptor set layouts, pools and sets, and the Vulkan projection; shaders/shared.h
+// holds the layouts GLSL and C++ share. Builds on chapters 01-06.
 #include "app.hpp"
 #include "buffers.hpp"
 #include "error.hpp"
@@ -15,7 +14,6 @@
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
-#include "scope.hpp"
 #include "shader.hpp"
 #include "shared.h"
 
@@ -77,46 +75,40 @@ void run(const vkt::Options& options) {
     const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv");
     const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/mesh.frag.spv");
 
-    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
-    vkt::FrameLoop& loop = *setup.loop;
-    const VkDevice device = setup.device.handle;
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
 
     //> buffers
     // Vertex and index buffers in device-local memory, each filled through a staging buffer.
     const std::vector<vkt::Vertex> vertices = cubeVertices();
     const std::vector<uint16_t> indices = cubeIndices(); // 16-bit indices: fewer bytes for small meshes
-    const vkt::GpuMesh cube = vkt::uploadMesh(setup.device, vertices, indices);
+    const vkt::GpuMesh cube = vkt::uploadMesh(app.device, vertices, indices);
     // One uniform buffer per frame in flight: the CPU writes frame N+1's while the GPU reads frame N's.
     const std::vector<vkt::Buffer> uniforms =
-        vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+        vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
     std::printf("uploaded %zu vertices and %zu indices%s\n", vertices.size(), indices.size(),
-                setup.device.families.transfer ? " on the dedicated transfer queue" : "");
+                app.device.families.transfer ? " on the dedicated transfer queue" : "");
     //< buffers
 
     //> descriptors
     const std::vector<VkDescriptorSetLayoutBinding> bindings = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
-    const VkDescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
-    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(device, setLayout, nullptr); });
-    const VkDescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
-    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(device, pool, nullptr); });
+    const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
+    const vkt::DescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
     const std::vector<VkDescriptorSet> sets = vkt::allocateSets(device, pool, setLayout, vkt::kFramesInFlight);
     for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) vkt::writeUniformDescriptor(device, sets[i], 0, uniforms[i]);
     // The push-constant range must cover the shader's block: the C++ struct is that block (shared.h).
     const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DrawPush)};
-    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
-    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
     //< descriptors
 
-    vkt::PipelineCache cache(setup.device);
-    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
-    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
-    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
-    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    vkt::PipelineCache cache(app.device);
+    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
-    const VkPipeline pipeline = vkt::createGraphicsPipeline(
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
         device, cache.handle,
         {.vertex = vertex,
          .fragment = fragment,
@@ -125,31 +117,30 @@ void run(const vkt::Options& options) {
          .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE, // the projection's Y flip keeps outward faces counter-clockwise on screen
          .layout = layout,
          .renderPass = renderPass});
-    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
 
     vkt::FramebufferSet framebuffers(device, renderPass);
-    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw
         // This slot's fence was waited on in begin(): the GPU is done with this uniform buffer.
-        const vkt::shared::FrameUniforms frameData = transforms(seconds, frame.extent);
-        std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
+        const vkt::shared::FrameUniforms frameData = transforms(frame->seconds, frame->extent);
+        std::memcpy(uniforms[frame->slot].mapped, &frameData, sizeof frameData);
         const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = static_cast<float>(*exposure)};
 
         const VkClearValue clear{.color = kBackground};
-        loop.beginPass(frame, "cube");
-        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
-        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        cube.bind(frame.cmd);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
-        vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame.cmd, cube.indexCount, 1, 0, 0, 0);
-        vkCmdEndRenderPass(frame.cmd);
-        loop.endPass(frame);
+        loop.beginPass(*frame, "cube");
+        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        vkt::setViewportAndScissor(frame->cmd, frame->extent);
+        cube.bind(frame->cmd);
+        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0, nullptr);
+        vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+        vkCmdDrawIndexed(frame->cmd, cube.indexCount, 1, 0, 0, 0);
+        vkCmdEndRenderPass(frame->cmd);
+        loop.endPass(*frame);
         //< draw
-        return vkt::renderPassResult(loop.finalLayout());
-    });
+        loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
+    }
+    app.finish();
 }
 
 } // namespace

@@ -5,15 +5,14 @@
 // vkCmdBlitImage (when the format supports linear blits), and a sampler with the filter and
 // anisotropy asked for. It draws a textured quad: flat, one texel per pixel, or seen at a grazing
 // angle where mipmaps and anisotropic filtering make their difference.
-// New common/ calls: vkt::loadImageFile, vkt::createTexture, vkt::createSampler,
-// vkt::writeSamplerDescriptor, vkt::readTextureLevel (texture.hpp).
+// New here (texture.*): image files decoded with stb_image, textures with GPU mip chains, samplers
+// and their owner, combined image sampler descriptors, mip-level read-back. Builds on 01-07.
 #include "app.hpp"
 #include "buffers.hpp"
 #include "error.hpp"
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
-#include "scope.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "texture.hpp"
@@ -81,41 +80,38 @@ void run(const vkt::Options& options) {
 
     vkt::Options sized = options; // the flat view draws one texel per pixel
     if (flat && !sized.size) sized.size = vkt::Extent2D{pixels.width, pixels.height};
-    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, sized, {.requiredFeatures = {vkt::Feature::Synchronization2},
+    vkt::RenderApp app(kChapter, sized, {.requiredFeatures = {vkt::Feature::Synchronization2},
                                                                       .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
-    vkt::FrameLoop& loop = *setup.loop;
-    const VkDevice device = setup.device.handle;
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
 
     //> texture
-    const vkt::Texture texture = vkt::createTexture(setup.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
-    const float maxAnisotropy = setup.device.has(vkt::Feature::SamplerAnisotropy) ? setup.device.info.limits.maxSamplerAnisotropy : 1.0f;
+    const vkt::Texture texture = vkt::createTexture(app.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
+    const float maxAnisotropy = app.device.has(vkt::Feature::SamplerAnisotropy) ? app.device.info.limits.maxSamplerAnisotropy : 1.0f;
     const float anisotropy = static_cast<float>(options.uintValue("--anisotropy", static_cast<uint32_t>(maxAnisotropy), 1, 64));
-    const VkSampler sampler = vkt::createSampler(setup.device, {.filter = filterName == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
+    const vkt::Sampler sampler = vkt::createSampler(app.device, {.filter = filterName == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
                                                                 .anisotropy = anisotropy,
                                                                 .mipLevels = texture.image.mipLevels});
-    const vkt::OnExit destroySampler([&] { vkDestroySampler(device, sampler, nullptr); });
     std::printf("%u mip level(s), %s filter, anisotropy %g\n", texture.image.mipLevels, filterName.c_str(),
                 filterName == "linear" ? static_cast<double>(std::min(anisotropy, maxAnisotropy)) : 1.0);
     //< texture
     if (options.has("--dump-mips"))
         for (uint32_t level = 0; level < texture.image.mipLevels; ++level)
             vkt::writePng(options.value("--dump-mips", "") + "/mip" + std::to_string(level) + ".png",
-                          vkt::readTextureLevel(setup.device, texture, level));
+                          vkt::readTextureLevel(app.device, texture, level));
 
     View view = makeView(flat, loop.extent());
-    const vkt::GpuMesh quad = vkt::uploadMesh(setup.device, view.vertices, std::vector<uint16_t>{0, 1, 2, 2, 3, 0});
+    const vkt::GpuMesh quad = vkt::uploadMesh(app.device, view.vertices, std::vector<uint16_t>{0, 1, 2, 2, 3, 0});
     const std::vector<vkt::Buffer> uniforms =
-        vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+        vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
 
     //> descriptors
     // Binding 1 is new: a combined image sampler, read by the fragment shader.
     const std::vector<VkDescriptorSetLayoutBinding> bindings = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-    const VkDescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
-    const vkt::OnExit destroySetLayout([&] { vkDestroyDescriptorSetLayout(device, setLayout, nullptr); });
-    const VkDescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
-    const vkt::OnExit destroyPool([&] { vkDestroyDescriptorPool(device, pool, nullptr); });
+    const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(device, bindings);
+    const vkt::DescriptorPool pool = vkt::createPoolFor(device, bindings, vkt::kFramesInFlight);
     const std::vector<VkDescriptorSet> sets = vkt::allocateSets(device, pool, setLayout, vkt::kFramesInFlight);
     for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
         vkt::writeUniformDescriptor(device, sets[i], 0, uniforms[i]);
@@ -123,18 +119,14 @@ void run(const vkt::Options& options) {
     }
     //< descriptors
     const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DrawPush)};
-    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
-    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
 
-    vkt::PipelineCache cache(setup.device);
-    const VkRenderPass renderPass = vkt::createRenderPass(device, {.format = loop.format(), .finalLayout = loop.finalLayout()});
-    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
-    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
-    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    vkt::PipelineCache cache(app.device);
+    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
-    const VkPipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
                                                             {.vertex = vertex,
                                                              .fragment = fragment,
                                                              .bindings = {vkt::Vertex::binding()},
@@ -142,27 +134,26 @@ void run(const vkt::Options& options) {
                                                              .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side
                                                              .layout = layout,
                                                              .renderPass = renderPass});
-    const vkt::OnExit destroyPipeline([&] { vkDestroyPipeline(device, pipeline, nullptr); });
 
     vkt::FramebufferSet framebuffers(device, renderPass);
-    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double) {
-        view.transforms = makeView(flat, frame.extent).transforms; // the aspect ratio follows the window
-        std::memcpy(uniforms[frame.slot].mapped, &view.transforms, sizeof view.transforms);
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
+        view.transforms = makeView(flat, frame->extent).transforms; // the aspect ratio follows the window
+        std::memcpy(uniforms[frame->slot].mapped, &view.transforms, sizeof view.transforms);
         const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f};
         const VkClearValue clear{.color = kBackground};
-        loop.beginPass(frame, "textured quad");
-        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent, {clear});
-        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        quad.bind(frame.cmd);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame.slot], 0, nullptr);
-        vkCmdPushConstants(frame.cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame.cmd, quad.indexCount, 1, 0, 0, 0);
-        vkCmdEndRenderPass(frame.cmd);
-        loop.endPass(frame);
-        return vkt::renderPassResult(loop.finalLayout());
-    });
+        loop.beginPass(*frame, "textured quad");
+        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        vkt::setViewportAndScissor(frame->cmd, frame->extent);
+        quad.bind(frame->cmd);
+        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0, nullptr);
+        vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+        vkCmdDrawIndexed(frame->cmd, quad.indexCount, 1, 0, 0, 0);
+        vkCmdEndRenderPass(frame->cmd);
+        loop.endPass(*frame);
+        loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
+    }
+    app.finish();
 }
 
 } // namespace

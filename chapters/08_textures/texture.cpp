@@ -112,7 +112,7 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
 //< create-texture
 
 //> sampler
-VkSampler createSampler(const Device& device, const SamplerOptions& o) {
+Sampler createSampler(const Device& device, const SamplerOptions& o) {
     // Anisotropic filtering takes several linear samples along the pixel's footprint: it belongs
     // to linear filtering (with nearest, lavapipe would still blur a 1:1 texture).
     const bool wanted = o.anisotropy > 1.0f && o.filter == VK_FILTER_LINEAR;
@@ -131,8 +131,8 @@ VkSampler createSampler(const Device& device, const SamplerOptions& o) {
         .minLod = 0.0f,
         .maxLod = static_cast<float>(o.mipLevels), // without mipmaps only level 0 exists
     };
-    VkSampler sampler = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateSampler(device.handle, &info, nullptr, &sampler));
+    Sampler sampler(device.handle);
+    VK_CHECK(vkCreateSampler(device.handle, &info, nullptr, &sampler.handle));
     return sampler;
 }
 //< sampler

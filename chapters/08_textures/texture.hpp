@@ -3,6 +3,7 @@
 
 #include "barriers.hpp"
 #include "memory.hpp"
+#include "owner.hpp"
 #include "image_io.hpp"
 
 #include <vulkan/vulkan.h>
@@ -37,7 +38,8 @@ struct SamplerOptions {
     uint32_t mipLevels = 1;
     VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
 };
-VkSampler createSampler(const Device& device, const SamplerOptions& options);
+using Sampler = DeviceObject<VkSampler, vkDestroySampler>;
+Sampler createSampler(const Device& device, const SamplerOptions& options);
 
 // Points `binding` of `set` at a texture and its sampler (a combined image sampler).
 void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);

@@ -4,6 +4,7 @@
 
 #include "barriers.hpp"
 #include "memory.hpp"
+#include "render_pass.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -21,6 +22,13 @@ VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::f
 // D32_SFLOAT first (the precision reverse-Z needs), then D32_SFLOAT_S8_UINT, D24_UNORM_S8_UINT, D16_UNORM.
 VkFormat chooseDepthFormat(const Device& device);
 
+//> add-depth
+// Adds a depth attachment to chapter 04's pass (same sample count as the colour), cleared every
+// frame and not stored, and makes the pass wait for the previous frame's depth tests: all frames
+// in flight share one depth image. Returns the attachment's index in the framebuffer.
+uint32_t addDepth(RenderPassDesc& desc, VkFormat format);
+//< add-depth
+
 Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format,
                        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
@@ -30,6 +38,10 @@ struct DepthMode {
     float clearValue() const { return reverseZ ? 0.0f : 1.0f; }      // the far end of the range
     VkCompareOp compare() const { return reverseZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS; }
 };
+
+// The depth test of a pipeline (chapter 06's GraphicsPipelineDesc::depthStencil): test and write,
+// with the comparison of `mode`.
+VkPipelineDepthStencilStateCreateInfo depthState(DepthMode mode);
 
 // A Vulkan projection (depth 0..1, +Y up on screen). Standard: near -> 0, far -> 1. Reverse-Z:
 // near -> 1, far -> 0, where floating point's dense values near 0 meet the far distances that

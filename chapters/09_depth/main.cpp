@@ -6,8 +6,9 @@
 // file has none, one draw per material with its texture). Two test scenes show depth itself:
 // --demo overlap draws two quads nearest first, and --depth-sweep measures the smallest depth
 // separation that standard depth and reverse-Z resolve at 10, 100, 1000 and 10000 units.
-// New common/ calls: vkt::chooseDepthFormat, vkt::createDepthImage, vkt::DepthMode,
-// vkt::perspectiveDepth (depth.hpp); vkt::loadObj (model.hpp).
+// New here: depth formats, images, the depth attachment added to chapter 04's pass, the depth
+// test of chapter 06's pipeline, standard and reverse-Z projections (depth.*); OBJ loading
+// (model.*). Builds on chapters 01-08.
 #include "app.hpp"
 #include "buffers.hpp"
 #include "depth.hpp"
@@ -16,7 +17,6 @@
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
-#include "scope.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "texture.hpp"
@@ -115,22 +115,23 @@ void run(const vkt::Options& options) {
     if (sweep) { // a small offscreen target: only the colours matter
         renderOptions.headless = true;
         renderOptions.size = vkt::Extent2D{32, 32};
+        renderOptions.frames = 1000000; // the sweep ends the loop itself
     }
-    vkt::RenderSetup setup = vkt::createRenderSetup(kChapter, renderOptions, {.requiredFeatures = {vkt::Feature::Synchronization2},
-                                                                              .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
-    vkt::FrameLoop& loop = *setup.loop;
-    const VkDevice device = setup.device.handle;
+    vkt::RenderApp app(kChapter, renderOptions,
+                       {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
 
     //> depth-setup
-    const VkFormat depthFormat = vkt::chooseDepthFormat(setup.device);
+    const VkFormat depthFormat = vkt::chooseDepthFormat(app.device);
     std::printf("depth format %s, %s%s\n", depthFormat == VK_FORMAT_D32_SFLOAT ? "D32_SFLOAT" : "a fallback",
                 reverseZ ? "reverse-Z" : "standard depth", options.has("--infinite-far") ? " with an infinite far plane" : "");
     vkt::Image depthImage; // one for all frames in flight: the render pass orders their use of it
-    const VkRenderPass renderPass = vkt::createRenderPass(
-        device, {.format = loop.format(), .finalLayout = loop.finalLayout(), .depthFormat = depthFormat});
-    const vkt::OnExit destroyPass([&] { vkDestroyRenderPass(device, renderPass, nullptr); });
+    vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
+    vkt::addDepth(passDesc, depthFormat); // attachment 1
+    const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
     vkt::FramebufferSet framebuffers(
-        device, renderPass, [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(setup.device, extent, depthFormat); },
+        device, renderPass, [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
         [&](VkImageView target) { return std::vector<VkImageView>{target, depthImage.view}; });
     //< depth-setup
 
@@ -138,38 +139,30 @@ void run(const vkt::Options& options) {
     std::vector<vkt::Texture> textures;
     uint32_t mipLevels = 1; // one sampler for all textures: it must reach the deepest level of any
     for (const vkt::Image8& image : model.images) {
-        textures.push_back(vkt::createTexture(setup.device, image, {}));
+        textures.push_back(vkt::createTexture(app.device, image, {}));
         mipLevels = std::max(mipLevels, textures.back().image.mipLevels);
     }
-    const VkSampler sampler = vkt::createSampler(setup.device, {.anisotropy = setup.device.info.limits.maxSamplerAnisotropy,
+    const vkt::Sampler sampler = vkt::createSampler(app.device, {.anisotropy = app.device.info.limits.maxSamplerAnisotropy,
                                                                 .mipLevels = mipLevels});
-    const vkt::OnExit destroySampler([&] { vkDestroySampler(device, sampler, nullptr); });
     const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const std::vector<VkDescriptorSetLayoutBinding> materialBindings = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-    const VkDescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
-    const vkt::OnExit destroyFrameLayout([&] { vkDestroyDescriptorSetLayout(device, frameLayout, nullptr); });
-    const VkDescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
-    const vkt::OnExit destroyMaterialLayout([&] { vkDestroyDescriptorSetLayout(device, materialLayout, nullptr); });
-    const VkDescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
-    const vkt::OnExit destroyFramePool([&] { vkDestroyDescriptorPool(device, framePool, nullptr); });
-    const VkDescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, uint32_t(textures.size()));
-    const vkt::OnExit destroyMaterialPool([&] { vkDestroyDescriptorPool(device, materialPool, nullptr); });
-    const std::vector<vkt::Buffer> uniforms = vkt::createUniformBuffers(setup.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+    const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
+    const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
+    const vkt::DescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
+    const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, uint32_t(textures.size()));
+    const std::vector<vkt::Buffer> uniforms = vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
     const std::vector<VkDescriptorSet> frameSets = vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
     for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
     const std::vector<VkDescriptorSet> materialSets = vkt::allocateSets(device, materialPool, materialLayout, uint32_t(textures.size()));
     for (size_t i = 0; i < textures.size(); ++i) vkt::writeSamplerDescriptor(device, materialSets[i], 0, textures[i].image.view, sampler);
-    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(vkt::shared::DrawPush)};
-    const VkPipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
-    const vkt::OnExit destroyLayout([&] { vkDestroyPipelineLayout(device, layout, nullptr); });
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(vkt::shared::ModelPush)};
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
 
     //> pipelines
-    vkt::PipelineCache cache(setup.device);
-    const VkShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::OnExit destroyVertex([&] { vkDestroyShaderModule(device, vertex, nullptr); });
-    const VkShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::OnExit destroyFragment([&] { vkDestroyShaderModule(device, fragment, nullptr); });
+    vkt::PipelineCache cache(app.device);
+    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
     auto makePipeline = [&](vkt::DepthMode mode) {
         return vkt::createGraphicsPipeline(device, cache.handle,
@@ -178,25 +171,22 @@ void run(const vkt::Options& options) {
                                             .bindings = {vkt::Vertex::binding()},
                                             .attributes = {attributes.begin(), attributes.end()},
                                             .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-                                            .depthTest = true,
-                                            .depthCompare = mode.compare(),
+                                            .depthStencil = vkt::depthState(mode),
                                             .layout = layout,
                                             .renderPass = renderPass});
     };
     // The sweep compares both modes in one run; otherwise only the mode asked for is built.
-    const VkPipeline standardPipeline = sweep || !reverseZ ? makePipeline({false}) : VK_NULL_HANDLE;
-    const vkt::OnExit destroyStandard([&] { vkDestroyPipeline(device, standardPipeline, nullptr); });
-    const VkPipeline reversePipeline = sweep || reverseZ ? makePipeline({true}) : VK_NULL_HANDLE;
-    const vkt::OnExit destroyReverse([&] { vkDestroyPipeline(device, reversePipeline, nullptr); });
+    const vkt::Pipeline standardPipeline = sweep || !reverseZ ? makePipeline({false}) : vkt::Pipeline{};
+    const vkt::Pipeline reversePipeline = sweep || reverseZ ? makePipeline({true}) : vkt::Pipeline{};
     //< pipelines
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
     // flight has a host-visible vertex buffer of its own.
     vkt::GpuMesh gpuModel;
-    if (!quads) gpuModel = vkt::uploadMesh(setup.device, model.mesh.vertices, model.mesh.indices);
+    if (!quads) gpuModel = vkt::uploadMesh(app.device, model.mesh.vertices, model.mesh.indices);
     std::vector<vkt::Buffer> quadVertices;
     for (uint32_t i = 0; quads && i < vkt::kFramesInFlight; ++i)
-        quadVertices.push_back(vkt::createBuffer(setup.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+        quadVertices.push_back(vkt::createBuffer(app.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
 
     //> record
@@ -214,7 +204,7 @@ void run(const vkt::Options& options) {
         if (quads) {
             const VkDeviceSize offset = 0;
             std::memcpy(quadVertices[frame.slot].mapped, quadList.data(), quadList.size() * sizeof(vkt::Vertex));
-            const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f, .lighting = 0.0f};
+            const vkt::shared::ModelPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f, .lighting = 0.0f};
             vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
             vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[0], 0, nullptr);
             vkCmdBindVertexBuffers(frame.cmd, 0, 1, &quadVertices[frame.slot].handle, &offset);
@@ -225,7 +215,7 @@ void run(const vkt::Options& options) {
                 const bool single = options.has("--texture");
                 const size_t texture = single ? 0 : (part.material >= 0 ? size_t(part.material) : textures.size() - 1);
                 const glm::vec3 kd = part.material >= 0 ? model.mesh.materials[part.material].diffuse : glm::vec3(1.0f);
-                const vkt::shared::DrawPush push{.tint = {kd, 1}, .exposure = 1.0f, .lighting = 1.0f};
+                const vkt::shared::ModelPush push{.tint = {kd, 1}, .exposure = 1.0f, .lighting = 1.0f};
                 vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
                 vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[texture], 0, nullptr);
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
@@ -236,7 +226,6 @@ void run(const vkt::Options& options) {
         return vkt::renderPassResult(loop.finalLayout());
     };
     //< record
-    const vkt::OnExit idle([&] { vkDeviceWaitIdle(device); }); // declared last, so it runs first
 
     auto quadProjection = [&](VkExtent2D e, bool reverse, float zFar) {
         return vkt::shared::FrameUniforms{glm::mat4(1), glm::mat4(1),
@@ -264,7 +253,7 @@ void run(const vkt::Options& options) {
                         addScreenQuad(pair, -1.5, -1.5, 1.5, 1.5, nearFirst ? z + delta : z, 1.0, nearFirst ? kFarColour : kNearColour);
                         const auto frame = loop.begin();
                         const auto projection = quadProjection(frame->extent, reverse, reverse ? 0.0f : 1e5f);
-                        loop.end(*frame, record(*frame, projection, {reverse}, pair), true);
+                        loop.end(*frame, record(*frame, projection, {reverse}, pair), /*readbackAlways=*/true);
                         const vkt::Image8 image = loop.lastImage();
                         for (size_t p = 0; p < image.rgba.size(); p += 4) farShows = farShows || image.rgba[p + 1] > image.rgba[p];
                     }
@@ -285,25 +274,28 @@ void run(const vkt::Options& options) {
     const float radius = quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
     const glm::vec3 centre = quads ? glm::vec3(0) : (model.mesh.boundsMin + model.mesh.boundsMax) * 0.5f;
     const float zFar = reverseZ && options.has("--infinite-far") ? 0.0f : radius * 20.0f;
-    vkt::runFrames(setup, options, [&](const vkt::Frame& frame, double seconds) {
+    while (const std::optional<vkt::Frame> frame = loop.begin()) {
         if (quads) { // --demo: A at NDC [-0.6,0.2]x[-0.5,0.3], B at [-0.2,0.6]x[-0.3,0.5]; A first
             const bool swapped = demo == "overlap-swapped";
-            const double aspect = double(frame.extent.width) / frame.extent.height;
+            const double aspect = double(frame->extent.width) / frame->extent.height;
             std::vector<vkt::Vertex> pair;
             addScreenQuad(pair, -0.6, -0.5, 0.2, 0.3, swapped ? 5.0 : 3.0, aspect, kNearColour);
             addScreenQuad(pair, -0.2, -0.3, 0.6, 0.5, swapped ? 3.0 : 5.0, aspect, kFarColour);
-            return record(frame, quadProjection(frame.extent, reverseZ, reverseZ && options.has("--infinite-far") ? 0.0f : 100.0f), {reverseZ}, pair);
+            const float demoFar = reverseZ && options.has("--infinite-far") ? 0.0f : 100.0f;
+            loop.end(*frame, record(*frame, quadProjection(frame->extent, reverseZ, demoFar), {reverseZ}, pair));
+            continue;
         }
         //> camera
         // Orbit the model's bounding sphere at 2.5 radii, slightly from above.
-        const float angle = static_cast<float>(seconds * 0.5);
+        const float angle = static_cast<float>(frame->seconds * 0.5);
         const glm::vec3 eye = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
-        const vkt::shared::FrameUniforms transforms{
-            glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
-            vkt::perspectiveDepth(glm::radians(45.0f), float(frame.extent.width) / float(frame.extent.height), radius * 0.05f, zFar, reverseZ)};
+        const float aspect = float(frame->extent.width) / float(frame->extent.height);
+        const vkt::shared::FrameUniforms transforms{glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
+                                                    vkt::perspectiveDepth(glm::radians(45.0f), aspect, radius * 0.05f, zFar, reverseZ)};
         //< camera
-        return record(frame, transforms, {reverseZ}, {});
-    });
+        loop.end(*frame, record(*frame, transforms, {reverseZ}, {}));
+    }
+    app.finish();
 }
 
 } // namespace
