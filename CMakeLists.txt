@@ -44,6 +44,7 @@ endif()
 add_subdirectory(shaders)
 add_subdirectory(common)
 add_subdirectory(chapters)
+add_subdirectory(bench)
 add_subdirectory(docs)
 
 if(VKT_BUILD_TESTS)

@@ -20,6 +20,6 @@ t 08_mips_aniso1 08_textures "${H[@]}" --anisotropy 1
 t 08_mips_aniso16 08_textures "${H[@]}" --anisotropy 16
 t 09_torus_standard 09_depth "${H[@]}"
 t 09_torus_reversez 09_depth "${H[@]}" --reverse-z --infinite-far
-"$bin/09_depth" --validation strict --depth-sweep "$out/depth_sweep.csv" >/dev/null
+"$bin/depth_sweep" --validation strict --csv "$out/depth_sweep.csv" >/dev/null
 for f in "$out"/json/*.json; do echo "== $(basename "$f" .json)"; cat "$f"; done >"$out/timings.txt"
 echo "wrote $out/timings.txt and $out/depth_sweep.csv"

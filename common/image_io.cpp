@@ -4,52 +4,107 @@
 
 #include <stb_image_write.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 
 namespace vkt {
 
 namespace {
-// Writes through `write(tmpPath)`, then renames over `path`; removes the temporary on failure.
-template <typename Write>
-void writeAtomically(const std::string& path, Write write) {
-    const std::string tmp = path + ".tmp";
-    if (!write(tmp)) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw Error("cannot write " + path + ": " + std::strerror(errno));
+
+std::string reason(int error) { return std::strerror(error); }
+
+// Refuses a target that exists and is not a regular file: renaming over it would replace a device
+// node, a FIFO, a link or a folder with a regular file.
+void checkTarget(const std::string& path) {
+    struct stat st{};
+    if (lstat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return; // a new file
+        throw Error("cannot write " + path + ": " + reason(errno));
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw Error("cannot write " + path + ": " + ec.message());
-    }
+    if (S_ISREG(st.st_mode)) return;
+    const char* kind = S_ISLNK(st.st_mode) ? "a symbolic link" : S_ISDIR(st.st_mode) ? "a folder" : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) ? "a device" : "not a regular file";
+    throw Error("refusing to write " + path + ": it is " + kind + ", not a regular file");
 }
+
+// Writes `bytes` to a new unique temporary beside `path` and flushes it to the disk; returns its name.
+std::string writeTemporary(const std::string& path, const std::vector<uint8_t>& bytes) {
+    std::string tmp = path + ".XXXXXX";
+    const int fd = mkstemp(tmp.data());
+    if (fd < 0) throw Error("cannot write " + path + ": " + reason(errno));
+    size_t done = 0;
+    int error = 0;
+    while (done < bytes.size() && error == 0) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n > 0) done += size_t(n);
+        else if (n < 0 && errno != EINTR) error = errno;
+    }
+    // mkstemp makes the file private (0600); give it the permissions a new file would get.
+    const mode_t mask = umask(0);
+    umask(mask);
+    if (error == 0 && fchmod(fd, 0666 & ~mask) != 0) error = errno;
+    if (error == 0 && fsync(fd) != 0) error = errno;
+    if (::close(fd) != 0 && error == 0) error = errno;
+    if (error != 0) {
+        ::unlink(tmp.c_str());
+        throw Error("cannot write " + path + ": " + reason(error)); // the reason saved before unlink
+    }
+    return tmp;
+}
+
 } // namespace
 
-void writePng(const std::string& path, const Image8& image) {
-    writeAtomically(path, [&](const std::string& tmp) {
-        errno = 0;
-        return stbi_write_png(tmp.c_str(), static_cast<int>(image.width), static_cast<int>(image.height), 4,
-                              image.rgba.data(), static_cast<int>(image.width * 4)) != 0;
-    });
+std::vector<uint8_t> encodePng(const Image8& image) {
+    std::vector<uint8_t> out;
+    auto append = [](void* context, void* data, int size) {
+        auto* v = static_cast<std::vector<uint8_t>*>(context);
+        v->insert(v->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+    };
+    if (stbi_write_png_to_func(append, &out, static_cast<int>(image.width), static_cast<int>(image.height), 4, image.rgba.data(),
+                               static_cast<int>(image.width * 4)) == 0)
+        throw Error("cannot encode a " + std::to_string(image.width) + "x" + std::to_string(image.height) + " PNG");
+    return out;
 }
 
-void writePfm(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgb) {
-    writeAtomically(path, [&](const std::string& tmp) {
-        errno = 0;
-        FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) return false;
-        bool ok = std::fprintf(f, "PF\n%u %u\n-1.0\n", width, height) > 0;
-        for (uint32_t y = height; ok && y-- > 0;) // PFM stores the bottom row first
-            ok = std::fwrite(rgb.data() + size_t(y) * width * 3, sizeof(float), size_t(width) * 3, f) == size_t(width) * 3;
-        return std::fclose(f) == 0 && ok;
-    });
+std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vector<float>& rgb) {
+    const std::string header = "PF\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n";
+    std::vector<uint8_t> out(header.begin(), header.end());
+    const size_t row = size_t(width) * 3 * sizeof(float);
+    for (uint32_t y = height; y-- > 0;) { // PFM stores the bottom row first
+        const auto* p = reinterpret_cast<const uint8_t*>(rgb.data() + size_t(y) * width * 3);
+        out.insert(out.end(), p, p + row);
+    }
+    return out;
 }
+
+void writeFiles(const std::vector<OutputFile>& files) {
+    for (const OutputFile& f : files) checkTarget(f.path);
+    std::vector<std::string> temporaries;
+    try {
+        for (const OutputFile& f : files) temporaries.push_back(writeTemporary(f.path, f.bytes));
+    } catch (...) {
+        for (const std::string& t : temporaries) ::unlink(t.c_str());
+        throw;
+    }
+    // Everything is on disk: now replace the targets. rename() within one folder is atomic.
+    for (size_t i = 0; i < files.size(); ++i) {
+        if (std::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
+            const int error = errno;
+            for (size_t j = 0; j < files.size(); ++j) ::unlink((j < i ? files[j].path : temporaries[j]).c_str());
+            throw Error("cannot write " + files[i].path + ": " + reason(error));
+        }
+    }
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) { writeFiles({{path, {text.begin(), text.end()}}}); }
+
+void writePng(const std::string& path, const Image8& image) { writeFiles({{path, encodePng(image)}}); }
 
 std::vector<float> decodeToLinear(const Image8& image) {
     std::vector<float> rgb;

@@ -1,5 +1,8 @@
-// Chapter 03: writing a read-back frame to disk. Files are written to a temporary name and renamed,
-// so a failed run never leaves a half-written image behind.
+// Writing results to disk: PNG, PFM and any other bytes, all or nothing. Each file is encoded in
+// memory, written to a unique temporary beside its target with every write checked, flushed to
+// the disk (fsync), and only then renamed over the target. A run that writes several files
+// renames them only once all are on disk. A target that exists and is not a regular file (a
+// device such as /dev/null, a FIFO, a symbolic link, a folder) is refused, never replaced.
 #pragma once
 
 #include <cstdint>
@@ -14,9 +17,19 @@ struct Image8 {
     std::vector<uint8_t> rgba;
 };
 
-void writePng(const std::string& path, const Image8& image);
+std::vector<uint8_t> encodePng(const Image8& image);
 // Linear RGB float32, as the PFM format wants it (rows bottom to top, little-endian scale -1).
-void writePfm(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& rgb);
+std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vector<float>& rgb);
+
+struct OutputFile {
+    std::string path;
+    std::vector<uint8_t> bytes;
+};
+// Writes every file or none: on any failure (a full disk, a refused target) nothing named in
+// `files` is left behind, and the vkt::Error names the file and the reason.
+void writeFiles(const std::vector<OutputFile>& files);
+void writeFileAtomically(const std::string& path, const std::string& text);
+void writePng(const std::string& path, const Image8& image); // writeFiles({{path, encodePng(image)}})
 
 // The linear RGB floats of an sRGB-encoded image (alpha dropped), for --output-float.
 std::vector<float> decodeToLinear(const Image8& image);

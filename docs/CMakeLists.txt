@@ -1,20 +1,16 @@
-# The docs quote code through tagged regions; the build renders them into <build>/docs with the code
-# in place, and the docs_snippets test fails when a doc names a tag (or an image) that does not exist.
+# The pages' sources are in docs/src/; the rendered pages, with the code in place, are committed in
+# docs/ where readers browse the repository. `cmake --build <dir> --target render-docs` rewrites
+# them; the docs_fresh test fails when a committed page differs from a fresh rendering (or names a
+# tag, folder or image that does not exist), so they cannot drift from the code.
 add_executable(docsnip "${PROJECT_SOURCE_DIR}/scripts/docsnip.cpp")
 target_link_libraries(docsnip PRIVATE vkt_warnings)
 
-file(GLOB VKT_DOCS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.md")
-file(GLOB_RECURSE VKT_DOC_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/common/*" "${PROJECT_SOURCE_DIR}/chapters/*"
-     "${PROJECT_SOURCE_DIR}/shaders/*")
-add_custom_command(OUTPUT "${PROJECT_BINARY_DIR}/docs/.stamp"
-  COMMAND docsnip --root "${PROJECT_SOURCE_DIR}" --out "${PROJECT_BINARY_DIR}/docs" ${VKT_DOCS}
-  COMMAND ${CMAKE_COMMAND} -E copy_directory "${CMAKE_CURRENT_SOURCE_DIR}/images" "${PROJECT_BINARY_DIR}/docs/images"
-  COMMAND ${CMAKE_COMMAND} -E touch "${PROJECT_BINARY_DIR}/docs/.stamp"
-  DEPENDS docsnip ${VKT_DOCS} ${VKT_DOC_SOURCES}
-  COMMENT "Rendering docs with their code snippets")
-add_custom_target(docs ALL DEPENDS "${PROJECT_BINARY_DIR}/docs/.stamp")
+file(GLOB VKT_DOC_PAGES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.md")
+add_custom_target(render-docs
+  COMMAND docsnip --root "${PROJECT_SOURCE_DIR}" --out "${CMAKE_CURRENT_SOURCE_DIR}" ${VKT_DOC_PAGES}
+  COMMENT "Rendering docs/src/*.md into docs/")
 
 if(VKT_BUILD_TESTS)
-  add_test(NAME docs_snippets COMMAND docsnip --root "${PROJECT_SOURCE_DIR}" --check ${VKT_DOCS})
-  set_tests_properties(docs_snippets PROPERTIES LABELS "docs")
+  add_test(NAME docs_fresh COMMAND docsnip --root "${PROJECT_SOURCE_DIR}" --compare "${CMAKE_CURRENT_SOURCE_DIR}" ${VKT_DOC_PAGES})
+  set_tests_properties(docs_fresh PROPERTIES LABELS "docs")
 endif()

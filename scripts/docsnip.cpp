@@ -1,13 +1,24 @@
-// docsnip: builds the chapter docs. A line "@snippet <path> <tag>" in a doc is replaced by the
-// code between "//> tag" and "//< tag" (or "#> tag" / "#< tag") in <path>, relative to the source
-// root; nested markers are dropped. Images named in the doc must exist.
+// docsnip: renders the chapter pages. The sources live in docs/src/; the rendered pages, with the
+// code in place, are committed in docs/ where readers browse, and a test fails when they differ
+// from a fresh rendering.
 //
-//   docsnip --root <source dir> --out <dir> doc.md...   write the rendered docs into <dir>
-//   docsnip --root <source dir> --check doc.md...       only check; exit 1 naming each broken reference
+// In a source page:
+//   @snippet <path> <tag>   the code between "//> tag" and "//< tag" (or "#> tag" / "#< tag") in
+//                           <path>, relative to the source root; nested markers are dropped
+//   @new <dir>              a generated list of what a chapter folder adds: its files (with the
+//                           first line of each one's opening comment) and the types and functions
+//                           its headers declare
+// Images named in a page must exist relative to the rendered page's folder.
+//
+//   docsnip --root <src> --out <dir> page.md...       render into <dir>
+//   docsnip --root <src> --compare <dir> page.md...   exit 1 naming each page in <dir> that differs
+//   docsnip --root <src> --check page.md...           only check the references
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,14 +44,21 @@ std::string language(const fs::path& p) {
     return "glsl"; // shaders: .vert .frag .comp .glsl
 }
 
-// The tagged region, dedented; empty optional-like flag through `found`.
-std::string extract(const fs::path& file, const std::string& tag, bool& found) {
+std::vector<std::string> readLines(const fs::path& file) {
     std::ifstream in(file);
     std::vector<std::string> lines;
-    std::string line, t;
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(line);
+    return lines;
+}
+
+// The tagged region, dedented; `found` says whether the tag exists.
+std::string extract(const fs::path& file, const std::string& tag, bool& found) {
+    std::vector<std::string> lines;
+    std::string t;
     bool inside = false;
     found = false;
-    while (std::getline(in, line)) {
+    for (const std::string& line : readLines(file)) {
         if (!inside && markerLine(line, '>', &t) && t == tag) {
             inside = true;
             found = true;
@@ -57,64 +75,168 @@ std::string extract(const fs::path& file, const std::string& tag, bool& found) {
     return out;
 }
 
+// The first line of a file's opening comment, without the chapter prefix ("Chapter 03: ").
+std::string summary(const fs::path& file) {
+    for (const std::string& line : readLines(file)) {
+        if (line.rfind("//", 0) != 0) break;
+        std::string text = line.substr(2);
+        text.erase(0, text.find_first_not_of(' '));
+        static const std::regex prefix(R"(^Chapter [0-9]+(:| —)\s*)");
+        text = std::regex_replace(text, prefix, "");
+        if (!text.empty()) return text;
+    }
+    return "";
+}
+
+// Types and free functions declared at namespace scope (unindented) in a header.
+void declarations(const fs::path& header, std::set<std::string>& types, std::set<std::string>& functions) {
+    static const std::regex type(R"(^(class|struct|enum class|enum) ([A-Z][A-Za-z0-9]+)\b[^;]*$)");
+    static const std::regex alias(R"(^using ([A-Z][A-Za-z0-9]+) = )");
+    static const std::regex function(R"(^(?:inline |constexpr |template <[^>]*> )*[A-Za-z_][\w:<>, ]*[\s*&]([a-z][A-Za-z0-9]*)\()");
+    for (const std::string& line : readLines(header)) {
+        std::smatch m;
+        if (std::regex_search(line, m, type)) types.insert(m[2]);
+        else if (std::regex_search(line, m, alias)) types.insert(m[1]);
+        else if (line.rfind("return", 0) != 0 && std::regex_search(line, m, function)) functions.insert(m[1]);
+    }
+}
+
+std::string whatIsNew(const fs::path& root, const std::string& dir, const fs::path& pageDir, const fs::path& rootFromPage) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(root / dir))
+        if (e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::set<std::string> types, functions;
+    std::ostringstream out;
+    out << "**New in this chapter** (generated from [`" << dir << "/`](" << (rootFromPage / dir).generic_string() << "/)):\n\n";
+    for (const fs::path& f : files) {
+        const std::string name = f.filename().string();
+        if (name == "CMakeLists.txt") continue;
+        out << "- [`" << name << "`](" << (rootFromPage / dir / name).generic_string() << ")";
+        const std::string s = summary(f);
+        if (!s.empty()) out << ": " << s;
+        out << "\n";
+        if (f.extension() == ".hpp") declarations(f, types, functions);
+    }
+    (void)pageDir;
+    auto list = [&](const char* what, const std::set<std::string>& names, const char* suffix) {
+        if (names.empty()) return;
+        out << "- " << what << ": ";
+        bool first = true;
+        for (const std::string& n : names) {
+            out << (first ? "" : ", ") << "`vkt::" << n << suffix << "`";
+            first = false;
+        }
+        out << "\n";
+    };
+    list("types", types, "");
+    list("functions", functions, "()");
+    return out.str();
+}
+
+struct Rendered {
+    std::string text;
+    int errors = 0;
+};
+
+Rendered render(const fs::path& root, const fs::path& page, const fs::path& outDir) {
+    static const std::regex snippet(R"(^@snippet\s+(\S+)\s+(\S+)\s*$)");
+    static const std::regex newList(R"(^@new\s+(\S+)\s*$)");
+    static const std::regex image(R"(!\[[^\]]*\]\(([^)\s]+)\))");
+    Rendered r;
+    std::ifstream in(page);
+    if (!in) {
+        std::cerr << page.string() << ": cannot open\n";
+        r.errors = 1;
+        return r;
+    }
+    // Links in a rendered page are relative to the folder it is rendered into (docs/).
+    const fs::path rootFromPage = fs::relative(fs::absolute(root), fs::absolute(outDir));
+    std::ostringstream out;
+    out << "<!-- Rendered from docs/src/" << page.filename().string()
+        << " by scripts/docsnip.cpp: edit the source, then build the render-docs target. -->\n";
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        std::smatch m;
+        for (auto it = std::sregex_iterator(line.begin(), line.end(), image); it != std::sregex_iterator(); ++it) {
+            const std::string target = (*it)[1];
+            if (target.find("://") == std::string::npos && !fs::exists(outDir / target)) {
+                std::cerr << page.string() << ":" << number << ": image " << target << " does not exist\n";
+                ++r.errors;
+            }
+        }
+        if (std::regex_match(line, m, newList)) {
+            if (!fs::is_directory(root / m[1].str())) {
+                std::cerr << page.string() << ":" << number << ": @new " << m[1] << ": no such folder\n";
+                ++r.errors;
+                continue;
+            }
+            out << whatIsNew(root, m[1], outDir, rootFromPage);
+            continue;
+        }
+        if (!std::regex_match(line, m, snippet)) {
+            out << line << "\n";
+            continue;
+        }
+        const fs::path source = root / m[1].str();
+        bool found = false;
+        const std::string code = fs::exists(source) ? extract(source, m[2], found) : "";
+        if (!found) {
+            std::cerr << page.string() << ":" << number << ": tag '" << m[2] << "' not found in " << m[1]
+                      << (fs::exists(source) ? "" : " (no such file)") << "\n";
+            ++r.errors;
+            continue;
+        }
+        out << "<sub>[" << m[1] << "](" << (rootFromPage / m[1].str()).generic_string() << ") · `" << m[2] << "`</sub>\n\n";
+        out << "```" << language(source) << "\n" << code << "```\n";
+    }
+    r.text = out.str();
+    return r;
+}
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    fs::path root, outDir;
+    fs::path root, outDir, compareDir;
     bool check = false;
-    std::vector<fs::path> docs;
+    std::vector<fs::path> pages;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--root" && i + 1 < argc) root = argv[++i];
         else if (a == "--out" && i + 1 < argc) outDir = argv[++i];
+        else if (a == "--compare" && i + 1 < argc) compareDir = argv[++i];
         else if (a == "--check") check = true;
-        else docs.emplace_back(a);
+        else pages.emplace_back(a);
     }
-    if (root.empty() || (outDir.empty() && !check) || docs.empty()) {
-        std::cerr << "usage: docsnip --root DIR (--out DIR | --check) doc.md...\n";
+    const int modes = int(!outDir.empty()) + int(!compareDir.empty()) + int(check);
+    if (root.empty() || modes != 1 || pages.empty()) {
+        std::cerr << "usage: docsnip --root DIR (--out DIR | --compare DIR | --check) page.md...\n";
         return 2;
     }
-    static const std::regex snippet(R"(^@snippet\s+(\S+)\s+(\S+)\s*$)");
-    static const std::regex image(R"(!\[[^\]]*\]\(([^)\s]+)\))");
     int errors = 0;
-    for (const fs::path& doc : docs) {
-        std::ifstream in(doc);
-        if (!in) {
-            std::cerr << doc.string() << ": cannot open\n";
-            ++errors;
-            continue;
-        }
-        std::ostringstream rendered;
-        std::string line;
-        int number = 0;
-        while (std::getline(in, line)) {
-            ++number;
-            std::smatch m;
-            for (auto it = std::sregex_iterator(line.begin(), line.end(), image); it != std::sregex_iterator(); ++it) {
-                const std::string target = (*it)[1];
-                if (target.find("://") == std::string::npos && !fs::exists(doc.parent_path() / target)) {
-                    std::cerr << doc.string() << ":" << number << ": image " << target << " does not exist\n";
-                    ++errors;
-                }
-            }
-            if (!std::regex_match(line, m, snippet)) {
-                rendered << line << "\n";
-                continue;
-            }
-            const fs::path source = root / m[1].str();
-            bool found = false;
-            const std::string code = fs::exists(source) ? extract(source, m[2], found) : "";
-            if (!found) {
-                std::cerr << doc.string() << ":" << number << ": tag '" << m[2] << "' not found in " << m[1]
-                          << (fs::exists(source) ? "" : " (no such file)") << "\n";
-                ++errors;
-                continue;
-            }
-            rendered << "```" << language(source) << "\n// " << m[1] << " (" << m[2] << ")\n" << code << "```\n";
-        }
-        if (!check) {
+    for (const fs::path& page : pages) {
+        // --check renders as if into the folder above the sources (docs/src -> docs).
+        const fs::path target = !outDir.empty() ? outDir : !compareDir.empty() ? compareDir : page.parent_path().parent_path();
+        const Rendered r = render(root, page, target);
+        errors += r.errors;
+        if (r.errors) continue;
+        const fs::path dest = target / page.filename();
+        if (!outDir.empty()) {
             fs::create_directories(outDir);
-            std::ofstream(outDir / doc.filename()) << rendered.str();
+            std::ofstream(dest, std::ios::binary) << r.text;
+        } else if (!compareDir.empty() && (!fs::exists(dest) || readFile(dest) != r.text)) {
+            std::cerr << dest.string() << " differs from a fresh rendering of " << page.string()
+                      << ": build the render-docs target and commit the result\n";
+            ++errors;
         }
     }
     return errors == 0 ? 0 : 1;

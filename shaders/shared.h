@@ -42,9 +42,20 @@ struct ModelPush {
 };
 //< push-constants
 
+// bench/depth_sweep: one screen-filling triangle at view-space distance `distance`, in one colour.
+struct DepthPairPush {
+    mat4 projection;
+    vec4 colour;
+    float distance;
+    float pad1;
+    float pad2;
+    float pad3;
+};
+
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 && offsetof(FrameUniforms, projection) == 128);
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
+static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 && offsetof(DepthPairPush, distance) == 80);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
 } // namespace vkt::shared
 #endif

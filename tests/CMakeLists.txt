@@ -111,12 +111,16 @@ vkt_test(02_device_no_driver LABEL 02_device EXIT 1 CMD ${ch02} --validation str
 vkt_test(02_device_bad_index LABEL 02_device EXIT 2 CMD ${ch02} --device first STDERR_HAS "--device expects an integer")
 vkt_test(02_device_missing_value LABEL 02_device EXIT 2 CMD ${ch02} --device STDERR_HAS "--device needs a value")
 
-# ---- docs: the snippet check must be able to fail ----
+# ---- docs: the checks must be able to fail ----
 add_test(NAME docs_missing_tag_fails COMMAND ${CMAKE_COMMAND}
          "-DCMD=$<TARGET_FILE:docsnip>|SEMI|--root|SEMI|${PROJECT_SOURCE_DIR}|SEMI|--check|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/doc_with_missing_tag.md"
          -DEXIT=1 "-DSTDERR_HAS=doc_with_missing_tag.md:3: tag 'no-such-tag' not found in common/error.hpp"
          -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
-set_tests_properties(docs_missing_tag_fails PROPERTIES LABELS "docs")
+add_test(NAME docs_stale_page_fails COMMAND ${CMAKE_COMMAND}
+         "-DCMD=$<TARGET_FILE:docsnip>|SEMI|--root|SEMI|${PROJECT_SOURCE_DIR}|SEMI|--compare|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/docs_stale|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/docs_stale/src/stale.md"
+         -DEXIT=1 "-DSTDERR_HAS=docs_stale/stale.md differs from a fresh rendering"
+         -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
+set_tests_properties(docs_missing_tag_fails docs_stale_page_fails PROPERTIES LABELS "docs")
 
 # ---- tools for the rendering chapters' tests ----
 pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
@@ -317,7 +321,7 @@ foreach(mode IN ITEMS "standard" "reverse" "reverse_infinite")
                     --output ${VKT_TEST_OUT}/09_${name}_${mode}.png CHECK overlap ${VKT_TEST_OUT}/09_${name}_${mode}.png ${nearer})
   endforeach()
 endforeach()
-vkt_test(09_depth_sweep LABEL 09_depth CMD ${ch09} --validation strict --depth-sweep ${VKT_TEST_OUT}/09_sweep.csv
+vkt_test(09_depth_sweep LABEL 09_depth CMD $<TARGET_FILE:depth_sweep> --validation strict --csv ${VKT_TEST_OUT}/09_sweep.csv
          STDOUT_HAS "standard z = 1000 " "reverse  z = 1000 " "wrote .*09_sweep.csv")
 set_property(TEST 09_depth_sweep APPEND PROPERTY ENVIRONMENT "VKT_THEN=$<TARGET_FILE:imgcheck>|SEMI|sweep|SEMI|${VKT_TEST_OUT}/09_sweep.csv|SEMI|1000|SEMI|100")
 vkt_render_test(09_depth_model LABEL 09_depth CMD ${ch09} --size 320x240 --frames 3 --dt 0.4 --output ${VKT_TEST_OUT}/09_torus.png

@@ -6,8 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace vkt {
 
@@ -339,32 +338,25 @@ Image8 FrameLoop::lastImage() {
     return img;
 }
 
-void FrameLoop::writeTimings(const std::string& path) {
+std::string FrameLoop::timingsJson() {
     waitIdle();
     for (uint32_t s = 0; s < slots_.size(); ++s) collectTimestamps(s);
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        if (!out) throw Error("cannot write " + path);
-        out << "{\n  \"device\": " << jsonString(device_.info.name) << ",\n";
-        out << "  \"driver\": " << jsonString(device_.info.driverName + " " + device_.info.driverInfo) << ",\n";
-        out << "  \"mode\": \"" << (headless() ? "headless" : "windowed") << "\",\n";
-        out << "  \"size\": [" << extent().width << ", " << extent().height << "],\n";
-        out << "  \"frames\": " << frameCounter_ << ",\n";
-        out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
-        out << "  \"cpu_frame_ms\": " << stats(cpuFrameMs_) << ",\n";
-        out << "  \"gpu_ms\": {";
-        bool first = true;
-        for (const auto& [name, samples] : gpuMs_) {
-            out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << stats(samples);
-            first = false;
-        }
-        out << (first ? "" : "\n  ") << "}\n}\n";
-        if (!out) throw Error("cannot write " + path);
+    std::ostringstream out;
+    out << "{\n  \"device\": " << jsonString(device_.info.name) << ",\n";
+    out << "  \"driver\": " << jsonString(device_.info.driverName + " " + device_.info.driverInfo) << ",\n";
+    out << "  \"mode\": \"" << (headless() ? "headless" : "windowed") << "\",\n";
+    out << "  \"size\": [" << extent().width << ", " << extent().height << "],\n";
+    out << "  \"frames\": " << frameCounter_ << ",\n";
+    out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
+    out << "  \"cpu_frame_ms\": " << stats(cpuFrameMs_) << ",\n";
+    out << "  \"gpu_ms\": {";
+    bool first = true;
+    for (const auto& [name, samples] : gpuMs_) {
+        out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << stats(samples);
+        first = false;
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw Error("cannot write " + path + ": " + ec.message());
+    out << (first ? "" : "\n  ") << "}\n}\n";
+    return out.str();
 }
 
 } // namespace vkt

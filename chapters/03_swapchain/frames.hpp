@@ -100,7 +100,7 @@ public:
     // idle, so whatever the frames used can be destroyed.
     std::optional<Frame> begin();
     // GPU timestamps around a named pass (a string that outlives the loop, such as a literal);
-    // their durations go into writeTimings(). Nothing is recorded unless config.timestamps.
+    // their durations go into timingsJson(). Nothing is recorded unless config.timestamps.
     void beginPass(const Frame& frame, const char* name);
     void endPass(const Frame& frame);
     // `last` says how the chapter left the image (its layout must be finalLayout()). The image is
@@ -110,7 +110,9 @@ public:
 
     // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
     Image8 lastImage();
-    void writeTimings(const std::string& path);
+    // Waits for the GPU; the GPU pass times and CPU frame times as JSON (median, p95, samples),
+    // with the device and driver named.
+    std::string timingsJson();
     void waitIdle() const;
 
 private:

@@ -71,22 +71,21 @@ VkClearColorValue animatedClearColour(double seconds) {
 //> finish
 void RenderApp::finish() {
     loop.waitIdle();
+    // Every output is encoded first and written all or nothing: a failure leaves none of them.
+    std::vector<OutputFile> files;
     if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {
         const Image8 image = loop.lastImage();
-        if (!options.output.empty()) {
-            writePng(options.output, image);
-            std::printf("wrote %s\n", options.output.c_str());
-        }
-        if (!options.outputFloat.empty()) {
-            // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
-            writePfm(options.outputFloat, image.width, image.height, decodeToLinear(image));
-            std::printf("wrote %s\n", options.outputFloat.c_str());
-        }
+        if (!options.output.empty()) files.push_back({options.output, encodePng(image)});
+        // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
+        if (!options.outputFloat.empty())
+            files.push_back({options.outputFloat, encodePfm(image.width, image.height, decodeToLinear(image))});
     }
     if (!options.timings.empty()) {
-        loop.writeTimings(options.timings);
-        std::printf("wrote %s\n", options.timings.c_str());
+        const std::string json = loop.timingsJson();
+        files.push_back({options.timings, {json.begin(), json.end()}});
     }
+    writeFiles(files);
+    for (const OutputFile& f : files) std::printf("wrote %s\n", f.path.c_str());
     std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(loop.framesRendered()));
     if (window) std::printf("swapchain recreations: %u\n", loop.recreations());
 }

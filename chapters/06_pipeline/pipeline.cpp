@@ -2,6 +2,7 @@
 
 #include "device.hpp"
 #include "error.hpp"
+#include "image_io.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -184,14 +185,10 @@ PipelineCache::~PipelineCache() {
     if (data.empty()) return;
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-    const std::string tmp = path + ".tmp";
-    std::ofstream out(tmp, std::ios::binary);
-    out.write(data.data(), static_cast<std::streamsize>(size));
-    out.close();
-    if (out) std::filesystem::rename(tmp, path, ec);
-    if (!out || ec) {
-        std::filesystem::remove(tmp, ec);
-        std::fprintf(stderr, "warning: could not save the pipeline cache to %s\n", path.c_str());
+    try { // a unique temporary, renamed when complete: parallel runs never see each other's half-written file
+        writeFiles({{path, std::vector<uint8_t>(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(size))}});
+    } catch (const Error& e) { // a cache that cannot be saved costs the next run time, nothing else
+        std::fprintf(stderr, "warning: the pipeline cache was not saved: %s\n", e.what());
     }
 }
 

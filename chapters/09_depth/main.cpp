@@ -3,9 +3,9 @@
 // Adds: a depth attachment (D32_SFLOAT first, with fallbacks) cleared every frame and tested per
 // fragment; --reverse-z (clear to 0, compare GREATER, near mapped to 1, optionally an infinite far
 // plane); OBJ models loaded with tinyobjloader (deduplicated vertices, computed normals when the
-// file has none, one draw per material with its texture). Two test scenes show depth itself:
-// --demo overlap draws two quads nearest first, and --depth-sweep measures the smallest depth
-// separation that standard depth and reverse-Z resolve at 10, 100, 1000 and 10000 units.
+// file has none, one draw per material with its texture). --demo overlap draws two quads at
+// known depths instead, nearest first, so that only the depth test can put the far one behind.
+// (bench/depth_sweep measures the precision of both depth modes with the same code.)
 // New here: depth formats, images, the depth attachment added to chapter 04's pass, the depth
 // test of chapter 06's pipeline, standard and reverse-Z projections (depth.*); OBJ loading
 // (model.*). Builds on chapters 01-08.
@@ -27,7 +27,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 namespace {
 
@@ -40,7 +39,6 @@ const vkt::ChapterInfo kChapter{
                    {"--reverse-z", "", "near maps to 1, far to 0; clear to 0 and keep the GREATER depth"},
                    {"--infinite-far", "", "with --reverse-z: no far plane at all"},
                    {"--demo", "overlap|overlap-swapped", "two overlapping quads at known depths instead of the model"},
-                   {"--depth-sweep", "FILE.csv", "measure the smallest resolved separation per distance, write it, exit"},
                    vkt::kShaderDirFlag},
 };
 
@@ -94,12 +92,12 @@ Model loadModel(const vkt::Options& options) {
 
 void run(const vkt::Options& options) {
     const bool reverseZ = options.has("--reverse-z");
+    const vkt::DepthMode depthMode{reverseZ};
     if (options.has("--infinite-far") && !reverseZ) throw vkt::UsageError("--infinite-far needs --reverse-z");
     const std::string demo = options.value("--demo", "");
     if (!demo.empty() && demo != "overlap" && demo != "overlap-swapped")
         throw vkt::UsageError("--demo expects overlap or overlap-swapped, got '" + demo + "'");
-    const bool sweep = options.has("--depth-sweep");
-    const bool quads = sweep || !demo.empty();
+    const bool quads = !demo.empty();
     const std::string dir = vkt::shaderDirectory(options);
     const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/model.vert.spv");
     const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/model.frag.spv");
@@ -111,13 +109,7 @@ void run(const vkt::Options& options) {
                     model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
                     model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
 
-    vkt::Options renderOptions = options;
-    if (sweep) { // a small offscreen target: only the colours matter
-        renderOptions.headless = true;
-        renderOptions.size = vkt::Extent2D{32, 32};
-        renderOptions.frames = 1000000; // the sweep ends the loop itself
-    }
-    vkt::RenderApp app(kChapter, renderOptions,
+    vkt::RenderApp app(kChapter, options,
                        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
@@ -164,20 +156,15 @@ void run(const vkt::Options& options) {
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
-    auto makePipeline = [&](vkt::DepthMode mode) {
-        return vkt::createGraphicsPipeline(device, cache.handle,
-                                           {.vertex = vertex,
-                                            .fragment = fragment,
-                                            .bindings = {vkt::Vertex::binding()},
-                                            .attributes = {attributes.begin(), attributes.end()},
-                                            .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-                                            .depthStencil = vkt::depthState(mode),
-                                            .layout = layout,
-                                            .renderPass = renderPass});
-    };
-    // The sweep compares both modes in one run; otherwise only the mode asked for is built.
-    const vkt::Pipeline standardPipeline = sweep || !reverseZ ? makePipeline({false}) : vkt::Pipeline{};
-    const vkt::Pipeline reversePipeline = sweep || reverseZ ? makePipeline({true}) : vkt::Pipeline{};
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+                                                                {.vertex = vertex,
+                                                                 .fragment = fragment,
+                                                                 .bindings = {vkt::Vertex::binding()},
+                                                                 .attributes = {attributes.begin(), attributes.end()},
+                                                                 .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                                                                 .depthStencil = vkt::depthState(depthMode), // chapter 09's field
+                                                                 .layout = layout,
+                                                                 .renderPass = renderPass});
     //< pipelines
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
@@ -192,13 +179,12 @@ void run(const vkt::Options& options) {
     //> record
     // One frame: clear colour and depth, then either the model (one draw per material) or the
     // quads written this frame, nearest first, so that only the depth test can hide the far one.
-    auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms, vkt::DepthMode mode,
-                      const std::vector<vkt::Vertex>& quadList) {
+    auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms, const std::vector<vkt::Vertex>& quadList) {
         std::memcpy(uniforms[frame.slot].mapped, &transforms, sizeof transforms);
         loop.beginPass(frame, "depth pass");
         vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent,
-                             {{.color = kBackground}, {.depthStencil = {mode.clearValue(), 0}}});
-        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mode.reverseZ ? reversePipeline : standardPipeline);
+                             {{.color = kBackground}, {.depthStencil = {depthMode.clearValue(), 0}}});
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
         if (quads) {
@@ -232,44 +218,6 @@ void run(const vkt::Options& options) {
                                           vkt::perspectiveDepth(kQuadFovy, float(e.width) / float(e.height), 0.1f, zFar, reverse)};
     };
 
-    if (sweep) {
-        //> sweep
-        // Near quad (red) at z, far quad (green) at z + delta, both filling the screen. Resolved:
-        // no green pixel whichever is drawn first (with equal depths the first drawn would win one
-        // of the two orders). Halve delta until it fails; keep the last one that passed.
-        // Standard depth uses near 0.1 and far 100000; reverse-Z near 0.1 and no far plane.
-        std::ofstream csv(options.value("--depth-sweep", ""));
-        if (!csv) throw vkt::Error("cannot write " + options.value("--depth-sweep", ""));
-        csv << "mode,z,smallest_resolved_delta,relative\n";
-        for (const bool reverse : {false, true}) {
-            for (const double z : {10.0, 100.0, 1000.0, 10000.0}) {
-                double resolved = std::nan("");
-                for (int k = 1; k <= 48; ++k) {
-                    const double delta = z * std::ldexp(1.0, -k);
-                    bool farShows = false;
-                    for (const bool nearFirst : {true, false}) {
-                        std::vector<vkt::Vertex> pair;
-                        addScreenQuad(pair, -1.5, -1.5, 1.5, 1.5, nearFirst ? z : z + delta, 1.0, nearFirst ? kNearColour : kFarColour);
-                        addScreenQuad(pair, -1.5, -1.5, 1.5, 1.5, nearFirst ? z + delta : z, 1.0, nearFirst ? kFarColour : kNearColour);
-                        const auto frame = loop.begin();
-                        const auto projection = quadProjection(frame->extent, reverse, reverse ? 0.0f : 1e5f);
-                        loop.end(*frame, record(*frame, projection, {reverse}, pair), /*readbackAlways=*/true);
-                        const vkt::Image8 image = loop.lastImage();
-                        for (size_t p = 0; p < image.rgba.size(); p += 4) farShows = farShows || image.rgba[p + 1] > image.rgba[p];
-                    }
-                    if (farShows) break;
-                    resolved = delta;
-                }
-                std::printf("%-8s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n", reverse ? "reverse" : "standard", z,
-                            resolved, resolved / z);
-                csv << (reverse ? "reverse-z" : "standard") << "," << z << "," << resolved << "," << resolved / z << "\n";
-            }
-        }
-        if (!csv) throw vkt::Error("cannot write " + options.value("--depth-sweep", ""));
-        std::printf("wrote %s\n", options.value("--depth-sweep", "").c_str());
-        return;
-        //< sweep
-    }
 
     const float radius = quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
     const glm::vec3 centre = quads ? glm::vec3(0) : (model.mesh.boundsMin + model.mesh.boundsMax) * 0.5f;
@@ -282,7 +230,7 @@ void run(const vkt::Options& options) {
             addScreenQuad(pair, -0.6, -0.5, 0.2, 0.3, swapped ? 5.0 : 3.0, aspect, kNearColour);
             addScreenQuad(pair, -0.2, -0.3, 0.6, 0.5, swapped ? 3.0 : 5.0, aspect, kFarColour);
             const float demoFar = reverseZ && options.has("--infinite-far") ? 0.0f : 100.0f;
-            loop.end(*frame, record(*frame, quadProjection(frame->extent, reverseZ, demoFar), {reverseZ}, pair));
+            loop.end(*frame, record(*frame, quadProjection(frame->extent, reverseZ, demoFar), pair));
             continue;
         }
         //> camera
@@ -293,7 +241,7 @@ void run(const vkt::Options& options) {
         const vkt::shared::FrameUniforms transforms{glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
                                                     vkt::perspectiveDepth(glm::radians(45.0f), aspect, radius * 0.05f, zFar, reverseZ)};
         //< camera
-        loop.end(*frame, record(*frame, transforms, {reverseZ}, {}));
+        loop.end(*frame, record(*frame, transforms, {}));
     }
     app.finish();
 }

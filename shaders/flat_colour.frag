@@ -1,0 +1,6 @@
+#version 450
+// The interpolated colour, unchanged.
+layout(location = 0) in vec4 colour;
+layout(location = 0) out vec4 outColour;
+
+void main() { outColour = colour; }
