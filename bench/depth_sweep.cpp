@@ -20,7 +20,8 @@ const vkt::ChapterInfo kTool{
     .name = "depth_sweep",
     .summary = "Measures the smallest depth separation that standard depth and reverse-Z resolve.",
     .groups = vkt::kDeviceFlags,
-    .extraFlags = {{"--csv", "FILE.csv", "where to write mode,z,smallest_resolved_delta,relative"}, vkt::kShaderDirFlag},
+    .extraFlags = {{"--csv", "FILE.csv", "where to write mode,z,smallest_resolved_delta,relative"},
+                   vkt::kShaderDirFlag},
 };
 
 constexpr float kFovy = 1.0471975512f; // 60 degrees
@@ -47,8 +48,11 @@ void run(const vkt::Options& options) {
     const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
     vkt::Image depthImage;
     vkt::FramebufferSet framebuffers(
-        device, renderPass, [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
-        [&](VkImageView target) { return std::vector<VkImageView>{target, depthImage.view}; });
+        device, renderPass,
+        [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
+        [&](VkImageView target) {
+            return std::vector<VkImageView>{target, depthImage.view};
+        });
 
     const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DepthPairPush)};
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {}, {pushRange});
@@ -79,9 +83,8 @@ void run(const vkt::Options& options) {
         vkt::setViewportAndScissor(frame->cmd, frame->extent);
         for (const double distance : {first, second}) {
             const bool isNear = (distance == first) == nearFirst;
-            const vkt::shared::DepthPairPush push{.projection = projection,
-                                                  .colour = isNear ? kNear : kFar,
-                                                  .distance = static_cast<float>(distance)};
+            const vkt::shared::DepthPairPush push{
+                .projection = projection, .colour = isNear ? kNear : kFar, .distance = static_cast<float>(distance)};
             vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
             vkCmdDraw(frame->cmd, 3, 1, 0, 0);
         }
@@ -106,10 +109,11 @@ void run(const vkt::Options& options) {
                 if (farShows(reverse, z, z + delta, true) || farShows(reverse, z + delta, z, false)) break;
                 resolved = delta;
             }
-            std::printf("%-8s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n", reverse ? "reverse" : "standard", z,
-                        resolved, resolved / z);
+            std::printf("%-8s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n",
+                        reverse ? "reverse" : "standard", z, resolved, resolved / z);
             char row[128];
-            std::snprintf(row, sizeof row, "%s,%g,%g,%g\n", reverse ? "reverse-z" : "standard", z, resolved, resolved / z);
+            std::snprintf(row, sizeof row, "%s,%g,%g,%g\n", reverse ? "reverse-z" : "standard", z, resolved,
+                          resolved / z);
             csv += row;
         }
     }
@@ -121,4 +125,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kTool, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kTool, run);
+}

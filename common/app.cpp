@@ -20,7 +20,9 @@ std::string buildDirectory() {
 
 namespace {
 volatile std::sig_atomic_t stopSignal = 0;
-extern "C" void onStopSignal(int signal) { stopSignal = signal; }
+extern "C" void onStopSignal(int signal) {
+    stopSignal = signal;
+}
 
 void installStopHandlers() {
     struct sigaction action = {};
@@ -30,7 +32,9 @@ void installStopHandlers() {
 }
 } // namespace
 
-bool stopRequested() { return stopSignal != 0; }
+bool stopRequested() {
+    return stopSignal != 0;
+}
 
 ValidationCounters& validationCounters() {
     static ValidationCounters counters;
@@ -69,7 +73,8 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
         return 3;
     }
     if (stopSignal != 0) {
-        std::fprintf(stderr, "%s: stopped by signal %d after a clean teardown\n", chapter.name.c_str(), int(stopSignal));
+        std::fprintf(stderr, "%s: stopped by signal %d after a clean teardown\n", chapter.name.c_str(),
+                     int(stopSignal));
         return 128 + int(stopSignal);
     }
     return 0;

@@ -12,8 +12,7 @@ namespace vkt {
 
 //> enumerate
 // `call(uint32_t* count, T* items)` wraps one vkEnumerate*/vkGet* function; `name` names it in errors.
-template <typename T, typename Call>
-std::vector<T> enumerate(const char* name, Call&& call) {
+template <typename T, typename Call> std::vector<T> enumerate(const char* name, Call&& call) {
     for (;;) {
         uint32_t count = 0;
         if constexpr (std::is_void_v<decltype(call(&count, static_cast<T*>(nullptr)))>) {

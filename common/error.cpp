@@ -6,7 +6,7 @@ namespace vkt {
 
 std::string resultName(VkResult result) {
     switch (result) {
-#define VKT_RESULT_CASE(name) \
+#define VKT_RESULT_CASE(name)                                                                                          \
     case name: return #name;
         VKT_RESULT_CASE(VK_SUCCESS)
         VKT_RESULT_CASE(VK_NOT_READY)

@@ -13,12 +13,12 @@
 namespace vkt {
 
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -34,9 +34,9 @@ std::string resultName(VkResult result);
 // Always on, in every build type: a Vulkan call that fails reports itself and where it was made.
 // Success codes other than VK_SUCCESS (VK_SUBOPTIMAL_KHR, VK_NOT_READY, ...) are not errors; the
 // few calls that return them are checked by hand where they occur.
-#define VK_CHECK(expr)                                                                             \
-    do {                                                                                           \
-        const VkResult vktCheckResult = (expr);                                                    \
-        if (vktCheckResult < 0) ::vkt::throwVkError(vktCheckResult, #expr, __FILE__, __LINE__);    \
+#define VK_CHECK(expr)                                                                                                 \
+    do {                                                                                                               \
+        const VkResult vktCheckResult = (expr);                                                                        \
+        if (vktCheckResult < 0) ::vkt::throwVkError(vktCheckResult, #expr, __FILE__, __LINE__);                        \
     } while (false)
 //< vk-check

@@ -17,19 +17,24 @@ namespace vkt {
 
 namespace {
 
-std::string reason(int error) { return std::strerror(error); }
+std::string reason(int error) {
+    return std::strerror(error);
+}
 
 // Refuses a target that exists and is not a regular file: renaming over it would replace a device
 // node, a FIFO, a link or a folder with a regular file.
 void checkTarget(const std::string& path) {
-    struct stat st{};
+    struct stat st {};
     if (lstat(path.c_str(), &st) != 0) {
         if (errno == ENOENT) return; // a new file
         throw Error("cannot write " + path + ": " + reason(errno));
     }
     if (S_ISREG(st.st_mode)) return;
-    const char* kind = S_ISLNK(st.st_mode) ? "a symbolic link" : S_ISDIR(st.st_mode) ? "a folder" : S_ISFIFO(st.st_mode) ? "a FIFO"
-                       : (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) ? "a device" : "not a regular file";
+    const char* kind = S_ISLNK(st.st_mode)                            ? "a symbolic link"
+                       : S_ISDIR(st.st_mode)                          ? "a folder"
+                       : S_ISFIFO(st.st_mode)                         ? "a FIFO"
+                       : (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) ? "a device"
+                                                                      : "not a regular file";
     throw Error("refusing to write " + path + ": it is " + kind + ", not a regular file");
 }
 
@@ -42,8 +47,10 @@ std::string writeTemporary(const std::string& path, const std::vector<uint8_t>& 
     int error = 0;
     while (done < bytes.size() && error == 0) {
         const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n > 0) done += size_t(n);
-        else if (n < 0 && errno != EINTR) error = errno;
+        if (n > 0)
+            done += size_t(n);
+        else if (n < 0 && errno != EINTR)
+            error = errno;
     }
     // mkstemp makes the file private (0600); give it the permissions a new file would get.
     const mode_t mask = umask(0);
@@ -66,8 +73,8 @@ std::vector<uint8_t> encodePng(const Image8& image) {
         auto* v = static_cast<std::vector<uint8_t>*>(context);
         v->insert(v->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
     };
-    if (stbi_write_png_to_func(append, &out, static_cast<int>(image.width), static_cast<int>(image.height), 4, image.rgba.data(),
-                               static_cast<int>(image.width * 4)) == 0)
+    if (stbi_write_png_to_func(append, &out, static_cast<int>(image.width), static_cast<int>(image.height), 4,
+                               image.rgba.data(), static_cast<int>(image.width * 4)) == 0)
         throw Error("cannot encode a " + std::to_string(image.width) + "x" + std::to_string(image.height) + " PNG");
     return out;
 }
@@ -102,9 +109,13 @@ void writeFiles(const std::vector<OutputFile>& files) {
     }
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) { writeFiles({{path, {text.begin(), text.end()}}}); }
+void writeFileAtomically(const std::string& path, const std::string& text) {
+    writeFiles({{path, {text.begin(), text.end()}}});
+}
 
-void writePng(const std::string& path, const Image8& image) { writeFiles({{path, encodePng(image)}}); }
+void writePng(const std::string& path, const Image8& image) {
+    writeFiles({{path, encodePng(image)}});
+}
 
 std::vector<float> decodeToLinear(const Image8& image) {
     std::vector<float> rgb;
@@ -114,7 +125,11 @@ std::vector<float> decodeToLinear(const Image8& image) {
     return rgb;
 }
 
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-double linearToSrgb(double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
+double srgbToLinear(double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+double linearToSrgb(double c) {
+    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
 
 } // namespace vkt

@@ -112,40 +112,56 @@ Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>&
 
         std::string value;
         if (takesValue) {
-            if (inlineValue) value = *inlineValue;
-            else if (i + 1 < args.size()) value = args[++i];
-            else throw UsageError(name + " needs a value");
+            if (inlineValue)
+                value = *inlineValue;
+            else if (i + 1 < args.size())
+                value = args[++i];
+            else
+                throw UsageError(name + " needs a value");
         } else if (inlineValue) {
             throw UsageError(name + " takes no value");
         }
 
-        if (extra) o.extra[name] = value;
-        else if (name == "--help") o.help = true;
+        if (extra)
+            o.extra[name] = value;
+        else if (name == "--help")
+            o.help = true;
         else if (name == "--validation") {
-            if (value == "off") o.validation = ValidationMode::Off;
-            else if (value == "on") o.validation = ValidationMode::On;
-            else if (value == "strict") o.validation = ValidationMode::Strict;
-            else throw UsageError("--validation expects off, on or strict, got '" + value + "'");
-        }
-        else if (name == "--device") o.device = parseCount(name, value, 0, 1023);
-        else if (name == "--headless") o.headless = true;
-        else if (name == "--frames") o.frames = parseCount(name, value, 1, 1000000);
-        else if (name == "--size") o.size = parseSize(value);
-        else if (name == "--output") o.output = value;
-        else if (name == "--output-float") o.outputFloat = value;
-        else if (name == "--timings") o.timings = value;
+            if (value == "off")
+                o.validation = ValidationMode::Off;
+            else if (value == "on")
+                o.validation = ValidationMode::On;
+            else if (value == "strict")
+                o.validation = ValidationMode::Strict;
+            else
+                throw UsageError("--validation expects off, on or strict, got '" + value + "'");
+        } else if (name == "--device")
+            o.device = parseCount(name, value, 0, 1023);
+        else if (name == "--headless")
+            o.headless = true;
+        else if (name == "--frames")
+            o.frames = parseCount(name, value, 1, 1000000);
+        else if (name == "--size")
+            o.size = parseSize(value);
+        else if (name == "--output")
+            o.output = value;
+        else if (name == "--output-float")
+            o.outputFloat = value;
+        else if (name == "--timings")
+            o.timings = value;
         else if (name == "--dt") {
             const auto dt = parseDouble(value);
-            if (!dt || *dt < 0.0 || *dt > 10.0) throw UsageError("--dt expects seconds in [0, 10], got '" + value + "'");
+            if (!dt || *dt < 0.0 || *dt > 10.0)
+                throw UsageError("--dt expects seconds in [0, 10], got '" + value + "'");
             o.dt = dt;
-        }
-        else if (name == "--present-mode") {
+        } else if (name == "--present-mode") {
             if (value != "fifo" && value != "mailbox" && value != "immediate")
                 throw UsageError("--present-mode expects fifo, mailbox or immediate, got '" + value + "'");
             o.presentMode = value;
-        }
-        else if (name == "--scene") o.scene = value;
-        else if (name == "--print-plan") o.printPlan = true;
+        } else if (name == "--scene")
+            o.scene = value;
+        else if (name == "--print-plan")
+            o.printPlan = true;
         if (takesValue && value.empty()) throw UsageError(name + " needs a non-empty value");
     }
     return o;
@@ -157,8 +173,10 @@ std::string usage(const ChapterInfo& chapter) {
     out << "usage: " << chapter.name << " [options]\n" << chapter.summary << "\n\noptions:\n";
     auto line = [&](const std::string& name, const std::string& valueName, const std::string& help) {
         std::string left = "  " + name + (valueName.empty() ? "" : " " + valueName);
-        if (left.size() < 28) left.resize(28, ' ');
-        else left += "  ";
+        if (left.size() < 28)
+            left.resize(28, ' ');
+        else
+            left += "  ";
         out << left << help << "\n";
     };
     for (const SharedFlag& flag : kSharedFlags)

@@ -21,9 +21,8 @@ inline void waitIfUnwinding(VkDevice device) {
     if (device != VK_NULL_HANDLE && std::uncaught_exceptions() > 0) vkDeviceWaitIdle(device);
 }
 
-template <typename Handle, auto Destroy>
-class DeviceObject {
-public:
+template <typename Handle, auto Destroy> class DeviceObject {
+  public:
     DeviceObject() = default;
     // Empty, for a creation call to fill: vkCreateX(device, &info, nullptr, &owner.handle).
     explicit DeviceObject(VkDevice dev) noexcept : device(dev) {}

@@ -7,15 +7,14 @@
 
 namespace vkt {
 
-template <typename Release>
-class OnExit {
-public:
+template <typename Release> class OnExit {
+  public:
     explicit OnExit(Release release) : release_(std::move(release)) {}
     OnExit(const OnExit&) = delete;
     OnExit& operator=(const OnExit&) = delete;
     ~OnExit() { release_(); }
 
-private:
+  private:
     Release release_;
 };
 

@@ -71,7 +71,8 @@ std::string extract(const fs::path& file, const std::string& tag, bool& found) {
     for (const auto& l : lines)
         if (l.find_first_not_of(' ') != std::string::npos) indent = std::min(indent, l.find_first_not_of(' '));
     std::string out;
-    for (const auto& l : lines) out += (l.size() >= indent && indent != std::string::npos ? l.substr(indent) : l) + "\n";
+    for (const auto& l : lines)
+        out += (l.size() >= indent && indent != std::string::npos ? l.substr(indent) : l) + "\n";
     return out;
 }
 
@@ -92,23 +93,29 @@ std::string summary(const fs::path& file) {
 void declarations(const fs::path& header, std::set<std::string>& types, std::set<std::string>& functions) {
     static const std::regex type(R"(^(class|struct|enum class|enum) ([A-Z][A-Za-z0-9]+)\b[^;]*$)");
     static const std::regex alias(R"(^using ([A-Z][A-Za-z0-9]+) = )");
-    static const std::regex function(R"(^(?:inline |constexpr |template <[^>]*> )*[A-Za-z_][\w:<>, ]*[\s*&]([a-z][A-Za-z0-9]*)\()");
+    static const std::regex function(
+        R"(^(?:inline |constexpr |template <[^>]*> )*[A-Za-z_][\w:<>, ]*[\s*&]([a-z][A-Za-z0-9]*)\()");
     for (const std::string& line : readLines(header)) {
         std::smatch m;
-        if (std::regex_search(line, m, type)) types.insert(m[2]);
-        else if (std::regex_search(line, m, alias)) types.insert(m[1]);
-        else if (line.rfind("return", 0) != 0 && std::regex_search(line, m, function)) functions.insert(m[1]);
+        if (std::regex_search(line, m, type))
+            types.insert(m[2]);
+        else if (std::regex_search(line, m, alias))
+            types.insert(m[1]);
+        else if (line.rfind("return", 0) != 0 && std::regex_search(line, m, function))
+            functions.insert(m[1]);
     }
 }
 
-std::string whatIsNew(const fs::path& root, const std::string& dir, const fs::path& pageDir, const fs::path& rootFromPage) {
+std::string whatIsNew(const fs::path& root, const std::string& dir, const fs::path& pageDir,
+                      const fs::path& rootFromPage) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(root / dir))
         if (e.is_regular_file()) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     std::set<std::string> types, functions;
     std::ostringstream out;
-    out << "**New in this chapter** (generated from [`" << dir << "/`](" << (rootFromPage / dir).generic_string() << "/)):\n\n";
+    out << "**New in this chapter** (generated from [`" << dir << "/`](" << (rootFromPage / dir).generic_string()
+        << "/)):\n\n";
     for (const fs::path& f : files) {
         const std::string name = f.filename().string();
         if (name == "CMakeLists.txt") continue;
@@ -189,7 +196,8 @@ Rendered render(const fs::path& root, const fs::path& page, const fs::path& outD
             ++r.errors;
             continue;
         }
-        out << "<sub>[" << m[1] << "](" << (rootFromPage / m[1].str()).generic_string() << ") · `" << m[2] << "`</sub>\n\n";
+        out << "<sub>[" << m[1] << "](" << (rootFromPage / m[1].str()).generic_string() << ") · `" << m[2]
+            << "`</sub>\n\n";
         out << "```" << language(source) << "\n" << code << "```\n";
     }
     r.text = out.str();
@@ -211,11 +219,16 @@ int main(int argc, char** argv) {
     std::vector<fs::path> pages;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--root" && i + 1 < argc) root = argv[++i];
-        else if (a == "--out" && i + 1 < argc) outDir = argv[++i];
-        else if (a == "--compare" && i + 1 < argc) compareDir = argv[++i];
-        else if (a == "--check") check = true;
-        else pages.emplace_back(a);
+        if (a == "--root" && i + 1 < argc)
+            root = argv[++i];
+        else if (a == "--out" && i + 1 < argc)
+            outDir = argv[++i];
+        else if (a == "--compare" && i + 1 < argc)
+            compareDir = argv[++i];
+        else if (a == "--check")
+            check = true;
+        else
+            pages.emplace_back(a);
     }
     const int modes = int(!outDir.empty()) + int(!compareDir.empty()) + int(check);
     if (root.empty() || modes != 1 || pages.empty()) {
@@ -225,7 +238,9 @@ int main(int argc, char** argv) {
     int errors = 0;
     for (const fs::path& page : pages) {
         // --check renders as if into the folder above the sources (docs/src -> docs).
-        const fs::path target = !outDir.empty() ? outDir : !compareDir.empty() ? compareDir : page.parent_path().parent_path();
+        const fs::path target = !outDir.empty()       ? outDir
+                                : !compareDir.empty() ? compareDir
+                                                      : page.parent_path().parent_path();
         const Rendered r = render(root, page, target);
         errors += r.errors;
         if (r.errors) continue;

@@ -53,9 +53,11 @@ struct DepthPairPush {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 && offsetof(FrameUniforms, projection) == 128);
+static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 &&
+              offsetof(FrameUniforms, projection) == 128);
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
-static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 && offsetof(DepthPairPush, distance) == 80);
+static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 &&
+              offsetof(DepthPairPush, distance) == 80);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
 } // namespace vkt::shared
 #endif

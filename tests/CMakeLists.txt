@@ -61,6 +61,27 @@ endif()
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_BINARY_DIR}/layering.txt
                                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake")
 set_tests_properties(layering PROPERTIES LABELS "build")
+# The same for #include, proven able to fail on a fixture tree whose chapter 01 includes chapter 02.
+add_test(NAME layering_includes COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake")
+vkt_test(layering_includes_can_fail LABEL build EXIT 1
+         CMD ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layering_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake
+         STDERR_HAS "chapters/01_first/first.cpp .chapter 01. includes later.hpp")
+# Each call a chapter teaches is written in that chapter's folder and nowhere else.
+add_test(NAME lesson_placement COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_placement.cmake")
+vkt_test(lesson_placement_can_fail LABEL build EXIT 1
+         CMD ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/placement_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_placement.cmake
+         STDERR_HAS "vkCreateRenderPass appears in chapters/09_depth/depth.cpp")
+set_tests_properties(layering_includes lesson_placement PROPERTIES LABELS "build")
+# The committed .clang-format is applied to every C++ file and GLSL-shared header.
+find_program(VKT_CLANG_FORMAT clang-format)
+if(VKT_CLANG_FORMAT)
+  file(GLOB_RECURSE VKT_FORMATTED CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/chapters/*.cpp" "${PROJECT_SOURCE_DIR}/chapters/*.hpp"
+       "${PROJECT_SOURCE_DIR}/common/*.cpp" "${PROJECT_SOURCE_DIR}/common/*.hpp" "${PROJECT_SOURCE_DIR}/tests/*.cpp"
+       "${PROJECT_SOURCE_DIR}/bench/*.cpp" "${PROJECT_SOURCE_DIR}/scripts/*.cpp" "${PROJECT_SOURCE_DIR}/shaders/*.h")
+  list(FILTER VKT_FORMATTED EXCLUDE REGEX "/tests/data/")
+  add_test(NAME clang_format COMMAND ${VKT_CLANG_FORMAT} --dry-run --Werror ${VKT_FORMATTED})
+  set_tests_properties(clang_format PROPERTIES LABELS "build")
+endif()
 
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp

@@ -14,7 +14,8 @@ namespace vkt {
 namespace {
 
 bool contains(const std::vector<VkExtensionProperties>& list, const std::string& name) {
-    return std::any_of(list.begin(), list.end(), [&](const VkExtensionProperties& e) { return name == e.extensionName; });
+    return std::any_of(list.begin(), list.end(),
+                       [&](const VkExtensionProperties& e) { return name == e.extensionName; });
 }
 
 //> debug-callback
@@ -23,7 +24,6 @@ struct Message {
     const char* kind; // validation, performance or general
     std::string text;
 };
-
 
 } // namespace
 
@@ -61,11 +61,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
     Message m{severity,
               (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)    ? "validation"
               : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
-                                                                           : "general",
+                                                                          : "general",
               data->pMessage ? data->pMessage : "(no message)"};
     auto* sink = static_cast<MessageSink*>(user);
-    if (sink && sink->holding) sink->held.push_back(std::move(m));
-    else report(m);
+    if (sink && sink->holding)
+        sink->held.push_back(std::move(m));
+    else
+        report(m);
     return VK_FALSE; // never make the call itself fail
 }
 //< debug-callback
@@ -76,7 +78,8 @@ VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo() {
     // Verbose and info severities are left out: they describe normal operation and drown the rest.
     return VkDebugUtilsMessengerCreateInfoEXT{
         .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
-        .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+        .messageSeverity =
+            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
         .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
         .pfnUserCallback = debugCallback,
@@ -96,9 +99,9 @@ std::vector<VkLayerProperties> availableLayers() {
 }
 
 std::vector<VkExtensionProperties> availableInstanceExtensions(const char* layerName) {
-    return enumerate<VkExtensionProperties>("vkEnumerateInstanceExtensionProperties", [&](uint32_t* n, VkExtensionProperties* p) {
-        return vkEnumerateInstanceExtensionProperties(layerName, n, p);
-    });
+    return enumerate<VkExtensionProperties>(
+        "vkEnumerateInstanceExtensionProperties",
+        [&](uint32_t* n, VkExtensionProperties* p) { return vkEnumerateInstanceExtensionProperties(layerName, n, p); });
 }
 
 std::string versionString(uint32_t version) {
@@ -120,13 +123,15 @@ Instance createInstance(const InstanceConfig& config) {
     bool syncValidation = false;
     if (useValidation) {
         const auto layers = availableLayers();
-        const bool haveLayer = std::any_of(layers.begin(), layers.end(),
-                                           [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+        const bool haveLayer = std::any_of(layers.begin(), layers.end(), [](const VkLayerProperties& l) {
+            return std::strcmp(l.layerName, kValidationLayer) == 0;
+        });
         const bool haveDebugUtils = contains(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         if (!haveLayer || !haveDebugUtils) {
-            const std::string missing = !haveLayer ? std::string("the validation layer ") + kValidationLayer +
-                                                         " is not installed (Debian: vulkan-validationlayers)"
-                                                   : std::string("the instance extension VK_EXT_debug_utils is missing");
+            const std::string missing = !haveLayer
+                                            ? std::string("the validation layer ") + kValidationLayer +
+                                                  " is not installed (Debian: vulkan-validationlayers)"
+                                            : std::string("the instance extension VK_EXT_debug_utils is missing");
             if (config.validation == ValidationMode::Strict) throw Error(missing + "; --validation strict needs it");
             std::fprintf(stderr, "warning: %s; running without validation\n", missing.c_str());
             useValidation = false;
@@ -137,7 +142,8 @@ Instance createInstance(const InstanceConfig& config) {
                 instance.enabledExtensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
                 syncValidation = true;
             } else if (config.validation == ValidationMode::Strict) {
-                throw Error("the validation layer lacks VK_EXT_validation_features; synchronization validation is unavailable");
+                throw Error(
+                    "the validation layer lacks VK_EXT_validation_features; synchronization validation is unavailable");
             }
         }
     }
@@ -194,7 +200,8 @@ Instance createInstance(const InstanceConfig& config) {
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
         const std::string said = sink.held.empty() ? "" : "; the loader said: " + sink.held.front().text;
         throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
-                    "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" + said);
+                    "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" +
+                    said);
     }
     sink.holding = false; // from now on messages are printed as they arrive
     for (const Message& m : sink.held) report(m);
@@ -204,7 +211,8 @@ Instance createInstance(const InstanceConfig& config) {
     if (useValidation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));
-        if (!create) throw Error("vkCreateDebugUtilsMessengerEXT is not exported although VK_EXT_debug_utils is enabled");
+        if (!create)
+            throw Error("vkCreateDebugUtilsMessengerEXT is not exported although VK_EXT_debug_utils is enabled");
         VK_CHECK(create(instance.handle, &messengerInfo, nullptr, &instance.messenger));
         instance.validationEnabled = true;
     }
@@ -213,7 +221,9 @@ Instance createInstance(const InstanceConfig& config) {
 //< create-instance
 
 Instance::Instance() : sink_(std::make_unique<MessageSink>()) {}
-Instance::Instance(Instance&& other) noexcept { *this = std::move(other); }
+Instance::Instance(Instance&& other) noexcept {
+    *this = std::move(other);
+}
 
 Instance& Instance::operator=(Instance&& other) noexcept {
     if (this != &other) {
@@ -241,6 +251,8 @@ void Instance::reset() {
     handle = VK_NULL_HANDLE;
 }
 
-Instance::~Instance() { reset(); } // then sink_ goes, after the last message it could receive
+Instance::~Instance() {
+    reset();
+} // then sink_ goes, after the last message it could receive
 
 } // namespace vkt

@@ -27,7 +27,7 @@ struct MessageSink;
 // Owns a VkInstance, its debug messenger and their message sink. Move-only; destroys the
 // messenger, then the instance, then the sink.
 class Instance {
-public:
+  public:
     Instance();
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;
@@ -37,12 +37,12 @@ public:
 
     VkInstance handle = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
-    uint32_t apiVersion = 0;       // the version the instance was created for
+    uint32_t apiVersion = 0;        // the version the instance was created for
     bool validationEnabled = false; // the layer is loaded and the messenger reports
     std::vector<std::string> enabledLayers;
     std::vector<std::string> enabledExtensions;
 
-private:
+  private:
     friend Instance createInstance(const InstanceConfig& config);
     void reset();
     std::unique_ptr<MessageSink> sink_; // outlives handle: reset() destroys the instance first

@@ -18,10 +18,12 @@ namespace {
 
 const vkt::ChapterInfo kChapter{
     .name = "01_instance",
-    .summary = "Lists the Vulkan loader version, instance layers and extensions, and creates an instance with validation.",
+    .summary =
+        "Lists the Vulkan loader version, instance layers and extensions, and creates an instance with validation.",
     .groups = 0,
     .extraFlags = {{"--demo-validation-error", "", "make one deliberate invalid call, to see validation report it"},
-                   {"--demo-leak", "", "leave one object undestroyed, to see validation report it at vkDestroyInstance"}},
+                   {"--demo-leak", "",
+                    "leave one object undestroyed, to see validation report it at vkDestroyInstance"}},
 };
 
 bool enabled(const std::vector<std::string>& list, const char* name) {
@@ -70,8 +72,8 @@ void run(const vkt::Options& options) {
     const auto layers = vkt::availableLayers();
     std::printf("\ninstance layers (%zu), * = enabled:\n", layers.size());
     for (const VkLayerProperties& layer : layers)
-        std::printf("  %c %-40s spec %-9s %s\n", enabled(instance.enabledLayers, layer.layerName) ? '*' : ' ', layer.layerName,
-                    vkt::versionString(layer.specVersion).c_str(), layer.description);
+        std::printf("  %c %-40s spec %-9s %s\n", enabled(instance.enabledLayers, layer.layerName) ? '*' : ' ',
+                    layer.layerName, vkt::versionString(layer.specVersion).c_str(), layer.description);
 
     const auto extensions = vkt::availableInstanceExtensions();
     std::printf("\ninstance extensions (%zu), * = enabled:\n", extensions.size());
@@ -81,13 +83,15 @@ void run(const vkt::Options& options) {
     if (instance.validationEnabled)
         for (const VkExtensionProperties& ext : vkt::availableInstanceExtensions(vkt::kValidationLayer))
             if (enabled(instance.enabledExtensions, ext.extensionName) &&
-                std::none_of(extensions.begin(), extensions.end(),
-                             [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, ext.extensionName) == 0; }))
+                std::none_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+                    return std::strcmp(e.extensionName, ext.extensionName) == 0;
+                }))
                 std::printf("  * %-44s rev %u (from %s)\n", ext.extensionName, ext.specVersion, vkt::kValidationLayer);
 
     std::printf("\nvalidation: %s\n", instance.validationEnabled ? "on, with synchronization validation" : "off");
     if (options.has("--demo-validation-error")) {
-        if (!instance.validationEnabled) throw vkt::Error("--demo-validation-error needs validation (drop --validation off)");
+        if (!instance.validationEnabled)
+            throw vkt::Error("--demo-validation-error needs validation (drop --validation off)");
         std::printf("making one deliberate invalid call...\n");
         makeDeliberateInvalidCall(instance);
     }
@@ -101,4 +105,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

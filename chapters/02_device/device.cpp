@@ -43,8 +43,9 @@ VkBool32& FeatureChain::operator[](Feature feature) {
 //< feature-chain
 
 std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance) {
-    return enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices",
-                                       [&](uint32_t* n, VkPhysicalDevice* d) { return vkEnumeratePhysicalDevices(instance, n, d); });
+    return enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices", [&](uint32_t* n, VkPhysicalDevice* d) {
+        return vkEnumeratePhysicalDevices(instance, n, d);
+    });
 }
 
 PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface) {
@@ -74,7 +75,8 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
         .maxUniformBufferRange = l.maxUniformBufferRange,
         .maxStorageBufferRange = l.maxStorageBufferRange,
         .maxComputeWorkGroupInvocations = l.maxComputeWorkGroupInvocations,
-        .maxComputeWorkGroupSize = {l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1], l.maxComputeWorkGroupSize[2]},
+        .maxComputeWorkGroupSize = {l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1],
+                                    l.maxComputeWorkGroupSize[2]},
         .maxSamplerAnisotropy = l.maxSamplerAnisotropy,
         .timestampPeriod = l.timestampPeriod,
         .timestampComputeAndGraphics = l.timestampComputeAndGraphics == VK_TRUE,
@@ -94,7 +96,8 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
     for (uint32_t i = 0; i < families.size(); ++i) {
         VkBool32 present = VK_FALSE;
         if (surface != VK_NULL_HANDLE) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present));
-        info.queueFamilies.push_back({families[i].queueFlags, families[i].queueCount, families[i].timestampValidBits, present == VK_TRUE});
+        info.queueFamilies.push_back(
+            {families[i].queueFlags, families[i].queueCount, families[i].timestampValidBits, present == VK_TRUE});
     }
 
     VkPhysicalDeviceMemoryProperties memory{};
@@ -103,8 +106,9 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
     info.memoryTypes.assign(memory.memoryTypes, memory.memoryTypes + memory.memoryTypeCount);
 
     for (const VkExtensionProperties& e : enumerate<VkExtensionProperties>(
-             "vkEnumerateDeviceExtensionProperties",
-             [&](uint32_t* n, VkExtensionProperties* p) { return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p); }))
+             "vkEnumerateDeviceExtensionProperties", [&](uint32_t*n, VkExtensionProperties*p) {
+                 return vkEnumerateDeviceExtensionProperties(device, nullptr, n, p);
+             }))
         info.extensions.emplace_back(e.extensionName);
     return info;
 }
@@ -132,7 +136,8 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
     // Turn on exactly what is required (scoring guaranteed support) and what is optional and present.
     FeatureChain enable(info.apiVersion);
     for (Feature f : requirements.requiredFeatures) {
-        if (!info.features[static_cast<size_t>(f)]) throw Error(info.name + " lacks the required feature " + featureName(f));
+        if (!info.features[static_cast<size_t>(f)])
+            throw Error(info.name + " lacks the required feature " + featureName(f));
         enable[f] = VK_TRUE;
     }
     for (Feature f : requirements.optionalFeatures)
@@ -172,7 +177,8 @@ Device selectAndCreateDevice(VkInstance instance, VkSurfaceKHR surface, const De
         scores.push_back(scoreDevice(infos.back(), requirements));
     }
     const size_t chosen = chooseDevice(infos, scores, requested);
-    return createDevice(handles[chosen], infos[chosen], requirements, *chooseQueues(infos[chosen], requirements.needPresent));
+    return createDevice(handles[chosen], infos[chosen], requirements,
+                        *chooseQueues(infos[chosen], requirements.needPresent));
 }
 
 Device& Device::operator=(Device&& other) noexcept {
@@ -199,7 +205,9 @@ void Device::reset() {
     handle = VK_NULL_HANDLE;
 }
 
-Device::~Device() { reset(); }
+Device::~Device() {
+    reset();
+}
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {
     switch (type) {

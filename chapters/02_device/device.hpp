@@ -13,7 +13,7 @@ namespace vkt {
 // The four feature structs of Vulkan 1.0-1.3 linked through pNext. One builder serves both the
 // query (what the device has) and the creation (what we turn on). Not copyable: it points into itself.
 class FeatureChain {
-public:
+  public:
     explicit FeatureChain(uint32_t deviceApiVersion);
     FeatureChain(const FeatureChain&) = delete;
     FeatureChain& operator=(const FeatureChain&) = delete;
@@ -21,7 +21,7 @@ public:
     VkBool32& operator[](Feature feature);
     VkPhysicalDeviceFeatures2* head() { return &core_; }
 
-private:
+  private:
     VkPhysicalDeviceFeatures2 core_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     VkPhysicalDeviceVulkan11Features v11_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
     VkPhysicalDeviceVulkan12Features v12_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
@@ -36,7 +36,7 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
 
 // Owns the logical device. Move-only; waits for idle and destroys it in its destructor.
 class Device {
-public:
+  public:
     Device() = default;
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
@@ -47,19 +47,19 @@ public:
     VkDevice handle = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     PhysicalDeviceInfo info;
-    QueueChoice families;     // the family indices chosen by chooseQueues
+    QueueChoice families; // the family indices chosen by chooseQueues
     VkQueue graphics = VK_NULL_HANDLE;
     VkQueue present = VK_NULL_HANDLE;  // VK_NULL_HANDLE headless
     VkQueue compute = VK_NULL_HANDLE;  // the dedicated compute queue, else the graphics queue
     VkQueue transfer = VK_NULL_HANDLE; // the dedicated transfer queue, else the graphics queue
-    FeatureSet enabled{};               // the features that were turned on
+    FeatureSet enabled{};              // the features that were turned on
     std::vector<std::string> enabledExtensions;
 
     bool has(Feature f) const { return enabled[static_cast<size_t>(f)]; }
     uint32_t computeFamily() const { return families.compute.value_or(families.graphics); }
     uint32_t transferFamily() const { return families.transfer.value_or(families.graphics); }
 
-private:
+  private:
     void reset();
 };
 

@@ -9,8 +9,8 @@ namespace vkt {
 
 const char* featureName(Feature feature) {
     constexpr const char* kNames[kFeatureCount] = {
-        "samplerAnisotropy", "fillModeNonSolid",   "sampleRateShading",   "shaderFloat64",
-        "shaderInt64",       "shaderFloat16",      "timelineSemaphore",   "descriptorIndexing",
+        "samplerAnisotropy",   "fillModeNonSolid", "sampleRateShading", "shaderFloat64",
+        "shaderInt64",         "shaderFloat16",    "timelineSemaphore", "descriptorIndexing",
         "bufferDeviceAddress", "synchronization2", "dynamicRendering",
     };
     return kNames[static_cast<size_t>(feature)];
@@ -36,7 +36,8 @@ std::optional<QueueChoice> chooseQueues(const PhysicalDeviceInfo& device, bool n
     if (!graphics) return std::nullopt;
 
     QueueChoice choice{.graphics = *graphics};
-    if (families[*graphics].canPresent) choice.present = *graphics;
+    if (families[*graphics].canPresent)
+        choice.present = *graphics;
     else
         for (uint32_t i = 0; i < families.size() && !choice.present; ++i)
             if (families[i].canPresent && families[i].queueCount > 0) choice.present = i;
@@ -69,17 +70,21 @@ DeviceScore scoreDevice(const PhysicalDeviceInfo& device, const DeviceRequiremen
         return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v));
     };
     if (device.apiVersion < req.minApiVersion)
-        s.rejections.push_back("supports Vulkan " + versionText(device.apiVersion) + ", needs " + versionText(req.minApiVersion));
+        s.rejections.push_back("supports Vulkan " + versionText(device.apiVersion) + ", needs " +
+                               versionText(req.minApiVersion));
     for (const std::string& ext : req.extensions)
         if (std::find(device.extensions.begin(), device.extensions.end(), ext) == device.extensions.end())
             s.rejections.push_back("lacks the device extension " + ext);
     for (Feature f : req.requiredFeatures)
-        if (!device.features[static_cast<size_t>(f)]) s.rejections.push_back(std::string("lacks the feature ") + featureName(f));
+        if (!device.features[static_cast<size_t>(f)])
+            s.rejections.push_back(std::string("lacks the feature ") + featureName(f));
     const auto queues = chooseQueues(device, req.needPresent);
     if (!queues) {
-        const bool anyGraphics = std::any_of(device.queueFamilies.begin(), device.queueFamilies.end(),
-                                             [](const QueueFamilyInfo& q) { return (q.flags & VK_QUEUE_GRAPHICS_BIT) != 0; });
-        s.rejections.push_back(anyGraphics ? "no queue family can present to the window surface" : "has no graphics queue family");
+        const bool anyGraphics =
+            std::any_of(device.queueFamilies.begin(), device.queueFamilies.end(),
+                        [](const QueueFamilyInfo& q) { return (q.flags & VK_QUEUE_GRAPHICS_BIT) != 0; });
+        s.rejections.push_back(anyGraphics ? "no queue family can present to the window surface"
+                                           : "has no graphics queue family");
     }
     s.suitable = s.rejections.empty();
     if (!s.suitable) return s;
@@ -119,10 +124,12 @@ size_t chooseDevice(const std::vector<PhysicalDeviceInfo>& devices, const std::v
     };
     if (requested) {
         if (*requested >= devices.size())
-            throw Error("--device " + std::to_string(*requested) + ": there are only " + std::to_string(devices.size()) +
-                        " physical device(s), indices 0.." + std::to_string(devices.size() - 1));
+            throw Error("--device " + std::to_string(*requested) + ": there are only " +
+                        std::to_string(devices.size()) + " physical device(s), indices 0.." +
+                        std::to_string(devices.size() - 1));
         if (!scores[*requested].suitable)
-            throw Error("--device " + std::to_string(*requested) + " (" + devices[*requested].name + ") is unsuitable: " + reasons(*requested));
+            throw Error("--device " + std::to_string(*requested) + " (" + devices[*requested].name +
+                        ") is unsuitable: " + reasons(*requested));
         return *requested;
     }
     std::optional<size_t> best;
@@ -130,7 +137,8 @@ size_t chooseDevice(const std::vector<PhysicalDeviceInfo>& devices, const std::v
         if (scores[i].suitable && (!best || scores[i].score > scores[*best].score)) best = i;
     if (!best) {
         std::string text = "no suitable GPU:";
-        for (size_t i = 0; i < devices.size(); ++i) text += " [" + std::to_string(i) + "] " + devices[i].name + ": " + reasons(i) + ".";
+        for (size_t i = 0; i < devices.size(); ++i)
+            text += " [" + std::to_string(i) + "] " + devices[i].name + ": " + reasons(i) + ".";
         throw Error(text);
     }
     return *best;

@@ -77,10 +77,10 @@ struct PhysicalDeviceInfo {
 
 struct DeviceRequirements {
     uint32_t minApiVersion = VK_API_VERSION_1_3;
-    std::vector<std::string> extensions;     // device extensions that must exist
-    std::vector<Feature> requiredFeatures;   // the device is rejected without them
-    std::vector<Feature> optionalFeatures;   // enabled when supported, never a reason to reject
-    bool needPresent = false;                // a window is used: some family must present
+    std::vector<std::string> extensions;   // device extensions that must exist
+    std::vector<Feature> requiredFeatures; // the device is rejected without them
+    std::vector<Feature> optionalFeatures; // enabled when supported, never a reason to reject
+    bool needPresent = false;              // a window is used: some family must present
 };
 
 //> queue-choice

@@ -25,7 +25,8 @@ const vkt::ChapterInfo kChapter{
 const vkt::DeviceRequirements kRequirements{
     .minApiVersion = VK_API_VERSION_1_3,
     .requiredFeatures = {vkt::Feature::Synchronization2, vkt::Feature::TimelineSemaphore},
-    .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::FillModeNonSolid, vkt::Feature::SampleRateShading},
+    .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::FillModeNonSolid,
+                         vkt::Feature::SampleRateShading},
 };
 //< requirements
 
@@ -33,7 +34,8 @@ void printDevice(const vkt::PhysicalDeviceInfo& d) {
     std::printf("[%u] %s\n", d.index, d.name.c_str());
     std::printf("    type %s, Vulkan %s, driver %s %s (%s), vendor 0x%04x device 0x%04x\n", vkt::deviceTypeName(d.type),
                 vkt::versionString(d.apiVersion).c_str(), d.driverName.c_str(),
-                vkt::driverVersionString(d.vendorID, d.driverVersion).c_str(), d.driverInfo.c_str(), d.vendorID, d.deviceID);
+                vkt::driverVersionString(d.vendorID, d.driverVersion).c_str(), d.driverInfo.c_str(), d.vendorID,
+                d.deviceID);
     const vkt::DeviceLimits& l = d.limits;
     std::printf("    limits: image2D %u, push constants %u B, descriptor sets %u, UBO range %u, SSBO range %u\n",
                 l.maxImageDimension2D, l.maxPushConstantsSize, l.maxBoundDescriptorSets, l.maxUniformBufferRange,
@@ -98,10 +100,13 @@ void run(const vkt::Options& options) {
     vkt::Device device = vkt::createDevice(handles[chosen], devices[chosen], kRequirements, queues);
     //< choose-and-create
 
-    std::printf("chosen: [%zu] %s%s\n", chosen, devices[chosen].name.c_str(), options.device ? " (from --device)" : " (best score)");
+    std::printf("chosen: [%zu] %s%s\n", chosen, devices[chosen].name.c_str(),
+                options.device ? " (from --device)" : " (best score)");
     std::printf("queues: graphics family %u", queues.graphics);
-    std::printf(", compute family %u%s", device.computeFamily(), queues.compute ? " (dedicated)" : " (shared with graphics)");
-    std::printf(", transfer family %u%s\n", device.transferFamily(), queues.transfer ? " (dedicated)" : " (shared with graphics)");
+    std::printf(", compute family %u%s", device.computeFamily(),
+                queues.compute ? " (dedicated)" : " (shared with graphics)");
+    std::printf(", transfer family %u%s\n", device.transferFamily(),
+                queues.transfer ? " (dedicated)" : " (shared with graphics)");
     std::printf("enabled features:");
     for (size_t f = 0; f < vkt::kFeatureCount; ++f)
         if (device.enabled[f]) std::printf(" %s", vkt::featureName(static_cast<vkt::Feature>(f)));
@@ -111,4 +116,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

@@ -9,7 +9,8 @@ void submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
     submitAndWait(device, device.families.graphics, device.graphics, record);
 }
 
-void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record) {
+void submitAndWait(const Device& device, uint32_t family, VkQueue queue,
+                   const std::function<void(VkCommandBuffer)>& record) {
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
                                            .queueFamilyIndex = family};
@@ -30,8 +31,10 @@ void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const s
         VK_CHECK(vkEndCommandBuffer(cmd));
         const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         VK_CHECK(vkCreateFence(device.handle, &fenceInfo, nullptr, &fence));
-        const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd};
-        const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
+        const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                                .commandBuffer = cmd};
+        const VkSubmitInfo2 submit{
+            .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
         VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
         VK_CHECK(vkWaitForFences(device.handle, 1, &fence, VK_TRUE, UINT64_MAX));
     } catch (...) {
@@ -44,7 +47,8 @@ void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const s
     vkDestroyCommandPool(device.handle, pool, nullptr);
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to, VkImageAspectFlags aspect) {
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
+                  VkImageAspectFlags aspect) {
     imageBarrier(cmd, image, from, to, {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS});
 }
 
@@ -63,17 +67,19 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
         .image = image,
         .subresourceRange = range,
     };
-    const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 void copyToHostBarrier(VkCommandBuffer cmd) {
     const VkMemoryBarrier2 toHost{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
-                      .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
-                      .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
-                      .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
-    const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
+                                  .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                  .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                  .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                  .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 

@@ -14,7 +14,8 @@ class Device;
 // Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
 // uploads and read-backs outside the frame loop.
 void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record);
-void submitAndWait(const Device& device, uint32_t family, VkQueue queue, const std::function<void(VkCommandBuffer)>& record);
+void submitAndWait(const Device& device, uint32_t family, VkQueue queue,
+                   const std::function<void(VkCommandBuffer)>& record);
 
 // Where an image was last used: the layout it is in and the stage/access of that use.
 struct ImageState {

@@ -32,14 +32,17 @@ std::string jsonString(const std::string& s) {
 std::string stats(const SampleWindow& w) {
     const std::vector<double>& v = w.values();
     char buf[160];
-    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p95\": %.6f, \"samples\": %zu}", percentile(v, 0.5), percentile(v, 0.95), v.size());
+    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p95\": %.6f, \"samples\": %zu}", percentile(v, 0.5),
+                  percentile(v, 0.95), v.size());
     return buf;
 }
 } // namespace
 
 void SampleWindow::add(double value) {
-    if (values_.size() < capacity) values_.push_back(value);
-    else values_[next_++ % capacity] = value; // overwrite the oldest
+    if (values_.size() < capacity)
+        values_.push_back(value);
+    else
+        values_[next_++ % capacity] = value; // overwrite the oldest
 }
 
 FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), window_(config.window), config_(config) {
@@ -91,12 +94,18 @@ FrameLoop::~FrameLoop() {
     vkDestroyCommandPool(device_.handle, pool_, nullptr);
 }
 
-VkFormat FrameLoop::format() const { return headless() ? config_.headlessFormat : swapchain_.format; }
-VkExtent2D FrameLoop::extent() const { return headless() ? offscreen_.front().extent : swapchain_.extent; }
+VkFormat FrameLoop::format() const {
+    return headless() ? config_.headlessFormat : swapchain_.format;
+}
+VkExtent2D FrameLoop::extent() const {
+    return headless() ? offscreen_.front().extent : swapchain_.extent;
+}
 uint32_t FrameLoop::imageCount() const {
     return static_cast<uint32_t>(headless() ? offscreen_.size() : swapchain_.images.size());
 }
-VkImageView FrameLoop::view(uint32_t image) const { return headless() ? offscreen_[image].view : swapchain_.views[image]; }
+VkImageView FrameLoop::view(uint32_t image) const {
+    return headless() ? offscreen_[image].view : swapchain_.views[image];
+}
 std::vector<VkImageView> FrameLoop::views() const {
     std::vector<VkImageView> all;
     for (uint32_t i = 0; i < imageCount(); ++i) all.push_back(view(i));
@@ -107,7 +116,8 @@ VkImageLayout FrameLoop::finalLayout() const {
 }
 
 ImageState FrameLoop::finalState() const {
-    if (headless()) return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+    if (headless())
+        return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
     // Presentation is ordered by the render-finished semaphore and needs no access of ours. The
     // stage is ALL_COMMANDS, not NONE, so that end()'s optional read-back barrier chains to it.
     return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE};
@@ -118,7 +128,8 @@ void FrameLoop::createTarget() {
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     if (headless()) {
         for (uint32_t i = 0; i < kFramesInFlight; ++i)
-            offscreen_.push_back(createImage2D(device_, {config_.size.width, config_.size.height}, config_.headlessFormat, usage));
+            offscreen_.push_back(
+                createImage2D(device_, {config_.size.width, config_.size.height}, config_.headlessFormat, usage));
     } else {
         //> recreate-swapchain
         // The old swapchain is handed over, and destroyed only after the new one exists.
@@ -144,7 +155,8 @@ void FrameLoop::destroyTarget() {
 }
 
 void FrameLoop::recreate() {
-    while (window_->minimized() && !window_->shouldClose() && !stopRequested()) window_->waitEvents(); // nothing to draw into
+    while (window_->minimized() && !window_->shouldClose() && !stopRequested())
+        window_->waitEvents(); // nothing to draw into
     if (window_->shouldClose()) return;
     // Idle: no frame still uses the old images or their semaphores.
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
@@ -202,8 +214,10 @@ std::optional<Frame> FrameLoop::begin() {
                 }
                 continue;
             }
-            if (r == VK_SUBOPTIMAL_KHR) needRecreate_ = true; // still usable: render, present, then recreate
-            else VK_CHECK(r);
+            if (r == VK_SUBOPTIMAL_KHR)
+                needRecreate_ = true; // still usable: render, present, then recreate
+            else
+                VK_CHECK(r);
             break;
         }
     }
@@ -228,14 +242,16 @@ std::optional<Frame> FrameLoop::begin() {
 void FrameLoop::beginPass(const Frame& frame, const char* name) {
     Slot& slot = slots_[frame.slot];
     if (!slot.queries || slot.passes.size() >= kMaxPasses) return;
-    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, slot.queries, uint32_t(2 * slot.passes.size()));
+    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, slot.queries,
+                         uint32_t(2 * slot.passes.size()));
     slot.passes.push_back(name);
 }
 
 void FrameLoop::endPass(const Frame& frame) {
     Slot& slot = slots_[frame.slot];
     if (!slot.queries || slot.passes.empty()) return;
-    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, slot.queries, uint32_t(2 * slot.passes.size() - 1));
+    vkCmdWriteTimestamp2(frame.cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, slot.queries,
+                         uint32_t(2 * slot.passes.size() - 1));
     slot.pendingQueries = true;
 }
 
@@ -246,8 +262,8 @@ void FrameLoop::collectTimestamps(uint32_t slotIndex) {
     // Called only once the slot's fence has signalled, so the results are available: no WAIT_BIT,
     // which could otherwise stall on a frame still in flight.
     const uint32_t count = uint32_t(2 * slot.passes.size());
-    const VkResult r = vkGetQueryPoolResults(device_.handle, slot.queries, 0, count, count * sizeof(uint64_t), slot.ticks.data(),
-                                             sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
+    const VkResult r = vkGetQueryPoolResults(device_.handle, slot.queries, 0, count, count * sizeof(uint64_t),
+                                             slot.ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
     if (r == VK_NOT_READY) return; // cannot happen after the fence; never block for it
     VK_CHECK(r);
     const std::vector<uint64_t>& ticks = slot.ticks;
@@ -274,8 +290,10 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
     if (readback) {
         const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * 4;
         if (slot.readback.size < bytes)
-            slot.readback = createBuffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-        const ImageState copySrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+            slot.readback =
+                createBuffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+        const ImageState copySrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_TRANSFER_READ_BIT};
         imageBarrier(frame.cmd, frame.image, last, copySrc);
         copyImageToBuffer(frame.cmd, frame.image, frame.extent, slot.readback.handle);
         // The host reads the buffer after the fence: make the copy's writes visible to it.
@@ -289,7 +307,8 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
     }
     VK_CHECK(vkEndCommandBuffer(frame.cmd));
 
-    const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = frame.cmd};
+    const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                            .commandBuffer = frame.cmd};
     const VkSemaphoreSubmitInfo wait{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
                                      .semaphore = slot.imageAvailable,
                                      .stageMask = kAcquireWaitStages};
@@ -316,12 +335,16 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
                                    .pSwapchains = &swapchain_.handle,
                                    .pImageIndices = &frame.imageIndex};
     const VkResult r = vkQueuePresentKHR(device_.present, &present);
-    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) needRecreate_ = true;
-    else VK_CHECK(r);
+    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+        needRecreate_ = true;
+    else
+        VK_CHECK(r);
 }
 //< end-frame
 
-void FrameLoop::waitIdle() const { VK_CHECK(vkDeviceWaitIdle(device_.handle)); }
+void FrameLoop::waitIdle() const {
+    VK_CHECK(vkDeviceWaitIdle(device_.handle));
+}
 
 Image8 FrameLoop::lastImage() {
     waitIdle();

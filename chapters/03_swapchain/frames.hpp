@@ -6,10 +6,10 @@
 // chapter records after acquisition runs the same code in both modes.
 #pragma once
 
-#include "device.hpp"
 #include "barriers.hpp"
-#include "memory.hpp"
+#include "device.hpp"
 #include "image_io.hpp"
+#include "memory.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
 
@@ -39,21 +39,21 @@ struct FrameLoopConfig {
     Extent2D size{800, 600};  // headless image size (a window has its own)
     VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
     VkFormat headlessFormat = VK_FORMAT_B8G8R8A8_SRGB;
-    uint64_t frames = 0;       // begin() ends the loop after this many frames; 0: when the window closes
-    std::optional<double> dt;  // animation time per frame; without it, the time since the first frame
-    bool readback = false;     // keep the last frame for lastImage() (--output, --output-float)
-    bool timestamps = false;   // GPU timestamps around passes: only when something reads them (--timings)
+    uint64_t frames = 0;      // begin() ends the loop after this many frames; 0: when the window closes
+    std::optional<double> dt; // animation time per frame; without it, the time since the first frame
+    bool readback = false;    // keep the last frame for lastImage() (--output, --output-float)
+    bool timestamps = false;  // GPU timestamps around passes: only when something reads them (--timings)
 };
 
 // The last `capacity` samples of a per-frame measurement: a long windowed run keeps a window of
 // them instead of growing without bound.
 class SampleWindow {
-public:
+  public:
     static constexpr size_t capacity = 4096;
     void add(double value);
     const std::vector<double>& values() const { return values_; }
 
-private:
+  private:
     std::vector<double> values_;
     size_t next_ = 0;
 };
@@ -71,7 +71,7 @@ struct Frame {
 };
 
 class FrameLoop {
-public:
+  public:
     explicit FrameLoop(const FrameLoopConfig& config);
     FrameLoop(const FrameLoop&) = delete;
     FrameLoop& operator=(const FrameLoop&) = delete;
@@ -115,7 +115,7 @@ public:
     std::string timingsJson();
     void waitIdle() const;
 
-private:
+  private:
     void createTarget();
     void destroyTarget();
     void recreate();
@@ -125,9 +125,9 @@ private:
     Window* window_;
     FrameLoopConfig config_;
 
-    Swapchain swapchain_;                   // windowed
-    std::vector<Image> offscreen_;          // headless
-    std::vector<VkSemaphore> renderDone_;   // one per target image: a present waits on its own
+    Swapchain swapchain_;                 // windowed
+    std::vector<Image> offscreen_;        // headless
+    std::vector<VkSemaphore> renderDone_; // one per target image: a present waits on its own
     VkCommandPool pool_ = VK_NULL_HANDLE;
     struct Slot {
         VkCommandBuffer cmd = VK_NULL_HANDLE;

@@ -45,4 +45,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

@@ -16,12 +16,14 @@ std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& p
 }
 //< find-memory-type
 
-uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits, VkMemoryPropertyFlags required,
-                          const char* what) {
+uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
+                          VkMemoryPropertyFlags required, const char* what) {
     if (const auto type = findMemoryType(props, typeBits, required)) return *type;
     std::string allowed;
     for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
-        if (typeBits & (1u << i)) allowed += (allowed.empty() ? "" : ", ") + std::to_string(i) + " (" + memoryPropertyString(props.memoryTypes[i].propertyFlags) + ")";
+        if (typeBits & (1u << i))
+            allowed += (allowed.empty() ? "" : ", ") + std::to_string(i) + " (" +
+                       memoryPropertyString(props.memoryTypes[i].propertyFlags) + ")";
     throw Error(std::string("no memory type for the ") + what + " is " + memoryPropertyString(required) +
                 "; the types it may use: " + (allowed.empty() ? "none" : allowed));
 }
@@ -41,7 +43,8 @@ VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& req, V
 }
 } // namespace
 
-Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags properties) {
+Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                    VkMemoryPropertyFlags properties) {
     Buffer b;
     b.device = device.handle;
     b.size = size;
@@ -52,14 +55,16 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
     VkMemoryPropertyFlags actual = 0;
     b.memory = allocate(device, req, properties, &actual, "buffer");
     VK_CHECK(vkBindBufferMemory(device.handle, b.handle, b.memory, 0));
-    if (actual & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(device.handle, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    if (actual & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+        VK_CHECK(vkMapMemory(device.handle, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     b.coherent = (actual & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     return b;
 }
 
 void Buffer::invalidate() const {
     if (coherent || !mapped) return;
-    const VkMappedMemoryRange range{.sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, .memory = memory, .offset = 0, .size = VK_WHOLE_SIZE};
+    const VkMappedMemoryRange range{
+        .sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, .memory = memory, .offset = 0, .size = VK_WHOLE_SIZE};
     VK_CHECK(vkInvalidateMappedMemoryRanges(device, 1, &range));
 }
 
@@ -84,7 +89,9 @@ void Buffer::reset() {
     mapped = nullptr;
 }
 
-Buffer::~Buffer() { reset(); }
+Buffer::~Buffer() {
+    reset();
+}
 
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkSampleCountFlagBits samples, VkImageAspectFlags aspect, uint32_t mipLevels) {
@@ -114,7 +121,8 @@ Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, Vk
     return img;
 }
 
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect, uint32_t mipLevels) {
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect,
+                            uint32_t mipLevels) {
     const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = image,
@@ -150,6 +158,8 @@ void Image::reset() {
     memory = VK_NULL_HANDLE;
 }
 
-Image::~Image() { reset(); }
+Image::~Image() {
+    reset();
+}
 
 } // namespace vkt

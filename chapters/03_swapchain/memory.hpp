@@ -18,12 +18,12 @@ class Device;
 std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                                        VkMemoryPropertyFlags required);
 // findMemoryType, or a vkt::Error naming `what`, the properties wanted and the types allowed.
-uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits, VkMemoryPropertyFlags required,
-                          const char* what);
+uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
+                          VkMemoryPropertyFlags required, const char* what);
 
 // A 2D view of one mip level and layer of `image`: for swapchain and our own images alike.
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
-                            uint32_t mipLevels = 1);
+VkImageView createImageView(VkDevice device, VkImage image, VkFormat format,
+                            VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
 // A buffer and its memory, mapped when host-visible. Move-only.
 struct Buffer {
@@ -42,10 +42,11 @@ struct Buffer {
     bool coherent = false;
 
     void invalidate() const; // make device writes visible to the host (no-op when coherent)
-private:
+  private:
     void reset();
 };
-Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags properties);
+Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                    VkMemoryPropertyFlags properties);
 
 // A 2D image (one mip level, one layer) and its memory. Move-only.
 struct Image {
@@ -63,12 +64,13 @@ struct Image {
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
     uint32_t mipLevels = 1;
-private:
+
+  private:
     void reset();
 };
 // The view covers every mip level.
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
-                    uint32_t mipLevels = 1);
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
 } // namespace vkt

@@ -15,7 +15,9 @@ Instance createAppInstance(const ChapterInfo& chapter, const Options& options, b
     return createInstance(config);
 }
 
-Extent2D requestedSize(const Options& options) { return options.size.value_or(Extent2D{800, 600}); }
+Extent2D requestedSize(const Options& options) {
+    return options.size.value_or(Extent2D{800, 600});
+}
 
 std::unique_ptr<Window> createAppWindow(const ChapterInfo& chapter, const Options& options, const Instance& instance,
                                         bool headless) {
@@ -23,19 +25,22 @@ std::unique_ptr<Window> createAppWindow(const ChapterInfo& chapter, const Option
     return std::make_unique<Window>(chapter.name, requestedSize(options), instance.handle);
 }
 
-Device createAppDevice(const Instance& instance, const Window* window, DeviceRequirements requirements, const Options& options) {
+Device createAppDevice(const Instance& instance, const Window* window, DeviceRequirements requirements,
+                       const Options& options) {
     if (window) {
         requirements.needPresent = true;
         requirements.extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     }
-    return selectAndCreateDevice(instance.handle, window ? window->surface : VK_NULL_HANDLE, requirements, options.device);
+    return selectAndCreateDevice(instance.handle, window ? window->surface : VK_NULL_HANDLE, requirements,
+                                 options.device);
 }
 
 FrameLoopConfig loopConfig(const Options& options, const Device& device, Window* window) {
     VkPresentModeKHR presentMode = parsePresentMode(options.presentMode);
     if (window) {
         std::string note;
-        presentMode = choosePresentMode(querySurfaceSupport(device.physical, window->surface).presentModes, presentMode, &note);
+        presentMode =
+            choosePresentMode(querySurfaceSupport(device.physical, window->surface).presentModes, presentMode, &note);
         if (!note.empty()) std::printf("%s\n", note.c_str());
     }
     return {.device = &device,
@@ -52,9 +57,7 @@ FrameLoopConfig loopConfig(const Options& options, const Device& device, Window*
 } // namespace
 
 RenderApp::RenderApp(const ChapterInfo& chapter, const Options& opts, DeviceRequirements requirements)
-    : options(opts),
-      headless(useHeadless(options)),
-      instance(createAppInstance(chapter, options, headless)),
+    : options(opts), headless(useHeadless(options)), instance(createAppInstance(chapter, options, headless)),
       window(createAppWindow(chapter, options, instance, headless)),
       device(createAppDevice(instance, window.get(), std::move(requirements), options)),
       loop(loopConfig(options, device, window.get())) {
@@ -64,7 +67,8 @@ RenderApp::RenderApp(const ChapterInfo& chapter, const Options& opts, DeviceRequ
 
 VkClearColorValue animatedClearColour(double seconds) {
     const double third = 2.0943951023931953; // 2*pi/3
-    return {{static_cast<float>(0.5 + 0.5 * std::sin(seconds)), static_cast<float>(0.5 + 0.5 * std::sin(seconds + third)),
+    return {{static_cast<float>(0.5 + 0.5 * std::sin(seconds)),
+             static_cast<float>(0.5 + 0.5 * std::sin(seconds + third)),
              static_cast<float>(0.5 + 0.5 * std::sin(seconds + 2 * third)), 1.0f}};
 }
 

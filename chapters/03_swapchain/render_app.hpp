@@ -18,7 +18,7 @@ namespace vkt {
 // (and its surface), instance. The loop refers to `device` and the window's surface to `instance`,
 // so a RenderApp is neither copied nor moved: it is built in place, where it is used.
 class RenderApp {
-public:
+  public:
     RenderApp(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements);
     RenderApp(const RenderApp&) = delete;
     RenderApp& operator=(const RenderApp&) = delete;

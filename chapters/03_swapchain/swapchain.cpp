@@ -1,8 +1,8 @@
 #include "swapchain.hpp"
 
+#include "barriers.hpp"
 #include "enumerate.hpp"
 #include "error.hpp"
-#include "barriers.hpp"
 #include "memory.hpp"
 
 #include <algorithm>
@@ -13,12 +13,14 @@ namespace vkt {
 SurfaceSupport querySurfaceSupport(VkPhysicalDevice device, VkSurfaceKHR surface) {
     SurfaceSupport s;
     VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device, surface, &s.capabilities));
-    s.formats = enumerate<VkSurfaceFormatKHR>("vkGetPhysicalDeviceSurfaceFormatsKHR", [&](uint32_t* n, VkSurfaceFormatKHR* f) {
-        return vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, n, f);
-    });
-    s.presentModes = enumerate<VkPresentModeKHR>("vkGetPhysicalDeviceSurfacePresentModesKHR", [&](uint32_t* n, VkPresentModeKHR* m) {
-        return vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, n, m);
-    });
+    s.formats =
+        enumerate<VkSurfaceFormatKHR>("vkGetPhysicalDeviceSurfaceFormatsKHR", [&](uint32_t* n, VkSurfaceFormatKHR* f) {
+            return vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, n, f);
+        });
+    s.presentModes =
+        enumerate<VkPresentModeKHR>("vkGetPhysicalDeviceSurfacePresentModesKHR", [&](uint32_t* n, VkPresentModeKHR* m) {
+            return vkGetPhysicalDeviceSurfacePresentModesKHR(device, surface, n, m);
+        });
     if (s.formats.empty() || s.presentModes.empty()) throw Error("the surface offers no formats or no present modes");
     return s;
 }
@@ -33,7 +35,8 @@ VkSurfaceFormatKHR chooseSurfaceFormat(const std::vector<VkSurfaceFormatKHR>& fo
 }
 //< choose-format
 
-VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted, std::string* note) {
+VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted,
+                                   std::string* note) {
     if (std::find(modes.begin(), modes.end(), wanted) != modes.end()) return wanted;
     if (note) *note = std::string("present mode ") + presentModeName(wanted) + " is not offered; using fifo";
     return VK_PRESENT_MODE_FIFO_KHR; // the one mode every implementation must offer
@@ -93,7 +96,8 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
         .imageExtent = s.extent,
         .imageArrayLayers = 1,
         // TRANSFER_DST for clears, TRANSFER_SRC to read the last frame back for --output.
-        .imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+        .imageUsage =
+            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
         .imageSharingMode = shared ? VK_SHARING_MODE_CONCURRENT : VK_SHARING_MODE_EXCLUSIVE,
         .queueFamilyIndexCount = shared ? 2u : 0u,
         .pQueueFamilyIndices = shared ? families : nullptr,
@@ -107,8 +111,9 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
         throw Error("the surface does not support colour-attachment and transfer usage for swapchain images");
     VK_CHECK(vkCreateSwapchainKHR(r.device, &info, nullptr, &s.handle));
 
-    s.images = enumerate<VkImage>("vkGetSwapchainImagesKHR",
-                                  [&](uint32_t* n, VkImage* images) { return vkGetSwapchainImagesKHR(r.device, s.handle, n, images); });
+    s.images = enumerate<VkImage>("vkGetSwapchainImagesKHR", [&](uint32_t* n, VkImage* images) {
+        return vkGetSwapchainImagesKHR(r.device, s.handle, n, images);
+    });
     for (VkImage image : s.images) s.views.push_back(createImageView(r.device, image, s.format));
     return s;
 }
@@ -135,6 +140,8 @@ void Swapchain::reset() {
     handle = VK_NULL_HANDLE;
 }
 
-Swapchain::~Swapchain() { reset(); }
+Swapchain::~Swapchain() {
+    reset();
+}
 
 } // namespace vkt

@@ -20,7 +20,8 @@ SurfaceSupport querySurfaceSupport(VkPhysicalDevice device, VkSurfaceKHR surface
 
 VkSurfaceFormatKHR chooseSurfaceFormat(const std::vector<VkSurfaceFormatKHR>& formats);
 // The requested mode if offered, else FIFO (always offered); `note` says when it fell back.
-VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted, std::string* note);
+VkPresentModeKHR choosePresentMode(const std::vector<VkPresentModeKHR>& modes, VkPresentModeKHR wanted,
+                                   std::string* note);
 VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, Extent2D framebuffer);
 uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps);
 VkPresentModeKHR parsePresentMode(const std::string& name); // fifo | mailbox | immediate; UsageError else
@@ -28,7 +29,7 @@ const char* presentModeName(VkPresentModeKHR mode);
 
 // Owns a swapchain and its image views. Move-only.
 class Swapchain {
-public:
+  public:
     Swapchain() = default;
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
@@ -44,7 +45,7 @@ public:
     std::vector<VkImage> images;
     std::vector<VkImageView> views;
 
-private:
+  private:
     void reset();
 };
 

@@ -48,8 +48,11 @@ Window::Window(const std::string& title, Extent2D size, VkInstance instance) : i
     if (!ensureGlfw()) throw Error("glfwInit failed: no window system");
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API); // Vulkan draws; no OpenGL context
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-    glfw = glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
-    if (!glfw) throw Error("glfwCreateWindow failed for a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " window");
+    glfw =
+        glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
+    if (!glfw)
+        throw Error("glfwCreateWindow failed for a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                    " window");
     glfwSetWindowUserPointer(glfw, this);
     glfwGetFramebufferSize(glfw, &width_, &height_);
     iconified_ = glfwGetWindowAttrib(glfw, GLFW_ICONIFIED) == GLFW_TRUE;
@@ -85,7 +88,9 @@ Extent2D Window::framebufferSize() const {
     return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
 }
 
-bool Window::shouldClose() const { return glfwWindowShouldClose(glfw) == GLFW_TRUE; }
+bool Window::shouldClose() const {
+    return glfwWindowShouldClose(glfw) == GLFW_TRUE;
+}
 
 bool Window::takeResized() {
     const bool was = resized_;
@@ -93,7 +98,11 @@ bool Window::takeResized() {
     return was;
 }
 
-void Window::pollEvents() const { glfwPollEvents(); }
-void Window::waitEvents() const { glfwWaitEventsTimeout(0.05); }
+void Window::pollEvents() const {
+    glfwPollEvents();
+}
+void Window::waitEvents() const {
+    glfwWaitEventsTimeout(0.05);
+}
 
 } // namespace vkt

@@ -23,7 +23,7 @@ bool useHeadless(const Options& options);
 
 // Owns the GLFW window and its surface. Move-only. The surface must go before the instance.
 class Window {
-public:
+  public:
     Window(const std::string& title, Extent2D size, VkInstance instance);
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
@@ -32,16 +32,16 @@ public:
     GLFWwindow* glfw = nullptr;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
 
-    Extent2D framebufferSize() const;  // asks the window system; 0x0 while minimized on some platforms
+    Extent2D framebufferSize() const; // asks the window system; 0x0 while minimized on some platforms
     // Iconified, or a zero-sized framebuffer: the state the callbacks last reported, so asking
     // costs no round trip to the window system (the frame loop asks every frame).
     bool minimized() const { return iconified_ || width_ == 0 || height_ == 0; }
     bool shouldClose() const;
-    bool takeResized();                // true once after the framebuffer size callback fired
+    bool takeResized(); // true once after the framebuffer size callback fired
     void pollEvents() const;
-    void waitEvents() const;           // blocks briefly; used while minimized
+    void waitEvents() const; // blocks briefly; used while minimized
 
-private:
+  private:
     VkInstance instance_ = VK_NULL_HANDLE;
     bool resized_ = false;
     bool iconified_ = false;

@@ -23,7 +23,8 @@ void run(const vkt::Options& options) {
 
     //> objects
     // Owners, declared after the frame loop, go before it: the loop has waited for the GPU by then.
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::RenderPass renderPass =
+        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     vkt::FramebufferSet framebuffers(device, renderPass); // one per target image, rebuilt with the swapchain
     //< objects
 
@@ -43,4 +44,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

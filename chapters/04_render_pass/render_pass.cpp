@@ -47,8 +47,8 @@ RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
         .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
         .colorAttachmentCount = 1,
         .pColorAttachments = &d.colour,
-        .pResolveAttachments = d.resolve ? &*d.resolve : nullptr,      // chapter 06
-        .pDepthStencilAttachment = d.depth ? &*d.depth : nullptr,      // chapter 09
+        .pResolveAttachments = d.resolve ? &*d.resolve : nullptr, // chapter 06
+        .pDepthStencilAttachment = d.depth ? &*d.depth : nullptr, // chapter 09
     };
     const VkSubpassDependency dependencies[] = {d.in, d.out};
     const VkRenderPassCreateInfo info{
@@ -105,7 +105,8 @@ VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
         const VkExtent2D extent = loop.extent();
         if (resize_) resize_(extent);
         for (VkImageView target : loop.views()) {
-            const std::vector<VkImageView> views = attachments_ ? attachments_(target) : std::vector<VkImageView>{target};
+            const std::vector<VkImageView> views =
+                attachments_ ? attachments_(target) : std::vector<VkImageView>{target};
             const VkFramebufferCreateInfo info{
                 .sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO,
                 .renderPass = pass_,

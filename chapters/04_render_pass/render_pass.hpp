@@ -25,12 +25,12 @@ using RenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
 // Everything vkCreateRenderPass takes for one subpass. Attachments are numbered in the order
 // they are added; a framebuffer lists its views in the same order.
 struct RenderPassDesc {
-    std::vector<VkAttachmentDescription> attachments;   // [0]: the colour attachment (chapter 04)
+    std::vector<VkAttachmentDescription> attachments; // [0]: the colour attachment (chapter 04)
     VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    std::optional<VkAttachmentReference> resolve;       // chapter 06: the single-sample target of MSAA
-    std::optional<VkAttachmentReference> depth;         // chapter 09: the depth buffer
-    VkSubpassDependency in{};                           // what the pass waits for (later chapters add stages)
-    VkSubpassDependency out{};                          // what waits for the pass: the read-back copy
+    std::optional<VkAttachmentReference> resolve; // chapter 06: the single-sample target of MSAA
+    std::optional<VkAttachmentReference> depth;   // chapter 09: the depth buffer
+    VkSubpassDependency in{};                     // what the pass waits for (later chapters add stages)
+    VkSubpassDependency out{};                    // what waits for the pass: the read-back copy
 };
 //< render-pass-desc
 
@@ -53,7 +53,7 @@ ImageState renderPassResult(VkImageLayout finalLayout);
 // attachments whose size follows the target (MSAA colour, depth); `attachments` lists a
 // framebuffer's views for one target view, in the render pass's order (default: the target alone).
 class FramebufferSet {
-public:
+  public:
     using Resize = std::function<void(VkExtent2D)>;
     using Attachments = std::function<std::vector<VkImageView>(VkImageView target)>;
     FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize = {}, Attachments attachments = {});
@@ -63,7 +63,7 @@ public:
 
     VkFramebuffer get(const FrameLoop& loop, uint32_t imageIndex);
 
-private:
+  private:
     void destroy();
     VkDevice device_;
     VkRenderPass pass_;

@@ -8,8 +8,9 @@
 // loading, shader modules, specialization constants, and the owners of the objects a pipeline is
 // made of. Builds on chapters 01-04.
 #include "app.hpp"
-#include "device.hpp"
 #include "barriers.hpp"
+#include "descriptors.hpp"
+#include "device.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
 #include "instance.hpp"
@@ -48,8 +49,8 @@ void run(const vkt::Options& options) {
     //< load
 
     vkt::Instance instance = vkt::createInstance({.appName = kChapter.name, .validation = options.validation});
-    vkt::Device device = vkt::selectAndCreateDevice(instance.handle, VK_NULL_HANDLE,
-                                                    {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
+    vkt::Device device = vkt::selectAndCreateDevice(
+        instance.handle, VK_NULL_HANDLE, {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
     const VkDevice dev = device.handle;
     vkt::Image image = vkt::createImage2D(device, {size.width, size.height}, VK_FORMAT_R8G8B8A8_UNORM,
                                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -57,17 +58,13 @@ void run(const vkt::Options& options) {
                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
 
     //> pipeline
-    // The shader sees one storage image at binding 0 (descriptors get their own chapter, 07).
-    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding};
-    // Each owner is created empty and filled by the create call; it destroys its object when it goes.
-    vkt::DescriptorSetLayout setLayout(dev);
-    VK_CHECK(vkCreateDescriptorSetLayout(dev, &setLayoutInfo, nullptr, &setLayout.handle));
-    const VkPipelineLayoutCreateInfo layoutInfo{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, .setLayoutCount = 1, .pSetLayouts = &setLayout.handle};
-    vkt::PipelineLayout layout(dev);
-    VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout.handle));
+    // The shader sees one storage image at binding 0. descriptors.cpp (this folder) creates the
+    // set layout, the pool and the pipeline layout; each call returns an owner that destroys its
+    // object when it goes.
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(dev, bindings);
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(dev, {setLayout});
 
     const vkt::ShaderModule module = vkt::createShaderModule(dev, spirv);
     vkt::Specialization constants;
@@ -81,21 +78,13 @@ void run(const vkt::Options& options) {
                   .pSpecializationInfo = constants.info()},
         .layout = layout,
     };
-    vkt::Pipeline pipeline(dev);
+    vkt::Pipeline pipeline(dev); // created empty, filled by the create call
     VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline.handle));
     //< pipeline
 
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1};
-    const VkDescriptorPoolCreateInfo poolInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &poolSize};
-    vkt::DescriptorPool pool(dev);
-    VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool.handle));
-    const VkDescriptorSetAllocateInfo allocInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                                .descriptorPool = pool,
-                                                .descriptorSetCount = 1,
-                                                .pSetLayouts = &setLayout.handle};
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateDescriptorSets(dev, &allocInfo, &set));
+    //> descriptor-set
+    const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
+    const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
     const VkDescriptorImageInfo imageInfo{VK_NULL_HANDLE, image.view, VK_IMAGE_LAYOUT_GENERAL};
     const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                      .dstSet = set,
@@ -104,24 +93,28 @@ void run(const vkt::Options& options) {
                                      .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                      .pImageInfo = &imageInfo};
     vkUpdateDescriptorSets(dev, 1, &write, 0, nullptr);
+    //< descriptor-set
 
     //> dispatch
     vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
         // Storage images are written in GENERAL layout.
-        vkt::imageBarrier(cmd, image.handle, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE},
-                          {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+        vkt::imageBarrier(
+            cmd, image.handle, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE},
+            {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         vkCmdDispatch(cmd, (size.width + 15) / 16, (size.height + 15) / 16, 1); // 16x16 invocations per group
-        vkt::imageBarrier(cmd, image.handle,
-                          {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                          {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        vkt::imageBarrier(
+            cmd, image.handle,
+            {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+            {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
         vkt::copyImageToBuffer(cmd, image.handle, image.extent, readback.handle);
         vkt::copyToHostBarrier(cmd);
     });
     //< dispatch
 
-    std::printf("pattern %s, cell %d, %ux%u\n", options.value("--pattern", "checker").c_str(), cell, size.width, size.height);
+    std::printf("pattern %s, cell %d, %ux%u\n", options.value("--pattern", "checker").c_str(), cell, size.width,
+                size.height);
     if (options.output.empty()) {
         std::printf("no --output given: the image stays on the GPU\n");
     } else {
@@ -136,4 +129,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

@@ -15,8 +15,11 @@ std::vector<uint32_t> loadSpirv(const std::string& path) {
     const auto bytes = std::filesystem::file_size(path, ec);
     if (ec) throw Error("shader " + path + ": cannot read its size: " + ec.message());
     if (bytes == 0) throw Error("shader " + path + ": the file is empty");
-    if (bytes % 4 != 0) throw Error("shader " + path + ": size " + std::to_string(bytes) + " bytes is not a multiple of 4");
-    if (bytes < 20) throw Error("shader " + path + ": " + std::to_string(bytes) + " bytes is shorter than the 20-byte SPIR-V header");
+    if (bytes % 4 != 0)
+        throw Error("shader " + path + ": size " + std::to_string(bytes) + " bytes is not a multiple of 4");
+    if (bytes < 20)
+        throw Error("shader " + path + ": " + std::to_string(bytes) +
+                    " bytes is shorter than the 20-byte SPIR-V header");
 
     std::vector<uint32_t> words(bytes / 4);
     std::ifstream in(path, std::ios::binary);
@@ -30,13 +33,15 @@ std::vector<uint32_t> loadSpirv(const std::string& path) {
     }
     const uint32_t major = (words[1] >> 16) & 0xff, minor = (words[1] >> 8) & 0xff;
     if (major != 1 || minor > 6)
-        throw Error("shader " + path + ": unsupported SPIR-V version " + std::to_string(major) + "." + std::to_string(minor));
+        throw Error("shader " + path + ": unsupported SPIR-V version " + std::to_string(major) + "." +
+                    std::to_string(minor));
     // Walk the instructions: each starts with (word count << 16 | opcode).
     for (size_t i = 5; i < words.size();) {
         const uint32_t count = words[i] >> 16;
         if (count == 0) throw Error("shader " + path + ": instruction at word " + std::to_string(i) + " has length 0");
         if (i + count > words.size())
-            throw Error("shader " + path + ": truncated (the instruction at word " + std::to_string(i) + " runs past the end)");
+            throw Error("shader " + path + ": truncated (the instruction at word " + std::to_string(i) +
+                        " runs past the end)");
         i += count;
     }
     return words;

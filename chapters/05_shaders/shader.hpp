@@ -19,7 +19,8 @@ namespace vkt {
 std::vector<uint32_t> loadSpirv(const std::string& path);
 
 // The flag of every chapter that loads shaders; shaderDirectory() reads it.
-inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR", "where to find the compiled .spv files (default: the build's shaders/)"};
+inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR",
+                                      "where to find the compiled .spv files (default: the build's shaders/)"};
 
 // Where the build put the compiled shaders: --shader-dir when given, else <exe>/../shaders.
 std::string shaderDirectory(const Options& options);
@@ -40,9 +41,8 @@ ShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& co
 // Specialization constants: values fixed when the pipeline is created, so the compiler folds them
 // like literals. Each entry maps a constant_id to bytes in one data block.
 class Specialization {
-public:
-    template <typename T>
-    Specialization& set(uint32_t constantId, T value) {
+  public:
+    template <typename T> Specialization& set(uint32_t constantId, T value) {
         static_assert(sizeof(T) == 4, "GLSL int, uint, float and bool constants are 4 bytes");
         entries_.push_back({constantId, static_cast<uint32_t>(data_.size()), sizeof(T)});
         data_.resize(data_.size() + sizeof(T));
@@ -52,7 +52,7 @@ public:
     }
     const VkSpecializationInfo* info() const { return entries_.empty() ? nullptr : &info_; }
 
-private:
+  private:
     std::vector<VkSpecializationMapEntry> entries_;
     std::vector<uint8_t> data_;
     VkSpecializationInfo info_{};

@@ -64,10 +64,13 @@ void run(const vkt::Options& options) {
         device, renderPass,
         [&](VkExtent2D extent) {
             if (msaa > 1)
-                msaaTarget = vkt::createImage2D(app.device, extent, loop.format(),
-                                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
+                msaaTarget = vkt::createImage2D(
+                    app.device, extent, loop.format(),
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
         },
-        [&](VkImageView target) { return msaa > 1 ? std::vector<VkImageView>{msaaTarget.view, target} : std::vector<VkImageView>{target}; });
+        [&](VkImageView target) {
+            return msaa > 1 ? std::vector<VkImageView>{msaaTarget.view, target} : std::vector<VkImageView>{target};
+        });
     //< msaa-target
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw
@@ -87,4 +90,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

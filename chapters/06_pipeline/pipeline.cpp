@@ -15,7 +15,10 @@ namespace vkt {
 //> create-pipeline
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
     const VkPipelineShaderStageCreateInfo stages[] = {
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = d.vertex, .pName = "main"},
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_VERTEX_BIT,
+         .module = d.vertex,
+         .pName = "main"},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
          .module = d.fragment,
@@ -51,13 +54,16 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
         .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
         .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
         .alphaBlendOp = VK_BLEND_OP_ADD,
-        .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT,
+        .colorWriteMask =
+            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT,
     };
-    const VkPipelineColorBlendStateCreateInfo blend{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO, .attachmentCount = 1, .pAttachments = &blendAttachment};
+    const VkPipelineColorBlendStateCreateInfo blend{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+                                                    .attachmentCount = 1,
+                                                    .pAttachments = &blendAttachment};
     const VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    const VkPipelineDynamicStateCreateInfo dynamic{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO, .dynamicStateCount = 2, .pDynamicStates = dynamics};
+    const VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+                                                   .dynamicStateCount = 2,
+                                                   .pDynamicStates = dynamics};
     const VkGraphicsPipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
         .stageCount = 2,
@@ -112,18 +118,6 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
-                                      const std::vector<VkPushConstantRange>& pushRanges) {
-    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                          .setLayoutCount = static_cast<uint32_t>(setLayouts.size()),
-                                          .pSetLayouts = setLayouts.data(),
-                                          .pushConstantRangeCount = static_cast<uint32_t>(pushRanges.size()),
-                                          .pPushConstantRanges = pushRanges.data()};
-    PipelineLayout layout(device);
-    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout.handle));
-    return layout;
-}
-
 std::string userCacheDirectory() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return xdg;
     if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.cache";
@@ -155,12 +149,16 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
     if (!data.empty()) {
         VkPipelineCacheHeaderVersionOne header{};
         const char* problem = nullptr;
-        if (data.size() < sizeof header) problem = "shorter than its header";
+        if (data.size() < sizeof header)
+            problem = "shorter than its header";
         else {
             std::memcpy(&header, data.data(), sizeof header);
-            if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE) problem = "corrupt header";
-            else if (header.vendorID != props.vendorID || header.deviceID != props.deviceID) problem = "made for another device";
-            else if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0) problem = "made by another driver version";
+            if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+                problem = "corrupt header";
+            else if (header.vendorID != props.vendorID || header.deviceID != props.deviceID)
+                problem = "made for another device";
+            else if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
+                problem = "made by another driver version";
         }
         if (problem) {
             std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", path.c_str(), problem);
@@ -168,8 +166,9 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
         }
     }
     loaded = !data.empty();
-    const VkPipelineCacheCreateInfo info{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO, .initialDataSize = data.size(), .pInitialData = data.data()};
+    const VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
+                                         .initialDataSize = data.size(),
+                                         .pInitialData = data.data()};
     VK_CHECK(vkCreatePipelineCache(device_, &info, nullptr, &handle));
 }
 //< cache-header

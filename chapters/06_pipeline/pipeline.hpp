@@ -3,6 +3,7 @@
 // cache folder.
 #pragma once
 
+#include "descriptors.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
 
@@ -21,7 +22,7 @@ struct GraphicsPipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
     VkShaderModule fragment = VK_NULL_HANDLE;
     const VkSpecializationInfo* fragmentConstants = nullptr;
-    std::vector<VkVertexInputBindingDescription> bindings;     // empty: vertices come from gl_VertexIndex
+    std::vector<VkVertexInputBindingDescription> bindings; // empty: vertices come from gl_VertexIndex
     std::vector<VkVertexInputAttributeDescription> attributes;
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
@@ -47,14 +48,10 @@ uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
 // Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 
-// What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
-PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
-                                      const std::vector<VkPushConstantRange>& pushRanges = {});
-
 // A VkPipelineCache loaded from and saved to <cache dir>/vulkan-chapters/pipeline-<vendor>-<device>.bin.
 // A file whose header belongs to another device or driver, or is corrupt, is ignored with a warning.
 class PipelineCache {
-public:
+  public:
     explicit PipelineCache(const Device& device);
     PipelineCache(const PipelineCache&) = delete;
     PipelineCache& operator=(const PipelineCache&) = delete;
@@ -64,7 +61,7 @@ public:
     std::string path;
     bool loaded = false; // a valid cache file was used
 
-private:
+  private:
     VkDevice device_;
 };
 

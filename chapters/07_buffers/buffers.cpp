@@ -16,11 +16,13 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
     Buffer staging = createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     std::memcpy(staging.mapped, bytes, size);
-    Buffer buffer = createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    Buffer buffer =
+        createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 
     const VkBufferCopy region{0, 0, size};
     auto bufferBarrier = [&](VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                             VkPipelineStageFlags2 stage, VkAccessFlags2 access, uint32_t fromFamily, uint32_t toFamily) {
+                             VkPipelineStageFlags2 stage, VkAccessFlags2 access, uint32_t fromFamily,
+                             uint32_t toFamily) {
         const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
                                        .srcStageMask = srcStage,
                                        .srcAccessMask = srcAccess,
@@ -31,7 +33,8 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
                                        .buffer = buffer.handle,
                                        .offset = 0,
                                        .size = VK_WHOLE_SIZE};
-        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .bufferMemoryBarrierCount = 1, .pBufferMemoryBarriers = &b};
+        const VkDependencyInfo dep{
+            .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .bufferMemoryBarrierCount = 1, .pBufferMemoryBarriers = &b};
         vkCmdPipelineBarrier2(cmd, &dep);
     };
     if (!device.families.transfer) {
@@ -81,38 +84,6 @@ void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindi
                                      .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                      .pBufferInfo = &info};
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-}
-
-DescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
-    const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                               .bindingCount = static_cast<uint32_t>(bindings.size()),
-                                               .pBindings = bindings.data()};
-    DescriptorSetLayout layout(device);
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout.handle));
-    return layout;
-}
-
-DescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets) {
-    std::vector<VkDescriptorPoolSize> sizes;
-    for (const auto& b : bindings) sizes.push_back({b.descriptorType, b.descriptorCount * sets});
-    const VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                          .maxSets = sets,
-                                          .poolSizeCount = static_cast<uint32_t>(sizes.size()),
-                                          .pPoolSizes = sizes.data()};
-    DescriptorPool pool(device);
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool.handle));
-    return pool;
-}
-
-std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count) {
-    const std::vector<VkDescriptorSetLayout> layouts(count, layout);
-    const VkDescriptorSetAllocateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                           .descriptorPool = pool,
-                                           .descriptorSetCount = count,
-                                           .pSetLayouts = layouts.data()};
-    std::vector<VkDescriptorSet> sets(count);
-    VK_CHECK(vkAllocateDescriptorSets(device, &info, sets.data()));
-    return sets;
 }
 
 glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float zFar) {

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "barriers.hpp"
+#include "descriptors.hpp"
 #include "memory.hpp"
-#include "shader.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -61,8 +61,8 @@ struct GpuMesh {
 template <typename Index>
 GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, const std::vector<Index>& indices) {
     static_assert(sizeof(Index) == 2 || sizeof(Index) == 4, "Vulkan indices are 16 or 32 bits");
-    return {uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-                         VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
+    return {uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                         VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
             uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
                          VK_ACCESS_2_INDEX_READ_BIT),
             static_cast<uint32_t>(indices.size()), sizeof(Index) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
@@ -74,11 +74,6 @@ GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, co
 std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count);
 // Points `binding` of `set` at the whole of `buffer`, a uniform buffer.
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer);
-
-// Descriptor plumbing: a set layout from bindings, and a pool sized for `sets` copies of it.
-DescriptorSetLayout createSetLayout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
-DescriptorPool createPoolFor(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings, uint32_t sets);
-std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count);
 
 //> projection
 // GLM's perspective is OpenGL's: depth -1..1 and +Y up. Built with GLM_FORCE_DEPTH_ZERO_TO_ONE the

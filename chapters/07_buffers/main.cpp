@@ -27,7 +27,8 @@ const vkt::ChapterInfo kChapter{
     .name = "07_buffers",
     .summary = "A spinning cube from vertex, index and uniform buffers.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
-    .extraFlags = {{"--exposure", "X", "push-constant multiplier of the colour, 0..4 (default 1)"}, vkt::kShaderDirFlag},
+    .extraFlags = {{"--exposure", "X", "push-constant multiplier of the colour, 0..4 (default 1)"},
+                   vkt::kShaderDirFlag},
 };
 
 constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
@@ -36,11 +37,13 @@ constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
 // Six faces, four vertices each (a face has its own normal and colour), wound counter-clockwise
 // as seen from outside. 24 vertices, 36 indices instead of 36 vertices.
 std::vector<vkt::Vertex> cubeVertices() {
-    struct Face { glm::vec3 normal, u, v, colour; };
+    struct Face {
+        glm::vec3 normal, u, v, colour;
+    };
     const Face faces[] = {
-        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {0.9f, 0.2f, 0.2f}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0.2f, 0.8f, 0.8f}},
-        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {0.2f, 0.8f, 0.2f}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {0.8f, 0.2f, 0.8f}},
-        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0.2f, 0.3f, 0.9f}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0.9f, 0.8f, 0.2f}},
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {0.9f, 0.2f, 0.2f}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0.2f, 0.8f, 0.8f}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {0.2f, 0.8f, 0.2f}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {0.8f, 0.2f, 0.8f}},
+        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0.2f, 0.3f, 0.9f}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0.9f, 0.8f, 0.2f}},
     };
     std::vector<vkt::Vertex> vertices;
     for (const Face& f : faces)
@@ -63,7 +66,8 @@ vkt::shared::FrameUniforms transforms(double seconds, VkExtent2D extent) {
     return {
         .model = glm::rotate(glm::mat4(1), angle, {0, 1, 0}) * glm::rotate(glm::mat4(1), 0.4f, {1, 0, 0}),
         .view = glm::lookAt(glm::vec3(0, 1.2f, 3), glm::vec3(0), glm::vec3(0, 1, 0)),
-        .projection = vkt::perspectiveVulkan(glm::radians(50.0f), float(extent.width) / float(extent.height), 0.1f, 10.0f),
+        .projection =
+            vkt::perspectiveVulkan(glm::radians(50.0f), float(extent.width) / float(extent.height), 0.1f, 10.0f),
     };
 }
 //< transforms
@@ -104,7 +108,8 @@ void run(const vkt::Options& options) {
     //< descriptors
 
     vkt::PipelineCache cache(app.device);
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::RenderPass renderPass =
+        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
@@ -114,7 +119,8 @@ void run(const vkt::Options& options) {
          .fragment = fragment,
          .bindings = {vkt::Vertex::binding()},
          .attributes = {attributes.begin(), attributes.end()},
-         .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE, // the projection's Y flip keeps outward faces counter-clockwise on screen
+         .frontFace =
+             VK_FRONT_FACE_COUNTER_CLOCKWISE, // the projection's Y flip keeps outward faces counter-clockwise on screen
          .layout = layout,
          .renderPass = renderPass});
 
@@ -132,7 +138,8 @@ void run(const vkt::Options& options) {
         vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame->cmd, frame->extent);
         cube.bind(frame->cmd);
-        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0, nullptr);
+        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0,
+                                nullptr);
         vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
         vkCmdDrawIndexed(frame->cmd, cube.indexCount, 1, 0, 0, 0);
         vkCmdEndRenderPass(frame->cmd);
@@ -145,4 +152,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

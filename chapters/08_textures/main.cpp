@@ -29,9 +29,11 @@ const vkt::ChapterInfo kChapter{
     .summary = "A textured quad: image loading, mipmaps generated on the GPU, samplers.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
     .extraFlags = {{"--texture", "FILE", "the image to draw (default: assets/textures/tiles.png)"},
-                   {"--view", "flat|grazing", "flat: one texel per pixel, size = the image's; grazing: a floor to the horizon (default)"},
+                   {"--view", "flat|grazing",
+                    "flat: one texel per pixel, size = the image's; grazing: a floor to the horizon (default)"},
                    {"--filter", "nearest|linear", "texture filter (default linear)"},
-                   {"--anisotropy", "N", "maximum anisotropy, 1 = off (default: the device's maximum, when it has the feature)"},
+                   {"--anisotropy", "N",
+                    "maximum anisotropy, 1 = off (default: the device's maximum, when it has the feature)"},
                    {"--no-mipmaps", "", "sample level 0 only"},
                    {"--dump-mips", "DIR", "write every mip level as DIR/mipN.png"},
                    vkt::kShaderDirFlag},
@@ -50,11 +52,15 @@ struct View {
 View makeView(bool flat, VkExtent2D extent) {
     const glm::vec3 white{1, 1, 1}, up{0, 1, 0};
     if (flat)
-        return {{{{-1, -1, 0}, {0, 0, 1}, {0, 0}, white}, {{1, -1, 0}, {0, 0, 1}, {1, 0}, white},
-                 {{1, 1, 0}, {0, 0, 1}, {1, 1}, white}, {{-1, 1, 0}, {0, 0, 1}, {0, 1}, white}},
+        return {{{{-1, -1, 0}, {0, 0, 1}, {0, 0}, white},
+                 {{1, -1, 0}, {0, 0, 1}, {1, 0}, white},
+                 {{1, 1, 0}, {0, 0, 1}, {1, 1}, white},
+                 {{-1, 1, 0}, {0, 0, 1}, {0, 1}, white}},
                 {glm::mat4(1), glm::mat4(1), glm::mat4(1)}};
-    return {{{{-3, 0, 2}, up, {0, 16}, white}, {{3, 0, 2}, up, {3, 16}, white},
-             {{3, 0, -30}, up, {3, 0}, white}, {{-3, 0, -30}, up, {0, 0}, white}},
+    return {{{{-3, 0, 2}, up, {0, 16}, white},
+             {{3, 0, 2}, up, {3, 16}, white},
+             {{3, 0, -30}, up, {3, 0}, white},
+             {{-3, 0, -30}, up, {0, 0}, white}},
             {glm::mat4(1), glm::lookAt(glm::vec3(0, 0.4f, 2.5f), glm::vec3(0, 0, -10), up),
              vkt::perspectiveVulkan(glm::radians(60.0f), float(extent.width) / float(extent.height), 0.1f, 100.0f)}};
 }
@@ -62,7 +68,8 @@ View makeView(bool flat, VkExtent2D extent) {
 
 void run(const vkt::Options& options) {
     const std::string viewName = options.value("--view", "grazing");
-    if (viewName != "flat" && viewName != "grazing") throw vkt::UsageError("--view expects flat or grazing, got '" + viewName + "'");
+    if (viewName != "flat" && viewName != "grazing")
+        throw vkt::UsageError("--view expects flat or grazing, got '" + viewName + "'");
     const std::string filterName = options.value("--filter", "linear");
     if (filterName != "nearest" && filterName != "linear")
         throw vkt::UsageError("--filter expects nearest or linear, got '" + filterName + "'");
@@ -80,18 +87,23 @@ void run(const vkt::Options& options) {
 
     vkt::Options sized = options; // the flat view draws one texel per pixel
     if (flat && !sized.size) sized.size = vkt::Extent2D{pixels.width, pixels.height};
-    vkt::RenderApp app(kChapter, sized, {.requiredFeatures = {vkt::Feature::Synchronization2},
-                                                                      .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::RenderApp app(
+        kChapter, sized,
+        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
     //> texture
-    const vkt::Texture texture = vkt::createTexture(app.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
-    const float maxAnisotropy = app.device.has(vkt::Feature::SamplerAnisotropy) ? app.device.info.limits.maxSamplerAnisotropy : 1.0f;
-    const float anisotropy = static_cast<float>(options.uintValue("--anisotropy", static_cast<uint32_t>(maxAnisotropy), 1, 64));
-    const vkt::Sampler sampler = vkt::createSampler(app.device, {.filter = filterName == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
-                                                                .anisotropy = anisotropy,
-                                                                .mipLevels = texture.image.mipLevels});
+    const vkt::Texture texture =
+        vkt::createTexture(app.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
+    const float maxAnisotropy =
+        app.device.has(vkt::Feature::SamplerAnisotropy) ? app.device.info.limits.maxSamplerAnisotropy : 1.0f;
+    const float anisotropy =
+        static_cast<float>(options.uintValue("--anisotropy", static_cast<uint32_t>(maxAnisotropy), 1, 64));
+    const vkt::Sampler sampler =
+        vkt::createSampler(app.device, {.filter = filterName == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
+                                        .anisotropy = anisotropy,
+                                        .mipLevels = texture.image.mipLevels});
     std::printf("%u mip level(s), %s filter, anisotropy %g\n", texture.image.mipLevels, filterName.c_str(),
                 filterName == "linear" ? static_cast<double>(std::min(anisotropy, maxAnisotropy)) : 1.0);
     //< texture
@@ -122,18 +134,20 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
 
     vkt::PipelineCache cache(app.device);
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::RenderPass renderPass =
+        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
-                                                            {.vertex = vertex,
-                                                             .fragment = fragment,
-                                                             .bindings = {vkt::Vertex::binding()},
-                                                             .attributes = {attributes.begin(), attributes.end()},
-                                                             .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side
-                                                             .layout = layout,
-                                                             .renderPass = renderPass});
+    const vkt::Pipeline pipeline =
+        vkt::createGraphicsPipeline(device, cache.handle,
+                                    {.vertex = vertex,
+                                     .fragment = fragment,
+                                     .bindings = {vkt::Vertex::binding()},
+                                     .attributes = {attributes.begin(), attributes.end()},
+                                     .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side
+                                     .layout = layout,
+                                     .renderPass = renderPass});
 
     vkt::FramebufferSet framebuffers(device, renderPass);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
@@ -146,7 +160,8 @@ void run(const vkt::Options& options) {
         vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame->cmd, frame->extent);
         quad.bind(frame->cmd);
-        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0, nullptr);
+        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0,
+                                nullptr);
         vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
         vkCmdDrawIndexed(frame->cmd, quad.indexCount, 1, 0, 0, 0);
         vkCmdEndRenderPass(frame->cmd);
@@ -158,4 +173,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

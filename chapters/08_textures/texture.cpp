@@ -24,10 +24,13 @@ Image8 loadImageFile(const std::string& path) {
         // stb_image's reasons are terse: say what they mean.
         const std::string reason = stbi_failure_reason();
         std::string meaning = "cannot decode it (" + reason + ")";
-        if (reason == "unknown image type") meaning = "not an image in a format stb_image reads (PNG, JPEG, BMP, TGA, ...)";
-        else if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
+        if (reason == "unknown image type")
+            meaning = "not an image in a format stb_image reads (PNG, JPEG, BMP, TGA, ...)";
+        else if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" ||
+                 reason == "bad huffman code")
             meaning = "the file is truncated or corrupt (" + reason + ")";
-        else if (reason == "0-pixel image" || reason == "0-sized image") meaning = "it has no pixels (" + reason + ")";
+        else if (reason == "0-pixel image" || reason == "0-sized image")
+            meaning = "it has no pixels (" + reason + ")";
         throw Error("image " + path + ": " + meaning);
     }
     if (w <= 0 || h <= 0) {
@@ -41,12 +44,16 @@ Image8 loadImageFile(const std::string& path) {
 }
 //< load-image
 
-uint32_t mipLevelCount(VkExtent2D e) { return static_cast<uint32_t>(std::bit_width(std::max(e.width, e.height))); }
+uint32_t mipLevelCount(VkExtent2D e) {
+    return static_cast<uint32_t>(std::bit_width(std::max(e.width, e.height)));
+}
 
 namespace {
 const ImageState kShaderRead{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
-VkImageSubresourceRange levels(uint32_t first, uint32_t count) { return {VK_IMAGE_ASPECT_COLOR_BIT, first, count, 0, 1}; }
+VkImageSubresourceRange levels(uint32_t first, uint32_t count) {
+    return {VK_IMAGE_ASPECT_COLOR_BIT, first, count, 0, 1};
+}
 } // namespace
 
 //> create-texture
@@ -54,8 +61,9 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
     const VkFormat format = options.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
     const VkExtent2D extent{pixels.width, pixels.height};
     if (extent.width > device.info.limits.maxImageDimension2D || extent.height > device.info.limits.maxImageDimension2D)
-        throw Error("a " + std::to_string(extent.width) + "x" + std::to_string(extent.height) + " texture exceeds the device's " +
-                    std::to_string(device.info.limits.maxImageDimension2D) + " pixel limit");
+        throw Error("a " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                    " texture exceeds the device's " + std::to_string(device.info.limits.maxImageDimension2D) +
+                    " pixel limit");
 
     // Blitting between levels with a linear filter must be supported for this format and tiling.
     VkFormatProperties props{};
@@ -64,25 +72,30 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
                                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
     bool mipmaps = options.mipmaps;
     if (mipmaps && (props.optimalTilingFeatures & blit) != blit) {
-        std::printf("no mipmaps: the device cannot blit %s images with a linear filter\n", options.srgb ? "R8G8B8A8_SRGB" : "R8G8B8A8_UNORM");
+        std::printf("no mipmaps: the device cannot blit %s images with a linear filter\n",
+                    options.srgb ? "R8G8B8A8_SRGB" : "R8G8B8A8_UNORM");
         mipmaps = false;
     }
     const uint32_t mipLevels = mipmaps ? mipLevelCount(extent) : 1;
 
     Texture t;
     t.mipmapsGenerated = mipmaps;
-    t.image = createImage2D(device, extent, format,
-                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                            VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, mipLevels);
+    t.image =
+        createImage2D(device, extent, format,
+                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                      VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, mipLevels);
     Buffer staging = createBuffer(device, pixels.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     std::memcpy(staging.mapped, pixels.rgba.data(), pixels.rgba.size());
 
     const VkImage image = t.image.handle;
     submitAndWait(device, [&](VkCommandBuffer cmd) {
-        const ImageState transferDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
-        const ImageState transferSrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
-        imageBarrier(cmd, image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE}, transferDst, levels(0, mipLevels));
+        const ImageState transferDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                     VK_ACCESS_2_TRANSFER_WRITE_BIT};
+        const ImageState transferSrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                                     VK_ACCESS_2_TRANSFER_READ_BIT};
+        imageBarrier(cmd, image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE}, transferDst,
+                     levels(0, mipLevels));
         const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                                        .imageExtent = {extent.width, extent.height, 1}};
         vkCmdCopyBufferToImage(cmd, staging.handle, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
@@ -98,8 +111,8 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
                                          .srcOffsets = {{0, 0, 0}, {w, h, 1}},
                                          .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, i, 0, 1},
                                          .dstOffsets = {{0, 0, 0}, {nw, nh, 1}}};
-            vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &blitRegion, VK_FILTER_LINEAR);
+            vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blitRegion, VK_FILTER_LINEAR);
             imageBarrier(cmd, image, transferSrc, kShaderRead, levels(i - 1, 1)); // done with level i-1
             w = nw;
             h = nh;
@@ -137,7 +150,8 @@ Sampler createSampler(const Device& device, const SamplerOptions& o) {
 }
 //< sampler
 
-void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler) {
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view,
+                            VkSampler sampler) {
     const VkDescriptorImageInfo info{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                      .dstSet = set,
@@ -149,11 +163,13 @@ void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindi
 }
 
 Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level) {
-    const VkExtent2D e{std::max(texture.image.extent.width >> level, 1u), std::max(texture.image.extent.height >> level, 1u)};
+    const VkExtent2D e{std::max(texture.image.extent.width >> level, 1u),
+                       std::max(texture.image.extent.height >> level, 1u)};
     Buffer readback = createBuffer(device, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     submitAndWait(device, [&](VkCommandBuffer cmd) {
-        const ImageState src{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+        const ImageState src{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                             VK_ACCESS_2_TRANSFER_READ_BIT};
         imageBarrier(cmd, texture.image.handle, kShaderRead, src, levels(level, 1));
         copyImageToBuffer(cmd, texture.image.handle, e, readback.handle, level);
         copyToHostBarrier(cmd);

@@ -2,9 +2,9 @@
 #pragma once
 
 #include "barriers.hpp"
+#include "image_io.hpp"
 #include "memory.hpp"
 #include "owner.hpp"
-#include "image_io.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -42,7 +42,8 @@ using Sampler = DeviceObject<VkSampler, vkDestroySampler>;
 Sampler createSampler(const Device& device, const SamplerOptions& options);
 
 // Points `binding` of `set` at a texture and its sampler (a combined image sampler).
-void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view,
+                            VkSampler sampler);
 
 // Reads mip level `level` back (for the tests of the mip chain). The texture stays readable.
 Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level);

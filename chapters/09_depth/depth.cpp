@@ -15,19 +15,22 @@ VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::f
 
 VkFormat chooseDepthFormat(const Device& device) {
     const VkFormat f = chooseDepthFormat(
-        {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}, [&](VkFormat format) {
+        {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM},
+        [&](VkFormat format) {
             VkFormatProperties props{};
             vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
             return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) != 0;
         });
-    if (f == VK_FORMAT_UNDEFINED) throw Error(device.info.name + " supports none of the depth formats D32, D32S8, D24S8, D16 as attachments");
+    if (f == VK_FORMAT_UNDEFINED)
+        throw Error(device.info.name + " supports none of the depth formats D32, D32S8, D24S8, D16 as attachments");
     return f;
 }
 
 Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {
     // Only the depth aspect is viewed, also for the combined depth-stencil formats.
-    return createImage2D(device, extent, format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                         samples, VK_IMAGE_ASPECT_DEPTH_BIT);
+    return createImage2D(device, extent, format,
+                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples,
+                         VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 //> projection
@@ -68,7 +71,8 @@ uint32_t addDepth(RenderPassDesc& desc, VkFormat format) {
     desc.depth = VkAttachmentReference{index, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
     // This frame's clear (a depth write) waits for the previous frame's depth tests and writes to
     // the shared image: a write-after-write hazard across frames in flight.
-    const VkPipelineStageFlags tests = VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    const VkPipelineStageFlags tests =
+        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
     desc.in.srcStageMask |= tests;
     desc.in.dstStageMask |= tests;
     desc.in.srcAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;

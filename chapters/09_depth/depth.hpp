@@ -35,7 +35,7 @@ Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format,
 //> depth-modes
 struct DepthMode {
     bool reverseZ = false;
-    float clearValue() const { return reverseZ ? 0.0f : 1.0f; }      // the far end of the range
+    float clearValue() const { return reverseZ ? 0.0f : 1.0f; } // the far end of the range
     VkCompareOp compare() const { return reverseZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS; }
 };
 

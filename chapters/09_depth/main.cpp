@@ -49,7 +49,8 @@ constexpr float kQuadFovy = 1.0471975512f; // 60 degrees
 //> screen-quad
 // A quad facing the camera at distance z that covers the NDC rectangle [x0,x1] x [y0,y1] for the
 // projection of kQuadFovy (Vulkan NDC: y = -1 is the top). Computed in double, rounded once.
-void addScreenQuad(std::vector<vkt::Vertex>& out, double x0, double y0, double x1, double y1, double z, double aspect, glm::vec3 colour) {
+void addScreenQuad(std::vector<vkt::Vertex>& out, double x0, double y0, double x1, double y1, double z, double aspect,
+                   glm::vec3 colour) {
     const double t = std::tan(double(kQuadFovy) / 2.0);
     auto corner = [&](double x, double y) {
         return vkt::Vertex{{float(x * z * t * aspect), float(-y * z * t), float(-z)}, {0, 0, 1}, {0, 0}, colour};
@@ -105,26 +106,32 @@ void run(const vkt::Options& options) {
     // Files first, before any Vulkan object: a bad model or image is one clear error.
     const Model model = quads ? Model{{}, {vkt::Image8{1, 1, {255, 255, 255, 255}}}} : loadModel(options);
     if (!quads)
-        std::printf("model: %zu vertices (%zu corners before deduplication), %zu triangles, %zu group(s), %zu material(s)%s\n",
-                    model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
-                    model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
+        std::printf(
+            "model: %zu vertices (%zu corners before deduplication), %zu triangles, %zu group(s), %zu material(s)%s\n",
+            model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
+            model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
 
-    vkt::RenderApp app(kChapter, options,
-                       {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::RenderApp app(
+        kChapter, options,
+        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
     //> depth-setup
     const VkFormat depthFormat = vkt::chooseDepthFormat(app.device);
     std::printf("depth format %s, %s%s\n", depthFormat == VK_FORMAT_D32_SFLOAT ? "D32_SFLOAT" : "a fallback",
-                reverseZ ? "reverse-Z" : "standard depth", options.has("--infinite-far") ? " with an infinite far plane" : "");
+                reverseZ ? "reverse-Z" : "standard depth",
+                options.has("--infinite-far") ? " with an infinite far plane" : "");
     vkt::Image depthImage; // one for all frames in flight: the render pass orders their use of it
     vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
     vkt::addDepth(passDesc, depthFormat); // attachment 1
     const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
     vkt::FramebufferSet framebuffers(
-        device, renderPass, [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
-        [&](VkImageView target) { return std::vector<VkImageView>{target, depthImage.view}; });
+        device, renderPass,
+        [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
+        [&](VkImageView target) {
+            return std::vector<VkImageView>{target, depthImage.view};
+        });
     //< depth-setup
 
     // Textures: one per material. Set 0 holds the per-frame uniforms, set 1 a material's texture.
@@ -134,21 +141,28 @@ void run(const vkt::Options& options) {
         textures.push_back(vkt::createTexture(app.device, image, {}));
         mipLevels = std::max(mipLevels, textures.back().image.mipLevels);
     }
-    const vkt::Sampler sampler = vkt::createSampler(app.device, {.anisotropy = app.device.info.limits.maxSamplerAnisotropy,
-                                                                .mipLevels = mipLevels});
-    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+    const vkt::Sampler sampler = vkt::createSampler(
+        app.device, {.anisotropy = app.device.info.limits.maxSamplerAnisotropy, .mipLevels = mipLevels});
+    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const std::vector<VkDescriptorSetLayoutBinding> materialBindings = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
     const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
     const vkt::DescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
     const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, uint32_t(textures.size()));
-    const std::vector<vkt::Buffer> uniforms = vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
-    const std::vector<VkDescriptorSet> frameSets = vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
-    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
-    const std::vector<VkDescriptorSet> materialSets = vkt::allocateSets(device, materialPool, materialLayout, uint32_t(textures.size()));
-    for (size_t i = 0; i < textures.size(); ++i) vkt::writeSamplerDescriptor(device, materialSets[i], 0, textures[i].image.view, sampler);
-    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(vkt::shared::ModelPush)};
+    const std::vector<vkt::Buffer> uniforms =
+        vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
+    const std::vector<VkDescriptorSet> frameSets =
+        vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i)
+        vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
+    const std::vector<VkDescriptorSet> materialSets =
+        vkt::allocateSets(device, materialPool, materialLayout, uint32_t(textures.size()));
+    for (size_t i = 0; i < textures.size(); ++i)
+        vkt::writeSamplerDescriptor(device, materialSets[i], 0, textures[i].image.view, sampler);
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                        sizeof(vkt::shared::ModelPush)};
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
 
     //> pipelines
@@ -156,15 +170,16 @@ void run(const vkt::Options& options) {
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const auto attributes = vkt::Vertex::attributes();
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
-                                                                {.vertex = vertex,
-                                                                 .fragment = fragment,
-                                                                 .bindings = {vkt::Vertex::binding()},
-                                                                 .attributes = {attributes.begin(), attributes.end()},
-                                                                 .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-                                                                 .depthStencil = vkt::depthState(depthMode), // chapter 09's field
-                                                                 .layout = layout,
-                                                                 .renderPass = renderPass});
+    const vkt::Pipeline pipeline =
+        vkt::createGraphicsPipeline(device, cache.handle,
+                                    {.vertex = vertex,
+                                     .fragment = fragment,
+                                     .bindings = {vkt::Vertex::binding()},
+                                     .attributes = {attributes.begin(), attributes.end()},
+                                     .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                                     .depthStencil = vkt::depthState(depthMode), // chapter 09's field
+                                     .layout = layout,
+                                     .renderPass = renderPass});
     //< pipelines
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
@@ -173,26 +188,30 @@ void run(const vkt::Options& options) {
     if (!quads) gpuModel = vkt::uploadMesh(app.device, model.mesh.vertices, model.mesh.indices);
     std::vector<vkt::Buffer> quadVertices;
     for (uint32_t i = 0; quads && i < vkt::kFramesInFlight; ++i)
-        quadVertices.push_back(vkt::createBuffer(app.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
+        quadVertices.push_back(
+            vkt::createBuffer(app.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
 
     //> record
     // One frame: clear colour and depth, then either the model (one draw per material) or the
     // quads written this frame, nearest first, so that only the depth test can hide the far one.
-    auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms, const std::vector<vkt::Vertex>& quadList) {
+    auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms,
+                      const std::vector<vkt::Vertex>& quadList) {
         std::memcpy(uniforms[frame.slot].mapped, &transforms, sizeof transforms);
         loop.beginPass(frame, "depth pass");
         vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent,
                              {{.color = kBackground}, {.depthStencil = {depthMode.clearValue(), 0}}});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0,
+                                nullptr);
         if (quads) {
             const VkDeviceSize offset = 0;
             std::memcpy(quadVertices[frame.slot].mapped, quadList.data(), quadList.size() * sizeof(vkt::Vertex));
             const vkt::shared::ModelPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f, .lighting = 0.0f};
             vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
-            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[0], 0, nullptr);
+            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[0], 0,
+                                    nullptr);
             vkCmdBindVertexBuffers(frame.cmd, 0, 1, &quadVertices[frame.slot].handle, &offset);
             vkCmdDraw(frame.cmd, static_cast<uint32_t>(quadList.size()), 1, 0, 0);
         } else {
@@ -203,7 +222,8 @@ void run(const vkt::Options& options) {
                 const glm::vec3 kd = part.material >= 0 ? model.mesh.materials[part.material].diffuse : glm::vec3(1.0f);
                 const vkt::shared::ModelPush push{.tint = {kd, 1}, .exposure = 1.0f, .lighting = 1.0f};
                 vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
-                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &materialSets[texture], 0, nullptr);
+                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1,
+                                        &materialSets[texture], 0, nullptr);
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
             }
         }
@@ -214,12 +234,13 @@ void run(const vkt::Options& options) {
     //< record
 
     auto quadProjection = [&](VkExtent2D e, bool reverse, float zFar) {
-        return vkt::shared::FrameUniforms{glm::mat4(1), glm::mat4(1),
-                                          vkt::perspectiveDepth(kQuadFovy, float(e.width) / float(e.height), 0.1f, zFar, reverse)};
+        return vkt::shared::FrameUniforms{
+            glm::mat4(1), glm::mat4(1),
+            vkt::perspectiveDepth(kQuadFovy, float(e.width) / float(e.height), 0.1f, zFar, reverse)};
     };
 
-
-    const float radius = quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
+    const float radius =
+        quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
     const glm::vec3 centre = quads ? glm::vec3(0) : (model.mesh.boundsMin + model.mesh.boundsMax) * 0.5f;
     const float zFar = reverseZ && options.has("--infinite-far") ? 0.0f : radius * 20.0f;
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
@@ -238,8 +259,9 @@ void run(const vkt::Options& options) {
         const float angle = static_cast<float>(frame->seconds * 0.5);
         const glm::vec3 eye = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
         const float aspect = float(frame->extent.width) / float(frame->extent.height);
-        const vkt::shared::FrameUniforms transforms{glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
-                                                    vkt::perspectiveDepth(glm::radians(45.0f), aspect, radius * 0.05f, zFar, reverseZ)};
+        const vkt::shared::FrameUniforms transforms{
+            glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
+            vkt::perspectiveDepth(glm::radians(45.0f), aspect, radius * 0.05f, zFar, reverseZ)};
         //< camera
         loop.end(*frame, record(*frame, transforms, {}));
     }
@@ -248,4 +270,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kChapter, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

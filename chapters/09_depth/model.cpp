@@ -68,13 +68,15 @@ Mesh loadObj(const std::string& path) {
     for (const tinyobj::shape_t& shape : reader.GetShapes())
         for (const tinyobj::index_t& i : shape.mesh.indices) {
             if (i.vertex_index < 0 || size_t(i.vertex_index) >= positions)
-                throw Error("model " + path + ": a face" + (shape.name.empty() ? "" : " of '" + shape.name + "'") + " refers to vertex " +
-                            std::to_string(i.vertex_index + 1) +
-                            ", but the file has " + std::to_string(positions));
+                throw Error("model " + path + ": a face" + (shape.name.empty() ? "" : " of '" + shape.name + "'") +
+                            " refers to vertex " + std::to_string(i.vertex_index + 1) + ", but the file has " +
+                            std::to_string(positions));
             if (i.normal_index >= 0 && size_t(i.normal_index) >= normals)
-                throw Error("model " + path + ": a face refers to normal " + std::to_string(i.normal_index + 1) + " of " + std::to_string(normals));
+                throw Error("model " + path + ": a face refers to normal " + std::to_string(i.normal_index + 1) +
+                            " of " + std::to_string(normals));
             if (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= uvs)
-                throw Error("model " + path + ": a face refers to UV " + std::to_string(i.texcoord_index + 1) + " of " + std::to_string(uvs));
+                throw Error("model " + path + ": a face refers to UV " + std::to_string(i.texcoord_index + 1) + " of " +
+                            std::to_string(uvs));
             anyMissingNormal = anyMissingNormal || i.normal_index < 0;
         }
 
@@ -89,7 +91,8 @@ Mesh loadObj(const std::string& path) {
             for (size_t t = 0; t + 2 < shape.mesh.indices.size(); t += 3) {
                 const int i0 = shape.mesh.indices[t].vertex_index, i1 = shape.mesh.indices[t + 1].vertex_index,
                           i2 = shape.mesh.indices[t + 2].vertex_index;
-                const glm::vec3 n = glm::cross(position(i1) - position(i0), position(i2) - position(i0)); // |n| = 2 x area
+                const glm::vec3 n =
+                    glm::cross(position(i1) - position(i0), position(i2) - position(i0)); // |n| = 2 x area
                 computed[i0] += n;
                 computed[i1] += n;
                 computed[i2] += n;
@@ -106,15 +109,19 @@ Mesh loadObj(const std::string& path) {
             Vertex v{};
             v.position = position(i.vertex_index);
             if (i.normal_index >= 0)
-                v.normal = glm::vec3(a.normals[3 * i.normal_index], a.normals[3 * i.normal_index + 1], a.normals[3 * i.normal_index + 2]);
+                v.normal = glm::vec3(a.normals[3 * i.normal_index], a.normals[3 * i.normal_index + 1],
+                                     a.normals[3 * i.normal_index + 2]);
             else {
                 const glm::vec3 n = computed[i.vertex_index];
-                v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0); // degenerate: any unit vector
+                v.normal =
+                    glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0); // degenerate: any unit vector
             }
             // OBJ puts v = 0 at the bottom of the image; images are stored top row first.
-            if (i.texcoord_index >= 0) v.uv = glm::vec2(a.texcoords[2 * i.texcoord_index], 1.0f - a.texcoords[2 * i.texcoord_index + 1]);
+            if (i.texcoord_index >= 0)
+                v.uv = glm::vec2(a.texcoords[2 * i.texcoord_index], 1.0f - a.texcoords[2 * i.texcoord_index + 1]);
             v.colour = a.colors.size() >= 3 * positions
-                           ? glm::vec3(a.colors[3 * i.vertex_index], a.colors[3 * i.vertex_index + 1], a.colors[3 * i.vertex_index + 2])
+                           ? glm::vec3(a.colors[3 * i.vertex_index], a.colors[3 * i.vertex_index + 1],
+                                       a.colors[3 * i.vertex_index + 2])
                            : glm::vec3(1.0f);
             const auto [it, inserted] = unique.try_emplace(v, static_cast<uint32_t>(mesh.vertices.size()));
             if (inserted) mesh.vertices.push_back(v);
@@ -124,7 +131,8 @@ Mesh loadObj(const std::string& path) {
     if (mesh.faceCorners == 0) throw Error("model " + path + ": it has no faces");
 
     for (const auto& [material, indices] : byMaterial) {
-        mesh.submeshes.push_back({static_cast<uint32_t>(mesh.indices.size()), static_cast<uint32_t>(indices.size()), material});
+        mesh.submeshes.push_back(
+            {static_cast<uint32_t>(mesh.indices.size()), static_cast<uint32_t>(indices.size()), material});
         mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
     }
     mesh.boundsMin = mesh.boundsMax = mesh.vertices.front().position;

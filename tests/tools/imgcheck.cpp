@@ -49,7 +49,9 @@ double encodeSrgb(double c) {
     c = std::clamp(c, 0.0, 1.0);
     return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
-int toByte(double encoded) { return static_cast<int>(std::lround(std::clamp(encoded, 0.0, 1.0) * 255.0)); }
+int toByte(double encoded) {
+    return static_cast<int>(std::lround(std::clamp(encoded, 0.0, 1.0) * 255.0));
+}
 
 int fail(const std::string& what) {
     std::fprintf(stderr, "imgcheck: FAILED: %s\n", what.c_str());
@@ -58,7 +60,8 @@ int fail(const std::string& what) {
 
 int compare(const Img& a, const Img& b, int tol, double fraction) {
     if (a.w != b.w || a.h != b.h)
-        return fail("sizes differ: " + std::to_string(a.w) + "x" + std::to_string(a.h) + " vs " + std::to_string(b.w) + "x" + std::to_string(b.h));
+        return fail("sizes differ: " + std::to_string(a.w) + "x" + std::to_string(a.h) + " vs " + std::to_string(b.w) +
+                    "x" + std::to_string(b.h));
     size_t bad = 0;
     int worst = 0;
     for (int y = 0; y < a.h; ++y)
@@ -69,7 +72,8 @@ int compare(const Img& a, const Img& b, int tol, double fraction) {
             if (d > tol) ++bad;
         }
     const size_t budget = static_cast<size_t>(fraction * a.w * a.h);
-    std::printf("compare: %zu of %d pixels differ by more than %d (budget %zu), worst %d\n", bad, a.w * a.h, tol, budget, worst);
+    std::printf("compare: %zu of %d pixels differ by more than %d (budget %zu), worst %d\n", bad, a.w * a.h, tol,
+                budget, worst);
     return bad <= budget ? 0 : fail("too many differing pixels");
 }
 
@@ -83,7 +87,8 @@ int differ(const Img& a, const Img& b, int tol, double fraction) {
                     ++count;
                     break;
                 }
-    std::printf("differ: %zu of %d pixels differ by more than %d (at least %.0f wanted)\n", count, a.w * a.h, tol, fraction * a.w * a.h);
+    std::printf("differ: %zu of %d pixels differ by more than %d (at least %.0f wanted)\n", count, a.w * a.h, tol,
+                fraction * a.w * a.h);
     return count >= fraction * a.w * a.h ? 0 : fail("the images are too alike");
 }
 
@@ -99,7 +104,8 @@ int mips(const std::string& dir, int levels) {
     for (int i = 1; i < levels; ++i) {
         const Img up = load((dir + "/mip" + std::to_string(i - 1) + ".png").c_str());
         const Img down = load((dir + "/mip" + std::to_string(i) + ".png").c_str());
-        if (down.w != std::max(up.w / 2, 1) || down.h != std::max(up.h / 2, 1)) return fail("level " + std::to_string(i) + " has the wrong size");
+        if (down.w != std::max(up.w / 2, 1) || down.h != std::max(up.h / 2, 1))
+            return fail("level " + std::to_string(i) + " has the wrong size");
         for (int y = 0; y < down.h; ++y)
             for (int x = 0; x < down.w; ++x)
                 for (int c = 0; c < 3; ++c) {
@@ -200,16 +206,21 @@ int triangle(const Img& img) {
             if (inside) {
                 ++insideChecked;
                 for (int c = 0; c < 3; ++c)
-                    if (std::abs(p[c] - toByte(encodeSrgb(l[c]))) > 2) { ++insideBad; break; }
+                    if (std::abs(p[c] - toByte(encodeSrgb(l[c]))) > 2) {
+                        ++insideBad;
+                        break;
+                    }
             } else if (!isBg) {
                 ++outsideBad;
             }
         }
     const double area = t.area();
     const double areaError = std::abs(double(covered) - area) / area;
-    std::printf("triangle: %zu interior pixels checked, %zu wrong; %zu outside pixels not background; covered %zu vs analytic %.1f (%.3f%%)\n",
+    std::printf("triangle: %zu interior pixels checked, %zu wrong; %zu outside pixels not background; covered %zu vs "
+                "analytic %.1f (%.3f%%)\n",
                 insideChecked, insideBad, outsideBad, covered, area, 100 * areaError);
-    if (insideChecked == 0 || insideBad || outsideBad) return fail("triangle pixels differ from the barycentric interpolation");
+    if (insideChecked == 0 || insideBad || outsideBad)
+        return fail("triangle pixels differ from the barycentric interpolation");
     return areaError <= 0.01 ? 0 : fail("covered area differs from the analytic area by more than 1%");
 }
 
@@ -237,9 +248,15 @@ struct V3 {
     V3 operator-(const V3& o) const { return {x - o.x, y - o.y, z - o.z}; }
     V3 operator*(double s) const { return {x * s, y * s, z * s}; }
 };
-double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-V3 normalize(const V3& a) { return a * (1.0 / std::sqrt(dot(a, a))); }
+double dot(const V3& a, const V3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+V3 cross(const V3& a, const V3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+V3 normalize(const V3& a) {
+    return a * (1.0 / std::sqrt(dot(a, a)));
+}
 
 struct CubeCamera {
     double angle, w, h;
@@ -263,11 +280,14 @@ struct CubeCamera {
 int cube(const Img& img, double seconds, double exposure) {
     const CubeCamera cam{seconds * 0.9, double(img.w), double(img.h)};
     std::vector<std::array<double, 2>> pts;
-    for (int i = 0; i < 8; ++i) pts.push_back(cam.pixel(cam.model({i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5})));
+    for (int i = 0; i < 8; ++i)
+        pts.push_back(cam.pixel(cam.model({i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5})));
     // Convex hull (monotone chain), counter-clockwise in pixel coordinates.
     std::sort(pts.begin(), pts.end());
     std::vector<std::array<double, 2>> hull;
-    auto turn = [](const auto& o, const auto& a, const auto& b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
+    auto turn = [](const auto& o, const auto& a, const auto& b) {
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    };
     for (int pass = 0; pass < 2; ++pass) {
         const size_t start = hull.size();
         for (const auto& p : pts) {
@@ -303,7 +323,8 @@ int cube(const Img& img, double seconds, double exposure) {
         }
     // The face turned most towards the eye is drawn at its projected centre.
     const V3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    const double colours[6][3] = {{0.9, 0.2, 0.2}, {0.2, 0.8, 0.8}, {0.2, 0.8, 0.2}, {0.8, 0.2, 0.8}, {0.2, 0.3, 0.9}, {0.9, 0.8, 0.2}};
+    const double colours[6][3] = {{0.9, 0.2, 0.2}, {0.2, 0.8, 0.8}, {0.2, 0.8, 0.2},
+                                  {0.8, 0.2, 0.8}, {0.2, 0.3, 0.9}, {0.9, 0.8, 0.2}};
     int best = 0;
     double bestFacing = -2;
     for (int f = 0; f < 6; ++f) {
@@ -314,8 +335,10 @@ int cube(const Img& img, double seconds, double exposure) {
     const auto c = cam.pixel(cam.model(normals[best] * 0.5));
     const unsigned char* p = img.at(int(c[0]), int(c[1]));
     int faceErr = 0;
-    for (int k = 0; k < 3; ++k) faceErr = std::max(faceErr, std::abs(p[k] - toByte(encodeSrgb(colours[best][k] * exposure))));
-    std::printf("cube: hull of %zu corners; %zu of %zu interior pixels empty, %zu drawn outside; front face %d at (%.0f, %.0f) off by %d\n",
+    for (int k = 0; k < 3; ++k)
+        faceErr = std::max(faceErr, std::abs(p[k] - toByte(encodeSrgb(colours[best][k] * exposure))));
+    std::printf("cube: hull of %zu corners; %zu of %zu interior pixels empty, %zu drawn outside; front face %d at "
+                "(%.0f, %.0f) off by %d\n",
                 hull.size(), holes, inner, spill, best, c[0], c[1], faceErr);
     if (inner == 0 || holes || spill) return fail("the silhouette is not the convex hull of the projected corners");
     return faceErr <= 2 ? 0 : fail("the face turned towards the camera does not show its colour");
@@ -329,7 +352,8 @@ int coverage(const Img& img, double fraction) {
             const unsigned char* p = img.at(x, y);
             if (std::abs(p[0] - bg) > 1 || std::abs(p[1] - bg) > 1 || std::abs(p[2] - bg) > 1) ++drawn;
         }
-    std::printf("coverage: %zu of %d pixels drawn (at least %.0f wanted)\n", drawn, img.w * img.h, fraction * img.w * img.h);
+    std::printf("coverage: %zu of %d pixels drawn (at least %.0f wanted)\n", drawn, img.w * img.h,
+                fraction * img.w * img.h);
     return drawn >= fraction * img.w * img.h ? 0 : fail("too little was drawn");
 }
 
@@ -340,7 +364,8 @@ int overlap(const Img& img, char nearer) {
     const int green[3] = {toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.8)), toByte(encodeSrgb(0.1))};
     const int bg[3] = {toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.1)), toByte(encodeSrgb(0.1))};
     auto inRect = [&](double px, double py, double x0, double y0, double x1, double y1, double margin) {
-        const double nx0 = (x0 + 1) / 2 * img.w, nx1 = (x1 + 1) / 2 * img.w, ny0 = (y0 + 1) / 2 * img.h, ny1 = (y1 + 1) / 2 * img.h;
+        const double nx0 = (x0 + 1) / 2 * img.w, nx1 = (x1 + 1) / 2 * img.w, ny0 = (y0 + 1) / 2 * img.h,
+                     ny1 = (y1 + 1) / 2 * img.h;
         return px > nx0 + margin && px < nx1 - margin && py > ny0 + margin && py < ny1 - margin;
     };
     auto nearRect = [&](double px, double py, double x0, double y0, double x1, double y1) {
@@ -361,7 +386,8 @@ int overlap(const Img& img, char nearer) {
                     break;
                 }
         }
-    std::printf("overlap: %zu pixels checked (%zu in the overlap, %c in front), %zu wrong\n", checked, overlapPixels, nearer, bad);
+    std::printf("overlap: %zu pixels checked (%zu in the overlap, %c in front), %zu wrong\n", checked, overlapPixels,
+                nearer, bad);
     return bad == 0 && overlapPixels > 0 ? 0 : fail("the nearer quad does not win everywhere in the overlap");
 }
 
@@ -378,8 +404,8 @@ int sweep(const std::string& path, double z, double ratio) {
             (std::string(mode) == "standard" ? standard : reverse) = delta;
     }
     std::fclose(f);
-    std::printf("sweep: at z = %g standard resolves %g, reverse-Z %g: %.0fx finer (at least %gx wanted)\n", z, standard, reverse,
-                standard / reverse, ratio);
+    std::printf("sweep: at z = %g standard resolves %g, reverse-Z %g: %.0fx finer (at least %gx wanted)\n", z, standard,
+                reverse, standard / reverse, ratio);
     if (!(standard > 0 && reverse > 0)) return fail("no measurement for z = " + std::to_string(z));
     return standard / reverse >= ratio ? 0 : fail("reverse-Z is not enough finer");
 }
@@ -396,29 +422,34 @@ int clearPfm(const char* path, double t) {
     std::vector<float> data(size_t(std::max(w, 0)) * std::max(h, 0) * 3);
     const bool body = header && std::fread(data.data(), sizeof(float), data.size(), f) == data.size();
     std::fclose(f);
-    if (!header || std::string(magic) != "PF" || scale >= 0 || !body) return fail("not a little-endian RGB PFM of the stated size");
+    if (!header || std::string(magic) != "PF" || scale >= 0 || !body)
+        return fail("not a little-endian RGB PFM of the stated size");
     const double third = 2.0 * M_PI / 3.0;
-    const double want[3] = {0.5 + 0.5 * std::sin(t), 0.5 + 0.5 * std::sin(t + third), 0.5 + 0.5 * std::sin(t + 2 * third)};
+    const double want[3] = {0.5 + 0.5 * std::sin(t), 0.5 + 0.5 * std::sin(t + third),
+                            0.5 + 0.5 * std::sin(t + 2 * third)};
     double worst = 0;
     for (size_t i = 0; i < data.size(); ++i) {
         if (!std::isfinite(data[i])) return fail("a value is not finite");
         worst = std::max(worst, std::abs(double(data[i]) - want[i % 3]));
     }
     std::printf("clearpfm: %dx%d, worst linear error %.5f\n", w, h, worst);
-    return worst <= 0.01 ? 0 : fail("the linear values differ from the clear colour"); // half an 8-bit step near 1 is 0.004
+    return worst <= 0.01 ? 0
+                         : fail("the linear values differ from the clear colour"); // half an 8-bit step near 1 is 0.004
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
-    if (cmd == "compare" && argc == 6) return compare(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
+    if (cmd == "compare" && argc == 6)
+        return compare(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "clearpfm" && argc == 4) return clearPfm(argv[2], std::atof(argv[3]));
     if (cmd == "clear" && argc == 4) return clear(load(argv[2]), std::atof(argv[3]));
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
     if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
-    if (cmd == "differ" && argc == 6) return differ(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
+    if (cmd == "differ" && argc == 6)
+        return differ(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "mips" && argc == 4) return mips(argv[2], std::atoi(argv[3]));
     if (cmd == "coverage" && argc == 4) return coverage(load(argv[2]), std::atof(argv[3]));
     if (cmd == "overlap" && argc == 4) return overlap(load(argv[2]), argv[3][0]);

@@ -13,9 +13,11 @@ double depthOf(const glm::mat4& m, double z) { // z: distance in front of the ca
 }
 
 TEST(Depth, FormatFallbacks) {
-    const std::vector<VkFormat> order = {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM};
+    const std::vector<VkFormat> order = {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT,
+                                         VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM};
     EXPECT_EQ(vkt::chooseDepthFormat(order, [](VkFormat) { return true; }), VK_FORMAT_D32_SFLOAT);
-    EXPECT_EQ(vkt::chooseDepthFormat(order, [](VkFormat f) { return f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D16_UNORM; }),
+    EXPECT_EQ(vkt::chooseDepthFormat(
+                  order, [](VkFormat f) { return f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D16_UNORM; }),
               VK_FORMAT_D24_UNORM_S8_UINT);
     EXPECT_EQ(vkt::chooseDepthFormat(order, [](VkFormat f) { return f == VK_FORMAT_D16_UNORM; }), VK_FORMAT_D16_UNORM);
     EXPECT_EQ(vkt::chooseDepthFormat(order, [](VkFormat) { return false; }), VK_FORMAT_UNDEFINED);
@@ -26,7 +28,7 @@ TEST(Depth, StandardMapsNearToZeroAndFarToOne) {
     EXPECT_NEAR(depthOf(m, 0.1), 0.0, 1e-6);
     EXPECT_NEAR(depthOf(m, 100.0), 1.0, 1e-6);
     EXPECT_NEAR(depthOf(m, 1.0), 100.0 / 99.9 * (1 - 0.1 / 1.0), 1e-6); // f/(f-n) * (1 - n/z)
-    EXPECT_LT(depthOf(m, 5.0), depthOf(m, 6.0));                          // nearer is smaller: LESS wins
+    EXPECT_LT(depthOf(m, 5.0), depthOf(m, 6.0));                        // nearer is smaller: LESS wins
 }
 
 TEST(Depth, ReverseMapsNearToOneAndFarToZero) {

@@ -23,12 +23,13 @@ vkt::PhysicalDeviceInfo makeDevice(std::string name, VkPhysicalDeviceType type,
     return d;
 }
 
-vkt::QueueFamilyInfo family(VkQueueFlags flags, bool present = false) { return {flags, 1, 64, present}; }
+vkt::QueueFamilyInfo family(VkQueueFlags flags, bool present = false) {
+    return {flags, 1, 64, present};
+}
 
 const vkt::DeviceRequirements kHeadless{.requiredFeatures = {Feature::Synchronization2}};
-const vkt::DeviceRequirements kWindowed{.extensions = {"VK_KHR_swapchain"},
-                                        .requiredFeatures = {Feature::Synchronization2},
-                                        .needPresent = true};
+const vkt::DeviceRequirements kWindowed{
+    .extensions = {"VK_KHR_swapchain"}, .requiredFeatures = {Feature::Synchronization2}, .needPresent = true};
 
 TEST(Scoring, LavapipeLikeDeviceIsSuitableHeadless) {
     const auto cpu = makeDevice("llvmpipe", VK_PHYSICAL_DEVICE_TYPE_CPU, {family(G | C | T)}, 0);
@@ -38,7 +39,7 @@ TEST(Scoring, LavapipeLikeDeviceIsSuitableHeadless) {
     const auto q = vkt::chooseQueues(cpu, false);
     ASSERT_TRUE(q);
     EXPECT_EQ(q->graphics, 0u);
-    EXPECT_FALSE(q->compute);  // one family: no dedicated compute
+    EXPECT_FALSE(q->compute); // one family: no dedicated compute
     EXPECT_FALSE(q->transfer);
     EXPECT_FALSE(q->present); // no surface
 }
@@ -92,7 +93,8 @@ TEST(Scoring, UnsuitableBestTypeLosesToSuitableCpu) {
     discrete.apiVersion = VK_API_VERSION_1_2;
     const auto cpu = makeDevice("c", VK_PHYSICAL_DEVICE_TYPE_CPU, {family(G | C | T)});
     const std::vector<vkt::PhysicalDeviceInfo> devices = {discrete, cpu};
-    const std::vector<vkt::DeviceScore> scores = {vkt::scoreDevice(discrete, kHeadless), vkt::scoreDevice(cpu, kHeadless)};
+    const std::vector<vkt::DeviceScore> scores = {vkt::scoreDevice(discrete, kHeadless),
+                                                  vkt::scoreDevice(cpu, kHeadless)};
     EXPECT_EQ(vkt::chooseDevice(devices, scores, std::nullopt), 1u);
     try {
         vkt::chooseDevice(devices, scores, 0u);
@@ -132,8 +134,8 @@ TEST(Queues, DedicatedFamiliesAreFoundAndTheBestGraphicsIsKept) {
 }
 
 TEST(Queues, GraphicsFamilyThatPresentsIsPreferred) {
-    const auto d = makeDevice("gpu", VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU,
-                              {family(G | C | T, false), family(G | C | T, true)});
+    const auto d =
+        makeDevice("gpu", VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, {family(G | C | T, false), family(G | C | T, true)});
     const auto q = vkt::chooseQueues(d, true);
     ASSERT_TRUE(q);
     EXPECT_EQ(q->graphics, 1u);

@@ -1,14 +1,16 @@
 // Memory type choice on made-up memory properties: lavapipe has one type, real GPUs have many.
-#include "error.hpp"
 #include "barriers.hpp"
+#include "error.hpp"
 #include "memory.hpp"
 
 #include <gtest/gtest.h>
 
 namespace {
 
-constexpr VkMemoryPropertyFlags kLocal = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, kVisible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
-                               kCoherent = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, kCached = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+constexpr VkMemoryPropertyFlags kLocal = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                                kVisible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                                kCoherent = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                                kCached = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
 
 // Like a discrete GPU: 0 device-local, 1 host-visible|coherent, 2 host-visible|coherent|cached,
 // 3 device-local|host-visible|coherent (the small BAR window).

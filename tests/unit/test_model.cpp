@@ -27,7 +27,8 @@ std::string errorOf(const std::string& path) {
 }
 
 TEST(Obj, QuadWithoutNormalsGetsTheFaceNormalAndIsTriangulated) {
-    const auto mesh = vkt::loadObj(write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n"));
+    const auto mesh = vkt::loadObj(
+        write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n"));
     EXPECT_TRUE(mesh.normalsComputed);
     EXPECT_EQ(mesh.indices.size(), 6u);  // one quad, two triangles
     EXPECT_EQ(mesh.vertices.size(), 4u); // the shared diagonal corners are stored once
@@ -70,8 +71,9 @@ TEST(Obj, SmoothNormalsAreAreaWeighted) {
 
 TEST(Obj, MaterialsAndGroups) {
     write("two.mtl", "newmtl red\nKd 1 0 0\nnewmtl green\nKd 0 1 0\nmap_Kd green.png\n");
-    const auto mesh = vkt::loadObj(write("two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
-                                                    "g a\nusemtl red\nf 1 2 3\ng b\nusemtl green\nf 2 4 3\nusemtl red\nf 1 3 2\n"));
+    const auto mesh =
+        vkt::loadObj(write("two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                      "g a\nusemtl red\nf 1 2 3\ng b\nusemtl green\nf 2 4 3\nusemtl red\nf 1 3 2\n"));
     EXPECT_EQ(mesh.groups, 2u);
     ASSERT_EQ(mesh.materials.size(), 2u);
     EXPECT_EQ(mesh.materials[0].diffuse, glm::vec3(1, 0, 0));
@@ -86,10 +88,13 @@ TEST(Obj, MaterialsAndGroups) {
 TEST(Obj, BadFilesAreClearErrors) {
     EXPECT_NE(errorOf(testing::TempDir() + "/nope.obj").find("nope.obj: no such file"), std::string::npos);
     EXPECT_NE(errorOf(write("empty.obj", "")).find("empty.obj: the file is empty"), std::string::npos);
-    EXPECT_NE(errorOf(write("points.obj", "v 0 0 0\nv 1 0 0\n")).find("points.obj: it has no faces"), std::string::npos);
-    EXPECT_NE(errorOf(write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")).find("refers to vertex 9, but the file has 3"),
+    EXPECT_NE(errorOf(write("points.obj", "v 0 0 0\nv 1 0 0\n")).find("points.obj: it has no faces"),
               std::string::npos);
-    EXPECT_NE(errorOf(write("nrange.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//5\n")).find("refers to normal 5 of 1"),
+    EXPECT_NE(errorOf(write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"))
+                  .find("refers to vertex 9, but the file has 3"),
+              std::string::npos);
+    EXPECT_NE(errorOf(write("nrange.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//5\n"))
+                  .find("refers to normal 5 of 1"),
               std::string::npos);
 }
 

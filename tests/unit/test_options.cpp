@@ -14,7 +14,9 @@ const vkt::ChapterInfo kRender{
 };
 const vkt::ChapterInfo kBare{.name = "bare", .summary = "no shared groups"};
 
-vkt::Options parse(const vkt::ChapterInfo& c, std::vector<std::string> args) { return vkt::parseOptions(c, args); }
+vkt::Options parse(const vkt::ChapterInfo& c, std::vector<std::string> args) {
+    return vkt::parseOptions(c, args);
+}
 
 TEST(Options, Defaults) {
     const vkt::Options o = parse(kRender, {});
@@ -28,9 +30,9 @@ TEST(Options, Defaults) {
 }
 
 TEST(Options, EverySharedRenderFlag) {
-    const vkt::Options o = parse(kRender, {"--headless", "--frames", "5", "--size", "640x480", "--output", "a.png",
-                                           "--output-float=b.pfm", "--timings", "t.json", "--dt", "0.016",
-                                           "--device", "1", "--validation", "strict"});
+    const vkt::Options o =
+        parse(kRender, {"--headless", "--frames", "5", "--size", "640x480", "--output", "a.png", "--output-float=b.pfm",
+                        "--timings", "t.json", "--dt", "0.016", "--device", "1", "--validation", "strict"});
     EXPECT_TRUE(o.headless);
     EXPECT_EQ(*o.frames, 5u);
     EXPECT_EQ(o.size->width, 640u);
@@ -61,23 +63,23 @@ TEST(Options, ValidationModes) {
 
 TEST(Options, BadCommandLines) {
     const std::vector<std::vector<std::string>> bad = {
-        {"--nope"},                // unknown
-        {"--frames"},              // missing value
-        {"--frames", "0"},         // out of range
-        {"--frames", "-3"},        // negative
-        {"--frames", "3x"},        // trailing garbage
-        {"--size", "640"},         // no 'x'
-        {"--size", "0x480"},       // zero
-        {"--size", "640x480x2"},   // garbage
-        {"--size", "99999x10"},    // too large
-        {"--dt", "fast"},          // not a number
-        {"--dt", "-1"},            // negative
-        {"--dt", "nan"},           // not finite
-        {"--output="},             // empty value
-        {"--headless=yes"},        // switch with a value
-        {"--device", "one"},       // not a number
-        {"--demo=1"},              // extra switch with a value
-        {"frames"},                // not a flag
+        {"--nope"},              // unknown
+        {"--frames"},            // missing value
+        {"--frames", "0"},       // out of range
+        {"--frames", "-3"},      // negative
+        {"--frames", "3x"},      // trailing garbage
+        {"--size", "640"},       // no 'x'
+        {"--size", "0x480"},     // zero
+        {"--size", "640x480x2"}, // garbage
+        {"--size", "99999x10"},  // too large
+        {"--dt", "fast"},        // not a number
+        {"--dt", "-1"},          // negative
+        {"--dt", "nan"},         // not finite
+        {"--output="},           // empty value
+        {"--headless=yes"},      // switch with a value
+        {"--device", "one"},     // not a number
+        {"--demo=1"},            // extra switch with a value
+        {"frames"},              // not a flag
     };
     for (const auto& args : bad) {
         EXPECT_THROW(parse(kRender, args), vkt::UsageError) << args[0];

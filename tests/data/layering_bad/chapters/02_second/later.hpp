@@ -1,0 +1,2 @@
+// A chapter-02 header.
+#pragma once

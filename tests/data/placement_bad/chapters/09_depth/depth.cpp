@@ -1,0 +1,2 @@
+// A later chapter that writes a render pass of its own.
+void g() { vkCreateRenderPass(0, 0, 0, 0); }
