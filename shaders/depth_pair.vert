@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+//> shader
 // bench/depth_sweep: a triangle that covers the whole screen at one view-space distance, so every
 // pixel gets the same depth and only the depth buffer's precision decides which of two wins.
 #include "shared.h"
@@ -15,3 +16,4 @@ void main() {
     gl_Position = push.projection * vec4(corner * (0.6 * d), -d, 1.0);
     colour = push.colour;
 }
+//< shader

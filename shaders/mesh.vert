@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+//> shader
 // Chapter 07: vertices from a vertex buffer, transformed by the per-frame uniform buffer.
 #include "shared.h"
 
@@ -19,3 +20,4 @@ void main() {
     colour = inColour * push.tint.rgb * push.exposure;
     uv = inUv;
 }
+//< shader

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+//> shader
 // Chapter 09: the material's texture (set 1) times the colour, optionally with a simple diffuse
 // light so the model's shape reads. Lighting done properly is chapter 10's.
 #include "shared.h"
@@ -20,3 +21,4 @@ void main() {
     float diffuse = 0.25 + 0.75 * max(dot(n, toLight), 0.0);
     outColour = vec4(texture(albedo, uv).rgb * colour * mix(1.0, diffuse, push.lighting), 1.0);
 }
+//< shader

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+//> shader
 // Chapter 09: like mesh.vert, and the world-space normal for the fragment shader's lighting.
 #include "shared.h"
 
@@ -21,3 +22,4 @@ void main() {
     uv = inUv;
     normal = mat3(frame.model) * inNormal; // the model matrix is a rotation: no inverse-transpose needed
 }
+//< shader

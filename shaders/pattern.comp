@@ -1,7 +1,10 @@
 #version 450
+//> shader
 // Chapter 05: writes one of three patterns into a storage image. Which one, and its scale, are
 // specialization constants: fixed when the pipeline is built, folded by the compiler.
-layout(local_size_x = 16, local_size_y = 16) in;
+// 8x8 = 64 invocations per workgroup: every device must support at least 128
+// (maxComputeWorkGroupInvocations), so 16x16 = 256 would not be portable.
+layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(constant_id = 0) const int PATTERN = 0; // 0 checker, 1 rings, 2 gradient
 layout(constant_id = 1) const int CELL = 16;   // checker cell / ring period, in pixels
@@ -25,3 +28,4 @@ void main() {
     }
     imageStore(target, p, vec4(c, 1.0));
 }
+//< shader

@@ -14,12 +14,15 @@ using glm::vec3;
 using glm::vec4;
 #endif
 
+//> frame-uniforms
 // Set 0, binding 0: one buffer per frame in flight, rewritten by the CPU every frame.
 struct FrameUniforms {
     mat4 model;
     mat4 view;
     mat4 projection; // Vulkan's clip space: depth 0..1, +Y down (the Y flip lives here)
 };
+
+//< frame-uniforms
 
 //> push-constants
 // Chapter 07's push constants: a few bytes recorded straight into the command buffer, per draw.
@@ -53,12 +56,17 @@ struct DepthPairPush {
 };
 
 #ifdef __cplusplus
+//> layout-checks
+// std140 (uniform blocks) puts a mat4 on a 16-byte boundary and rounds a block to 16 bytes;
+// std430 (push constants) does the same for vec4. These checks fail the build if the C++ side ever
+// disagrees with what GLSL will read.
 static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 &&
               offsetof(FrameUniforms, projection) == 128);
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
 static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 &&
               offsetof(DepthPairPush, distance) == 80);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
+//< layout-checks
 } // namespace vkt::shared
 #endif
 

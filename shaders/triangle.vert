@@ -1,4 +1,5 @@
 #version 450
+//> shader
 // Chapter 06: the first triangle. No vertex buffer yet: positions and colours come from constant
 // arrays indexed by gl_VertexIndex. Vulkan's clip space has +Y pointing down the screen, so the
 // first vertex (y = -0.6) is the top one.
@@ -11,3 +12,4 @@ void main() {
     gl_Position = vec4(kPositions[gl_VertexIndex], 0.0, 1.0);
     colour = kColours[gl_VertexIndex];
 }
+//< shader

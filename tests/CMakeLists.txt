@@ -8,6 +8,13 @@ file(CHMOD "${VKT_TEST_RUNTIME_DIR}" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRIT
 set(VKT_TEST_OUT "${CMAKE_CURRENT_BINARY_DIR}/out")
 file(MAKE_DIRECTORY "${VKT_TEST_OUT}")
 set(VKT_XVFB_DIR "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
+# The tests expect lavapipe (its one queue family, its sample counts): pin the loader to it, so a
+# machine with a GPU driver installed tests the same device as CI.
+file(GLOB VKT_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.*.json")
+if(NOT VKT_LAVAPIPE_ICD)
+  message(FATAL_ERROR "lavapipe's driver manifest (/usr/share/vulkan/icd.d/lvp_icd.*.json) is missing: install mesa-vulkan-drivers")
+endif()
+list(GET VKT_LAVAPIPE_ICD 0 VKT_LAVAPIPE_ICD)
 
 # vkt_test(NAME LABEL <label> CMD <program args...> [EXIT n] [STDOUT_HAS re...] [STDERR_HAS re...]
 #          [STDERR_LACKS re...] [STDERR_LINES_MAX n] [ENV NAME=VALUE...] [ABSENT file...] [WINDOWED] [ALLOW_VALIDATION])
@@ -36,7 +43,7 @@ function(vkt_test name)
   endif()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT 600
-    ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true"
+    ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
   if(T_WINDOWED)
     set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb_display)
@@ -86,7 +93,7 @@ endif()
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
                           unit/test_model.cpp
-                          unit/test_lifetimes.cpp)
+                          unit/test_lifetimes.cpp unit/test_swapchain.cpp)
 target_link_libraries(unit_tests PRIVATE vkt::depth GTest::gtest_main vkt_warnings)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
@@ -400,3 +407,10 @@ foreach(ch IN ITEMS 03_swapchain 06_pipeline 09_depth)
            ENV ${VKT_NO_DRIVER_ENV} STDERR_HAS "^${ch}: error: no Vulkan driver found" STDERR_LINES_MAX 1
            ABSENT ${VKT_TEST_OUT}/${ch}_no_driver.png)
 endforeach()
+
+# ---- under the sanitizers: scripts/test.sh runs these from the asan preset as well ----
+# (ctest --preset asan-smoke; stack-use-after-return detection on, copy elision only where the
+# language guarantees it, so an object returned by value that others point into is caught.)
+set_property(TEST 01_instance_strict 01_instance_leak_strict 02_device_strict 03_swapchain_clear_t0 06_pipeline_triangle
+                  09_depth_model 09_depth_overlap_standard 05_shaders_checker 03_swapchain_signal_TERM APPEND PROPERTY LABELS asan)
+

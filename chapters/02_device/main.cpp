@@ -24,7 +24,7 @@ const vkt::ChapterInfo kChapter{
 // is required here; chapter 03 adds both when it opens a window.
 const vkt::DeviceRequirements kRequirements{
     .minApiVersion = VK_API_VERSION_1_3,
-    .requiredFeatures = {vkt::Feature::Synchronization2, vkt::Feature::TimelineSemaphore},
+    .requiredFeatures = {vkt::Feature::Synchronization2},
     .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::FillModeNonSolid,
                          vkt::Feature::SampleRateShading},
 };

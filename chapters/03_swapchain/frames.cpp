@@ -140,8 +140,12 @@ void FrameLoop::createTarget() {
                                       .presentMode = config_.presentMode,
                                       .graphicsFamily = device_.families.graphics,
                                       .presentFamily = *device_.families.present,
-                                      .oldSwapchain = swapchain_.handle});
+                                      .oldSwapchain = swapchain_.handle,
+                                      .readback = config_.readback});
         //< recreate-swapchain
+        if (config_.readback && !readableFormat(swapchain_.format))
+            throw Error("--output needs an 8-bit RGBA or BGRA swapchain format, and this surface offers format " +
+                        std::to_string(int(swapchain_.format)));
     }
     const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     renderDone_.resize(headless() ? 0 : imageCount());

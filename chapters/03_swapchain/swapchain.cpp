@@ -31,6 +31,9 @@ VkSurfaceFormatKHR chooseSurfaceFormat(const std::vector<VkSurfaceFormatKHR>& fo
     for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
         for (const VkSurfaceFormatKHR& f : formats)
             if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
+    // Otherwise an 8-bit format that can still be read back, then whatever comes first.
+    for (const VkSurfaceFormatKHR& f : formats)
+        if (readableFormat(f.format)) return f;
     return formats.front();
 }
 //< choose-format
@@ -52,10 +55,25 @@ VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, Extent2D framebuff
 //< choose-extent
 
 uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps) {
-    // One more than the minimum, so we never wait on the driver for an image to render into.
+    // One more than the minimum, so that while the presentation engine holds its minimum the
+    // application still has an image to render into. Under FIFO the CPU still waits when it runs
+    // ahead of the display: the queue of presents is full and vkAcquireNextImageKHR blocks.
     uint32_t count = caps.minImageCount + 1;
     if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount); // 0: no upper limit
     return count;
+}
+
+VkCompositeAlphaFlagBitsKHR chooseCompositeAlpha(VkCompositeAlphaFlagsKHR supported) {
+    for (VkCompositeAlphaFlagBitsKHR mode : {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+                                             VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR,
+                                             VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
+        if (supported & mode) return mode;
+    return VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR; // not reached on a conformant implementation
+}
+
+bool readableFormat(VkFormat f) {
+    return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM || f == VK_FORMAT_R8G8B8A8_SRGB ||
+           f == VK_FORMAT_R8G8B8A8_UNORM;
 }
 
 VkPresentModeKHR parsePresentMode(const std::string& name) {
@@ -102,9 +120,10 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
         .queueFamilyIndexCount = shared ? 2u : 0u,
         .pQueueFamilyIndices = shared ? families : nullptr,
         .preTransform = support.capabilities.currentTransform,
-        .compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR,
+        .compositeAlpha = chooseCompositeAlpha(support.capabilities.supportedCompositeAlpha),
         .presentMode = r.presentMode,
-        .clipped = VK_TRUE,
+        // VK_TRUE lets the driver skip pixels another window hides; a read-back needs them all.
+        .clipped = r.readback ? VK_FALSE : VK_TRUE,
         .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
     };
     if ((support.capabilities.supportedUsageFlags & info.imageUsage) != info.imageUsage)

@@ -58,7 +58,14 @@ struct SwapchainRequest {
     uint32_t graphicsFamily = 0;
     uint32_t presentFamily = 0;
     VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE; // handed over on recreation
+    bool readback = false; // the images are copied back (--output): every pixel must be rendered
 };
+
+// OPAQUE when the surface supports it (the window shows our colour, not what lies behind it),
+// else the first mode it does support: the spec guarantees at least one bit.
+VkCompositeAlphaFlagBitsKHR chooseCompositeAlpha(VkCompositeAlphaFlagsKHR supported);
+// The formats a frame can be read back from: 8-bit RGBA or BGRA, four bytes per pixel.
+bool readableFormat(VkFormat format);
 Swapchain createSwapchain(const SwapchainRequest& request);
 
 } // namespace vkt

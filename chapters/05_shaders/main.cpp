@@ -103,7 +103,7 @@ void run(const vkt::Options& options) {
             {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-        vkCmdDispatch(cmd, (size.width + 15) / 16, (size.height + 15) / 16, 1); // 16x16 invocations per group
+        vkCmdDispatch(cmd, (size.width + 7) / 8, (size.height + 7) / 8, 1); // 8x8 invocations per group, rounded up
         vkt::imageBarrier(
             cmd, image.handle,
             {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
