@@ -64,9 +64,9 @@ uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps) {
 }
 
 VkCompositeAlphaFlagBitsKHR chooseCompositeAlpha(VkCompositeAlphaFlagsKHR supported) {
-    for (VkCompositeAlphaFlagBitsKHR mode : {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
-                                             VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR,
-                                             VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
+    for (VkCompositeAlphaFlagBitsKHR mode :
+         {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+          VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR, VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
         if (supported & mode) return mode;
     return VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR; // not reached on a conformant implementation
 }

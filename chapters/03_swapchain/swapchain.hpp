@@ -58,7 +58,7 @@ struct SwapchainRequest {
     uint32_t graphicsFamily = 0;
     uint32_t presentFamily = 0;
     VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE; // handed over on recreation
-    bool readback = false; // the images are copied back (--output): every pixel must be rendered
+    bool readback = false;                        // the images are copied back (--output): every pixel must be rendered
 };
 
 // OPAQUE when the surface supports it (the window shows our colour, not what lies behind it),

@@ -16,9 +16,10 @@ TEST(CompositeAlpha, FromTheSupportedBitsOnly) {
 }
 
 TEST(SurfaceFormat, SrgbFirstThenReadable) {
-    const std::vector<VkSurfaceFormatKHR> formats = {{VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR},
-                                                     {VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR},
-                                                     {VK_FORMAT_B8G8R8A8_SRGB, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR}};
+    const std::vector<VkSurfaceFormatKHR> formats = {
+        {VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR},
+        {VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR},
+        {VK_FORMAT_B8G8R8A8_SRGB, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR}};
     EXPECT_EQ(vkt::chooseSurfaceFormat(formats).format, VK_FORMAT_B8G8R8A8_SRGB);
     // Without an _SRGB format, a 4-byte format that --output can read back beats the first one.
     EXPECT_EQ(vkt::chooseSurfaceFormat({formats[0], formats[1]}).format, VK_FORMAT_R8G8B8A8_UNORM);

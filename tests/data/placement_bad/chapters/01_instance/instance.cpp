@@ -1,2 +1,4 @@
 // The instance, where it belongs.
-void f() { vkCreateInstance(0, 0, 0); }
+void f() {
+    vkCreateInstance(0, 0, 0);
+}
