@@ -124,6 +124,75 @@ std::string userCacheDirectory() {
     return {};
 }
 
+namespace {
+
+// The file starts with a header of our own before Vulkan's data: a tag, the data's size and an
+// FNV-1a hash of it. A file whose size or hash does not match (truncated, or damaged on disk) is
+// ignored, so no driver is ever handed a corrupt body.
+struct CacheFileHeader {
+    char tag[8] = {'v', 'k', 't', '-', 'p', 'c', '1', '\0'};
+    uint64_t size = 0;
+    uint64_t hash = 0;
+};
+static_assert(sizeof(CacheFileHeader) == 24);
+constexpr uint64_t kMaxCacheBytes = uint64_t(1) << 30; // a larger "cache" is not one of ours
+
+uint64_t fnv1a(const char* data, size_t size) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (size_t i = 0; i < size; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
+    return h;
+}
+
+std::vector<uint8_t> withFileHeader(const char* data, size_t size) {
+    CacheFileHeader header;
+    header.size = size;
+    header.hash = fnv1a(data, size);
+    std::vector<uint8_t> out(sizeof header + size);
+    std::memcpy(out.data(), &header, sizeof header);
+    std::memcpy(out.data() + sizeof header, data, size);
+    return out;
+}
+
+// The Vulkan data of a cache file, or nothing with `problem` set. Only a regular file is opened:
+// a FIFO or a device at the cache path would block or never end.
+std::vector<char> readCacheFile(const std::string& path, const char*& problem) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return {}; // no cache yet
+    if (!std::filesystem::is_regular_file(status)) {
+        problem = "not a regular file";
+        return {};
+    }
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (ec || bytes > kMaxCacheBytes) {
+        problem = ec ? "cannot read its size" : "larger than 1 GiB";
+        return {};
+    }
+    std::vector<char> file(bytes);
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !in.read(file.data(), static_cast<std::streamsize>(bytes))) {
+        problem = "cannot be read";
+        return {};
+    }
+    CacheFileHeader header;
+    if (file.size() < sizeof header) {
+        problem = "shorter than its header";
+        return {};
+    }
+    std::memcpy(&header, file.data(), sizeof header);
+    if (std::memcmp(header.tag, CacheFileHeader{}.tag, sizeof header.tag) != 0) {
+        problem = "not written by this program";
+        return {};
+    }
+    if (header.size != file.size() - sizeof header || header.hash != fnv1a(file.data() + sizeof header, header.size)) {
+        problem = "its size or checksum does not match (truncated or damaged)";
+        return {};
+    }
+    return std::vector<char>(file.begin() + sizeof header, file.end());
+}
+
+} // namespace
+
 //> cache-header
 PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
     VkPhysicalDeviceProperties props{};
@@ -135,20 +204,12 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
         path = dir + "/vulkan-chapters/" + name;
     }
     std::vector<char> data;
-    if (!path.empty()) {
-        std::error_code ec;
-        const auto bytes = std::filesystem::file_size(path, ec);
-        std::ifstream in(path, std::ios::binary);
-        if (!ec && in) {
-            data.resize(bytes);
-            if (!in.read(data.data(), static_cast<std::streamsize>(bytes))) data.clear();
-        }
-    }
+    const char* problem = nullptr;
+    if (!path.empty()) data = readCacheFile(path, problem);
     // The header (VkPipelineCacheHeaderVersionOne) says whose cache it is. A driver must reject a
     // foreign cache itself, but checking first gives a clear warning instead of silent slowness.
     if (!data.empty()) {
         VkPipelineCacheHeaderVersionOne header{};
-        const char* problem = nullptr;
         if (data.size() < sizeof header)
             problem = "shorter than its header";
         else {
@@ -160,10 +221,10 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
             else if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
                 problem = "made by another driver version";
         }
-        if (problem) {
-            std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", path.c_str(), problem);
-            data.clear();
-        }
+    }
+    if (problem) {
+        std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", path.c_str(), problem);
+        data.clear();
     }
     loaded = !data.empty();
     const VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
@@ -185,7 +246,7 @@ PipelineCache::~PipelineCache() {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
     try { // a unique temporary, renamed when complete: parallel runs never see each other's half-written file
-        writeFiles({{path, std::vector<uint8_t>(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(size))}});
+        writeFiles({{path, withFileHeader(data.data(), size)}});
     } catch (const Error& e) { // a cache that cannot be saved costs the next run time, nothing else
         std::fprintf(stderr, "warning: the pipeline cache was not saved: %s\n", e.what());
     }
