@@ -17,6 +17,10 @@ find_package(Vulkan 1.3 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+# The project compiles the stb headers it uses itself (common/stb_image_write.cpp,
+# chapters/08_textures/stb_image.cpp): the include folder only, not Debian's all-formats library.
+add_library(vkt_stb_headers INTERFACE)
+target_include_directories(vkt_stb_headers SYSTEM INTERFACE ${STB_INCLUDE_DIRS})
 
 # Every target of the project compiles with these warnings.
 add_library(vkt_warnings INTERFACE)

@@ -322,13 +322,19 @@ vkt_render_test(08_textures_mipmaps_change_grazing LABEL 08_textures CMD ${ch08}
 set_tests_properties(08_textures_mipmaps_change_grazing PROPERTIES DEPENDS 08_textures_grazing_isotropic)
 vkt_windowed_test(08_textures_windowed LABEL 08_textures PROGRAM 08_textures SIZE 320x240)
 foreach(c IN ITEMS "missing.png;no such file" "empty.png;the file is empty" "truncated.png;the file is truncated or corrupt"
-                   "not_an_image.png;not an image in a format stb_image reads" "zero_size.png;it has no pixels")
+                   "not_an_image.png;not an image in a format stb_image reads" "zero_size.png;it has no pixels"
+                   "huge_declared.bmp;1x16711681 pixels is more than the chapters load"
+                   "truncated_rle.hdr;not an image in a format stb_image reads here"
+                   "short_16bit.pgm;not an image in a format stb_image reads here")
   list(GET c 0 file)
   list(GET c 1 message)
-  string(REPLACE ".png" "" case "${file}")
+  string(REGEX REPLACE "\\.[a-z]+$" "" case "${file}")
+  # Decoding is bounded: each of these ends within seconds (the .hdr once looped forever, the .bmp
+  # took a minute and the .pgm read past its buffer).
   vkt_test(08_textures_bad_${case} LABEL 08_textures EXIT 1 CMD ${ch08} --headless --validation strict --output ${VKT_TEST_OUT}/08_bad_${case}.png
            --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/${file}
            STDERR_HAS "^08_textures: error: image .*/${file}: ${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/08_bad_${case}.png)
+  set_tests_properties(08_textures_bad_${case} PROPERTIES TIMEOUT 30)
 endforeach()
 vkt_test(08_textures_bad_filter LABEL 08_textures EXIT 2 CMD ${ch08} --filter cubic STDERR_HAS "--filter expects nearest or linear")
 vkt_test(08_textures_bad_view LABEL 08_textures EXIT 2 CMD ${ch08} --view sideways STDERR_HAS "--view expects flat or grazing")

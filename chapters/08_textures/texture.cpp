@@ -14,29 +14,41 @@
 namespace vkt {
 
 //> load-image
+namespace {
+// stb_image's reasons are terse, and may be missing: say what they mean.
+std::string explainFailure(const char* stbReason) {
+    const std::string reason = stbReason ? stbReason : "no reason given";
+    if (reason == "unknown image type") return "not an image in a format stb_image reads here (PNG, JPEG, BMP, TGA)";
+    if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
+        return "the file is truncated or corrupt (" + reason + ")";
+    if (reason == "0-pixel image" || reason == "0-sized image") return "it has no pixels (" + reason + ")";
+    if (reason == "too large") return "it is larger than 16384 pixels on a side";
+    return "cannot decode it (" + reason + ")";
+}
+constexpr uint64_t kMaxPixels = uint64_t(1) << 26; // 64 Mpixel: 256 MiB of RGBA8
+} // namespace
+
 Image8 loadImageFile(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw Error("image " + path + ": no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw Error("image " + path + ": the file is empty");
+    // The header first: a few bytes can declare billions of pixels, and decoding before checking
+    // would spend minutes and gigabytes finding out.
     int w = 0, h = 0, channels = 0;
-    stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
-    if (!data) {
-        // stb_image's reasons are terse: say what they mean.
-        const std::string reason = stbi_failure_reason();
-        std::string meaning = "cannot decode it (" + reason + ")";
-        if (reason == "unknown image type")
-            meaning = "not an image in a format stb_image reads (PNG, JPEG, BMP, TGA, ...)";
-        else if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" ||
-                 reason == "bad huffman code")
-            meaning = "the file is truncated or corrupt (" + reason + ")";
-        else if (reason == "0-pixel image" || reason == "0-sized image")
-            meaning = "it has no pixels (" + reason + ")";
-        throw Error("image " + path + ": " + meaning);
-    }
-    if (w <= 0 || h <= 0) {
+    if (!stbi_info(path.c_str(), &w, &h, &channels)) {
+        // No decoder accepted the header. stbi_info then reports only "unknown image type"; the
+        // decoder's own attempt (bounded by STBI_MAX_DIMENSIONS) gives the precise reason.
+        stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha);
         stbi_image_free(data);
-        throw Error("image " + path + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+        throw Error("image " + path + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason()));
     }
+    if (w <= 0 || h <= 0)
+        throw Error("image " + path + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    if (w > 16384 || h > 16384 || uint64_t(w) * uint64_t(h) > kMaxPixels)
+        throw Error("image " + path + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                    " pixels is more than the chapters load (at most 16384 on a side and 64 Mpixel)");
+    stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
+    if (!data) throw Error("image " + path + ": " + explainFailure(stbi_failure_reason()));
     Image8 image{static_cast<uint32_t>(w), static_cast<uint32_t>(h), {}};
     image.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
     stbi_image_free(data);
@@ -102,7 +114,9 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
 
         //> mip-chain
         // Level i-1 becomes a blit source once written; level i is its half-size destination.
-        // Blits of _SRGB images filter in linear space, so each level is the true 2x2 average.
+        // Blits of _SRGB images filter in linear space. Where a level's size is even, each texel of
+        // the next is the 2x2 average; where it is odd, the blit's bilinear samples at scaled
+        // positions weigh the texels unevenly, and one row or column is only partly represented.
         int32_t w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
         for (uint32_t i = 1; i < mipLevels; ++i) {
             imageBarrier(cmd, image, transferDst, transferSrc, levels(i - 1, 1));
