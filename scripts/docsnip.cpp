@@ -14,6 +14,7 @@
 //   docsnip --root <src> --compare <dir> page.md...   exit 1 naming each page in <dir> that differs
 //   docsnip --root <src> --check page.md...           only check the references
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -76,17 +77,25 @@ std::string extract(const fs::path& file, const std::string& tag, bool& found) {
     return out;
 }
 
-// The first line of a file's opening comment, without the chapter prefix ("Chapter 03: ").
+// The first sentence of a file's opening comment, without the chapter prefix ("Chapter 03: ").
 std::string summary(const fs::path& file) {
+    std::string text;
     for (const std::string& line : readLines(file)) {
         if (line.rfind("//", 0) != 0) break;
-        std::string text = line.substr(2);
-        text.erase(0, text.find_first_not_of(' '));
-        static const std::regex prefix(R"(^Chapter [0-9]+(:| —)\s*)");
-        text = std::regex_replace(text, prefix, "");
-        if (!text.empty()) return text;
+        std::string part = line.substr(2);
+        part.erase(0, part.find_first_not_of(' '));
+        if (part.empty()) break; // the end of the first paragraph
+        text += (text.empty() ? "" : " ") + part;
     }
-    return "";
+    static const std::regex prefix(R"(^(Chapter|Chapters) [0-9-]+(:| —)\s*)");
+    text = std::regex_replace(text, prefix, "");
+    const size_t end = text.find(". ");
+    if (end != std::string::npos)
+        text = text.substr(0, end + 1);
+    else if (!text.empty() && text.back() == ':')
+        text.back() = '.';
+    if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+    return text;
 }
 
 // Types and free functions declared at namespace scope (unindented) in a header.
@@ -116,14 +125,25 @@ std::string whatIsNew(const fs::path& root, const std::string& dir, const fs::pa
     std::ostringstream out;
     out << "**New in this chapter** (generated from [`" << dir << "/`](" << (rootFromPage / dir).generic_string()
         << "/)):\n\n";
-    for (const fs::path& f : files) {
-        const std::string name = f.filename().string();
-        if (name == "CMakeLists.txt") continue;
-        out << "- [`" << name << "`](" << (rootFromPage / dir / name).generic_string() << ")";
-        const std::string s = summary(f);
-        if (!s.empty()) out << ": " << s;
-        out << "\n";
-        if (f.extension() == ".hpp") declarations(f, types, functions);
+    // One line per stem: the header and its source together, described by the header's comment.
+    std::vector<std::string> stems;
+    for (const fs::path& f : files)
+        if (f.filename() != "CMakeLists.txt" && std::find(stems.begin(), stems.end(), f.stem().string()) == stems.end())
+            stems.push_back(f.stem().string());
+    for (const std::string& stem : stems) {
+        std::string links, description;
+        for (const fs::path& f : files) {
+            if (f.stem() != stem) continue;
+            const std::string name = f.filename().string();
+            links += (links.empty() ? "" : " · ") +
+                     ("[`" + name + "`](" + (rootFromPage / dir / name).generic_string() + ")");
+            if (description.empty() || f.extension() == ".hpp") {
+                const std::string s2 = summary(f);
+                if (!s2.empty()) description = s2;
+            }
+            if (f.extension() == ".hpp") declarations(f, types, functions);
+        }
+        out << "- " << links << (description.empty() ? "" : ": " + description) << "\n";
     }
     (void)pageDir;
     auto list = [&](const char* what, const std::set<std::string>& names, const char* suffix) {
