@@ -1,3 +1,5 @@
 # Benchmark programs: built with the project, run by the scripts in this folder.
 vkt_add_chapter(depth_sweep SOURCES depth_sweep.cpp MODULES depth)
 add_dependencies(depth_sweep spirv)
+vkt_add_chapter(bandwidth SOURCES bandwidth.cpp MODULES swapchain shaders)
+add_dependencies(bandwidth spirv)

@@ -1,0 +1,177 @@
+// Checks the GPU timestamp method where the answer is known: moving bytes. It times, with the same
+// timestamp queries that --timings uses, a vkCmdCopyBuffer between two device-local buffers (on the
+// graphics queue, and on the dedicated transfer queue where there is one), a compute shader that
+// writes the same bytes, and a compute shader that copies them. On a GPU each should come out near
+// the memory bandwidth of the device; a number far from it means the timing, not the GPU, is wrong.
+//
+//   bandwidth [--mib N] [--repeats N] [--csv FILE.csv] [--validation MODE] [--device INDEX]
+#include "app.hpp"
+#include "barriers.hpp"
+#include "descriptors.hpp"
+#include "device.hpp"
+#include "error.hpp"
+#include "image_io.hpp"
+#include "instance.hpp"
+#include "memory.hpp"
+#include "shader.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+const vkt::ChapterInfo kTool{
+    .name = "bandwidth",
+    .summary = "Times buffer copies and compute writes of known size with GPU timestamps.",
+    .groups = vkt::kDeviceFlags,
+    .extraFlags = {{"--mib", "N", "bytes per transfer, in MiB (default 1024)"},
+                   {"--repeats", "N", "timed repetitions of each operation (default 20)"},
+                   {"--csv", "FILE.csv", "write operation,queue,bytes_moved,median_ms,min_ms,gb_per_s"},
+                   vkt::kShaderDirFlag},
+};
+
+struct Result {
+    std::string operation, queue;
+    double bytesMoved = 0, medianMs = 0, minMs = 0;
+};
+
+// Records `op` `repeats` times between timestamps on `queue`, with a full barrier between
+// repetitions so they do not overlap, and returns the durations in ms.
+std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQueue queue, uint32_t repeats,
+                                 const std::function<void(VkCommandBuffer)>& op) {
+    const VkQueryPoolCreateInfo qi{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                   .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                                   .queryCount = 2 * repeats};
+    VkQueryPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateQueryPool(device.handle, &qi, nullptr, &pool));
+    vkt::submitAndWait(device, family, queue, [&](VkCommandBuffer cmd) {
+        vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats);
+        const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                   .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                   .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
+                                   .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                   .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
+        for (uint32_t r = 0; r < repeats; ++r) {
+            vkCmdPipelineBarrier2(cmd, &dep);
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r);
+            op(cmd);
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r + 1);
+        }
+    });
+    std::vector<uint64_t> ticks(2 * repeats);
+    VK_CHECK(vkGetQueryPoolResults(device.handle, pool, 0, 2 * repeats, ticks.size() * sizeof(uint64_t), ticks.data(),
+                                   sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    vkDestroyQueryPool(device.handle, pool, nullptr);
+    const uint32_t bits = device.info.queueFamilies[family].timestampValidBits;
+    const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
+    std::vector<double> ms;
+    for (uint32_t r = 0; r < repeats; ++r)
+        ms.push_back(double((ticks[2 * r + 1] - ticks[2 * r]) & mask) * double(device.info.limits.timestampPeriod) * 1e-6);
+    return ms;
+}
+
+Result summarize(std::string operation, std::string queue, double bytesMoved, std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return {std::move(operation), std::move(queue), bytesMoved, ms[ms.size() / 2], ms.front()};
+}
+
+void run(const vkt::Options& options) {
+    const uint64_t mib = options.uintValue("--mib", 1024, 1, 16384);
+    const uint32_t repeats = options.uintValue("--repeats", 20, 3, 1000);
+    const VkDeviceSize bytes = VkDeviceSize(mib) << 20;
+    const std::string dir = vkt::shaderDirectory(options);
+    const std::vector<uint32_t> code = vkt::loadSpirv(dir + "/bandwidth.comp.spv");
+
+    vkt::Instance instance = vkt::createInstance({.appName = kTool.name, .validation = options.validation});
+    vkt::Device device = vkt::selectAndCreateDevice(instance.handle, VK_NULL_HANDLE,
+                                                    {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
+    const VkDevice dev = device.handle;
+    std::printf("bandwidth on %s (%s %s), %llu MiB per transfer, %u repeats\n", device.info.name.c_str(),
+                device.info.driverName.c_str(), device.info.driverInfo.c_str(), static_cast<unsigned long long>(mib), repeats);
+    const VkBufferUsageFlags usage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const vkt::Buffer src = vkt::createBuffer(device, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const vkt::Buffer dst = vkt::createBuffer(device, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(dev, bindings);
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t)};
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(dev, {setLayout}, {pushRange});
+    const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
+    const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
+    const VkDescriptorBufferInfo infos[] = {{dst.handle, 0, VK_WHOLE_SIZE}, {src.handle, 0, VK_WHOLE_SIZE}};
+    const VkWriteDescriptorSet writes[] = {
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 0, .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &infos[0]},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 1, .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &infos[1]}};
+    vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+
+    const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
+    auto makePipeline = [&](int copy) {
+        vkt::Specialization constants;
+        constants.set(0, copy);
+        const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+                                               .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                         .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                                                         .module = module,
+                                                         .pName = "main",
+                                                         .pSpecializationInfo = constants.info()},
+                                               .layout = layout};
+        vkt::Pipeline p(dev);
+        VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &p.handle));
+        return p;
+    };
+    const vkt::Pipeline fill = makePipeline(0), copy = makePipeline(1);
+    const uint32_t count = static_cast<uint32_t>(bytes / 16);
+    // Enough workgroups to fill any GPU, within the guaranteed 65535 per dimension.
+    const uint32_t groups = std::min<uint32_t>((count + 255) / 256, 65535);
+    auto dispatch = [&](VkCommandBuffer cmd, VkPipeline pipeline) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
+        vkCmdDispatch(cmd, groups, 1, 1);
+    };
+    const VkBufferCopy region{0, 0, bytes};
+    auto copyBuffer = [&](VkCommandBuffer cmd) { vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region); };
+    const double b = double(bytes);
+
+    std::vector<Result> results;
+    // Warm-up: one of each, untimed in the results (clocks ramp up, pages get mapped).
+    timeRepeated(device, device.families.graphics, device.graphics, 3, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
+    results.push_back(summarize("vkCmdCopyBuffer", "graphics", 2 * b,
+                                timeRepeated(device, device.families.graphics, device.graphics, repeats, copyBuffer)));
+    if (device.families.transfer)
+        results.push_back(summarize("vkCmdCopyBuffer", "transfer", 2 * b,
+                                    timeRepeated(device, *device.families.transfer, device.transfer, repeats, copyBuffer)));
+    results.push_back(summarize("compute write", "graphics", b,
+                                timeRepeated(device, device.families.graphics, device.graphics, repeats,
+                                             [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
+    results.push_back(summarize("compute copy", "graphics", 2 * b,
+                                timeRepeated(device, device.families.graphics, device.graphics, repeats,
+                                             [&](VkCommandBuffer cmd) { dispatch(cmd, copy); })));
+
+    std::string csv = "device,operation,queue,bytes_moved,median_ms,min_ms,gb_per_s\n";
+    for (const Result& r : results) {
+        const double gbps = r.bytesMoved / (r.medianMs * 1e-3) / 1e9;
+        std::printf("%-16s %-9s %8.3f GB moved  median %8.3f ms  min %8.3f ms  %8.1f GB/s\n", r.operation.c_str(),
+                    r.queue.c_str(), r.bytesMoved / 1e9, r.medianMs, r.minMs, gbps);
+        char row[256];
+        std::snprintf(row, sizeof row, "\"%s\",%s,%s,%.0f,%.4f,%.4f,%.1f\n", device.info.name.c_str(), r.operation.c_str(),
+                      r.queue.c_str(), r.bytesMoved, r.medianMs, r.minMs, gbps);
+        csv += row;
+    }
+    if (options.has("--csv")) {
+        vkt::writeFileAtomically(options.value("--csv", ""), csv);
+        std::printf("wrote %s\n", options.value("--csv", "").c_str());
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kTool, run); }

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Packs what bench/gpu_run.sh needs on a machine that has a GPU driver but none of the project's
+# libraries: the release build's programs, shaders and assets, the Vulkan loader, the Khronos
+# validation layer and the shared libraries the programs link, into .gpu/ (git-ignored).
+#   bench/pack_for_gpu.sh [BUILD_DIR]    (default build/release)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build/release}
+dest=$root/.gpu
+rm -rf "$dest"; mkdir -p "$dest/lib" "$dest/layers"
+cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
+rm -f "$dest"/shaders/*.d
+# Every shared library the programs need, except the C library and the dynamic loader, which must
+# come from the machine itself.
+for f in "$dest"/bin/*; do ldd "$f"; done | awk '$3 ~ /^\// {print $3}' | sort -u | while read -r lib; do
+  case "$(basename "$lib")" in libc.so*|libm.so*|libdl.so*|libpthread.so*|librt.so*|ld-linux*) ;; *) cp -L "$lib" "$dest/lib/" ;; esac
+done
+cp -L /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so "$dest/layers/"
+sed 's#"library_path": *"[^"]*"#"library_path": "./libVkLayer_khronos_validation.so"#' \
+  /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json >"$dest/layers/VkLayer_khronos_validation.json"
+du -sh "$dest"
