@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -53,6 +54,14 @@ uint32_t parseCount(const std::string& flag, const std::string& text, uint32_t m
         throw UsageError(flag + " expects an integer in [" + std::to_string(minValue) + ", " +
                          std::to_string(maxValue) + "], got '" + text + "'");
     return static_cast<uint32_t>(*v);
+}
+
+// The file's name says what it holds: PNG bytes under a .jpg name would mislead every viewer.
+std::string checkExtension(const std::string& flag, const std::string& path, const std::string& extension) {
+    std::string tail = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
+    for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (tail != extension) throw UsageError(flag + " writes " + extension + " files; got '" + path + "'");
+    return path;
 }
 
 Extent2D parseSize(const std::string& text) {
@@ -144,11 +153,11 @@ Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>&
         else if (name == "--size")
             o.size = parseSize(value);
         else if (name == "--output")
-            o.output = value;
+            o.output = checkExtension(name, value, ".png");
         else if (name == "--output-float")
-            o.outputFloat = value;
+            o.outputFloat = checkExtension(name, value, ".pfm");
         else if (name == "--timings")
-            o.timings = value;
+            o.timings = checkExtension(name, value, ".json");
         else if (name == "--dt") {
             const auto dt = parseDouble(value);
             if (!dt || *dt < 0.0 || *dt > 10.0)

@@ -1,3 +1,4 @@
+enable_language(C) # tools/enospc.c
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -406,6 +407,25 @@ foreach(case "03_swapchain;TERM;143" "06_pipeline;INT;130" "09_depth;HUP;129")
            $<TARGET_FILE:${ch}> --headless --validation strict --frames 1000000 --size 64x48 --output ${VKT_TEST_OUT}/${ch}_signal.png
            STDOUT_HAS "signal run ok")
 endforeach()
+
+# Outputs: a full disk (an LD_PRELOAD shim fails writes with ENOSPC), a second output that cannot
+# be written, targets that are FIFOs, links or folders; the extension must match the format.
+add_library(enospc SHARED tools/enospc.c)
+target_link_libraries(enospc PRIVATE dl)
+vkt_test(06_pipeline_outputs LABEL 06_pipeline CMD "${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh" ${ch06} $<TARGET_FILE:enospc>
+         "${CMAKE_CURRENT_BINARY_DIR}/outputs-test" STDOUT_HAS "outputs ok")
+foreach(c "--output;x.jpg;.png" "--output-float;x.png;.pfm" "--timings;x.txt;.json")
+  list(GET c 0 flag)
+  list(GET c 1 file)
+  list(GET c 2 ext)
+  vkt_test(03_swapchain_extension_${ext} LABEL 03_swapchain EXIT 2 CMD ${ch03} ${flag} ${file}
+           STDERR_HAS "${flag} writes \\${ext} files; got '${file}'")
+endforeach()
+# The pipeline cache on a full disk: a warning with the reason, and the run still succeeds.
+vkt_test(06_pipeline_cache_full_disk LABEL 06_pipeline CMD ${ch06} --headless --validation strict --size 32x24
+         ENV "LD_PRELOAD=$<TARGET_FILE:enospc>" "VKT_FULL_DISK_PATH=${CMAKE_CURRENT_BINARY_DIR}/cache-full"
+             "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache-full"
+         STDERR_HAS "warning: the pipeline cache was not saved: cannot write .*: No space left on device")
 
 # No Vulkan driver, for the rendering chapters too: one line, exit 1, nothing written.
 foreach(ch IN ITEMS 03_swapchain 06_pipeline 09_depth)
