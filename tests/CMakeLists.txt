@@ -375,14 +375,33 @@ vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x24
                 CHECK coverage ${VKT_TEST_OUT}/09_spider.png 0.05 STDOUT_HAS "19 group\\(s\\), 5 material\\(s\\)")
 set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDOUT=warning: material")
 vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
-foreach(c IN ITEMS "missing.obj;no such file" "empty.obj;the file is empty" "corrupt.obj;Failed parse `f' line"
-                   "no_faces.obj;it has no faces" "out_of_range.obj;a face refers to vertex 7, but the file has 3")
-  list(GET c 0 file)
+# One polygon of 5000 corners (generated here): triangulating it would take seconds to minutes.
+set(VKT_HUGE_POLYGON "${CMAKE_CURRENT_BINARY_DIR}/huge_polygon.obj")
+if(NOT EXISTS "${VKT_HUGE_POLYGON}")
+  set(text "")
+  set(face "f")
+  foreach(k RANGE 1 5000)
+    string(APPEND text "v ${k} 0 0\n")
+    string(APPEND face " ${k}")
+  endforeach()
+  file(WRITE "${VKT_HUGE_POLYGON}" "${text}${face}\n")
+endif()
+vkt_test(09_depth_bad_huge_polygon LABEL 09_depth EXIT 1 CMD ${ch09} --headless --validation strict --model ${VKT_HUGE_POLYGON}
+         STDERR_HAS "^09_depth: error: model .*huge_polygon.obj:5001: a face with 5000 corners; at most 4096" STDERR_LINES_MAX 1)
+set_tests_properties(09_depth_bad_huge_polygon PROPERTIES TIMEOUT 30)
+foreach(c IN ITEMS "missing.obj;no such file" "empty.obj;the file is empty" "corrupt.obj:2;'a' is not a vertex reference"
+                   "no_faces.obj;it has no faces" "out_of_range.obj;a face refers to vertex 7, but the file has 3"
+                   "nan_value.obj:3;nan is not a finite 32-bit float" "inf_value.obj:3;inf is not a finite 32-bit float"
+                   "huge_value.obj:2;1e39 is not a finite 32-bit float"
+                   "huge_index.obj:4;the index 12345678901234567890 does not fit a 32-bit integer"
+                   "mtllib_device.obj:1;mtllib /dev/zero is not a regular file")
+  list(GET c 0 where) # file or file:line
   list(GET c 1 message)
+  string(REGEX REPLACE ":[0-9]+$" "" file "${where}")
   string(REPLACE ".obj" "" case "${file}")
   vkt_test(09_depth_bad_${case} LABEL 09_depth EXIT 1 CMD ${ch09} --headless --validation strict --output ${VKT_TEST_OUT}/09_bad_${case}.png
            --model ${CMAKE_CURRENT_SOURCE_DIR}/data/${file}
-           STDERR_HAS "^09_depth: error: model .*/${file}: ${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/09_bad_${case}.png)
+           STDERR_HAS "^09_depth: error: model .*/${where}: ${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/09_bad_${case}.png)
 endforeach()
 vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --validation strict --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.png
          STDERR_HAS "image .*truncated.png: the file is truncated or corrupt" STDERR_LINES_MAX 1)

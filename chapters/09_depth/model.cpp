@@ -5,9 +5,15 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace vkt {
@@ -33,13 +39,92 @@ std::string firstLine(const std::string& text) {
     return line;
 }
 
+constexpr uint64_t kMaxObjBytes = uint64_t(512) << 20; // an OBJ or MTL file larger than this is refused
+constexpr size_t kMaxFaceCorners = 4096;               // triangulating a polygon costs its corners squared
+
+std::string at(const std::string& path, size_t line) {
+    return "model " + path + ":" + std::to_string(line) + ": ";
+}
+
+// Checks what tinyobjloader accepts silently or slowly, naming the line: coordinates that are not
+// finite 32-bit floats (nan, inf, 1e39), indices that do not fit an int, polygons with thousands
+// of corners, and material libraries that are not regular files of bounded size (/dev/zero would
+// be read until memory runs out).
+void checkObjText(const std::string& path, const std::string& text) {
+    size_t line = 0;
+    for (size_t begin = 0; begin < text.size();) {
+        size_t end = text.find('\n', begin);
+        if (end == std::string::npos) end = text.size();
+        ++line;
+        std::istringstream words(text.substr(begin, end - begin));
+        begin = end + 1;
+        std::string keyword;
+        if (!(words >> keyword) || keyword[0] == '#') continue;
+        if (keyword == "v" || keyword == "vn" || keyword == "vt") {
+            std::string word;
+            while (words >> word) {
+                char* stop = nullptr;
+                errno = 0;
+                const double value = std::strtod(word.c_str(), &stop);
+                if (stop == word.c_str() || *stop != '\0')
+                    throw Error(at(path, line) + "'" + word + "' is not a number");
+                if (!std::isfinite(value) || std::fabs(value) > double(std::numeric_limits<float>::max()))
+                    throw Error(at(path, line) + word + " is not a finite 32-bit float");
+            }
+        } else if (keyword == "f") {
+            size_t corners = 0;
+            std::string corner;
+            while (words >> corner) {
+                ++corners;
+                for (size_t p = 0; p < corner.size();) { // v, v/vt, v//vn, v/vt/vn; negative = relative
+                    const size_t slash = corner.find('/', p);
+                    const std::string index =
+                        corner.substr(p, slash == std::string::npos ? std::string::npos : slash - p);
+                    if (!index.empty()) {
+                        errno = 0;
+                        char* stop = nullptr;
+                        const long long value = std::strtoll(index.c_str(), &stop, 10);
+                        if (*stop != '\0' || value == 0)
+                            throw Error(at(path, line) + "'" + corner + "' is not a vertex reference");
+                        if (errno == ERANGE || value > std::numeric_limits<int>::max() ||
+                            value < -std::numeric_limits<int>::max())
+                            throw Error(at(path, line) + "the index " + index + " does not fit a 32-bit integer");
+                    }
+                    if (slash == std::string::npos) break;
+                    p = slash + 1;
+                }
+            }
+            if (corners > kMaxFaceCorners)
+                throw Error(at(path, line) + "a face with " + std::to_string(corners) + " corners; at most " +
+                            std::to_string(kMaxFaceCorners) + " are triangulated");
+        } else if (keyword == "mtllib") {
+            std::string name;
+            while (words >> name) {
+                const std::filesystem::path lib = std::filesystem::path(path).parent_path() / name;
+                std::error_code ec;
+                if (!std::filesystem::exists(lib, ec)) continue; // tinyobjloader warns; the model draws untextured
+                if (!std::filesystem::is_regular_file(lib, ec))
+                    throw Error(at(path, line) + "mtllib " + lib.string() + " is not a regular file");
+                if (std::filesystem::file_size(lib, ec) > kMaxObjBytes)
+                    throw Error(at(path, line) + "mtllib " + lib.string() + " is larger than 512 MiB");
+            }
+        }
+    }
+}
+
 } // namespace
 
 //> load-obj
 Mesh loadObj(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw Error("model " + path + ": no such file");
-    if (std::filesystem::file_size(path, ec) == 0) throw Error("model " + path + ": the file is empty");
+    const uint64_t bytes = std::filesystem::file_size(path, ec);
+    if (bytes == 0) throw Error("model " + path + ": the file is empty");
+    if (bytes > kMaxObjBytes) throw Error("model " + path + ": the file is larger than 512 MiB");
+    std::string text(bytes, '\0');
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(text.data(), static_cast<std::streamsize>(bytes))) throw Error("model " + path + ": cannot read it");
+    checkObjText(path, text); // what the parser would accept silently, or take minutes over
 
     tinyobj::ObjReaderConfig config;
     config.triangulate = true; // quads and polygons become triangles
