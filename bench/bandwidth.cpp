@@ -53,7 +53,8 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQ
                                    .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
                                    .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                                    .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-        const VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
+        const VkDependencyInfo dep{
+            .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
         for (uint32_t r = 0; r < repeats; ++r) {
             vkCmdPipelineBarrier2(cmd, &dep);
             vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r);
@@ -69,7 +70,8 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQ
     const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
     std::vector<double> ms;
     for (uint32_t r = 0; r < repeats; ++r)
-        ms.push_back(double((ticks[2 * r + 1] - ticks[2 * r]) & mask) * double(device.info.limits.timestampPeriod) * 1e-6);
+        ms.push_back(double((ticks[2 * r + 1] - ticks[2 * r]) & mask) * double(device.info.limits.timestampPeriod) *
+                     1e-6);
     return ms;
 }
 
@@ -83,14 +85,15 @@ void run(const vkt::Options& options) {
     const uint32_t repeats = options.uintValue("--repeats", 20, 3, 1000);
     const VkDeviceSize bytes = VkDeviceSize(mib) << 20;
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> code = vkt::loadSpirv(dir + "/bandwidth.comp.spv");
+    const vkt::SpirvShader code = vkt::loadSpirv(dir + "/bandwidth.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
 
     vkt::Instance instance = vkt::createInstance({.appName = kTool.name, .validation = options.validation});
-    vkt::Device device = vkt::selectAndCreateDevice(instance.handle, VK_NULL_HANDLE,
-                                                    {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
+    vkt::Device device = vkt::selectAndCreateDevice(
+        instance.handle, VK_NULL_HANDLE, {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
     const VkDevice dev = device.handle;
     std::printf("bandwidth on %s (%s %s), %llu MiB per transfer, %u repeats\n", device.info.name.c_str(),
-                device.info.driverName.c_str(), device.info.driverInfo.c_str(), static_cast<unsigned long long>(mib), repeats);
+                device.info.driverName.c_str(), device.info.driverInfo.c_str(), static_cast<unsigned long long>(mib),
+                repeats);
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     const vkt::Buffer src = vkt::createBuffer(device, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
@@ -105,11 +108,18 @@ void run(const vkt::Options& options) {
     const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
     const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
     const VkDescriptorBufferInfo infos[] = {{dst.handle, 0, VK_WHOLE_SIZE}, {src.handle, 0, VK_WHOLE_SIZE}};
-    const VkWriteDescriptorSet writes[] = {
-        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 0, .descriptorCount = 1,
-         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &infos[0]},
-        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 1, .descriptorCount = 1,
-         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &infos[1]}};
+    const VkWriteDescriptorSet writes[] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                            .dstSet = set,
+                                            .dstBinding = 0,
+                                            .descriptorCount = 1,
+                                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                            .pBufferInfo = &infos[0]},
+                                           {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                            .dstSet = set,
+                                            .dstBinding = 1,
+                                            .descriptorCount = 1,
+                                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                            .pBufferInfo = &infos[1]}};
     vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
 
     const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
@@ -143,12 +153,14 @@ void run(const vkt::Options& options) {
 
     std::vector<Result> results;
     // Warm-up: one of each, untimed in the results (clocks ramp up, pages get mapped).
-    timeRepeated(device, device.families.graphics, device.graphics, 3, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
+    timeRepeated(device, device.families.graphics, device.graphics, 3,
+                 [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
     results.push_back(summarize("vkCmdCopyBuffer", "graphics", 2 * b,
                                 timeRepeated(device, device.families.graphics, device.graphics, repeats, copyBuffer)));
     if (device.families.transfer)
-        results.push_back(summarize("vkCmdCopyBuffer", "transfer", 2 * b,
-                                    timeRepeated(device, *device.families.transfer, device.transfer, repeats, copyBuffer)));
+        results.push_back(
+            summarize("vkCmdCopyBuffer", "transfer", 2 * b,
+                      timeRepeated(device, *device.families.transfer, device.transfer, repeats, copyBuffer)));
     results.push_back(summarize("compute write", "graphics", b,
                                 timeRepeated(device, device.families.graphics, device.graphics, repeats,
                                              [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
@@ -162,8 +174,8 @@ void run(const vkt::Options& options) {
         std::printf("%-16s %-9s %8.3f GB moved  median %8.3f ms  min %8.3f ms  %8.1f GB/s\n", r.operation.c_str(),
                     r.queue.c_str(), r.bytesMoved / 1e9, r.medianMs, r.minMs, gbps);
         char row[256];
-        std::snprintf(row, sizeof row, "\"%s\",%s,%s,%.0f,%.4f,%.4f,%.1f\n", device.info.name.c_str(), r.operation.c_str(),
-                      r.queue.c_str(), r.bytesMoved, r.medianMs, r.minMs, gbps);
+        std::snprintf(row, sizeof row, "\"%s\",%s,%s,%.0f,%.4f,%.4f,%.1f\n", device.info.name.c_str(),
+                      r.operation.c_str(), r.queue.c_str(), r.bytesMoved, r.medianMs, r.minMs, gbps);
         csv += row;
     }
     if (options.has("--csv")) {
@@ -174,4 +186,6 @@ void run(const vkt::Options& options) {
 
 } // namespace
 
-int main(int argc, char** argv) { return vkt::runChapter(argc, argv, kTool, run); }
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kTool, run);
+}

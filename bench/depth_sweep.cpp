@@ -31,8 +31,8 @@ void run(const vkt::Options& options) {
     const std::string csvPath = options.value("--csv", "");
     if (csvPath.empty()) throw vkt::UsageError("--csv FILE.csv is required");
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/depth_pair.vert.spv");
-    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/flat_colour.frag.spv");
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/depth_pair.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/flat_colour.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
     vkt::Options render = options; // a small offscreen target: only the colours matter
     render.headless = true;
@@ -62,6 +62,8 @@ void run(const vkt::Options& options) {
         return vkt::createGraphicsPipeline(device, VK_NULL_HANDLE,
                                            {.vertex = vertex,
                                             .fragment = fragment,
+                                            .vertexCode = &vertexCode,
+                                            .fragmentCode = &fragmentCode,
                                             .cullMode = VK_CULL_MODE_NONE,
                                             .depthStencil = vkt::depthState(mode),
                                             .layout = layout,

@@ -3,8 +3,8 @@
 # validation off: frames per second and CPU milliseconds per frame.
 #   bench/frame_rate.sh OUTDIR BUILD_DIR [BASELINE_BUILD_DIR]
 # With a baseline build, each measurement alternates baseline and build, ROUNDS times, and the
-# report gives the medians and their ratio. A run's time is the wall time of 1100 frames minus that
-# of 100 frames, so start-up and teardown cancel; CPU time is user + system time, likewise.
+# report gives the medians and their ratio. A run's time is the wall time of a long run minus that
+# of a 100-frame run, so start-up and teardown cancel; CPU time is user + system time, likewise.
 # Xvfb is started on a free display and warmed with one untimed windowed run first (the first
 # client of a fresh server pays for its set-up).
 set -euo pipefail
@@ -22,22 +22,23 @@ xvfb_pid=$(pgrep -n Xvfb)
 trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
 export DISPLAY=":$display"
 
-# time_run BIN CHAPTER MODE FRAMES: prints "wall_seconds cpu_seconds"
+# time_run BIN CHAPTER MODE FRAMES: prints "wall_seconds cpu_seconds" (bash's time, in ms steps)
 time_run() {
-  local bin=$1 chapter=$2 mode=$3 frames=$4 extra=()
+  local bin=$1 chapter=$2 mode=$3 frames=$4 extra=() TIMEFORMAT='%3R %3U %3S'
   [ "$mode" = headless ] && extra=(--headless)
-  /usr/bin/time -f '%e %U %S' -o "$out/.t" "$bin/$chapter" --validation off --size 800x600 --frames "$frames" \
-    "${extra[@]}" >/dev/null 2>&1
+  { time "$bin/$chapter" --validation off --size 800x600 --frames "$frames" "${extra[@]}" >/dev/null 2>&1; } 2>"$out/.t"
   awk '{printf "%.4f %.4f\n", $1, $2 + $3}' "$out/.t"
 }
-# measure BIN CHAPTER MODE: prints "fps cpu_ms_per_frame" from 1100 minus 100 frames
+# measure BIN CHAPTER MODE: prints "fps cpu_ms_per_frame" from the difference of a long and a
+# short run (1000 frames more windowed, 5000 more headless, where frames are much cheaper)
 measure() {
-  local a b
+  local a b n=1000
+  [ "$3" = headless ] && n=5000
   a=$(time_run "$1" "$2" "$3" 100)
-  b=$(time_run "$1" "$2" "$3" 1100)
-  awk -v a="$a" -v b="$b" 'BEGIN { split(a, x, " "); split(b, y, " ");
+  b=$(time_run "$1" "$2" "$3" $((100 + n)))
+  awk -v a="$a" -v b="$b" -v n=$n 'BEGIN { split(a, x, " "); split(b, y, " ");
     w = y[1] - x[1]; c = y[2] - x[2]; if (w <= 0) w = 1e-9;
-    printf "%.1f %.4f\n", 1000 / w, 1000 * c / 1000 }'
+    printf "%.1f %.4f\n", n / w, 1000 * c / n }'
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 

@@ -110,6 +110,11 @@ vkt_test(01_instance_demo_error_strict LABEL 01_instance EXIT 3 CMD ${ch01} --va
 # into vkCreateInstance (the only one still listening for errors) and makes strict exit 3.
 vkt_test(01_instance_leak_strict LABEL 01_instance EXIT 3 CMD ${ch01} --validation strict --demo-leak
          STDERR_HAS "\\[validation error\\].*VUID-vkDestroyInstance-instance-00629" "validation reported 1 error")
+# The loader's own messages (here: a layer named in VK_INSTANCE_LAYERS) are shown with their
+# source but do not fail a strict run; the validation layer's still do (the tests above).
+vkt_test(01_instance_loader_message_not_counted LABEL 01_instance CMD ${ch01} --validation strict
+         ENV "VK_INSTANCE_LAYERS=VK_LAYER_no_such_layer"
+         STDERR_HAS "\\[loader warning\\] env var 'VK_INSTANCE_LAYERS' defined" STDERR_LACKS "validation reported")
 vkt_test(01_instance_demo_error_on LABEL 01_instance EXIT 0 CMD ${ch01} --validation on --demo-validation-error
          STDERR_HAS "messageSeverity-requiredbitmask" ALLOW_VALIDATION)
 vkt_test(01_instance_no_driver LABEL 01_instance EXIT 1 CMD ${ch01} --validation strict ENV ${VKT_NO_DRIVER_ENV}
@@ -281,6 +286,23 @@ foreach(c IN ITEMS "missing;no such file" "empty;the file is empty" "odd-size;si
            --shader-dir ${VKT_BAD_SPV}/triangle/${case}
            STDERR_HAS "^06_pipeline: error: shader .*/${case}/triangle.vert.spv: ${message}" STDERR_LINES_MAX 1)
   set_tests_properties(06_pipeline_spv_${case} PROPERTIES FIXTURES_REQUIRED bad_spv_triangle)
+endforeach()
+
+# SPIR-V that passes the header checks but is still wrong: each is caught before the driver sees it.
+add_test(NAME bad_shaders_make COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/make_bad_shaders.sh" "${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE}"
+                                       "${PROJECT_BINARY_DIR}/shaders" "${VKT_BAD_SPV}/semantic")
+set_tests_properties(bad_shaders_make PROPERTIES FIXTURES_SETUP bad_shaders LABELS "06_pipeline")
+foreach(c IN ITEMS "wrong-stage;triangle.vert.spv: no entry point 'main' for the vertex stage \\(it has: fragment 'main'\\)"
+                   "not-main;triangle.vert.spv: no entry point 'main' for the vertex stage \\(it has: vertex 'mian'\\)"
+                   "id-bound;triangle.vert.spv: invalid SPIR-V: .*id bound"
+                   "random-operands;triangle.vert.spv: invalid SPIR-V: "
+                   "vertex-interface;triangle.vert.spv: the vertex shader reads location [0-3], which the pipeline's vertex input does not provide"
+                   "fragment-interface;triangle.frag.spv: the fragment shader writes location 1, but the render pass has one colour attachment")
+  list(GET c 0 case)
+  list(GET c 1 message)
+  vkt_test(06_pipeline_shader_${case} LABEL 06_pipeline EXIT 1 CMD ${ch06} --headless --validation strict
+           --shader-dir ${VKT_BAD_SPV}/semantic/${case} STDERR_HAS "^06_pipeline: error: shader .*/${case}/${message}" STDERR_LINES_MAX 1)
+  set_tests_properties(06_pipeline_shader_${case} PROPERTIES FIXTURES_REQUIRED bad_shaders)
 endforeach()
 
 # ---- chapter 07 ----

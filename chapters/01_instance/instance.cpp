@@ -21,7 +21,7 @@ bool contains(const std::vector<VkExtensionProperties>& list, const std::string&
 //> debug-callback
 struct Message {
     VkDebugUtilsMessageSeverityFlagBitsEXT severity;
-    const char* kind; // validation, performance or general
+    const char* kind; // validation, performance, general, or loader
     std::string text;
 };
 
@@ -37,9 +37,18 @@ struct MessageSink {
 
 namespace {
 
-// Prints one message as "[<kind> <level>] text" and counts it by severity.
+// Prints one message as "[<kind> <level>] text" and counts it by severity. The loader's own
+// messages (a layer named in VK_INSTANCE_LAYERS, a driver manifest it skipped) say something
+// about the machine, not about the program: printed with their source, but not counted, so they
+// cannot fail a strict run.
 void report(const Message& m) {
     ValidationCounters& counts = validationCounters();
+    if (std::strcmp(m.kind, "loader") == 0) {
+        std::fprintf(stderr, "[loader %s] %s\n",
+                     (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning",
+                     m.text.c_str());
+        return;
+    }
     const char* level = "info";
     if (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
         level = "error";
@@ -58,9 +67,13 @@ void report(const Message& m) {
 VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                              VkDebugUtilsMessageTypeFlagsEXT types,
                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    // The loader names its messages "Loader Message"; the validation layer's carry a VUID or its
+    // own names.
+    const bool fromLoader = data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0;
     Message m{severity,
               (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)    ? "validation"
               : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
+              : fromLoader                                                ? "loader"
                                                                           : "general",
               data->pMessage ? data->pMessage : "(no message)"};
     auto* sink = static_cast<MessageSink*>(user);

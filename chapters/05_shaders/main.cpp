@@ -45,7 +45,7 @@ void run(const vkt::Options& options) {
     //> load
     // Check the SPIR-V before any Vulkan object exists: a bad file is one clear error.
     const std::string spvPath = vkt::shaderDirectory(options) + "/pattern.comp.spv";
-    const std::vector<uint32_t> spirv = vkt::loadSpirv(spvPath);
+    const vkt::SpirvShader spirv = vkt::loadSpirv(spvPath, VK_SHADER_STAGE_COMPUTE_BIT);
     //< load
 
     vkt::Instance instance = vkt::createInstance({.appName = kChapter.name, .validation = options.validation});

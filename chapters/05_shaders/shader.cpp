@@ -3,13 +3,50 @@
 #include "app.hpp"
 #include "error.hpp"
 
+#include <spirv-tools/libspirv.hpp>
+
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace vkt {
 
+namespace {
+
+const char* stageName(uint32_t executionModel) {
+    switch (executionModel) {
+    case 0: return "vertex";
+    case 4: return "fragment";
+    case 5: return "compute";
+    default: return "another stage";
+    }
+}
+
+uint32_t executionModel(VkShaderStageFlagBits stage) {
+    switch (stage) {
+    case VK_SHADER_STAGE_VERTEX_BIT: return 0;
+    case VK_SHADER_STAGE_FRAGMENT_BIT: return 4;
+    case VK_SHADER_STAGE_COMPUTE_BIT: return 5;
+    default: throw Error("loadSpirv: the chapters load vertex, fragment and compute shaders only");
+    }
+}
+
+// A literal string starting at words[first], NUL-terminated within `count` words.
+std::string literal(const std::vector<uint32_t>& words, size_t first, size_t end) {
+    std::string text;
+    for (size_t w = first; w < end; ++w)
+        for (int byte = 0; byte < 4; ++byte) {
+            const char c = static_cast<char>((words[w] >> (8 * byte)) & 0xff);
+            if (c == '\0') return text;
+            text += c;
+        }
+    return text;
+}
+
+} // namespace
+
 //> load-spirv
-std::vector<uint32_t> loadSpirv(const std::string& path) {
+SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw Error("shader " + path + ": no such file");
     const auto bytes = std::filesystem::file_size(path, ec);
@@ -20,8 +57,10 @@ std::vector<uint32_t> loadSpirv(const std::string& path) {
     if (bytes < 20)
         throw Error("shader " + path + ": " + std::to_string(bytes) +
                     " bytes is shorter than the 20-byte SPIR-V header");
+    if (bytes > (uint64_t(64) << 20)) throw Error("shader " + path + ": larger than 64 MiB");
 
-    std::vector<uint32_t> words(bytes / 4);
+    SpirvShader shader{path, stage, std::vector<uint32_t>(bytes / 4), {}, {}};
+    std::vector<uint32_t>& words = shader.words;
     std::ifstream in(path, std::ios::binary);
     if (!in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(bytes)))
         throw Error("shader " + path + ": read failed");
@@ -44,7 +83,48 @@ std::vector<uint32_t> loadSpirv(const std::string& path) {
                         " runs past the end)");
         i += count;
     }
-    return words;
+
+    // The validator checks everything else the specification requires of a module: drivers are
+    // not required to, and the validation layer and lavapipe both crash on some invalid modules.
+    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_3);
+    std::string problem;
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
+        if (problem.empty()) problem = message;
+    });
+    if (!tools.Validate(words))
+        throw Error("shader " + path +
+                    ": invalid SPIR-V: " + (problem.empty() ? "rejected by the validator" : problem));
+
+    // The entry point and the interface: OpEntryPoint (15), OpDecorate (71) Location (30) and
+    // BuiltIn (11), OpVariable (59) in the Input (1) or Output (3) storage class.
+    std::vector<std::string> entryPoints;
+    bool found = false;
+    std::map<uint32_t, uint32_t> locations;
+    std::vector<std::pair<uint32_t, uint32_t>> variables; // id, storage class
+    for (size_t i = 5; i < words.size(); i += words[i] >> 16) {
+        const uint32_t count = words[i] >> 16, opcode = words[i] & 0xffff;
+        if (opcode == 15 && count >= 4) {
+            const std::string name = literal(words, i + 3, i + count);
+            entryPoints.push_back(std::string(stageName(words[i + 1])) + " '" + name + "'");
+            found = found || (words[i + 1] == executionModel(stage) && name == "main");
+        } else if (opcode == 71 && count >= 4 && words[i + 2] == 30) {
+            locations[words[i + 1]] = words[i + 3];
+        } else if (opcode == 59 && count >= 4 && (words[i + 3] == 1 || words[i + 3] == 3)) {
+            variables.emplace_back(words[i + 2], words[i + 3]);
+        }
+    }
+    if (!found) {
+        std::string list;
+        for (const std::string& e : entryPoints) list += (list.empty() ? "" : ", ") + e;
+        throw Error("shader " + path + ": no entry point 'main' for the " + stageName(executionModel(stage)) +
+                    " stage (it has: " + (list.empty() ? "none" : list) + ")");
+    }
+    for (const auto& [id, storage] : variables) {
+        const auto location = locations.find(id);
+        if (location == locations.end()) continue; // a built-in such as gl_Position
+        (storage == 1 ? shader.inputLocations : shader.outputLocations).push_back(location->second);
+    }
+    return shader;
 }
 //< load-spirv
 
@@ -53,9 +133,10 @@ std::string shaderDirectory(const Options& options) {
     return buildDirectory() + "/shaders";
 }
 
-ShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code) {
-    const VkShaderModuleCreateInfo info{
-        .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = code.size() * 4, .pCode = code.data()};
+ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader) {
+    const VkShaderModuleCreateInfo info{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
+                                        .codeSize = shader.words.size() * 4,
+                                        .pCode = shader.words.data()};
     ShaderModule module(device);
     VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module.handle));
     return module;

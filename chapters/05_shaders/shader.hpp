@@ -13,10 +13,22 @@
 
 namespace vkt {
 
+//> spirv-shader
+// A SPIR-V file, checked before any driver sees it, and the interface it declares.
+struct SpirvShader {
+    std::string path;
+    VkShaderStageFlagBits stage{};
+    std::vector<uint32_t> words;
+    std::vector<uint32_t> inputLocations;  // Location of each user-defined Input variable
+    std::vector<uint32_t> outputLocations; // ... and of each Output variable
+};
+
 // Reads a SPIR-V file and checks it: it exists, is not empty, its size is a multiple of 4, it
-// starts with the SPIR-V magic number and a version up to 1.6, and no instruction runs past the
-// end. Each failure is a vkt::Error naming the file and the problem.
-std::vector<uint32_t> loadSpirv(const std::string& path);
+// starts with the SPIR-V magic number and a version up to 1.6, no instruction runs past the end,
+// SPIRV-Tools' validator accepts it for Vulkan 1.3, and it has an entry point named "main" for
+// `stage`. Each failure is a vkt::Error naming the file and the problem.
+SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage);
+//< spirv-shader
 
 // The flag of every chapter that loads shaders; shaderDirectory() reads it.
 inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR",
@@ -35,7 +47,7 @@ using PipelineLayout = DeviceObject<VkPipelineLayout, vkDestroyPipelineLayout>;
 using Pipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
 //< owners
 
-ShaderModule createShaderModule(VkDevice device, const std::vector<uint32_t>& code);
+ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader);
 
 //> specialization
 // Specialization constants: values fixed when the pipeline is created, so the compiler folds them

@@ -31,8 +31,8 @@ void run(const vkt::Options& options) {
     const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
     if ((msaa & (msaa - 1)) != 0) throw vkt::UsageError("--msaa expects a power of two, got " + std::to_string(msaa));
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv");
-    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv");
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
     vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
     vkt::FrameLoop& loop = app.loop;
@@ -51,9 +51,14 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
-        device, cache.handle,
-        {.vertex = vertex, .fragment = fragment, .samples = samples, .layout = layout, .renderPass = renderPass});
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+                                                               {.vertex = vertex,
+                                                                .fragment = fragment,
+                                                                .vertexCode = &vertexCode,
+                                                                .fragmentCode = &fragmentCode,
+                                                                .samples = samples,
+                                                                .layout = layout,
+                                                                .renderPass = renderPass});
     //< pipeline
 
     //> msaa-target

@@ -4,6 +4,7 @@
 #include "error.hpp"
 #include "image_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,8 +13,38 @@
 
 namespace vkt {
 
+namespace {
+// The shaders' interface against the pipeline: every location the vertex shader reads must be
+// fed by a vertex attribute, and the fragment shader may write only the one colour attachment.
+// A mismatch is undefined behaviour that some drivers turn into a crash.
+void checkInterface(const GraphicsPipelineDesc& d) {
+    if (d.vertexCode) {
+        if (d.vertexCode->stage != VK_SHADER_STAGE_VERTEX_BIT)
+            throw Error("shader " + d.vertexCode->path + ": loaded for another stage, used as the vertex shader");
+        for (uint32_t location : d.vertexCode->inputLocations) {
+            const bool fed =
+                std::any_of(d.attributes.begin(), d.attributes.end(),
+                            [&](const VkVertexInputAttributeDescription& a) { return a.location == location; });
+            if (!fed)
+                throw Error("shader " + d.vertexCode->path + ": the vertex shader reads location " +
+                            std::to_string(location) + ", which the pipeline's vertex input does not provide (" +
+                            std::to_string(d.attributes.size()) + " attribute(s))");
+        }
+    }
+    if (d.fragmentCode) {
+        if (d.fragmentCode->stage != VK_SHADER_STAGE_FRAGMENT_BIT)
+            throw Error("shader " + d.fragmentCode->path + ": loaded for another stage, used as the fragment shader");
+        for (uint32_t location : d.fragmentCode->outputLocations)
+            if (location != 0)
+                throw Error("shader " + d.fragmentCode->path + ": the fragment shader writes location " +
+                            std::to_string(location) + ", but the render pass has one colour attachment");
+    }
+}
+} // namespace
+
 //> create-pipeline
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
+    checkInterface(d);
     const VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,

@@ -21,6 +21,10 @@ class Device;
 struct GraphicsPipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
     VkShaderModule fragment = VK_NULL_HANDLE;
+    // Chapter 05's checked code of those modules: when given, what the shaders read and write is
+    // checked against this description (vertex inputs, colour outputs) before the driver sees it.
+    const SpirvShader* vertexCode = nullptr;
+    const SpirvShader* fragmentCode = nullptr;
     const VkSpecializationInfo* fragmentConstants = nullptr;
     std::vector<VkVertexInputBindingDescription> bindings; // empty: vertices come from gl_VertexIndex
     std::vector<VkVertexInputAttributeDescription> attributes;

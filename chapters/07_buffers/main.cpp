@@ -76,8 +76,8 @@ void run(const vkt::Options& options) {
     const auto exposure = vkt::parseDouble(options.value("--exposure", "1"));
     if (!exposure || *exposure < 0 || *exposure > 4) throw vkt::UsageError("--exposure expects a number in [0, 4]");
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv");
-    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/mesh.frag.spv");
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/mesh.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
     vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
     vkt::FrameLoop& loop = app.loop;
@@ -117,6 +117,8 @@ void run(const vkt::Options& options) {
         device, cache.handle,
         {.vertex = vertex,
          .fragment = fragment,
+         .vertexCode = &vertexCode,
+         .fragmentCode = &fragmentCode,
          .bindings = {vkt::Vertex::binding()},
          .attributes = {attributes.begin(), attributes.end()},
          .frontFace =

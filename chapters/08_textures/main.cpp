@@ -75,8 +75,8 @@ void run(const vkt::Options& options) {
         throw vkt::UsageError("--filter expects nearest or linear, got '" + filterName + "'");
     const bool flat = viewName == "flat";
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv");
-    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/textured.frag.spv");
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/textured.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
     //> load
     // Decode the file before any Vulkan object exists: a bad file is one clear error.
@@ -143,6 +143,8 @@ void run(const vkt::Options& options) {
         vkt::createGraphicsPipeline(device, cache.handle,
                                     {.vertex = vertex,
                                      .fragment = fragment,
+                                     .vertexCode = &vertexCode,
+                                     .fragmentCode = &fragmentCode,
                                      .bindings = {vkt::Vertex::binding()},
                                      .attributes = {attributes.begin(), attributes.end()},
                                      .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side

@@ -100,8 +100,8 @@ void run(const vkt::Options& options) {
         throw vkt::UsageError("--demo expects overlap or overlap-swapped, got '" + demo + "'");
     const bool quads = !demo.empty();
     const std::string dir = vkt::shaderDirectory(options);
-    const std::vector<uint32_t> vertexCode = vkt::loadSpirv(dir + "/model.vert.spv");
-    const std::vector<uint32_t> fragmentCode = vkt::loadSpirv(dir + "/model.frag.spv");
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/model.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/model.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
     // Files first, before any Vulkan object: a bad model or image is one clear error.
     const Model model = quads ? Model{{}, {vkt::Image8{1, 1, {255, 255, 255, 255}}}} : loadModel(options);
@@ -174,6 +174,8 @@ void run(const vkt::Options& options) {
         vkt::createGraphicsPipeline(device, cache.handle,
                                     {.vertex = vertex,
                                      .fragment = fragment,
+                                     .vertexCode = &vertexCode,
+                                     .fragmentCode = &fragmentCode,
                                      .bindings = {vkt::Vertex::binding()},
                                      .attributes = {attributes.begin(), attributes.end()},
                                      .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
