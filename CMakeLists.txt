@@ -11,6 +11,7 @@ endif()
 
 option(VKT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(VKT_BUILD_TESTS "Build the tests" ON)
+option(VKT_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 find_package(Vulkan 1.3 REQUIRED)
@@ -53,6 +54,9 @@ add_subdirectory(docs)
 
 if(VKT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(VKT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 vkt_write_layering_report()

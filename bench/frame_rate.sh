@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Frame rate of every rendering chapter, windowed under Xvfb and headless, at 800x600 with
 # validation off: frames per second and CPU milliseconds per frame.
-#   bench/frame_rate.sh OUTDIR BUILD_DIR [BASELINE_BUILD_DIR]
+#   [ROUNDS=5] [CHAPTERS="03_swapchain ..."] bench/frame_rate.sh OUTDIR BUILD_DIR [BASELINE_BUILD_DIR]
 # With a baseline build, each measurement alternates baseline and build, ROUNDS times, and the
 # report gives the medians and their ratio. A run's time is the wall time of a long run minus that
 # of a 100-frame run, so start-up and teardown cancel; CPU time is user + system time, likewise.
@@ -12,6 +12,7 @@ out=${1:?output directory}
 build=${2:?build directory}
 base=${3:-}
 rounds=${ROUNDS:-5}
+chapters=${CHAPTERS:-03_swapchain 04_render_pass 06_pipeline 07_buffers 08_textures 09_depth}
 mkdir -p "$out"
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 chmod 700 "$XDG_RUNTIME_DIR"
@@ -45,7 +46,7 @@ median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] 
 time_run "$build/bin" 03_swapchain windowed 100 >/dev/null # warm the server
 csv="$out/frame_rate.csv"
 echo "chapter,mode,build,round,fps,cpu_ms_per_frame" >"$csv"
-for chapter in 03_swapchain 04_render_pass 06_pipeline 07_buffers 08_textures 09_depth; do
+for chapter in $chapters; do
   for mode in windowed headless; do
     for round in $(seq 1 "$rounds"); do
       if [ -n "$base" ]; then
@@ -71,7 +72,7 @@ done
     echo "| chapter | mode | fps | CPU ms/frame |"
     echo "| --- | --- | --- | --- |"
   fi
-  for chapter in 03_swapchain 04_render_pass 06_pipeline 07_buffers 08_textures 09_depth; do
+  for chapter in $chapters; do
     for mode in windowed headless; do
       f=$(awk -F, -v c=$chapter -v m=$mode '$1==c && $2==m && $3=="build" {print $5}' "$csv" | median)
       u=$(awk -F, -v c=$chapter -v m=$mode '$1==c && $2==m && $3=="build" {print $6}' "$csv" | median)

@@ -12,6 +12,7 @@ packages=(
   glslang-tools spirv-tools
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libx11-dev
   libgtest-dev
+  clang libclang-rt-14-dev
   xvfb xdotool x11-utils
   assimp-testmodels
 )

@@ -9,8 +9,10 @@ cd "$root"
 ctest --preset ci "$@"
 # The full run (no arguments) also builds the asan preset and runs the unit tests and a few
 # headless chapters under AddressSanitizer (stack-use-after-return on) and UBSan.
+# Then every libFuzzer target runs for 20 seconds (scripts/fuzz.sh).
 if [ $# -eq 0 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
   ctest --preset asan-smoke
+  "$root/scripts/fuzz.sh" 20
 fi

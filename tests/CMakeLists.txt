@@ -468,6 +468,30 @@ vkt_test(06_pipeline_cache_full_disk LABEL 06_pipeline CMD ${ch06} --headless --
              "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache-full"
          STDERR_HAS "warning: the pipeline cache was not saved: cannot write .*: No space left on device")
 
+add_test(NAME 06_pipeline_cache_parallel COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache_parallel.sh" ${ch06}
+                                                 "${CMAKE_CURRENT_BINARY_DIR}/cache-parallel")
+set_tests_properties(06_pipeline_cache_parallel PROPERTIES LABELS 06_pipeline
+  ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:" PASS_REGULAR_EXPRESSION "parallel cache ok")
+# The depth sweep's CSV and chapter 08's mip dump on a full disk: exit 1, the reason, no file.
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/full-disk")
+vkt_test(depth_sweep_full_disk LABEL 09_depth EXIT 1 CMD $<TARGET_FILE:depth_sweep> --validation strict
+         --csv ${CMAKE_CURRENT_BINARY_DIR}/full-disk/sweep.csv
+         ENV "LD_PRELOAD=$<TARGET_FILE:enospc>" "VKT_FULL_DISK_PATH=${CMAKE_CURRENT_BINARY_DIR}/full-disk"
+         STDERR_HAS "cannot write .*sweep.csv: No space left on device" ABSENT ${CMAKE_CURRENT_BINARY_DIR}/full-disk/sweep.csv)
+vkt_test(08_textures_dump_mips_full_disk LABEL 08_textures EXIT 1 CMD ${ch08} --headless --validation strict --size 32x32
+         --dump-mips ${CMAKE_CURRENT_BINARY_DIR}/full-disk
+         ENV "LD_PRELOAD=$<TARGET_FILE:enospc>" "VKT_FULL_DISK_PATH=${CMAKE_CURRENT_BINARY_DIR}/full-disk"
+         STDERR_HAS "cannot write .*mip0.png: No space left on device" ABSENT ${CMAKE_CURRENT_BINARY_DIR}/full-disk/mip0.png)
+# A material texture that cannot be decoded is a warning: the model still draws.
+vkt_test(09_depth_broken_material_texture LABEL 09_depth CMD ${ch09} --headless --validation strict --size 64x48
+         --model ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_texture.obj
+         STDOUT_HAS "warning: material broken: image .*truncated.png: the file is truncated or corrupt.*; drawing it untextured")
+# A signal in a windowed run: the same clean end as headless.
+vkt_test(06_pipeline_windowed_signal_TERM LABEL "06_pipeline;windowed" WINDOWED CMD "${CMAKE_CURRENT_SOURCE_DIR}/signal.sh" TERM 143
+         ${VKT_TEST_OUT}/06_windowed_signal.png $<TARGET_FILE:06_pipeline> --validation strict --frames 1000000 --size 64x48
+         --output ${VKT_TEST_OUT}/06_windowed_signal.png STDOUT_HAS "signal run ok")
+
 # No Vulkan driver, for the rendering chapters too: one line, exit 1, nothing written.
 foreach(ch IN ITEMS 03_swapchain 06_pipeline 09_depth)
   vkt_test(${ch}_no_driver LABEL ${ch} EXIT 1 CMD $<TARGET_FILE:${ch}> --headless --validation strict --output ${VKT_TEST_OUT}/${ch}_no_driver.png

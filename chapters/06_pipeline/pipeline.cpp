@@ -184,9 +184,11 @@ std::vector<uint8_t> withFileHeader(const char* data, size_t size) {
     return out;
 }
 
+} // namespace
+
 // The Vulkan data of a cache file, or nothing with `problem` set. Only a regular file is opened:
 // a FIFO or a device at the cache path would block or never end.
-std::vector<char> readCacheFile(const std::string& path, const char*& problem) {
+std::vector<char> readPipelineCacheFile(const std::string& path, const char*& problem) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) return {}; // no cache yet
@@ -222,7 +224,19 @@ std::vector<char> readCacheFile(const std::string& path, const char*& problem) {
     return std::vector<char>(file.begin() + sizeof header, file.end());
 }
 
-} // namespace
+const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props) {
+    // The header (VkPipelineCacheHeaderVersionOne) says whose cache it is. A driver must reject a
+    // foreign cache itself, but checking first gives a clear warning instead of silent slowness.
+    VkPipelineCacheHeaderVersionOne header{};
+    if (data.size() < sizeof header) return "shorter than its header";
+    std::memcpy(&header, data.data(), sizeof header);
+    if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+        return "corrupt header";
+    if (header.vendorID != props.vendorID || header.deviceID != props.deviceID) return "made for another device";
+    if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
+        return "made by another driver version";
+    return nullptr;
+}
 
 //> cache-header
 PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
@@ -236,23 +250,8 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
     }
     std::vector<char> data;
     const char* problem = nullptr;
-    if (!path.empty()) data = readCacheFile(path, problem);
-    // The header (VkPipelineCacheHeaderVersionOne) says whose cache it is. A driver must reject a
-    // foreign cache itself, but checking first gives a clear warning instead of silent slowness.
-    if (!data.empty()) {
-        VkPipelineCacheHeaderVersionOne header{};
-        if (data.size() < sizeof header)
-            problem = "shorter than its header";
-        else {
-            std::memcpy(&header, data.data(), sizeof header);
-            if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
-                problem = "corrupt header";
-            else if (header.vendorID != props.vendorID || header.deviceID != props.deviceID)
-                problem = "made for another device";
-            else if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
-                problem = "made by another driver version";
-        }
-    }
+    if (!path.empty()) data = readPipelineCacheFile(path, problem);
+    if (!data.empty()) problem = pipelineCacheProblem(data, props);
     if (problem) {
         std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", path.c_str(), problem);
         data.clear();

@@ -52,6 +52,12 @@ uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
 // Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 
+// The Vulkan data of a cache file written by PipelineCache, or nothing with `problem` set: a file
+// that is not regular, too large, truncated, damaged (its size or checksum differs) or not ours.
+std::vector<char> readPipelineCacheFile(const std::string& path, const char*& problem);
+// Why Vulkan's own header of cache `data` says it is not for this device and driver, or nullptr.
+const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props);
+
 // A VkPipelineCache loaded from and saved to <cache dir>/vulkan-chapters/pipeline-<vendor>-<device>.bin.
 // A file whose header belongs to another device or driver, or is corrupt, is ignored with a warning.
 class PipelineCache {
