@@ -1,5 +1,5 @@
 # common/: what is not a lesson (errors and VK_CHECK, options and exit codes, the enumeration
-# idiom, scope guards and owners, image-file writing). Every chapter's concept lives in its own
+# idiom, the owner template, file writing). Every chapter's concept lives in its own
 # folder under chapters/; README.md beside this file is the map.
 vkt_add_module(base CHAPTER 00 SOURCES error.cpp options.cpp app.cpp image_io.cpp stb_image_write.cpp
                LIBS Vulkan::Vulkan vkt_stb_headers)
