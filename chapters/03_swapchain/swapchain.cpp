@@ -94,31 +94,25 @@ const char* presentModeName(VkPresentModeKHR mode) {
 }
 
 //> create-swapchain
-Swapchain createSwapchain(const SwapchainRequest& r) {
-    const SurfaceSupport support = querySurfaceSupport(r.physical, r.surface);
+SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& support) {
     const VkSurfaceFormatKHR format = chooseSurfaceFormat(support.formats);
-    Swapchain s;
-    s.device = r.device;
-    s.format = format.format;
-    s.extent = chooseExtent(support.capabilities, r.framebuffer);
-    s.presentMode = r.presentMode;
-
-    const uint32_t families[] = {r.graphicsFamily, r.presentFamily};
+    SwapchainInfo out;
+    out.families = {r.graphicsFamily, r.presentFamily};
     const bool shared = r.graphicsFamily != r.presentFamily; // two families: let both use the images
-    const VkSwapchainCreateInfoKHR info{
+    out.info = {
         .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
         .surface = r.surface,
         .minImageCount = chooseImageCount(support.capabilities),
         .imageFormat = format.format,
         .imageColorSpace = format.colorSpace,
-        .imageExtent = s.extent,
+        .imageExtent = chooseExtent(support.capabilities, r.framebuffer),
         .imageArrayLayers = 1,
         // TRANSFER_DST for clears, TRANSFER_SRC to read the last frame back for --output.
         .imageUsage =
             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
         .imageSharingMode = shared ? VK_SHARING_MODE_CONCURRENT : VK_SHARING_MODE_EXCLUSIVE,
         .queueFamilyIndexCount = shared ? 2u : 0u,
-        .pQueueFamilyIndices = shared ? families : nullptr,
+        .pQueueFamilyIndices = nullptr, // set by the caller to out.families, which it keeps alive
         .preTransform = support.capabilities.currentTransform,
         .compositeAlpha = chooseCompositeAlpha(support.capabilities.supportedCompositeAlpha),
         .presentMode = r.presentMode,
@@ -126,9 +120,20 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
         .clipped = r.readback ? VK_FALSE : VK_TRUE,
         .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
     };
-    if ((support.capabilities.supportedUsageFlags & info.imageUsage) != info.imageUsage)
+    if ((support.capabilities.supportedUsageFlags & out.info.imageUsage) != out.info.imageUsage)
         throw Error("the surface does not support colour-attachment and transfer usage for swapchain images");
-    VK_CHECK(vkCreateSwapchainKHR(r.device, &info, nullptr, &s.handle));
+    return out;
+}
+
+Swapchain createSwapchain(const SwapchainRequest& r) {
+    SwapchainInfo chosen = swapchainInfo(r, querySurfaceSupport(r.physical, r.surface));
+    if (chosen.info.queueFamilyIndexCount > 0) chosen.info.pQueueFamilyIndices = chosen.families.data();
+    Swapchain s;
+    s.device = r.device;
+    s.format = chosen.info.imageFormat;
+    s.extent = chosen.info.imageExtent;
+    s.presentMode = r.presentMode;
+    VK_CHECK(vkCreateSwapchainKHR(r.device, &chosen.info, nullptr, &s.handle));
 
     s.images = enumerate<VkImage>("vkGetSwapchainImagesKHR", [&](uint32_t* n, VkImage* images) {
         return vkGetSwapchainImagesKHR(r.device, s.handle, n, images);

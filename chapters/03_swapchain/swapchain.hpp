@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,14 @@ struct SwapchainRequest {
 VkCompositeAlphaFlagBitsKHR chooseCompositeAlpha(VkCompositeAlphaFlagsKHR supported);
 // The formats a frame can be read back from: 8-bit RGBA or BGRA, four bytes per pixel.
 bool readableFormat(VkFormat format);
+// Every choice of the create info, from the request and what the surface supports: pure, so the
+// tests can check it on invented surfaces. pQueueFamilyIndices is left for the caller to point at
+// `families`.
+struct SwapchainInfo {
+    VkSwapchainCreateInfoKHR info{};
+    std::array<uint32_t, 2> families{};
+};
+SwapchainInfo swapchainInfo(const SwapchainRequest& request, const SurfaceSupport& support);
 Swapchain createSwapchain(const SwapchainRequest& request);
 
 } // namespace vkt
