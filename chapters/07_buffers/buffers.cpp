@@ -92,4 +92,29 @@ glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float 
     return p;
 }
 
+GraphicsPipelineDesc meshPipelineDesc(const ShaderModule& vertex, const ShaderModule& fragment,
+                                      const SpirvShader& vertexCode, const SpirvShader& fragmentCode,
+                                      VkPipelineLayout layout, VkRenderPass renderPass) {
+    const auto attributes = Vertex::attributes();
+    return {.vertex = vertex,
+            .fragment = fragment,
+            .vertexCode = &vertexCode,
+            .fragmentCode = &fragmentCode,
+            .bindings = {Vertex::binding()},
+            .attributes = {attributes.begin(), attributes.end()},
+            .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+            .layout = layout,
+            .renderPass = renderPass};
+}
+
+void drawMesh(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+              const GpuMesh& mesh, const shared::DrawPush& push) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    setViewportAndScissor(cmd, extent);
+    mesh.bind(cmd);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+    vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+}
+
 } // namespace vkt

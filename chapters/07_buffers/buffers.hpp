@@ -5,6 +5,8 @@
 #include "barriers.hpp"
 #include "descriptors.hpp"
 #include "memory.hpp"
+#include "pipeline.hpp"
+#include "shared.h"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -68,6 +70,20 @@ GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, co
             static_cast<uint32_t>(indices.size()), sizeof(Index) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 //< gpu-mesh
+
+//> mesh-pipeline
+// Chapter 06's pipeline description for vkt::Vertex meshes, as chapters 07-09 draw them: the vertex
+// input of Vertex, and counter-clockwise front faces (the projection's Y flip keeps outward faces
+// counter-clockwise on screen). A chapter changes what it needs in the result.
+GraphicsPipelineDesc meshPipelineDesc(const ShaderModule& vertex, const ShaderModule& fragment,
+                                      const SpirvShader& vertexCode, const SpirvShader& fragmentCode,
+                                      VkPipelineLayout layout, VkRenderPass renderPass);
+
+// Records one draw of `mesh` over the whole image: the pipeline, dynamic viewport and scissor, the
+// mesh's buffers, descriptor set 0 and the vertex stage's push constants.
+void drawMesh(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+              const GpuMesh& mesh, const shared::DrawPush& push);
+//< mesh-pipeline
 
 // Host-visible, coherent, mapped uniform buffers: one per frame in flight, so that the CPU writes
 // frame N+1's while the GPU still reads frame N's.

@@ -112,19 +112,8 @@ void run(const vkt::Options& options) {
         vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const auto attributes = vkt::Vertex::attributes();
     const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
-        device, cache.handle,
-        {.vertex = vertex,
-         .fragment = fragment,
-         .vertexCode = &vertexCode,
-         .fragmentCode = &fragmentCode,
-         .bindings = {vkt::Vertex::binding()},
-         .attributes = {attributes.begin(), attributes.end()},
-         .frontFace =
-             VK_FRONT_FACE_COUNTER_CLOCKWISE, // the projection's Y flip keeps outward faces counter-clockwise on screen
-         .layout = layout,
-         .renderPass = renderPass});
+        device, cache.handle, vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass));
 
     vkt::FramebufferSet framebuffers(device, renderPass);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
@@ -137,13 +126,8 @@ void run(const vkt::Options& options) {
         const VkClearValue clear{.color = kBackground};
         loop.beginPass(*frame, "cube");
         vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
-        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkt::setViewportAndScissor(frame->cmd, frame->extent);
-        cube.bind(frame->cmd);
-        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0,
-                                nullptr);
-        vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame->cmd, cube.indexCount, 1, 0, 0, 0);
+        // Pipeline, viewport and scissor, the cube's buffers, this slot's descriptor set, push constants:
+        vkt::drawMesh(frame->cmd, frame->extent, pipeline, layout, sets[frame->slot], cube, push);
         vkCmdEndRenderPass(frame->cmd);
         loop.endPass(*frame);
         //< draw

@@ -138,18 +138,10 @@ void run(const vkt::Options& options) {
         vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const auto attributes = vkt::Vertex::attributes();
-    const vkt::Pipeline pipeline =
-        vkt::createGraphicsPipeline(device, cache.handle,
-                                    {.vertex = vertex,
-                                     .fragment = fragment,
-                                     .vertexCode = &vertexCode,
-                                     .fragmentCode = &fragmentCode,
-                                     .bindings = {vkt::Vertex::binding()},
-                                     .attributes = {attributes.begin(), attributes.end()},
-                                     .cullMode = VK_CULL_MODE_NONE, // a quad, seen from either side
-                                     .layout = layout,
-                                     .renderPass = renderPass});
+    vkt::GraphicsPipelineDesc pipelineDesc =
+        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass);
+    pipelineDesc.cullMode = VK_CULL_MODE_NONE; // a quad, seen from either side
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
 
     vkt::FramebufferSet framebuffers(device, renderPass);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
@@ -159,13 +151,7 @@ void run(const vkt::Options& options) {
         const VkClearValue clear{.color = kBackground};
         loop.beginPass(*frame, "textured quad");
         vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
-        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkt::setViewportAndScissor(frame->cmd, frame->extent);
-        quad.bind(frame->cmd);
-        vkCmdBindDescriptorSets(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[frame->slot], 0,
-                                nullptr);
-        vkCmdPushConstants(frame->cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-        vkCmdDrawIndexed(frame->cmd, quad.indexCount, 1, 0, 0, 0);
+        vkt::drawMesh(frame->cmd, frame->extent, pipeline, layout, sets[frame->slot], quad, push);
         vkCmdEndRenderPass(frame->cmd);
         loop.endPass(*frame);
         loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));

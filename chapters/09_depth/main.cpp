@@ -169,19 +169,10 @@ void run(const vkt::Options& options) {
     vkt::PipelineCache cache(app.device);
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const auto attributes = vkt::Vertex::attributes();
-    const vkt::Pipeline pipeline =
-        vkt::createGraphicsPipeline(device, cache.handle,
-                                    {.vertex = vertex,
-                                     .fragment = fragment,
-                                     .vertexCode = &vertexCode,
-                                     .fragmentCode = &fragmentCode,
-                                     .bindings = {vkt::Vertex::binding()},
-                                     .attributes = {attributes.begin(), attributes.end()},
-                                     .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-                                     .depthStencil = vkt::depthState(depthMode), // chapter 09's field
-                                     .layout = layout,
-                                     .renderPass = renderPass});
+    vkt::GraphicsPipelineDesc pipelineDesc =
+        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass);
+    pipelineDesc.depthStencil = vkt::depthState(depthMode); // the field chapter 06 left for this chapter
+    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
     //< pipelines
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
