@@ -5,7 +5,8 @@
 # 1. the timestamp method checked where the answer is known: bandwidth (1 GiB copies and writes);
 # 2. the clear's GPU time against its size (chapter 03 at 256x256 to 7680x4320);
 # 3. bench/chapter_timings.sh: every rendering chapter at 1080p, and the depth sweep;
-# 4. what measuring costs: chapter 06 headless with and without --timings.
+# 4. accuracy_cost.py: error against GPU time for the knobs of chapters 06-09;
+# 5. what measuring costs: chapter 06 headless with and without --timings.
 set -uo pipefail
 out=${1:?output directory}
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -36,6 +37,13 @@ ln -sfn "$g" "$root/.gpu-build"
 bash "$root/bench/chapter_timings.sh" "$root/.gpu-build" "$out/timings" >"$out/chapter_timings.log" 2>&1
 echo "chapter_timings: $?"
 
+# 4. accuracy against cost, where the machine's python3 has numpy (SSIM needs scikit-image too).
+if python3 -c "import numpy" 2>/dev/null; then
+  python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy" >"$out/accuracy.log" 2>&1
+  echo "accuracy_cost: $?"
+fi
+
+# 5. what measuring costs.
 echo "run,frames,wall_s" >"$out/measuring_cost.csv"
 for r in 1 2 3; do
   for mode in off on; do

@@ -8,6 +8,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format python3
+  python3-numpy python3-skimage python3-matplotlib
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libx11-dev

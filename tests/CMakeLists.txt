@@ -505,3 +505,17 @@ endforeach()
 set_property(TEST 01_instance_strict 01_instance_leak_strict 02_device_strict 03_swapchain_clear_t0 06_pipeline_triangle
                   09_depth_model 09_depth_overlap_standard 05_shaders_checker 03_swapchain_signal_TERM APPEND PROPERTY LABELS asan)
 
+# ---- accuracy against cost: the benchmark's reduced run, end to end ----
+# Small images and few frames: it proves the benchmark works and that the error does not rise as
+# accuracy rises for any knob (within 5%). No timing is asserted. Debian's python3 runs it, with
+# python3-numpy, python3-skimage and python3-matplotlib.
+find_program(VKT_DEBIAN_PYTHON python3 HINTS /usr/bin NO_DEFAULT_PATH)
+if(NOT VKT_DEBIAN_PYTHON)
+  find_program(VKT_DEBIAN_PYTHON python3)
+endif()
+add_test(NAME accuracy_cost_quick COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/accuracy_cost.py" "${PROJECT_BINARY_DIR}"
+                                          "${CMAKE_CURRENT_BINARY_DIR}/accuracy-quick" --quick --check)
+set_tests_properties(accuracy_cost_quick PROPERTIES LABELS "bench" TIMEOUT 300
+  ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+

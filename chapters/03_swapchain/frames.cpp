@@ -31,9 +31,9 @@ std::string jsonString(const std::string& s) {
 
 std::string stats(const SampleWindow& w) {
     const std::vector<double>& v = w.values();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p95\": %.6f, \"samples\": %zu}", percentile(v, 0.5),
-                  percentile(v, 0.95), v.size());
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p5\": %.6f, \"p95\": %.6f, \"samples\": %zu}",
+                  percentile(v, 0.5), percentile(v, 0.05), percentile(v, 0.95), v.size());
     return buf;
 }
 } // namespace

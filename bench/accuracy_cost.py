@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""What accuracy costs in time, for the knobs of chapters 06-09.
+
+For each knob and setting: the chapter renders a fixed scene with a fixed --dt; GPU time comes from
+its --timings (median, p5 and p95 of the frames), the error from comparing its linear --output-float
+with a high-accuracy reference of the same scene: the same chapter at 4x the resolution with the
+most accurate setting, box-filtered down. Errors are RMSE and PSNR in linear colour, SSIM on
+luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor for texture
+filtering). Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
+and a plot per knob with the Pareto front marked.
+
+  accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check]
+
+--quick: small images and few frames (the CI run). --check: exit 1 unless the error does not rise
+as accuracy rises, within a stated tolerance, for every knob.
+"""
+import csv
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+from datetime import date
+
+import numpy as np
+
+QUICK = "--quick" in sys.argv
+CHECK = "--check" in sys.argv
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+if len(args) != 2:
+    sys.exit(__doc__)
+BUILD, OUT = args
+os.makedirs(OUT, exist_ok=True)
+W, H = (96, 72) if QUICK else (320, 240)
+FRAMES = 12 if QUICK else 60
+SCALE = 4  # the reference's resolution factor
+TOLERANCE = 0.05  # a more accurate setting may be at most 5% worse (noise of 8-bit outputs)
+tmp = tempfile.mkdtemp()
+
+
+def run(chapter, size, extra, name):
+    """Renders FRAMES frames headless; returns (linear RGB image, timings dict)."""
+    pfm, js = os.path.join(tmp, name + ".pfm"), os.path.join(tmp, name + ".json")
+    cmd = [os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--size", f"{size[0]}x{size[1]}",
+           "--frames", str(FRAMES), "--dt", "0", "--output-float", pfm, "--timings", js] + extra
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        return None, done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"
+    return read_pfm(pfm), json.load(open(js))
+
+
+def read_pfm(path):
+    with open(path, "rb") as f:
+        assert f.readline().strip() == b"PF"
+        w, h = map(int, f.readline().split())
+        scale = float(f.readline())
+        data = np.frombuffer(f.read(), dtype="<f4" if scale < 0 else ">f4").reshape(h, w, 3)
+    return data[::-1].astype(np.float64)  # PFM stores the bottom row first
+
+
+def downsample(img, k):
+    h, w, c = img.shape
+    return img.reshape(h // k, k, w // k, k, c).mean(axis=(1, 3))
+
+
+def luminance(img):
+    return img @ np.array([0.2126, 0.7152, 0.0722])
+
+
+def errors(img, ref, region):
+    d = img - ref
+    rmse = float(np.sqrt(np.mean(d * d)))
+    psnr = float("inf") if rmse == 0 else float(20 * np.log10(1.0 / rmse))
+    try:
+        from skimage.metrics import structural_similarity
+        ssim = float(structural_similarity(luminance(ref), luminance(img), data_range=1.0, win_size=7))
+    except ImportError:  # python3-skimage missing (a GPU machine, say): SSIM is left out
+        ssim = float("nan")
+    local = float(np.sqrt(np.mean(d[region] ** 2))) if region.any() else 0.0
+    return rmse, psnr, ssim, local
+
+
+def gpu(timings):
+    passes = timings["gpu_ms"]
+    p = passes[next(iter(passes))]
+    return p["median"], p.get("p5", p["median"]), p["p95"], timings["cpu_frame_ms"]["median"], timings["device"], timings["driver"]
+
+
+rows = {}
+device = driver = "?"
+
+
+def knob(name, chapter, settings, reference_extra, region_of, note):
+    """settings: [(label, extra args, accuracy rank)]; rank orders the settings by accuracy."""
+    global device, driver
+    ref_hi, ref_t = run(chapter, (W * SCALE, H * SCALE), reference_extra, name + "_ref")
+    if ref_hi is None:
+        print(f"{name}: reference failed: {ref_t}")
+        return
+    ref = downsample(ref_hi, SCALE)
+    region = region_of(ref_hi, ref)
+    out = []
+    for label, extra, rank in settings:
+        img, t = run(chapter, (W, H), extra, f"{name}_{label}")
+        if img is None:
+            print(f"{name} {label}: not run here ({t})")
+            continue
+        rmse, psnr, ssim, local = errors(img, ref, region)
+        med, p5, p95, cpu, device, driver = gpu(t)
+        out.append(dict(knob=name, setting=label, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
+                        cpu_frame_ms=cpu, rmse=rmse, psnr=psnr, ssim=ssim, region_rmse=local))
+    rows[name] = (out, note)
+
+
+def edges(ref_hi, ref):
+    # Pixels whose SCALE x SCALE block in the reference is not uniform: where coverage is partial.
+    h, w, _ = ref.shape
+    blocks = ref_hi.reshape(h, SCALE, w, SCALE, 3)
+    return (blocks.max(axis=(1, 3)) - blocks.min(axis=(1, 3))).max(axis=2) > 1e-3
+
+
+def far_floor(ref_hi, ref):
+    # The grazing floor's far part: the rows just below the horizon, where texels are minified most.
+    h = ref.shape[0]
+    mask = np.zeros(ref.shape[:2], dtype=bool)
+    mask[int(h * 0.30):int(h * 0.55), :] = True
+    return mask
+
+
+msaa = [("1x", ["--msaa", "1"], 0), ("4x", ["--msaa", "4"], 1), ("8x", ["--msaa", "8"], 2)]
+knob("msaa", "06_pipeline", msaa, ["--msaa", "4"], edges, "chapter 06's triangle; region: edge pixels")
+
+aniso = [("nearest, no mips", ["--filter", "nearest", "--no-mipmaps", "--anisotropy", "1"], 0),
+         ("linear, no mips", ["--no-mipmaps", "--anisotropy", "1"], 1),
+         ("mips, aniso 1", ["--anisotropy", "1"], 2)]
+aniso += [(f"mips, aniso {a}", ["--anisotropy", str(a)], 2 + i) for i, a in enumerate([2, 4, 8, 16], start=1)]
+knob("texture filtering", "08_textures", aniso, ["--anisotropy", "16"], far_floor,
+     "chapter 08's grazing floor; region: the far floor")
+
+# Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
+sweep = os.path.join(OUT, "depth_sweep.csv")
+subprocess.run([os.path.join(BUILD, "bin", "depth_sweep"), "--validation", "off", "--csv", sweep], check=True,
+               capture_output=True)
+resolved = {r["mode"]: float(r["relative"]) for r in csv.DictReader(open(sweep)) if float(r["z"]) == 1000}
+depth = []
+for mode, extra, rank in [("standard", [], 0), ("reverse-z", ["--reverse-z", "--infinite-far"], 1)]:
+    _, t = run("09_depth", (W, H), extra, "depth_" + mode)
+    med, p5, p95, cpu, device, driver = gpu(t)
+    depth.append(dict(knob="depth", setting=mode, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
+                      cpu_frame_ms=cpu, rmse=resolved[mode], psnr=float("nan"), ssim=float("nan"),
+                      region_rmse=resolved[mode]))
+rows["depth"] = (depth, "chapter 09's torus; error: smallest resolved separation at 1000 units, relative")
+
+stamp = f"{device}, {driver}, {date.today().isoformat()}, {platform.node()}"
+fields = ["knob", "setting", "rank", "gpu_ms_median", "gpu_ms_p5", "gpu_ms_p95", "cpu_frame_ms", "rmse", "psnr", "ssim",
+          "region_rmse"]
+report = [f"# Accuracy against cost: {device}", "", f"{stamp}; {W}x{H}, {FRAMES} frames per setting, "
+          f"reference {SCALE}x the resolution, box-filtered.", ""]
+failures = []
+for name, (out, note) in rows.items():
+    slug = name.replace(" ", "_")
+    with open(os.path.join(OUT, f"{slug}.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(out)
+    # Pareto front: settings no other setting beats on both error (where the knob acts) and time.
+    front = [r for r in out if not any(o["region_rmse"] <= r["region_rmse"] and o["gpu_ms_median"] <= r["gpu_ms_median"]
+                                       and o is not r and (o["region_rmse"] < r["region_rmse"] or o["gpu_ms_median"] < r["gpu_ms_median"])
+                                       for o in out)]
+    report += [f"## {name}", "", note + ".", "",
+               "| setting | GPU ms median (p5-p95) | CPU ms/frame | RMSE | PSNR dB | SSIM | RMSE where it acts | Pareto |",
+               "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in out:
+        report.append(f"| {r['setting']} | {r['gpu_ms_median']:.3f} ({r['gpu_ms_p5']:.3f}-{r['gpu_ms_p95']:.3f}) | "
+                      f"{r['cpu_frame_ms']:.3f} | {r['rmse']:.3g} | {r['psnr']:.1f} | {r['ssim']:.4f} | "
+                      f"{r['region_rmse']:.3g} | {'yes' if r in front else ''} |")
+    report += ["", f"![{name}: error against time]({slug}.png)", ""]
+    ordered = sorted(out, key=lambda r: r["rank"])
+    for a, b in zip(ordered, ordered[1:]):
+        if b["region_rmse"] > a["region_rmse"] * (1 + TOLERANCE) + 1e-6:
+            failures.append(f"{name}: {b['setting']} ({b['region_rmse']:.4g}) is worse than {a['setting']} ({a['region_rmse']:.4g})")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.scatter([r["gpu_ms_median"] for r in out], [r["region_rmse"] for r in out], color="tab:blue")
+        for r in out:
+            ax.annotate(r["setting"], (r["gpu_ms_median"], r["region_rmse"]), fontsize=8, xytext=(4, 4),
+                        textcoords="offset points")
+        f_sorted = sorted(front, key=lambda r: r["gpu_ms_median"])
+        ax.plot([r["gpu_ms_median"] for r in f_sorted], [r["region_rmse"] for r in f_sorted], color="tab:red",
+                label="Pareto front")
+        ax.set_xlabel("GPU time per frame, median (ms)")
+        ax.set_ylabel("error where the knob acts")
+        ax.set_yscale("log")
+        ax.set_title(f"{name}\n{stamp}", fontsize=8)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(OUT, f"{slug}.png"), dpi=100)
+        plt.close(fig)
+    except ImportError:
+        report.append("(no plot: python3-matplotlib is not installed)")
+report += ["## Monotonicity", "", f"A more accurate setting must not be more than {TOLERANCE:.0%} worse where the knob acts: "
+           + ("holds for every knob." if not failures else "; ".join(failures)), ""]
+open(os.path.join(OUT, "accuracy-cost.md"), "w").write("\n".join(report))
+print("\n".join(report))
+if CHECK and failures:
+    sys.exit("error rises with accuracy: " + "; ".join(failures))
