@@ -519,3 +519,12 @@ set_tests_properties(accuracy_cost_quick PROPERTIES LABELS "bench" TIMEOUT 300
   ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 
+# ---- numerics: chapter 10's shading functions over hard inputs, against a double reference ----
+add_executable(numerics numerics/numerics.cpp)
+target_link_libraries(numerics PRIVATE vkt::shaders vkt_warnings)
+set_target_properties(numerics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+add_dependencies(numerics spirv)
+vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validation strict
+         --albedo ${VKT_TEST_OUT}/albedo.csv --report ${VKT_TEST_OUT}/numerics.md
+         STDOUT_HAS "0 non-finite outputs of ours, 0 outside the precision bound" "directional albedo")
+

@@ -1,0 +1,346 @@
+// The numerics harness: chapter 10's shading functions (shaders/include/brdf.glsl), run on the GPU
+// over a grid of hard inputs, against a C++ double-precision reference written from the formulas.
+//
+//   numerics [--albedo FILE.csv] [--report FILE.md] [--validation MODE] [--device INDEX]
+//
+// Checks, each a vkt::Error (exit 1) when it fails:
+// - every output of our functions is finite, over >= 10^4 inputs holding every edge;
+// - each GPU value is within the bound that the Vulkan precision rules allow (see boundFor);
+// - the directional albedo of the specular lobe (F = 1) is <= 1 + 1e-3 on a 32x32 grid of
+//   (N.V, roughness), and matches the double-precision integration of the same estimator.
+// It also counts the NaN and Inf outputs of the guide's unguarded functions, and where they occur.
+#include "app.hpp"
+#include "barriers.hpp"
+#include "descriptors.hpp"
+#include "device.hpp"
+#include "error.hpp"
+#include "image_io.hpp"
+#include "instance.hpp"
+#include "memory.hpp"
+#include "shader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+const vkt::ChapterInfo kTool{
+    .name = "numerics",
+    .summary = "Runs the shading functions over hard inputs on the GPU and checks them against a double reference.",
+    .groups = vkt::kDeviceFlags,
+    .extraFlags = {{"--albedo", "FILE.csv", "write the 32x32 directional-albedo grid (n_dot_v,roughness,albedo)"},
+                   {"--report", "FILE.md", "write the counts and the worst errors as Markdown"},
+                   vkt::kShaderDirFlag},
+};
+
+struct Sample {
+    float n[4], v[4], l[4];
+    float params[4]; // roughness, metallic, light distance, light intensity
+};
+static_assert(sizeof(Sample) == 64);
+
+// ---- the reference, in double, from the formulas ----
+struct D3 {
+    double x, y, z;
+};
+D3 operator+(D3 a, D3 b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+D3 operator*(D3 a, double s) {
+    return {a.x * s, a.y * s, a.z * s};
+}
+double dot(D3 a, D3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+D3 normalized(D3 v, D3 fallback) {
+    const double l2 = dot(v, v);
+    return l2 > 1e-30 ? v * (1.0 / std::sqrt(l2)) : fallback;
+}
+constexpr double kPi = 3.14159265358979323846;
+const double kBase[3] = {0.9, 0.5, 0.1};
+
+// D(h) = a^2 / (pi ((n.h)^2 (a^2 - 1) + 1)^2) with a = r^2 (Trowbridge-Reitz / GGX);
+// G = G1(n.v) G1(n.l), G1(x) = x / (x (1 - k) + k), k = (r + 1)^2 / 8 (Schlick-GGX, analytic lights);
+// F = F0 + (1 - F0) (1 - v.h)^5; diffuse = (1 - F)(1 - metallic) base / pi; all times n.l.
+// The guards are the documented ones: r >= 0.045, n.v >= 1e-4, zero vectors replaced.
+double referenceGreen(D3 N, D3 V, D3 L, double metallic, double perceptual, double dNV, double dNL, double dNH,
+                      double dVH) {
+    const D3 n = normalized(N, {0, 0, 1}), v = normalized(V, n), l = normalized(L, n), h = normalized(v + l, n);
+    const double nl = std::clamp(dot(n, l) + dNL, 0.0, 1.0);
+    if (nl == 0.0) return 0.0;
+    const double nv = std::clamp(dot(n, v) + dNV, 1e-4, 1.0);
+    const double nh = std::clamp(dot(n, h) + dNH, 0.0, 1.0);
+    const double vh = std::clamp(dot(v, h) + dVH, 0.0, 1.0);
+    const double r = std::clamp(perceptual, 0.045, 1.0), a = r * r, a2 = a * a;
+    const double d = nh * nh * (a2 - 1.0) + 1.0;
+    const double D = a2 / (kPi * d * d);
+    const double k = (r + 1.0) * (r + 1.0) / 8.0;
+    const double nlg = std::max(nl, 1e-4);
+    const double G = nv / (nv * (1.0 - k) + k) * (nlg / (nlg * (1.0 - k) + k));
+    const double F0 = 0.04 + (kBase[1] - 0.04) * metallic;
+    const double F = F0 + (1.0 - F0) * std::pow(1.0 - vh, 5.0);
+    const double specular = F * D * G / (4.0 * nv * nlg);
+    const double diffuse = (1.0 - F) * (1.0 - metallic) * kBase[1] / kPi;
+    return (diffuse + specular) * nl;
+}
+
+// The bound a GPU value may differ by. The Vulkan specification's precision appendix allows, for
+// fp32: +, -, * correctly rounded; 1/x and x/y 2.5 ULP; inversesqrt 2 ULP; clamp, min, max exact.
+// A dot product of unit vectors (3 products, 2 sums) is then within 3 * 2^-24 of its exact value,
+// and a normalization (inversesqrt and 3 products) adds about 3 ULP. So each cosine the shader
+// uses may be off by about 8 * 2^-24 absolute; the bound propagates that through the formula by
+// evaluating the reference at every corner of that interval, and adds 32 ULP of the result for
+// the roughly 20 correctly rounded operations and 3 divisions that follow.
+double boundFor(D3 N, D3 V, D3 L, double metallic, double roughness, double value) {
+    const double delta = 8.0 * std::ldexp(1.0, -24);
+    double spread = 0.0;
+    for (int corner = 0; corner < 16; ++corner) {
+        const double s[4] = {(corner & 1) ? delta : -delta, (corner & 2) ? delta : -delta,
+                             (corner & 4) ? delta : -delta, (corner & 8) ? delta : -delta};
+        spread =
+            std::max(spread, std::fabs(referenceGreen(N, V, L, metallic, roughness, s[0], s[1], s[2], s[3]) - value));
+    }
+    return spread + 32.0 * std::ldexp(1.0, -24) * std::fabs(value) + 1e-37;
+}
+
+// The directional albedo estimator of numerics.comp (MODE 1), in double with the same samples.
+double referenceAlbedo(double nv, double perceptual, uint32_t samples) {
+    const double r = std::clamp(perceptual, 0.045, 1.0), a = r * r, a2 = a * a;
+    const D3 V{std::sqrt(std::max(1.0 - nv * nv, 0.0)), 0.0, nv};
+    const double k = (r + 1.0) * (r + 1.0) / 8.0;
+    double sum = 0.0;
+    for (uint32_t i = 0; i < samples; ++i) {
+        uint32_t bits = i;
+        bits = (bits << 16u) | (bits >> 16u);
+        bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+        bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+        bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+        bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+        const double u1 = (i + 0.5) / samples, u2 = bits * 2.3283064365386963e-10;
+        const double cosH = std::sqrt((1.0 - u1) / ((1.0 - u1) + a2 * u1));
+        const double sinH = std::sqrt(std::max(1.0 - cosH * cosH, 0.0)), phi = 2.0 * kPi * u2;
+        const D3 H{sinH * std::cos(phi), sinH * std::sin(phi), cosH};
+        const double vh = dot(V, H);
+        const D3 L = H * (2.0 * vh) + V * -1.0;
+        if (L.z <= 0.0 || vh <= 0.0) continue;
+        const double nvg = std::max(nv, 1e-4), nlg = std::max(L.z, 1e-4);
+        const double G = nvg / (nvg * (1.0 - k) + k) * (nlg / (nlg * (1.0 - k) + k));
+        // f * n.l / pdf with f = D G / (4 n.v n.l) and pdf = D n.h / (4 v.h): D cancels.
+        sum += G * vh * L.z / (nvg * nlg * cosH);
+    }
+    return sum / samples;
+}
+
+// ---- the inputs: every edge the issue names, crossed ----
+std::vector<Sample> hardInputs() {
+    const float roughness[] = {0.0f, 0.045f, 0.1f, 0.25f, 0.5f, 0.75f, 1.0f};
+    const float nDotV[] = {-1.0f, -1e-7f, 0.0f, 1e-7f, 1e-4f, 0.01f, 0.1f, 0.5f, 0.9f, 1.0f};
+    const float nDotL[] = {-0.5f, 0.0f, 1e-7f, 1e-4f, 0.1f, 0.5f, 1.0f};
+    const float azimuth[] = {0.0f, 1.5707964f, 3.1415927f};
+    const float distance[] = {0.0f, 1e-8f, 1.0f, 1e3f};
+    const float intensity[] = {1e-30f, 1.0f, 1e30f, 1e-40f /* a denormal */};
+    std::vector<Sample> out;
+    auto dir = [](float cosTheta, float phi) {
+        const float s = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+        return std::array<float, 3>{s * std::cos(phi), s * std::sin(phi), cosTheta};
+    };
+    size_t counter = 0;
+    for (float r : roughness)
+        for (float nv : nDotV)
+            for (float nl : nDotL)
+                for (float phi : azimuth)
+                    for (float metallic : {0.0f, 1.0f})
+                        for (float d : distance) {
+                            const auto v = dir(nv, 0.0f), l = dir(nl, phi);
+                            out.push_back({{0, 0, 1, 0},
+                                           {v[0], v[1], v[2], 0},
+                                           {l[0], l[1], l[2], 0},
+                                           {r, metallic, d, intensity[counter++ % 4]}});
+                        }
+    // The special geometries: N = V = L exactly (N.H = 1); L = -V; a zero normal; zero V and L;
+    // V.H just above 1 by rounding; a normal of denormal length.
+    for (float r : roughness)
+        for (float metallic : {0.0f, 1.0f}) {
+            out.push_back({{0, 0, 1, 0}, {0, 0, 1, 0}, {0, 0, 1, 0}, {r, metallic, 1, 1}});
+            out.push_back({{0, 0, 1, 0}, {0.6f, 0, 0.8f, 0}, {-0.6f, 0, -0.8f, 0}, {r, metallic, 1, 1}});
+            out.push_back({{0, 0, 0, 0}, {0, 0, 1, 0}, {0, 0.6f, 0.8f, 0}, {r, metallic, 1, 1}});
+            out.push_back({{0, 0, 1, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {r, metallic, 1, 1}});
+            out.push_back({{0, 0, 1, 0}, {1e-3f, 0, 1.0000001f, 0}, {-1e-3f, 0, 1.0000001f, 0}, {r, metallic, 1, 1}});
+            out.push_back({{0, 0, 1e-40f, 0}, {0, 0, 1, 0}, {0, 0.6f, 0.8f, 0}, {r, metallic, 1, 1}});
+        }
+    return out;
+}
+
+struct Run {
+    std::vector<float> results; // 8 floats per sample
+};
+
+Run runHarness(const vkt::Device& device, const vkt::SpirvShader& code, int mode, const std::vector<Sample>& inputs) {
+    const VkDevice dev = device.handle;
+    const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    const vkt::Buffer in =
+        vkt::createBuffer(device, inputs.size() * sizeof(Sample), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, host);
+    const vkt::Buffer out = vkt::createBuffer(device, inputs.size() * 32, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, host);
+    std::memcpy(in.mapped, inputs.data(), inputs.size() * sizeof(Sample));
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(dev, bindings);
+    const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t)};
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(dev, {setLayout}, {range});
+    const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
+    const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
+    const VkDescriptorBufferInfo infos[] = {{in.handle, 0, VK_WHOLE_SIZE}, {out.handle, 0, VK_WHOLE_SIZE}};
+    VkWriteDescriptorSet writes[2];
+    for (uint32_t b = 0; b < 2; ++b)
+        writes[b] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                     .dstSet = set,
+                     .dstBinding = b,
+                     .descriptorCount = 1,
+                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                     .pBufferInfo = &infos[b]};
+    vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+    const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
+    vkt::Specialization constants;
+    constants.set(0, mode);
+    const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+                                           .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                     .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                                                     .module = module,
+                                                     .pName = "main",
+                                                     .pSpecializationInfo = constants.info()},
+                                           .layout = layout};
+    vkt::Pipeline pipeline(dev);
+    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline.handle));
+    const uint32_t count = static_cast<uint32_t>(inputs.size());
+    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
+        vkCmdDispatch(cmd, (count + 63) / 64, 1, 1);
+        const VkMemoryBarrier2 toHost{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                      .srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                      .srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                      .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                      .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
+        const VkDependencyInfo dep{
+            .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &toHost};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    Run run;
+    run.results.resize(size_t(count) * 8);
+    std::memcpy(run.results.data(), out.mapped, run.results.size() * sizeof(float));
+    return run;
+}
+
+std::string roughnessClass(float r) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", static_cast<double>(r));
+    return b;
+}
+
+void run(const vkt::Options& options) {
+    const std::string dir = vkt::shaderDirectory(options);
+    const vkt::SpirvShader code = vkt::loadSpirv(dir + "/numerics.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
+    vkt::Instance instance = vkt::createInstance({.appName = kTool.name, .validation = options.validation});
+    vkt::Device device = vkt::selectAndCreateDevice(
+        instance.handle, VK_NULL_HANDLE, {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
+    std::printf("numerics on %s (%s %s)\n", device.info.name.c_str(), device.info.driverName.c_str(),
+                device.info.driverInfo.c_str());
+
+    //> checks
+    const std::vector<Sample> inputs = hardInputs();
+    const Run grid = runHarness(device, code, 0, inputs);
+    size_t oursNonFinite = 0, outOfBound = 0, guideNonFinite = 0;
+    double worstRatio = 0.0;
+    std::map<std::string, size_t> guideWhere; // "roughness r, N.V class" -> non-finite outputs
+    for (size_t i = 0; i < inputs.size(); ++i) {
+        const Sample& s = inputs[i];
+        const float* ours = &grid.results[8 * i];
+        const float* guide = ours + 4;
+        for (int c = 0; c < 4; ++c) oursNonFinite += std::isfinite(ours[c]) ? 0 : 1;
+        bool guideBad = false;
+        for (int c = 0; c < 4; ++c) guideBad = guideBad || !std::isfinite(guide[c]);
+        if (guideBad) {
+            ++guideNonFinite;
+            const float nv = s.v[2];
+            const std::string where = "roughness " + roughnessClass(s.params[0]) +
+                                      (nv <= 0.0f   ? ", N.V <= 0"
+                                       : nv < 1e-3f ? ", N.V < 1e-3"
+                                                    : ", N.V >= 1e-3") +
+                                      (s.params[2] == 0.0f ? ", light at the surface" : "");
+            ++guideWhere[where];
+        }
+        const D3 N{s.n[0], s.n[1], s.n[2]}, V{s.v[0], s.v[1], s.v[2]}, L{s.l[0], s.l[1], s.l[2]};
+        const double ref = referenceGreen(N, V, L, s.params[1], s.params[0], 0, 0, 0, 0);
+        const double bound = boundFor(N, V, L, s.params[1], s.params[0], ref);
+        const double error = std::fabs(double(ours[1]) - ref);
+        worstRatio = std::max(worstRatio, error / bound);
+        if (error > bound) {
+            if (outOfBound < 5)
+                std::printf("  out of bound: sample %zu (r %g, N.V %g): GPU %.9g, reference %.9g, bound %.3g\n", i,
+                            double(s.params[0]), double(s.v[2]), double(ours[1]), ref, bound);
+            ++outOfBound;
+        }
+    }
+    std::printf("%zu inputs: %zu non-finite outputs of ours, %zu outside the precision bound (worst: %.3g of the "
+                "bound); the guide's functions: %zu inputs with NaN or Inf\n",
+                inputs.size(), oursNonFinite, outOfBound, worstRatio, guideNonFinite);
+
+    // The directional albedo of the specular lobe, F = 1, on a 32x32 grid of (N.V, roughness).
+    std::vector<Sample> cells;
+    for (int a = 0; a < 32; ++a)
+        for (int b = 0; b < 32; ++b)
+            cells.push_back({{}, {}, {}, {(float(a) + 0.5f) / 32.0f, (float(b) + 0.5f) / 32.0f, 0, 0}});
+    const Run albedo = runHarness(device, code, 1, cells);
+    double maxAlbedo = 0.0, worstAlbedoError = 0.0;
+    size_t worstCell = 0;
+    std::string csv = "n_dot_v,roughness,albedo\n";
+    for (size_t c = 0; c < cells.size(); ++c) {
+        const double e = albedo.results[8 * c];
+        const double ref = referenceAlbedo(cells[c].params[0], cells[c].params[1], 4096);
+        maxAlbedo = std::max(maxAlbedo, e);
+        const double relative = std::fabs(e - ref) / std::max(ref, 1e-6);
+        if (relative > worstAlbedoError) {
+            worstAlbedoError = relative;
+            worstCell = c;
+        }
+        char row[96];
+        std::snprintf(row, sizeof row, "%.6f,%.6f,%.6f\n", double(cells[c].params[0]), double(cells[c].params[1]), e);
+        csv += row;
+    }
+    std::printf("directional albedo (specular, F = 1): max %.6f over 32x32 cells; worst relative difference from "
+                "the double integration %.3g (N.V %.4f, roughness %.4f)\n",
+                maxAlbedo, worstAlbedoError, double(cells[worstCell].params[0]), double(cells[worstCell].params[1]));
+    //< checks
+
+    if (options.has("--albedo")) vkt::writeFileAtomically(options.value("--albedo", ""), csv);
+    if (options.has("--report")) {
+        std::string md = "| where | inputs with NaN or Inf (guide's functions) |\n| --- | --- |\n";
+        for (const auto& [where, n] : guideWhere) md += "| " + where + " | " + std::to_string(n) + " |\n";
+        md += "\n" + std::to_string(inputs.size()) + " inputs; ours: " + std::to_string(oursNonFinite) +
+              " non-finite outputs, " + std::to_string(outOfBound) +
+              " outside the bound; guide: " + std::to_string(guideNonFinite) + " inputs with a non-finite output.\n";
+        vkt::writeFileAtomically(options.value("--report", ""), md);
+    }
+    if (oursNonFinite > 0)
+        throw vkt::Error(std::to_string(oursNonFinite) + " non-finite outputs of the shading functions");
+    if (outOfBound > 0) throw vkt::Error(std::to_string(outOfBound) + " GPU values outside the precision bound");
+    if (maxAlbedo > 1.0 + 1e-3) throw vkt::Error("the specular albedo exceeds 1: " + std::to_string(maxAlbedo));
+    if (worstAlbedoError > 1e-3)
+        throw vkt::Error("the GPU's albedo differs from the double integration by " + std::to_string(worstAlbedoError));
+    if (guideNonFinite == 0)
+        throw vkt::Error("the guide's unguarded functions gave no NaN: the harness is not testing them");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kTool, run);
+}
