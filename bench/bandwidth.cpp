@@ -126,16 +126,7 @@ void run(const vkt::Options& options) {
     auto makePipeline = [&](int copy) {
         vkt::Specialization constants;
         constants.set(0, copy);
-        const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-                                               .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                                                         .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                                                         .module = module,
-                                                         .pName = "main",
-                                                         .pSpecializationInfo = constants.info()},
-                                               .layout = layout};
-        vkt::Pipeline p(dev);
-        VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &p.handle));
-        return p;
+        return vkt::createComputePipeline(dev, module, layout, &constants);
     };
     const vkt::Pipeline fill = makePipeline(0), copy = makePipeline(1);
     const uint32_t count = static_cast<uint32_t>(bytes / 16);

@@ -69,17 +69,8 @@ void run(const vkt::Options& options) {
     const vkt::ShaderModule module = vkt::createShaderModule(dev, spirv);
     vkt::Specialization constants;
     constants.set(0, pattern).set(1, cell); // constant_id 0 = PATTERN, 1 = CELL
-    const VkComputePipelineCreateInfo pipelineInfo{
-        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                  .module = module,
-                  .pName = "main",
-                  .pSpecializationInfo = constants.info()},
-        .layout = layout,
-    };
-    vkt::Pipeline pipeline(dev); // created empty, filled by the create call
-    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline.handle));
+    // The stage's module, its entry point "main", the constants and the layout (shader.cpp):
+    const vkt::Pipeline pipeline = vkt::createComputePipeline(dev, module, layout, &constants);
     //< pipeline
 
     //> descriptor-set

@@ -142,4 +142,20 @@ ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader) {
     return module;
 }
 
+//> compute-pipeline
+Pipeline createComputePipeline(VkDevice device, const ShaderModule& module, VkPipelineLayout layout,
+                               const Specialization* constants) {
+    const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+                                           .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                                     .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                                                     .module = module,
+                                                     .pName = "main",
+                                                     .pSpecializationInfo = constants ? constants->info() : nullptr},
+                                           .layout = layout};
+    Pipeline pipeline(device); // created empty, filled by the create call
+    VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline.handle));
+    return pipeline;
+}
+//< compute-pipeline
+
 } // namespace vkt

@@ -49,6 +49,11 @@ using Pipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
 
 ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader);
 
+// A compute pipeline of `module`'s "main" with `layout` and optional specialization constants.
+class Specialization;
+Pipeline createComputePipeline(VkDevice device, const ShaderModule& module, VkPipelineLayout layout,
+                               const Specialization* constants = nullptr);
+
 //> specialization
 // Specialization constants: values fixed when the pipeline is created, so the compiler folds them
 // like literals. Each entry maps a constant_id to bytes in one data block.

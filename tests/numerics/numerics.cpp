@@ -209,15 +209,7 @@ Run runHarness(const vkt::Device& device, const vkt::SpirvShader& code, int mode
     const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
     vkt::Specialization constants;
     constants.set(0, mode);
-    const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-                                           .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                                                     .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                                                     .module = module,
-                                                     .pName = "main",
-                                                     .pSpecializationInfo = constants.info()},
-                                           .layout = layout};
-    vkt::Pipeline pipeline(dev);
-    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline.handle));
+    const vkt::Pipeline pipeline = vkt::createComputePipeline(dev, module, layout, &constants);
     const uint32_t count = static_cast<uint32_t>(inputs.size());
     vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
