@@ -1,10 +1,11 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // tests/numerics: runs chapter 10's shading functions (and the guide's, for comparison) over a
-// grid of hard inputs (MODE 0), or integrates the specular lobe over the hemisphere for a grid of
+// grid of hard inputs (MODE 0), the colour functions over any float (MODE 2), or integrates the specular lobe over the hemisphere for a grid of
 // (N.V, roughness) cells (MODE 1), writing the results for the C++ double-precision reference.
 #include "include/brdf.glsl"
 #include "include/brdf_guide.glsl"
+#include "include/colour.glsl"
 
 //> shader
 layout(local_size_x = 64) in;
@@ -36,6 +37,11 @@ void main() {
         const vec3 guide = guideCookTorrance(s.n.xyz, s.v.xyz, s.l.xyz, kBaseColour, s.params.y, s.params.x);
         results[2 * i] = vec4(ours, ours.g * s.params.w * inverseSquare(s.params.z));
         results[2 * i + 1] = vec4(guide, guide.g * s.params.w * guideAttenuation(s.params.z, vec3(0.0, 0.0, 1.0)));
+    } else if (MODE == 2) {
+        // The colour functions of one value; the guide's decode (pow(x, 2.2)) beside them.
+        const float x = s.params.x;
+        results[2 * i] = vec4(srgbEncode(x), srgbDecode(x), reinhard(x), acesFilmic(x));
+        results[2 * i + 1] = vec4(pow(x, 2.2), 0.0, 0.0, 0.0);
     } else {
         // Directional albedo of the specular lobe with F = 1: the integral of specular * N.L over the
         // hemisphere, estimated with half vectors drawn from the GGX distribution (pdf of L:

@@ -137,6 +137,50 @@ double referenceAlbedo(double nv, double perceptual, uint32_t samples) {
     return sum / samples;
 }
 
+// The colour functions, from their definitions.
+double refEncode(double x) {
+    const double c = std::clamp(x, 0.0, 1.0);
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+double refDecode(double x) {
+    const double c = std::clamp(x, 0.0, 1.0);
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+double refReinhard(double x) {
+    return std::max(x, 0.0) / (1.0 + std::max(x, 0.0));
+}
+double refAces(double x) {
+    const double c = std::clamp(x, 0.0, 64.0);
+    return std::clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+}
+
+// Their bounds, from the same precision rules: pow(x, y) is inherited from exp2(y log2 x), with
+// exp2 within 3 + 2|x| ULP and log2 within 3 ULP outside [0.5, 2] and 2^-21 absolute inside. For
+// the encode, y log2 x lies in [-3.5, 0]: 10 ULP from exp2 and 1.055 * 2^-21 / 2.4 from log2, so
+// 2e-6 absolute with a factor 2 of margin. For the decode, y log2 x lies in [-10, 0]: 23 ULP and
+// 2.4 * 2^-21 relative, so 5e-6 relative. The tone curves are a few correctly rounded operations
+// and one division (2.5 ULP): 16 ULP relative. Values within 2 ULP of a branch threshold may take
+// the other branch; both branches agree there to the same bounds.
+bool colourWithinBound(int function, double x, double gpu) {
+    const double ulp = std::ldexp(1.0, -24);
+    switch (function) {
+    case 0: return std::fabs(gpu - refEncode(x)) <= 2e-6;
+    case 1: return std::fabs(gpu - refDecode(x)) <= 5e-6 * refDecode(x) + 1e-9;
+    case 2: return std::fabs(gpu - refReinhard(x)) <= 16 * ulp * refReinhard(x) + 1e-38;
+    default: return std::fabs(gpu - refAces(x)) <= 16 * ulp * refAces(x) + 1e-38;
+    }
+}
+
+std::vector<Sample> colourInputs() {
+    std::vector<float> values = {0.0f,       -0.0f, 1e-40f, -1e-40f, 1e-30f, 1e-8f, 0.0031308f, 0.04045f, 0.5f,   1.0f,
+                                 1.0000001f, 2.0f,  11.0f,  64.0f,   1e4f,   1e30f, -1.0f,      -1e30f,   3.4e38f};
+    for (int i = 0; i <= 4096; ++i) values.push_back(float(i) / 4096.0f);
+    for (int e = -300; e <= 300; ++e) values.push_back(std::pow(10.0f, float(e) / 10.0f));
+    std::vector<Sample> out;
+    for (float v : values) out.push_back({{}, {}, {}, {v, 0, 0, 0}});
+    return out;
+}
+
 // ---- the inputs: every edge the issue names, crossed ----
 std::vector<Sample> hardInputs() {
     const float roughness[] = {0.0f, 0.045f, 0.1f, 0.25f, 0.5f, 0.75f, 1.0f};
@@ -284,6 +328,33 @@ void run(const vkt::Options& options) {
     std::printf("%zu inputs: %zu non-finite outputs of ours, %zu outside the precision bound (worst: %.3g of the "
                 "bound); the guide's functions: %zu inputs with NaN or Inf\n",
                 inputs.size(), oursNonFinite, outOfBound, worstRatio, guideNonFinite);
+
+    // The colour functions over any float: finite, in [0, 1], and within their bounds.
+    const std::vector<Sample> values = colourInputs();
+    const Run colour = runHarness(device, code, 2, values);
+    size_t colourNonFinite = 0, colourOutOfBound = 0;
+    double guideDecodeWorst = 0.0;
+    for (size_t i = 0; i < values.size(); ++i) {
+        const double x = values[i].params[0];
+        for (int f = 0; f < 4; ++f) {
+            const float y = colour.results[8 * i + f];
+            if (!std::isfinite(y) || y < 0.0f || y > 1.0f)
+                ++colourNonFinite;
+            else if (!colourWithinBound(f, x, y)) {
+                if (colourOutOfBound < 5)
+                    std::printf("  colour function %d out of bound at %.9g: %.9g\n", f, x, double(y));
+                ++colourOutOfBound;
+            }
+        }
+        if (x >= 0.0 && x <= 1.0)
+            guideDecodeWorst = std::max(guideDecodeWorst, std::fabs(double(colour.results[8 * i + 4]) - refDecode(x)));
+    }
+    std::printf("colour functions over %zu values: %zu outputs non-finite or outside [0, 1], %zu outside the bound; "
+                "decoding with pow(x, 2.2) is off by up to %.4f\n",
+                values.size(), colourNonFinite, colourOutOfBound, guideDecodeWorst);
+    if (colourNonFinite > 0 || colourOutOfBound > 0)
+        throw vkt::Error("the colour functions failed on " + std::to_string(colourNonFinite + colourOutOfBound) +
+                         " values");
 
     // The directional albedo of the specular lobe, F = 1, on a 32x32 grid of (N.V, roughness).
     std::vector<Sample> cells;

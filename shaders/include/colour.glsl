@@ -1,0 +1,37 @@
+// Chapter 10's colour functions: exposure and tone mapping from linear HDR to [0, 1], and the sRGB
+// transfer functions. The renderer and the numerics harness (tests/numerics) compile this file.
+// Each takes any float, negatives, denormals and 1e30 included, and returns a finite value.
+#ifndef VKT_COLOUR_GLSL
+#define VKT_COLOUR_GLSL
+
+//> colour
+// IEC 61966-2-1: linear [0, 1] to the sRGB encoding. `x > 0.0 ? ... : 0.0` also maps NaN to 0,
+// which clamp() is not required to do.
+float srgbEncode(float linear) {
+    const float c = linear > 0.0 ? min(linear, 1.0) : 0.0;
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
+}
+
+// The inverse: sRGB-encoded [0, 1] to linear. (Decoding with pow(c, 2.2) is off by up to 0.0085,
+// and near black by a factor of about 20: at c = 0.01 it gives 4.0e-5 instead of 7.7e-4, because
+// the curve is a line there, not a power.)
+float srgbDecode(float encoded) {
+    const float c = encoded > 0.0 ? min(encoded, 1.0) : 0.0;
+    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+// Reinhard: x / (1 + x), never above 1. Negative input (none is physical) maps to 0.
+float reinhard(float x) {
+    const float c = max(x, 0.0);
+    return c / (1.0 + c);
+}
+
+// Narkowicz's fit of the ACES filmic curve. It reaches 1 at about 11 and the input is clamped at
+// 64 first: at 1e30 its x^2 terms overflow and inf / inf is NaN.
+float acesFilmic(float x) {
+    const float c = clamp(x, 0.0, 64.0);
+    return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+}
+//< colour
+
+#endif
