@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole GPU run, in one call on a machine with an NVIDIA driver (run from the repository root,
-# after bench/pack_for_gpu.sh has filled .gpu/ here and .gpu/ has been carried there):
+# after bench/pack_for_gpu.sh has filled .gpu/ on the build machine and it was copied along):
 #   bench/gpu_run.sh OUTDIR
 # 1. the timestamp method checked where the answer is known: bandwidth (1 GiB copies and writes);
 # 2. the clear's GPU time against its size (chapter 03 at 256x256 to 7680x4320);
