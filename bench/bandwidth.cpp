@@ -46,8 +46,10 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQ
                                    .queryCount = 2 * repeats};
     VkQueryPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateQueryPool(device.handle, &qi, nullptr, &pool));
+    // Queries are reset on the graphics queue: vkCmdResetQueryPool needs a graphics or compute
+    // queue, and a transfer-only family has neither.
+    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats); });
     vkt::submitAndWait(device, family, queue, [&](VkCommandBuffer cmd) {
-        vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats);
         const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
                                    .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                                    .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,

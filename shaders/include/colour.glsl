@@ -20,9 +20,11 @@ float srgbDecode(float encoded) {
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }
 
-// Reinhard: x / (1 + x), never above 1. Negative input (none is physical) maps to 0.
+// Reinhard: x / (1 + x), never above 1. Negative input (none is physical) maps to 0. The input is
+// capped at 1e30: the precision rules bound x / y only for |y| up to 2^126, and an implementation
+// that divides by multiplying with 1/y gets 0 for y = 3.4e38 (the H100 does).
 float reinhard(float x) {
-    const float c = max(x, 0.0);
+    const float c = clamp(x, 0.0, 1e30);
     return c / (1.0 + c);
 }
 
