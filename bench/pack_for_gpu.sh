@@ -15,6 +15,11 @@ rm -f "$dest"/shaders/*.d
 for f in "$dest"/bin/*; do ldd "$f"; done | awk '$3 ~ /^\// {print $3}' | sort -u | while read -r lib; do
   case "$(basename "$lib")" in libc.so*|libm.so*|libdl.so*|libpthread.so*|librt.so*|ld-linux*) ;; *) cp -L "$lib" "$dest/lib/" ;; esac
 done
+# NVIDIA's Vulkan driver is libGLX_nvidia.so.0, which needs glvnd's dispatch libraries: without
+# them the loader reports "Could not get 'vkCreateInstance' via 'vk_icdGetInstanceProcAddr'".
+for lib in libGLdispatch.so.0 libGLX.so.0 libEGL.so.1 libOpenGL.so.0 libGL.so.1; do
+  [ -e "/usr/lib/x86_64-linux-gnu/$lib" ] && cp -L "/usr/lib/x86_64-linux-gnu/$lib" "$dest/lib/"
+done
 cp -L /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so "$dest/layers/"
 sed 's#"library_path": *"[^"]*"#"library_path": "./libVkLayer_khronos_validation.so"#' \
   /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json >"$dest/layers/VkLayer_khronos_validation.json"
