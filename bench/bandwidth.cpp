@@ -109,20 +109,8 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(dev, {setLayout}, {pushRange});
     const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
     const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
-    const VkDescriptorBufferInfo infos[] = {{dst.handle, 0, VK_WHOLE_SIZE}, {src.handle, 0, VK_WHOLE_SIZE}};
-    const VkWriteDescriptorSet writes[] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                            .dstSet = set,
-                                            .dstBinding = 0,
-                                            .descriptorCount = 1,
-                                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                            .pBufferInfo = &infos[0]},
-                                           {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                            .dstSet = set,
-                                            .dstBinding = 1,
-                                            .descriptorCount = 1,
-                                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                            .pBufferInfo = &infos[1]}};
-    vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+    vkt::writeBufferDescriptor(dev, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, dst.handle);
+    vkt::writeBufferDescriptor(dev, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, src.handle);
 
     const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
     auto makePipeline = [&](int copy) {

@@ -74,7 +74,7 @@ VkClearColorValue animatedClearColour(double seconds) {
 
 //> finish
 void RenderApp::finish() {
-    loop.waitIdle();
+    // The loop waited for the GPU when it ended; lastImage() and timingsJson() wait again anyway.
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files;
     if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {

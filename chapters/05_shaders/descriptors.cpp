@@ -50,6 +50,17 @@ PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescrip
     VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout.handle));
     return layout;
 }
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                           VkBuffer buffer) {
+    const VkDescriptorBufferInfo info{buffer, 0, VK_WHOLE_SIZE};
+    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                     .dstSet = set,
+                                     .dstBinding = binding,
+                                     .descriptorCount = 1,
+                                     .descriptorType = type,
+                                     .pBufferInfo = &info};
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
 //< descriptor-impl
 
 } // namespace vkt

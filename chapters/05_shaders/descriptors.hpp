@@ -22,6 +22,9 @@ std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool
 // What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
 PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
                                     const std::vector<VkPushConstantRange>& pushRanges = {});
+// Points `binding` of `set` at the whole of `buffer`, as a descriptor of `type` (uniform or storage).
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                           VkBuffer buffer);
 //< descriptor-helpers
 
 } // namespace vkt

@@ -76,14 +76,7 @@ std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size
 }
 
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer) {
-    const VkDescriptorBufferInfo info{buffer.handle, 0, buffer.size};
-    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                     .dstSet = set,
-                                     .dstBinding = binding,
-                                     .descriptorCount = 1,
-                                     .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                     .pBufferInfo = &info};
-    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    writeBufferDescriptor(device, set, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer.handle);
 }
 
 glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float zFar) {

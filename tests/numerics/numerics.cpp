@@ -240,16 +240,8 @@ Run runHarness(const vkt::Device& device, const vkt::SpirvShader& code, int mode
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(dev, {setLayout}, {range});
     const vkt::DescriptorPool pool = vkt::createPoolFor(dev, bindings, 1);
     const VkDescriptorSet set = vkt::allocateSets(dev, pool, setLayout, 1).front();
-    const VkDescriptorBufferInfo infos[] = {{in.handle, 0, VK_WHOLE_SIZE}, {out.handle, 0, VK_WHOLE_SIZE}};
-    VkWriteDescriptorSet writes[2];
-    for (uint32_t b = 0; b < 2; ++b)
-        writes[b] = {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                     .dstSet = set,
-                     .dstBinding = b,
-                     .descriptorCount = 1,
-                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                     .pBufferInfo = &infos[b]};
-    vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+    vkt::writeBufferDescriptor(dev, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, in.handle);
+    vkt::writeBufferDescriptor(dev, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, out.handle);
     const vkt::ShaderModule module = vkt::createShaderModule(dev, code);
     vkt::Specialization constants;
     constants.set(0, mode);
