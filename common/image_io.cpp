@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace vkt {
 
@@ -88,6 +90,22 @@ std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vecto
         out.insert(out.end(), p, p + row);
     }
     return out;
+}
+
+std::vector<uint8_t> readFileBytes(const std::string& path, const std::string& what, uint64_t maxBytes) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(what + " " + path + (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file"));
+    const uint64_t bytes = std::filesystem::file_size(path, ec);
+    if (ec) throw Error(what + " " + path + ": cannot read its size: " + ec.message());
+    if (bytes == 0) throw Error(what + " " + path + ": the file is empty");
+    if (bytes > maxBytes)
+        throw Error(what + " " + path + ": the file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
+    std::vector<uint8_t> data(bytes);
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(bytes)))
+        throw Error(what + " " + path + ": cannot read it");
+    return data;
 }
 
 void writeFiles(const std::vector<OutputFile>& files) {

@@ -17,6 +17,12 @@ struct Image8 {
     std::vector<uint8_t> rgba;
 };
 
+// Linear RGB float32, rows top to bottom.
+struct FloatImage {
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgb;
+};
+
 std::vector<uint8_t> encodePng(const Image8& image);
 // Linear RGB float32, as the PFM format wants it (rows bottom to top, little-endian scale -1).
 std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vector<float>& rgb);
@@ -30,6 +36,10 @@ struct OutputFile {
 void writeFiles(const std::vector<OutputFile>& files);
 void writeFileAtomically(const std::string& path, const std::string& text);
 void writePng(const std::string& path, const Image8& image); // writeFiles({{path, encodePng(image)}})
+
+// The whole of a regular file, read for `what` ("image", "scene", ...): vkt::Error "<what> <path>:
+// ..." when it is missing, not a regular file, empty, larger than `maxBytes` or unreadable.
+std::vector<uint8_t> readFileBytes(const std::string& path, const std::string& what, uint64_t maxBytes);
 
 // The linear RGB floats of an sRGB-encoded image (alpha dropped), for --output-float.
 std::vector<float> decodeToLinear(const Image8& image);

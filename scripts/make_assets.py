@@ -86,7 +86,102 @@ def odd_size_test_image():
     write_png(os.path.join(ROOT, "..", "tests", "data", "odd_size.png"), w, h, rows)
 
 
+def panel():
+    """A 2x2 glTF panel facing +Z with three 128x128 textures in four 64x64 quadrants each, so
+    that every texel path has a pixel of known, uniform texels to check:
+      base colour (sRGB)     red, green, blue, white
+      metallic-roughness     G roughness 0.25/0.5/0.75/1.0, B metallic 0/0/1/1
+      normal (tangent space) flat, tilted +X, tilted +Y, tilted -X (30 degrees)"""
+    import base64
+    import json
+
+    size, half = 128, 64
+    colours = [(200, 40, 40), (40, 200, 40), (40, 40, 200), (230, 230, 230)]
+    rough = [64, 128, 191, 255]
+    metal = [0, 0, 255, 255]
+    s30, c30 = math.sin(math.radians(30)), math.cos(math.radians(30))
+    normals = [(0.0, 0.0, 1.0), (s30, 0.0, c30), (0.0, s30, c30), (-s30, 0.0, c30)]
+
+    def quadrant(x, y):
+        return (1 if x >= half else 0) + (2 if y >= half else 0)
+
+    def image(texel):
+        return [[c for x in range(size) for c in texel(quadrant(x, y)) + (255,)] for y in range(size)]
+
+    folder = os.path.join(ROOT, "models")
+    write_png(os.path.join(folder, "panel_basecolor.png"), size, size, image(lambda q: colours[q]))
+    write_png(os.path.join(folder, "panel_mr.png"), size, size, image(lambda q: (0, rough[q], metal[q])))
+    enc = lambda v: int(round((v * 0.5 + 0.5) * 255))
+    write_png(os.path.join(folder, "panel_normal.png"), size, size, image(lambda q: tuple(enc(v) for v in normals[q])))
+    # Positions, normals, UVs, tangents; uv (0,0) is the image's top-left, at the panel's top-left.
+    verts = [(-1, 1, 0, 0, 0), (-1, -1, 0, 0, 1), (1, -1, 0, 1, 1), (1, 1, 0, 1, 0)]
+    data = b"".join(struct.pack("<3f", x, y, z) for x, y, z, _, _ in verts)
+    data += b"".join(struct.pack("<3f", 0, 0, 1) for _ in verts)
+    data += b"".join(struct.pack("<2f", u, v) for *_, u, v in verts)
+    data += b"".join(struct.pack("<4f", 1, 0, 0, 1) for _ in verts)
+    data += struct.pack("<6H", 0, 1, 2, 2, 3, 0)
+    views, offset = [], 0
+    for length in (48, 48, 32, 64, 12):
+        views.append({"buffer": 0, "byteOffset": offset, "byteLength": length})
+        offset += length
+    gltf = {
+        "asset": {"version": "2.0", "generator": "scripts/make_assets.py"},
+        "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "name": "panel"}],
+        "meshes": [{"name": "panel", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "TANGENT": 3},
+                                                      "indices": 4, "material": 0}]}],
+        "materials": [{"name": "panel", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                                                                  "metallicRoughnessTexture": {"index": 1}},
+                       "normalTexture": {"index": 2}}],
+        "textures": [{"source": 0}, {"source": 1}, {"source": 2}],
+        "images": [{"uri": "panel_basecolor.png"}, {"uri": "panel_mr.png"}, {"uri": "panel_normal.png"}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+            {"bufferView": 3, "componentType": 5126, "count": 4, "type": "VEC4"},
+            {"bufferView": 4, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+        "bufferViews": views,
+        "buffers": [{"byteLength": len(data), "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+    }
+    with open(os.path.join(folder, "panel.gltf"), "w") as f:
+        json.dump(gltf, f, indent=1)
+        f.write("\n")
+
+
+def default_scene():
+    """The default scene of chapter 10: a 5x5 grid of spheres, metallic (rows, bottom 0 to top 1)
+    by roughness (columns, 0.05 to 1), the textured panel beside it, and four lights."""
+    import json
+
+    objects = []
+    for row in range(5):
+        for col in range(5):
+            metallic, roughness = row / 4, 0.05 + 0.95 * col / 4
+            objects.append({"name": "sphere m%.2f r%.2f" % (metallic, roughness), "shape": "sphere",
+                            "position": [(col - 2) * 1.1 - 0.9, (row - 2) * 1.1, 0], "scale": 0.45,
+                            "material": {"baseColor": [0.9, 0.45, 0.2], "metallic": metallic, "roughness": round(roughness, 4)}})
+    objects.append({"name": "panel", "model": "../models/panel.gltf", "position": [3.2, 0, 0.3], "rotation": [0, -20, 0],
+                    "scale": 1.2})
+    scene = {
+        "camera": {"position": [0.6, 0.4, 9.5], "target": [0.6, 0, 0], "fov": 40, "near": 0.1, "far": 50},
+        "exposure": 1.0, "tonemap": "aces", "ambient": [0.03, 0.03, 0.035],
+        "objects": objects,
+        "lights": [
+            {"type": "directional", "direction": [-0.3, -0.6, -1.0], "colour": [1, 0.96, 0.9], "intensity": 2.0},
+            {"type": "point", "position": [-4, 3, 4], "colour": [1, 0.9, 0.8], "intensity": 30},
+            {"type": "point", "position": [4, -2, 5], "colour": [0.6, 0.7, 1], "intensity": 20},
+            {"type": "spot", "position": [0, 5, 5], "direction": [0, -1, -1], "colour": [1, 1, 1], "intensity": 40,
+             "innerAngle": 15, "outerAngle": 30}],
+    }
+    os.makedirs(os.path.join(ROOT, "scenes"), exist_ok=True)
+    with open(os.path.join(ROOT, "scenes", "default.json"), "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+
+
 if __name__ == "__main__":
     tiles()
     torus()
     odd_size_test_image()
+    panel()
+    default_scene()

@@ -11,8 +11,17 @@ namespace vkt::shared {
 using glm::mat4;
 using glm::vec2;
 using glm::vec3;
+using glm::uvec4;
 using glm::vec4;
+using uint = unsigned int;
 #endif
+
+// PbrPush::flags.x: which textures a material reads.
+#define kTexBaseColour 1u
+#define kTexMetallicRoughness 2u
+#define kTexNormal 4u
+#define kTexOcclusion 8u
+#define kTexEmissive 16u
 
 //> frame-uniforms
 // Set 0, binding 0: one buffer per frame in flight, rewritten by the CPU every frame.
@@ -45,6 +54,51 @@ struct ModelPush {
 };
 //< push-constants
 
+//> pbr-layouts
+// Chapter 10. Set 0, binding 0, one per frame in flight: the camera and what the scene holds.
+struct PbrFrame {
+    mat4 view;
+    mat4 projection;
+    vec4 cameraPosition; // xyz: world space
+    vec4 ambient;        // rgb: radiance from every direction when there is no environment
+    vec4 environment;    // x: 1 when the scene has an environment light, y: its prefiltered levels
+    uvec4 counts;        // x: lights
+};
+
+// Set 0, binding 1 (std430): every light. position.w is the type: 0 point, 1 spot, 2 directional.
+struct GpuLight {
+    vec4 position;  // xyz: world position (point, spot)
+    vec4 direction; // xyz: the direction the light travels (spot, directional), unit length
+    vec4 radiance;  // rgb: colour x intensity (point, spot: at 1 m; directional: at the surface)
+    vec4 cone;      // x: cos(outer angle), y: 1 / (cos(inner) - cos(outer)) (spot)
+};
+
+// Push constants of one draw: where the object is and its material (128 bytes, the guaranteed limit).
+struct PbrPush {
+    mat4 model;
+    vec4 baseColour;       // linear RGB, alpha
+    vec4 emissiveMetallic; // rgb: emitted radiance, w: metallic
+    vec4 material;         // x: perceptual roughness, y: alpha cutoff, z: normal scale, w: occlusion strength
+    uvec4 flags;           // x: texture bits (kTex*), y: alpha mode (0 opaque, 1 mask, 2 blend), z: double-sided
+};
+
+// The tone-map pass: the HDR image in, the display image out.
+struct TonemapPush {
+    float exposure;
+    uint tonemap;    // 0 none (clamp), 1 Reinhard, 2 ACES, 3 Khronos PBR Neutral
+    uint encodeSrgb; // 1: the target is UNORM, so the shader encodes sRGB itself
+    float pad;
+};
+
+// The environment compute passes (ibl.comp): which texel range and how many samples.
+struct IblPush {
+    uint samples;
+    float roughness; // prefilter: this level's perceptual roughness
+    uint width;
+    uint height;
+};
+//< pbr-layouts
+
 // bench/depth_sweep: one screen-filling triangle at view-space distance `distance`, in one colour.
 struct DepthPairPush {
     mat4 projection;
@@ -65,6 +119,10 @@ static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 6
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
 static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 &&
               offsetof(DepthPairPush, distance) == 80);
+static_assert(sizeof(PbrFrame) == 192 && offsetof(PbrFrame, cameraPosition) == 128 && offsetof(PbrFrame, counts) == 176);
+static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, cone) == 48);
+static_assert(sizeof(PbrPush) == 128 && offsetof(PbrPush, baseColour) == 64 && offsetof(PbrPush, flags) == 112);
+static_assert(sizeof(TonemapPush) == 16 && sizeof(IblPush) == 16);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
 //< layout-checks
 } // namespace vkt::shared

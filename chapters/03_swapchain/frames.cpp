@@ -290,8 +290,7 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
         throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
     // A window can be closed at any frame, so windowed every frame may be the last: read each back.
     // Headless, only the last one is.
-    const bool readback = readbackAlways || (config_.readback && (!headless() || frame.number == lastFrame_));
-    if (readback) {
+    if (readbackAlways || readsBack(frame)) {
         const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * 4;
         if (slot.readback.size < bytes)
             slot.readback =
@@ -345,6 +344,10 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
         VK_CHECK(r);
 }
 //< end-frame
+
+bool FrameLoop::readsBack(const Frame& frame) const {
+    return config_.readback && (!headless() || frame.number == lastFrame_);
+}
 
 void FrameLoop::waitIdle() const {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));

@@ -107,6 +107,9 @@ class FrameLoop {
     // copied to a host buffer when config.readback asks for it (every windowed frame, since any can
     // be the last; the last headless one) or when `readbackAlways`. Submits and presents.
     void end(const Frame& frame, const ImageState& last, bool readbackAlways = false);
+    // Whether end() reads this frame back: a chapter with images of its own to read back (chapter
+    // 10's HDR target) copies them in the same frames.
+    bool readsBack(const Frame& frame) const;
 
     // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
     Image8 lastImage();

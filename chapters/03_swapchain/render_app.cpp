@@ -73,7 +73,7 @@ VkClearColorValue animatedClearColour(double seconds) {
 }
 
 //> finish
-void RenderApp::finish() {
+void RenderApp::finish(const FloatImage* linear) {
     // The loop waited for the GPU when it ended; lastImage() and timingsJson() wait again anyway.
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files;
@@ -82,7 +82,8 @@ void RenderApp::finish() {
         if (!options.output.empty()) files.push_back({options.output, encodePng(image)});
         // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
         if (!options.outputFloat.empty())
-            files.push_back({options.outputFloat, encodePfm(image.width, image.height, decodeToLinear(image))});
+            files.push_back({options.outputFloat, linear ? encodePfm(linear->width, linear->height, linear->rgb)
+                                                         : encodePfm(image.width, image.height, decodeToLinear(image))});
     }
     if (!options.timings.empty()) {
         const std::string json = loop.timingsJson();

@@ -33,7 +33,9 @@ class RenderApp {
     FrameLoop loop;
 
     // After the frame loop: waits for the GPU, writes the outputs asked for and prints what ran.
-    void finish();
+    // `linear` is what --output-float writes when a chapter renders in HDR (chapter 10); without it,
+    // the 8-bit target decoded to linear.
+    void finish(const FloatImage* linear = nullptr);
 };
 //< render-app
 

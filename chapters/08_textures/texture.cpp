@@ -26,33 +26,38 @@ std::string explainFailure(const char* stbReason) {
     return "cannot decode it (" + reason + ")";
 }
 constexpr uint64_t kMaxPixels = uint64_t(1) << 26; // 64 Mpixel: 256 MiB of RGBA8
+constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30; // no image format here needs more for 64 Mpixel
 } // namespace
 
-Image8 loadImageFile(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw Error("image " + path + ": no such file");
-    if (std::filesystem::file_size(path, ec) == 0) throw Error("image " + path + ": the file is empty");
+Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size) {
+    if (size == 0) throw Error("image " + name + ": the file is empty");
+    if (size > size_t(INT32_MAX)) throw Error("image " + name + ": larger than 2 GiB");
+    const int length = static_cast<int>(size);
     // The header first: a few bytes can declare billions of pixels, and decoding before checking
     // would spend minutes and gigabytes finding out.
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info(path.c_str(), &w, &h, &channels)) {
+    if (!stbi_info_from_memory(bytes, length, &w, &h, &channels)) {
         // No decoder accepted the header. stbi_info then reports only "unknown image type"; the
         // decoder's own attempt (bounded by STBI_MAX_DIMENSIONS) gives the precise reason.
-        stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha);
+        stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha);
         stbi_image_free(data);
-        throw Error("image " + path + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason()));
+        throw Error("image " + name + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason()));
     }
     if (w <= 0 || h <= 0)
-        throw Error("image " + path + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+        throw Error("image " + name + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
     if (w > 16384 || h > 16384 || uint64_t(w) * uint64_t(h) > kMaxPixels)
-        throw Error("image " + path + ": " + std::to_string(w) + "x" + std::to_string(h) +
+        throw Error("image " + name + ": " + std::to_string(w) + "x" + std::to_string(h) +
                     " pixels is more than the chapters load (at most 16384 on a side and 64 Mpixel)");
-    stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
-    if (!data) throw Error("image " + path + ": " + explainFailure(stbi_failure_reason()));
+    stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
+    if (!data) throw Error("image " + name + ": " + explainFailure(stbi_failure_reason()));
     Image8 image{static_cast<uint32_t>(w), static_cast<uint32_t>(h), {}};
     image.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
     stbi_image_free(data);
     return image;
+}
+
+Image8 loadImageFile(const std::string& path) {
+    return decodeImage(path, readFileBytes(path, "image", kMaxFileBytes));
 }
 //< load-image
 

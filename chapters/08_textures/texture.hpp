@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 namespace vkt {
 
@@ -17,6 +18,12 @@ class Device;
 // Reads a PNG, JPEG, BMP, TGA, ... file into RGBA8 with stb_image. vkt::Error naming the file and
 // the problem when it is missing, not an image, truncated or corrupt, or has no pixels.
 Image8 loadImageFile(const std::string& path);
+// The same for a file's bytes already in memory (an image inside a glTF buffer); `name` is what
+// the error names.
+Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size);
+inline Image8 decodeImage(const std::string& name, const std::vector<uint8_t>& bytes) {
+    return decodeImage(name, bytes.data(), bytes.size());
+}
 
 struct TextureOptions {
     bool srgb = true;    // colour data: the sampler decodes sRGB to linear exactly, per texel

@@ -31,11 +31,14 @@ float distributionGgx(float NdotH, float alpha) {
     return a2 / (kPi * d * d);
 }
 
-// Smith's separable geometry term with Schlick's GGX approximation, k = (r + 1)^2 / 8 for
-// analytic lights (r: perceptual roughness).
-float geometrySmith(float NdotV, float NdotL, float roughness) {
-    const float k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
+// Smith's separable geometry term with Schlick's GGX approximation for a given k.
+float geometrySmithK(float NdotV, float NdotL, float k) {
     return (NdotV / (NdotV * (1.0 - k) + k)) * (NdotL / (NdotL * (1.0 - k) + k));
+}
+// For analytic lights k = (r + 1)^2 / 8 (r: perceptual roughness); image-based lighting uses
+// k = r^2 / 2 (ibl.comp).
+float geometrySmith(float NdotV, float NdotL, float roughness) {
+    return geometrySmithK(NdotV, NdotL, (roughness + 1.0) * (roughness + 1.0) / 8.0);
 }
 
 // Schlick's Fresnel. The base of the fifth power is clamped: V.H can exceed 1 by rounding, and a

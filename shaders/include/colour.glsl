@@ -34,6 +34,23 @@ float acesFilmic(float x) {
     const float c = clamp(x, 0.0, 64.0);
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
+
+// Khronos PBR Neutral: colours below 0.76 pass unchanged (after a small black offset); above, the
+// peak channel is compressed toward 1 and the colour desaturated toward white as it approaches.
+// The input is capped at 1e30 like Reinhard's; the compression's denominator is at least 0.24.
+vec3 pbrNeutral(vec3 colour) {
+    const float kStart = 0.8 - 0.04, kDesaturation = 0.15;
+    vec3 c = clamp(colour, vec3(0.0), vec3(1e30));
+    const float x = min(c.r, min(c.g, c.b));
+    c -= x < 0.08 ? x - 6.25 * x * x : 0.04;
+    const float peak = max(c.r, max(c.g, c.b));
+    if (peak < kStart) return max(c, vec3(0.0));
+    const float d = 1.0 - kStart;
+    const float newPeak = 1.0 - d * d / (peak + d - kStart);
+    c *= newPeak / peak;
+    const float g = 1.0 - 1.0 / (kDesaturation * (peak - newPeak) + 1.0);
+    return clamp(mix(c, vec3(newPeak), g), vec3(0.0), vec3(1.0));
+}
 //< colour
 
 #endif

@@ -1,0 +1,251 @@
+#include "environment.hpp"
+
+#include "barriers.hpp"
+#include "descriptors.hpp"
+#include "device.hpp"
+#include "error.hpp"
+#include "shader.hpp"
+#include "shared.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace vkt {
+
+//> radiance-hdr
+namespace {
+constexpr uint64_t kMaxHdrBytes = uint64_t(512) << 20;
+constexpr uint32_t kMaxHdrSide = 16384;
+
+// One RGBE pixel: a shared exponent scales three 8-bit mantissas (Ward's format).
+void rgbeToFloat(const uint8_t* p, float* out) {
+    if (p[3] == 0) {
+        out[0] = out[1] = out[2] = 0.0f;
+        return;
+    }
+    const float scale = std::ldexp(1.0f, int(p[3]) - (128 + 8));
+    for (int c = 0; c < 3; ++c) out[c] = (float(p[c]) + 0.5f) * scale;
+}
+} // namespace
+
+HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& bytes) {
+    auto fail = [&](const std::string& what) -> void { throw Error("environment " + name + ": " + what); };
+    size_t pos = 0;
+    auto line = [&]() {
+        std::string s;
+        while (pos < bytes.size() && bytes[pos] != '\n' && s.size() < 4096) s += char(bytes[pos++]);
+        if (pos >= bytes.size()) fail("the header never ends (no resolution line)");
+        ++pos;
+        return s;
+    };
+    const std::string magic = line();
+    if (magic != "#?RADIANCE" && magic != "#?RGBE") fail("not a Radiance HDR file (it does not start with #?RADIANCE)");
+    bool rgbe = false;
+    for (std::string l = line(); !l.empty(); l = line())
+        if (l.rfind("FORMAT=", 0) == 0) {
+            if (l != "FORMAT=32-bit_rle_rgbe") fail("unsupported " + l + " (only 32-bit_rle_rgbe)");
+            rgbe = true;
+        }
+    if (!rgbe) fail("the header has no FORMAT=32-bit_rle_rgbe line");
+    std::istringstream res(line());
+    std::string ySign, xSign;
+    long h = 0, w = 0;
+    if (!(res >> ySign >> h >> xSign >> w) || ySign != "-Y" || xSign != "+X")
+        fail("the resolution line is not \"-Y <height> +X <width>\" (other orientations are not read)");
+    if (w <= 0 || h <= 0 || w > long(kMaxHdrSide) || h > long(kMaxHdrSide))
+        fail(std::to_string(w) + "x" + std::to_string(h) + " is not a size from 1 to 16384 on a side");
+    HdrImage image{uint32_t(w), uint32_t(h), std::vector<float>(size_t(w) * size_t(h) * 3)};
+    std::vector<uint8_t> scan(size_t(w) * 4);
+    for (uint32_t y = 0; y < image.height; ++y) {
+        if (pos + 4 > bytes.size()) fail("truncated at scanline " + std::to_string(y));
+        const uint8_t* p = &bytes[pos];
+        const bool rle = w >= 8 && w < 32768 && p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0;
+        if (rle) { // each of the 4 channels run-length encoded separately
+            if ((uint32_t(p[2]) << 8 | p[3]) != uint32_t(w)) fail("scanline " + std::to_string(y) + " has the wrong width");
+            pos += 4;
+            for (int c = 0; c < 4; ++c)
+                for (size_t x = 0; x < size_t(w);) {
+                    if (pos >= bytes.size()) fail("truncated in scanline " + std::to_string(y));
+                    uint32_t count = bytes[pos++];
+                    const bool run = count > 128;
+                    if (run) count -= 128;
+                    if (count == 0 || x + count > size_t(w)) fail("a run overflows scanline " + std::to_string(y));
+                    if (pos + (run ? 1 : count) > bytes.size()) fail("truncated in scanline " + std::to_string(y));
+                    for (uint32_t k = 0; k < count; ++k, ++x) scan[x * 4 + size_t(c)] = bytes[run ? pos : pos + k];
+                    pos += run ? 1 : count;
+                }
+        } else { // flat pixels (the old run-length scheme is not read)
+            if (pos + scan.size() > bytes.size()) fail("truncated at scanline " + std::to_string(y));
+            std::memcpy(scan.data(), &bytes[pos], scan.size());
+            pos += scan.size();
+        }
+        for (size_t x = 0; x < size_t(w); ++x) rgbeToFloat(&scan[x * 4], &image.rgb[(size_t(y) * size_t(w) + x) * 3]);
+    }
+    return image;
+}
+
+HdrImage loadRadianceHdr(const std::string& path) {
+    return decodeRadianceHdr(path, readFileBytes(path, "environment", kMaxHdrBytes));
+}
+//< radiance-hdr
+
+namespace {
+
+constexpr VkFormat kFloatFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
+VkImageView levelView(VkDevice device, VkImage image, uint32_t level) {
+    const VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                                     .image = image,
+                                     .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                     .format = kFloatFormat,
+                                     .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, 1}};
+    VkImageView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+    return view;
+}
+
+Image uploadRadiance(const Device& device, const HdrImage& radiance, VkCommandBuffer cmd, Buffer& staging) {
+    Image image = createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    const size_t texels = size_t(radiance.width) * radiance.height;
+    staging = createBuffer(device, texels * 16, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    auto* dst = static_cast<float*>(staging.mapped);
+    for (size_t i = 0; i < texels; ++i) {
+        for (int c = 0; c < 3; ++c) dst[i * 4 + size_t(c)] = radiance.rgb[i * 3 + size_t(c)];
+        dst[i * 4 + 3] = 1.0f;
+    }
+    const ImageState copyDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                             VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    imageBarrier(cmd, image.handle, {}, copyDst);
+    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                   .imageExtent = {radiance.width, radiance.height, 1}};
+    vkCmdCopyBufferToImage(cmd, staging.handle, image.handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    imageBarrier(cmd, image.handle, copyDst,
+                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    return image;
+}
+
+using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
+
+} // namespace
+
+//> build-ibl
+Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings, const std::string& shaderDir) {
+    const VkDevice dev = device.handle;
+    Ibl ibl;
+    ibl.levels = std::max(1u, settings.prefilterLevels);
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    ibl.irradiance = createImage2D(device, {64, 32}, kFloatFormat, usage);
+    const uint32_t w0 = std::max(settings.prefilterWidth, 1u << (ibl.levels - 1));
+    ibl.prefiltered = createImage2D(device, {w0, std::max(w0 / 2, 1u)}, kFloatFormat, usage, VK_SAMPLE_COUNT_1_BIT,
+                                    VK_IMAGE_ASPECT_COLOR_BIT, ibl.levels);
+    ibl.brdfLut = createImage2D(device, {128, 128}, kFloatFormat, usage);
+
+    const SpirvShader code = loadSpirv(shaderDir + "/ibl.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
+    const ShaderModule module = createShaderModule(dev, code);
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    const DescriptorSetLayout setLayout = createSetLayout(dev, bindings);
+    const uint32_t passes = 2 + ibl.levels; // irradiance, LUT, one per prefiltered level
+    const DescriptorPool pool = createPoolFor(dev, bindings, passes);
+    const std::vector<VkDescriptorSet> sets = allocateSets(dev, pool, setLayout, passes);
+    const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(shared::IblPush)};
+    const PipelineLayout layout = createPipelineLayout(dev, {setLayout}, {range});
+    Pipeline pipelines[3];
+    for (int mode = 0; mode < 3; ++mode) {
+        Specialization constants;
+        constants.set(0, int32_t(mode));
+        pipelines[mode] = createComputePipeline(dev, module, layout, &constants);
+    }
+    // Linear filtering, wrapping around in u (longitude), clamped in v (the poles).
+    const VkSamplerCreateInfo samplerInfo{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                          .magFilter = VK_FILTER_LINEAR,
+                                          .minFilter = VK_FILTER_LINEAR,
+                                          .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                          .addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                                          .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                          .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                          .maxLod = 0.0f};
+    Sampler sampler(dev);
+    VK_CHECK(vkCreateSampler(dev, &samplerInfo, nullptr, &sampler.handle));
+
+    struct Pass {
+        int mode;
+        VkImage image;
+        uint32_t level;
+        VkExtent2D extent;
+        uint32_t samples;
+        float roughness;
+    };
+    std::vector<Pass> work = {{0, ibl.irradiance.handle, 0, ibl.irradiance.extent, settings.irradianceSamples, 0.0f},
+                              {2, ibl.brdfLut.handle, 0, ibl.brdfLut.extent, settings.lutSamples, 0.0f}};
+    for (uint32_t l = 0; l < ibl.levels; ++l)
+        work.push_back({1, ibl.prefiltered.handle, l,
+                        {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
+                        settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1)});
+
+    Buffer staging;
+    std::vector<ImageViewOwner> views;
+    const auto start = std::chrono::steady_clock::now();
+    submitAndWait(device, [&](VkCommandBuffer cmd) {
+        ibl.environment = uploadRadiance(device, radiance, cmd, staging);
+        const ImageState general{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+        const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+            imageBarrier(cmd, out->handle, {}, general, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+        for (size_t i = 0; i < work.size(); ++i) {
+            const Pass& p = work[i];
+            views.emplace_back(dev, levelView(dev, p.image, p.level));
+            const VkDescriptorImageInfo source{sampler.handle, ibl.environment.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            const VkDescriptorImageInfo target{VK_NULL_HANDLE, views.back().handle, VK_IMAGE_LAYOUT_GENERAL};
+            const VkWriteDescriptorSet writes[2] = {
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets[i], .dstBinding = 0, .descriptorCount = 1,
+                 .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &source},
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets[i], .dstBinding = 1, .descriptorCount = 1,
+                 .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .pImageInfo = &target}};
+            vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[p.mode]);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &sets[i], 0, nullptr);
+            const shared::IblPush push{std::max(p.samples, 1u), p.roughness, p.extent.width, p.extent.height};
+            vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+            vkCmdDispatch(cmd, (p.extent.width + 7) / 8, (p.extent.height + 7) / 8, 1);
+        }
+        // Every pass wrote its own image or level; the fragment shader reads them all.
+        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+            imageBarrier(cmd, out->handle, general, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+    });
+    ibl.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return ibl;
+}
+//< build-ibl
+
+Ibl placeholderIbl(const Device& device) {
+    Ibl ibl;
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    ibl.environment = createImage2D(device, {1, 1}, kFloatFormat, usage);
+    ibl.irradiance = createImage2D(device, {1, 1}, kFloatFormat, usage);
+    ibl.prefiltered = createImage2D(device, {1, 1}, kFloatFormat, usage);
+    ibl.brdfLut = createImage2D(device, {1, 1}, kFloatFormat, usage);
+    submitAndWait(device, [&](VkCommandBuffer cmd) {
+        const ImageState dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+        const VkClearColorValue black{};
+        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        for (const Image* i : {&ibl.environment, &ibl.irradiance, &ibl.prefiltered, &ibl.brdfLut}) {
+            imageBarrier(cmd, i->handle, {}, dst);
+            vkCmdClearColorImage(cmd, i->handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
+            imageBarrier(cmd, i->handle, dst,
+                         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        }
+    });
+    return ibl;
+}
+
+} // namespace vkt

@@ -1,0 +1,56 @@
+// Chapter 10: the environment light. An equirectangular radiance image (a Radiance .hdr file, or
+// one constant colour) and what image-based lighting precomputes from it on the GPU: the
+// irradiance map, the prefiltered specular levels and the BRDF table of the split sum.
+#pragma once
+
+#include "image_io.hpp"
+#include "memory.hpp"
+#include "texture.hpp"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace vkt {
+
+class Device;
+
+// Linear RGB radiance, rows top to bottom.
+struct HdrImage {
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgb;
+};
+
+// A Radiance RGBE (.hdr) file: the "#?RADIANCE" or "#?RGBE" header, FORMAT=32-bit_rle_rgbe, a
+// "-Y h +X w" resolution line, then flat or run-length-encoded scanlines. Every length is checked
+// against the declared size: vkt::Error naming the file and the problem.
+HdrImage loadRadianceHdr(const std::string& path);
+HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& bytes);
+
+//> ibl-settings
+// Sample counts of the precomputation: accuracy knobs (bench/accuracy_cost.py measures them).
+struct IblSettings {
+    uint32_t irradianceSamples = 512;
+    uint32_t prefilterSamples = 256;
+    uint32_t lutSamples = 512;
+    uint32_t prefilterWidth = 128; // level 0 is width x width/2; each level halves it
+    uint32_t prefilterLevels = 5;  // roughness 0, 0.25, 0.5, 0.75, 1
+};
+//< ibl-settings
+
+struct Ibl {
+    Image environment; // RGBA32F radiance
+    Image irradiance;  // RGBA32F, 64x32
+    Image prefiltered; // RGBA32F, prefilterLevels mip levels
+    Image brdfLut;     // RGBA32F, 128x128: (A, B) in red and green
+    uint32_t levels = 1;
+    double buildMs = 0; // the compute passes' GPU time
+};
+
+// Uploads `radiance` and runs ibl.comp's three passes; every image ends in SHADER_READ_ONLY_OPTIMAL.
+Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings, const std::string& shaderDir);
+
+// 1x1 black images for the bindings of a scene without an environment (Vulkan has no null view here).
+Ibl placeholderIbl(const Device& device);
+
+} // namespace vkt

@@ -1,0 +1,176 @@
+#include "geometry.hpp"
+
+#include "error.hpp"
+#include "model.hpp"
+#include "texture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace vkt {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// A unit vector perpendicular to unit n.
+glm::vec3 anyPerpendicular(glm::vec3 n) {
+    const glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    return glm::normalize(glm::cross(axis, n));
+}
+
+PbrMesh finish(PbrMesh mesh, const std::string& name) {
+    mesh.name = name;
+    mesh.submeshes = {{0, uint32_t(mesh.indices.size()), -1}};
+    computeTangents(mesh);
+    computeBounds(mesh);
+    return mesh;
+}
+} // namespace
+
+//> sphere
+// Rings of latitude from the north pole (v = 0) to the south (v = 1); u runs east around +Y. Each
+// vertex's normal is its exact position on the unit sphere (computed in double), so the
+// interpolated normal of a pixel is as close to the true one as the tessellation allows. The
+// seam repeats a column of vertices with u = 1 rather than 0.
+PbrMesh makeSphere(uint32_t segments) {
+    const uint32_t around = std::max(segments, 3u), rings = std::max(segments / 2, 2u);
+    PbrMesh m;
+    for (uint32_t j = 0; j <= rings; ++j) {
+        const double theta = kPi * j / rings;
+        for (uint32_t i = 0; i <= around; ++i) {
+            const double phi = 2 * kPi * i / around;
+            const glm::dvec3 p{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+            m.vertices.push_back({glm::vec3(p), glm::vec3(p), {float(i) / around, float(j) / rings}, {}});
+        }
+    }
+    for (uint32_t j = 0; j < rings; ++j)
+        for (uint32_t i = 0; i < around; ++i) {
+            const uint32_t a = j * (around + 1) + i, b = a + around + 1; // b is below a
+            // Counter-clockwise seen from outside; the pole rows would give zero-area triangles.
+            if (j != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});
+            if (j != rings - 1) m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
+        }
+    return finish(std::move(m), "sphere");
+}
+//< sphere
+
+PbrMesh makePlane() {
+    PbrMesh m;
+    const glm::vec3 n{0, 1, 0};
+    m.vertices = {{{-1, 0, -1}, n, {0, 0}, {}}, {{-1, 0, 1}, n, {0, 1}, {}}, {{1, 0, 1}, n, {1, 1}, {}}, {{1, 0, -1}, n, {1, 0}, {}}};
+    m.indices = {0, 1, 2, 2, 3, 0};
+    return finish(std::move(m), "plane");
+}
+
+PbrMesh makeCube() {
+    PbrMesh m;
+    // Each face: its normal, and the directions of u and v on it.
+    const glm::vec3 faces[6][3] = {{{1, 0, 0}, {0, 0, -1}, {0, -1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
+                                   {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},   {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}},
+                                   {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}}};
+    for (const auto& f : faces) {
+        const uint32_t first = uint32_t(m.vertices.size());
+        for (const glm::vec2 uv : {glm::vec2(0, 0), glm::vec2(0, 1), glm::vec2(1, 1), glm::vec2(1, 0)}) {
+            const glm::vec3 p = f[0] + f[1] * (uv.x * 2 - 1) + f[2] * (uv.y * 2 - 1);
+            m.vertices.push_back({p, f[0], uv, {}});
+        }
+        m.indices.insert(m.indices.end(), {first, first + 1, first + 2, first + 2, first + 3, first});
+    }
+    return finish(std::move(m), "cube");
+}
+
+void computeBounds(PbrMesh& mesh) {
+    if (mesh.vertices.empty()) return;
+    mesh.boundsMin = mesh.boundsMax = mesh.vertices[0].position;
+    for (const PbrVertex& v : mesh.vertices) {
+        mesh.boundsMin = glm::min(mesh.boundsMin, v.position);
+        mesh.boundsMax = glm::max(mesh.boundsMax, v.position);
+    }
+}
+
+//> tangents
+void computeTangents(PbrMesh& mesh) {
+    std::vector<glm::dvec3> tan(mesh.vertices.size(), glm::dvec3(0)), bitan(mesh.vertices.size(), glm::dvec3(0));
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
+        const PbrVertex &a = mesh.vertices[ia], &b = mesh.vertices[ib], &c = mesh.vertices[ic];
+        const glm::dvec3 e1 = glm::dvec3(b.position - a.position), e2 = glm::dvec3(c.position - a.position);
+        const glm::dvec2 d1 = glm::dvec2(b.uv - a.uv), d2 = glm::dvec2(c.uv - a.uv);
+        const double det = d1.x * d2.y - d2.x * d1.y;
+        if (!(std::abs(det) > 1e-20)) continue; // collapsed UVs: no direction of u on this triangle
+        // Solve e = T du + B dv for both edges; the sums weight each triangle by its UV area.
+        const glm::dvec3 t = (e1 * d2.y - e2 * d1.y) / det, bt = (e2 * d1.x - e1 * d2.x) / det;
+        for (uint32_t v : {ia, ib, ic}) {
+            tan[v] += t;
+            bitan[v] += bt;
+        }
+    }
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+        const glm::dvec3 n = glm::dvec3(mesh.vertices[v].normal);
+        glm::dvec3 t = tan[v] - n * glm::dot(n, tan[v]);
+        const double len = glm::length(t);
+        if (!(len > 1e-12)) {
+            mesh.vertices[v].tangent = {anyPerpendicular(glm::vec3(n)), 1.0f};
+            continue;
+        }
+        t /= len;
+        // A normal map's +Y (green) points up the image, towards decreasing v, as glTF's and
+        // OpenGL-style maps expect: w says whether cross(N, T) is that way.
+        const double w = glm::dot(glm::cross(n, t), -bitan[v]) < 0.0 ? -1.0 : 1.0;
+        mesh.vertices[v].tangent = {glm::vec3(t), float(w)};
+    }
+    mesh.tangentsComputed = true;
+}
+//< tangents
+
+//> obj-model
+// Chapter 09's OBJ mesh, with its materials mapped to metallic-roughness: Kd is the base colour,
+// Pr and Pm roughness and metallic, Ke the emission. A material without Pr (tinyobjloader reads it
+// as 0) gets its roughness from the Phong exponent Ns instead: sqrt(2 / (Ns + 2)).
+Model loadObjModel(const std::string& path) {
+    const Mesh obj = loadObj(path);
+    Model model;
+    PbrMesh mesh;
+    mesh.name = std::filesystem::path(path).filename().string();
+    for (const Vertex& v : obj.vertices) mesh.vertices.push_back({v.position, v.normal, v.uv, {1, 0, 0, 1}});
+    mesh.indices = obj.indices;
+    for (const Submesh& s : obj.submeshes) mesh.submeshes.push_back({s.firstIndex, s.indexCount, s.material});
+    auto image = [&](const std::string& file) -> int {
+        if (file.empty()) return -1;
+        for (size_t i = 0; i < model.images.size(); ++i)
+            if (model.images[i].name == file) return int(i);
+        model.images.push_back({file, loadImageFile(file)});
+        return int(model.images.size() - 1);
+    };
+    for (const Material& m : obj.materials) {
+        PbrMaterial p;
+        p.name = m.name;
+        p.baseColour = {m.diffuse, 1.0f};
+        p.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+        p.roughness = m.roughness > 0.0f ? std::min(m.roughness, 1.0f)
+                                          : float(std::sqrt(2.0 / (std::max(double(m.shininess), 0.0) + 2.0)));
+        p.emissive = glm::max(m.emission, glm::vec3(0.0f));
+        p.textures.baseColour = image(m.diffuseTexture);
+        p.textures.normal = image(m.normalTexture);
+        if (!m.roughnessTexture.empty() || !m.metallicTexture.empty())
+            model.notes.push_back("material " + m.name + ": map_Pr and map_Pm are not read (glTF's packed texture is)");
+        model.materials.push_back(p);
+    }
+    computeTangents(mesh);
+    computeBounds(mesh);
+    model.meshes.push_back(std::move(mesh));
+    model.instances.push_back({0, glm::mat4(1.0f)});
+    return model;
+}
+//< obj-model
+
+Model loadModel(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".obj") return loadObjModel(path);
+    if (ext == ".gltf" || ext == ".glb") return loadGltf(path);
+    throw Error("model " + path + ": expected a .obj, .gltf or .glb file");
+}
+
+} // namespace vkt

@@ -1,0 +1,308 @@
+#include "error.hpp"
+#include "geometry.hpp"
+#include "texture.hpp"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <functional>
+
+namespace vkt {
+
+namespace {
+
+constexpr uint64_t kMaxGltfBytes = uint64_t(512) << 20;
+
+//> gltf-images
+// tinygltf hands every image's bytes (from a file, a data URI or a buffer view) to this callback;
+// chapter 08's decoder checks and decodes them. The RGBA8 result goes into tinygltf's image.
+bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                     const unsigned char* bytes, int size, void* userData) {
+    const std::string& file = *static_cast<const std::string*>(userData);
+    try {
+        const Image8 pixels = decodeImage(file + ": images[" + std::to_string(index) + "]", bytes, size_t(size));
+        image->width = int(pixels.width);
+        image->height = int(pixels.height);
+        image->component = 4;
+        image->bits = 8;
+        image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        image->image = pixels.rgba;
+        return true;
+    } catch (const Error& e) {
+        if (err) *err += e.what();
+        return false;
+    }
+}
+//< gltf-images
+
+// Reads accessors with every offset checked against its buffer: a file can claim any count.
+class Reader {
+  public:
+    Reader(const std::string& file, const tinygltf::Model& model) : file_(file), m_(model) {}
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw Error("model " + file_ + ": " + where + ": " + what);
+    }
+
+    // Element i of accessor `index` as up to 4 floats (normalized integers are scaled to [0, 1]).
+    std::vector<glm::vec4> floats(int index, const std::string& where, int minComponents, int maxComponents) const {
+        const auto [acc, data, stride, components, componentSize] = locate(index, where);
+        if (components < minComponents || components > maxComponents)
+            fail(where, "has " + std::to_string(components) + " components per element, expected " +
+                            std::to_string(minComponents) + (minComponents == maxComponents ? "" : " to " + std::to_string(maxComponents)));
+        std::vector<glm::vec4> out(acc->count, glm::vec4(0, 0, 0, 1));
+        for (size_t i = 0; i < acc->count; ++i)
+            for (int c = 0; c < components; ++c) out[i][c] = component(data + i * stride + size_t(c) * componentSize, acc);
+        return out;
+    }
+
+    std::vector<uint32_t> indices(int index, const std::string& where) const {
+        const auto [acc, data, stride, components, componentSize] = locate(index, where);
+        if (components != 1 || acc->componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+            fail(where, "indices must be scalar unsigned integers");
+        std::vector<uint32_t> out(acc->count);
+        for (size_t i = 0; i < acc->count; ++i) {
+            const uint8_t* p = data + i * stride;
+            if (componentSize == 1) out[i] = *p;
+            else if (componentSize == 2) out[i] = uint32_t(p[0]) | uint32_t(p[1]) << 8;
+            else std::memcpy(&out[i], p, 4);
+        }
+        return out;
+    }
+
+  private:
+    struct Located {
+        const tinygltf::Accessor* acc;
+        const uint8_t* data;
+        size_t stride;
+        int components;
+        size_t componentSize;
+    };
+
+    Located locate(int index, const std::string& where) const {
+        if (index < 0 || size_t(index) >= m_.accessors.size()) fail(where, "accessor " + std::to_string(index) + " does not exist");
+        const tinygltf::Accessor& acc = m_.accessors[size_t(index)];
+        const std::string at = "accessors[" + std::to_string(index) + "]";
+        if (acc.sparse.isSparse) fail(at, "sparse accessors are not supported");
+        if (acc.bufferView < 0 || size_t(acc.bufferView) >= m_.bufferViews.size()) fail(at, "has no buffer view");
+        const tinygltf::BufferView& view = m_.bufferViews[size_t(acc.bufferView)];
+        if (view.buffer < 0 || size_t(view.buffer) >= m_.buffers.size()) fail(at, "its buffer view names no buffer");
+        const tinygltf::Buffer& buffer = m_.buffers[size_t(view.buffer)];
+        const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
+        const int componentSize = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
+        if (components <= 0 || componentSize <= 0) fail(at, "has an unknown type or component type");
+        const size_t element = size_t(components) * size_t(componentSize);
+        const size_t stride = view.byteStride ? view.byteStride : element;
+        if (stride < element) fail(at, "its byte stride is smaller than an element");
+        // Everything the accessor reads must lie inside the view, and the view inside the buffer.
+        const uint64_t viewEnd = uint64_t(view.byteOffset) + view.byteLength;
+        if (viewEnd > buffer.data.size())
+            fail(at, "its buffer view ends at byte " + std::to_string(viewEnd) + " of a " +
+                         std::to_string(buffer.data.size()) + "-byte buffer");
+        if (acc.count == 0) fail(at, "has no elements");
+        const uint64_t last = uint64_t(acc.byteOffset) + uint64_t(stride) * (acc.count - 1) + element;
+        if (last > view.byteLength)
+            fail(at, std::to_string(acc.count) + " elements run past the end of its buffer view");
+        return {&acc, buffer.data.data() + view.byteOffset + acc.byteOffset, stride, components, size_t(componentSize)};
+    }
+
+    static float component(const uint8_t* p, const tinygltf::Accessor* acc) {
+        switch (acc->componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float f;
+            std::memcpy(&f, p, 4);
+            return f;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return acc->normalized ? p[0] / 255.0f : float(p[0]);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            const uint16_t v = uint16_t(p[0] | p[1] << 8);
+            return acc->normalized ? v / 65535.0f : float(v);
+        }
+        default: return 0.0f; // signed integers: not used by the attributes read here
+        }
+    }
+
+    const std::string& file_;
+    const tinygltf::Model& m_;
+};
+
+glm::mat4 nodeTransform(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) return glm::mat4(glm::make_mat4(node.matrix.data()));
+    glm::mat4 m(1.0f);
+    if (node.translation.size() == 3) m = glm::translate(m, glm::vec3(glm::make_vec3(node.translation.data())));
+    if (node.rotation.size() == 4) // glTF stores x, y, z, w; glm's constructor takes w first
+        m *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                      float(node.rotation[2])));
+    if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(glm::make_vec3(node.scale.data())));
+    return m;
+}
+
+bool finite(const glm::vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+} // namespace
+
+//> load-gltf
+Model loadGltf(const std::string& path) {
+    const std::vector<uint8_t> bytes = readFileBytes(path, "model", kMaxGltfBytes);
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(decodeGltfImage, const_cast<std::string*>(&path));
+    tinygltf::Model g;
+    std::string err, warn;
+    const std::string base = std::filesystem::path(path).parent_path().string();
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), base)
+                           : loader.LoadASCIIFromString(&g, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                        unsigned(bytes.size()), base);
+    auto firstLine = [](std::string s) {
+        while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+        const size_t nl = s.find('\n');
+        return nl == std::string::npos ? s : s.substr(0, nl);
+    };
+    if (!ok) throw Error("model " + path + ": " + (err.empty() ? "cannot parse it" : firstLine(err)));
+    const Reader r(path, g);
+    Model model;
+    if (!warn.empty()) model.notes.push_back(firstLine(warn));
+
+    // What this chapter does not draw is named, never ignored.
+    for (const std::string& ext : g.extensionsRequired)
+        r.fail("extensionsRequired", "the extension " + ext + " is required and this chapter does not support it");
+    if (!g.skins.empty()) r.fail("skins", "skinned meshes are not supported (" + std::to_string(g.skins.size()) + " skins)");
+    for (const std::string& ext : g.extensionsUsed) model.notes.push_back("extension " + ext + " is used and ignored");
+    if (!g.animations.empty()) model.notes.push_back(std::to_string(g.animations.size()) + " animation(s) not played");
+
+    for (const tinygltf::Image& image : g.images)
+        model.images.push_back({path + ": " + (image.uri.empty() ? image.name : image.uri),
+                                Image8{uint32_t(image.width), uint32_t(image.height), image.image}});
+    auto texture = [&](int index, const std::string& where) -> int {
+        if (index < 0) return -1;
+        if (size_t(index) >= g.textures.size()) r.fail(where, "texture " + std::to_string(index) + " does not exist");
+        const int source = g.textures[size_t(index)].source;
+        if (source < 0 || size_t(source) >= model.images.size()) r.fail(where, "its texture has no image");
+        return source;
+    };
+    for (size_t i = 0; i < g.materials.size(); ++i) {
+        const tinygltf::Material& m = g.materials[i];
+        const std::string at = "materials[" + std::to_string(i) + "]";
+        const auto& pbr = m.pbrMetallicRoughness;
+        PbrMaterial p;
+        p.name = m.name.empty() ? at : m.name;
+        for (int c = 0; c < 4; ++c) p.baseColour[c] = float(pbr.baseColorFactor[size_t(c)]);
+        p.metallic = float(pbr.metallicFactor);
+        p.roughness = float(pbr.roughnessFactor);
+        for (int c = 0; c < 3 && m.emissiveFactor.size() == 3; ++c) p.emissive[c] = float(m.emissiveFactor[size_t(c)]);
+        if (!finite(p.baseColour) || !finite(glm::vec4(p.emissive, p.metallic + p.roughness)))
+            r.fail(at, "a factor is not a finite number");
+        p.normalScale = float(m.normalTexture.scale);
+        p.occlusionStrength = float(m.occlusionTexture.strength);
+        p.alphaMode = m.alphaMode == "MASK" ? AlphaMode::Mask : m.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+        p.alphaCutoff = float(m.alphaCutoff);
+        p.doubleSided = m.doubleSided;
+        p.textures = {texture(pbr.baseColorTexture.index, at + ".pbrMetallicRoughness.baseColorTexture"),
+                      texture(pbr.metallicRoughnessTexture.index, at + ".pbrMetallicRoughness.metallicRoughnessTexture"),
+                      texture(m.normalTexture.index, at + ".normalTexture"),
+                      texture(m.occlusionTexture.index, at + ".occlusionTexture"),
+                      texture(m.emissiveTexture.index, at + ".emissiveTexture")};
+        for (int set : {pbr.baseColorTexture.texCoord, pbr.metallicRoughnessTexture.texCoord, m.normalTexture.texCoord,
+                        m.occlusionTexture.texCoord, m.emissiveTexture.texCoord})
+            if (set != 0) model.notes.push_back(at + ": a texture uses TEXCOORD_" + std::to_string(set) + "; TEXCOORD_0 is used");
+        model.materials.push_back(p);
+    }
+
+    for (size_t mi = 0; mi < g.meshes.size(); ++mi) {
+        PbrMesh mesh;
+        mesh.name = g.meshes[mi].name.empty() ? "meshes[" + std::to_string(mi) + "]" : g.meshes[mi].name;
+        bool needTangents = false;
+        for (size_t pi = 0; pi < g.meshes[mi].primitives.size(); ++pi) {
+            const tinygltf::Primitive& prim = g.meshes[mi].primitives[pi];
+            const std::string at = "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
+            if (!prim.targets.empty()) r.fail(at, "morph targets are not supported");
+            if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1)
+                r.fail(at, "mode " + std::to_string(prim.mode) + " is not triangles (4), the only mode drawn here");
+            auto attribute = [&](const char* name) {
+                const auto it = prim.attributes.find(name);
+                return it == prim.attributes.end() ? -1 : it->second;
+            };
+            if (attribute("POSITION") < 0) r.fail(at, "has no POSITION attribute");
+            const auto positions = r.floats(attribute("POSITION"), at + ".attributes.POSITION", 3, 3);
+            const size_t n = positions.size();
+            auto optional = [&](const char* name, int minC, int maxC) {
+                const int index = attribute(name);
+                if (index < 0) return std::vector<glm::vec4>{};
+                auto values = r.floats(index, at + ".attributes." + name, minC, maxC);
+                if (values.size() != n)
+                    r.fail(at + ".attributes." + name, std::to_string(values.size()) + " elements for " + std::to_string(n) + " positions");
+                return values;
+            };
+            const auto normals = optional("NORMAL", 3, 3), uvs = optional("TEXCOORD_0", 2, 2), tangents = optional("TANGENT", 4, 4);
+            std::vector<uint32_t> idx;
+            if (prim.indices >= 0) idx = r.indices(prim.indices, at + ".indices");
+            else
+                for (uint32_t i = 0; i < n; ++i) idx.push_back(i);
+            if (idx.size() % 3 != 0) r.fail(at, std::to_string(idx.size()) + " indices is not a whole number of triangles");
+            for (size_t i = 0; i < idx.size(); ++i)
+                if (idx[i] >= n)
+                    r.fail(at + ".indices", "index " + std::to_string(idx[i]) + " at position " + std::to_string(i) +
+                                                " is out of range (" + std::to_string(n) + " vertices)");
+            const uint32_t first = uint32_t(mesh.vertices.size());
+            for (size_t v = 0; v < n; ++v) {
+                if (!finite(positions[v])) r.fail(at + ".attributes.POSITION", "element " + std::to_string(v) + " is not finite");
+                mesh.vertices.push_back({glm::vec3(positions[v]), normals.empty() ? glm::vec3(0) : glm::vec3(normals[v]),
+                                         uvs.empty() ? glm::vec2(0) : glm::vec2(uvs[v]),
+                                         tangents.empty() ? glm::vec4(1, 0, 0, 1) : tangents[v]});
+            }
+            if (normals.empty()) { // area-weighted face normals, as chapter 09 does for OBJ
+                for (size_t i = 0; i < idx.size(); i += 3) {
+                    PbrVertex *a = &mesh.vertices[first + idx[i]], *b = &mesh.vertices[first + idx[i + 1]],
+                              *c = &mesh.vertices[first + idx[i + 2]];
+                    const glm::vec3 fn = glm::cross(b->position - a->position, c->position - a->position);
+                    for (PbrVertex* p : {a, b, c}) p->normal += fn;
+                }
+                model.notes.push_back(at + ": no normals; computed from the faces");
+            }
+            const PbrSubmesh sub{uint32_t(mesh.indices.size()), uint32_t(idx.size()), prim.material};
+            if (prim.material >= int(model.materials.size())) r.fail(at, "material " + std::to_string(prim.material) + " does not exist");
+            for (uint32_t i : idx) mesh.indices.push_back(first + i);
+            mesh.submeshes.push_back(sub);
+            if (tangents.empty() && prim.material >= 0 && model.materials[size_t(prim.material)].textures.normal >= 0)
+                needTangents = true;
+        }
+        for (PbrVertex& v : mesh.vertices) // the shader normalizes; a zero normal stays zero and is guarded there
+            if (glm::length(v.normal) > 0.0f) v.normal = glm::normalize(v.normal);
+        if (needTangents) computeTangents(mesh);
+        computeBounds(mesh);
+        model.meshes.push_back(std::move(mesh));
+    }
+
+    // The node hierarchy of the default scene (or of every root, when the file names none).
+    std::vector<int> roots;
+    if (!g.scenes.empty()) {
+        const int s = g.defaultScene >= 0 && size_t(g.defaultScene) < g.scenes.size() ? g.defaultScene : 0;
+        roots = g.scenes[size_t(s)].nodes;
+    } else {
+        for (size_t i = 0; i < g.nodes.size(); ++i) roots.push_back(int(i));
+    }
+    std::function<void(int, const glm::mat4&, int)> visit = [&](int index, const glm::mat4& parent, int depth) {
+        if (index < 0 || size_t(index) >= g.nodes.size()) r.fail("nodes", "node " + std::to_string(index) + " does not exist");
+        if (depth > 64) r.fail("nodes", "the hierarchy is deeper than 64 levels (a cycle?)");
+        const tinygltf::Node& node = g.nodes[size_t(index)];
+        const glm::mat4 world = parent * nodeTransform(node);
+        if (node.mesh >= 0) {
+            if (size_t(node.mesh) >= model.meshes.size()) r.fail("nodes[" + std::to_string(index) + "]", "mesh does not exist");
+            model.instances.push_back({node.mesh, world});
+        }
+        for (int child : node.children) visit(child, world, depth + 1);
+    };
+    for (int root : roots) visit(root, glm::mat4(1.0f), 0);
+    if (model.instances.empty()) throw Error("model " + path + ": no node of its scene has a mesh");
+    return model;
+}
+//< load-gltf
+
+} // namespace vkt

@@ -1,0 +1,452 @@
+// Chapter 10: physically based shading of real scenes.
+//
+// Adds: scenes in JSON (scene.*) with built-in shapes, OBJ and glTF models (geometry.*, gltf.cpp);
+// metallic-roughness materials with texture maps and normal mapping; point, spot and directional
+// lights, an ambient term or an environment light with image-based lighting precomputed by
+// compute shaders (environment.*); an HDR colour target (RGBA16F or RGBA32F), then a tone-map
+// pass into the display image. --output-float writes the HDR target before tone mapping.
+// Builds on chapters 01-09.
+#include "app.hpp"
+#include "buffers.hpp"
+#include "depth.hpp"
+#include "environment.hpp"
+#include "error.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "scene.hpp"
+#include "shader.hpp"
+#include "shared.h"
+#include "texture.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <map>
+
+namespace {
+
+const vkt::ChapterInfo kChapter{
+    .name = "10_pbr",
+    .summary = "Physically based shading: a JSON scene of spheres and models under analytic and image-based light.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags | vkt::kSceneFlags,
+    .extraFlags = {{"--model", "FILE", "an .obj, .gltf or .glb model alone, in the default scene's light"},
+                   {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
+                   {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
+                   {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
+                   {"--exposure", "X", "override the scene's exposure"},
+                   {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
+                   {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
+                   {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
+                   vkt::kShaderDirFlag},
+};
+
+//> material-push
+// A material as the fragment shader reads it, per draw.
+vkt::shared::PbrPush materialPush(const vkt::PbrMaterial& m, const glm::mat4& model) {
+    uint32_t bits = 0;
+    const vkt::MaterialTextures& t = m.textures;
+    if (t.baseColour >= 0) bits |= kTexBaseColour;
+    if (t.metallicRoughness >= 0) bits |= kTexMetallicRoughness;
+    if (t.normal >= 0) bits |= kTexNormal;
+    if (t.occlusion >= 0) bits |= kTexOcclusion;
+    if (t.emissive >= 0) bits |= kTexEmissive;
+    return {.model = model,
+            .baseColour = m.baseColour,
+            .emissiveMetallic = {m.emissive, m.metallic},
+            .material = {m.roughness, m.alphaCutoff, m.normalScale, m.occlusionStrength},
+            .flags = {bits, uint32_t(m.alphaMode), m.doubleSided ? 1u : 0u, 0u}};
+}
+//< material-push
+
+//> gpu-lights
+vkt::shared::GpuLight gpuLight(const vkt::Light& l) {
+    const float cosOuter = std::cos(l.outerAngle), cosInner = std::cos(l.innerAngle);
+    return {.position = {l.position, float(int(l.type))},
+            .direction = {l.direction, 0.0f},
+            .radiance = {l.colour * l.intensity, 0.0f},
+            .cone = {cosOuter, 1.0f / std::max(cosInner - cosOuter, 1e-4f), 0.0f, 0.0f}};
+}
+//< gpu-lights
+
+VkFormat hdrFormat(const vkt::Options& options) {
+    const std::string name = options.value("--hdr-format", "rgba16f");
+    if (name == "rgba16f") return VK_FORMAT_R16G16B16A16_SFLOAT;
+    if (name == "rgba32f") return VK_FORMAT_R32G32B32A32_SFLOAT;
+    throw vkt::UsageError("--hdr-format expects rgba16f or rgba32f, got '" + name + "'");
+}
+
+vkt::HdrImage environmentRadiance(const vkt::Environment& env) {
+    vkt::HdrImage image = env.image.empty() ? vkt::HdrImage{1, 1, {env.colour.r, env.colour.g, env.colour.b}}
+                                            : vkt::loadRadianceHdr(env.image);
+    for (float& v : image.rgb) v *= env.intensity;
+    return image;
+}
+
+// The drawing order: opaque and masked first, then blended back to front (they do not write depth).
+std::vector<size_t> drawOrder(const vkt::Scene& scene) {
+    std::vector<size_t> order(scene.objects.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto blended = [&](size_t i) {
+        const vkt::SceneObject& o = scene.objects[i];
+        const int mat = o.material >= 0 ? o.material : scene.meshes[size_t(o.mesh)].submeshes[0].material;
+        return mat >= 0 && scene.materials[size_t(mat)].alphaMode == vkt::AlphaMode::Blend;
+    };
+    auto distance = [&](size_t i) {
+        return glm::length(glm::vec3(scene.objects[i].transform[3]) - scene.camera.position);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if (blended(a) != blended(b)) return !blended(a);
+        return blended(a) && distance(a) > distance(b);
+    });
+    return order;
+}
+
+void run(const vkt::Options& options) {
+    const std::string defaultScene = vkt::buildDirectory() + "/assets/scenes/default.json";
+    if (!options.scene.empty() && options.has("--model")) throw vkt::UsageError("--scene and --model exclude each other");
+    // Files first, before any Vulkan object: a bad scene is one clear error.
+    vkt::Scene scene = options.has("--model") ? vkt::modelScene(defaultScene, options.value("--model", ""))
+                                              : vkt::loadScene(options.scene.empty() ? defaultScene : options.scene);
+    if (options.has("--tonemap")) scene.toneMap = vkt::parseToneMap(options.value("--tonemap", ""));
+    if (options.has("--exposure")) {
+        const std::optional<double> x = vkt::parseDouble(options.value("--exposure", ""));
+        if (!x || !(*x >= 1e-6 && *x <= 1e6)) throw vkt::UsageError("--exposure expects a number from 1e-6 to 1e6");
+        scene.exposure = float(*x);
+    }
+    const VkFormat hdr = hdrFormat(options);
+    const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
+    vkt::IblSettings iblSettings;
+    iblSettings.irradianceSamples = options.uintValue("--irradiance-samples", iblSettings.irradianceSamples, 1, 1u << 16);
+    iblSettings.prefilterSamples = options.uintValue("--prefilter-samples", iblSettings.prefilterSamples, 1, 1u << 16);
+    iblSettings.lutSamples = options.uintValue("--lut-samples", iblSettings.lutSamples, 1, 1u << 16);
+    const std::optional<vkt::HdrImage> radiance =
+        scene.environment ? std::optional(environmentRadiance(*scene.environment)) : std::nullopt;
+    const std::string dir = vkt::shaderDirectory(options);
+    const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/pbr.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    const vkt::SpirvShader fullscreenCode = vkt::loadSpirv(dir + "/fullscreen.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const vkt::SpirvShader tonemapCode = vkt::loadSpirv(dir + "/tonemap.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    size_t triangles = 0;
+    for (const vkt::PbrMesh& m : scene.meshes) triangles += m.indices.size() / 3;
+    std::printf("scene %s: %zu objects, %zu meshes (%zu triangles), %zu materials, %zu images, %zu lights, %s\n",
+                scene.file.c_str(), scene.objects.size(), scene.meshes.size(), triangles, scene.materials.size(),
+                scene.images.size(), scene.lights.size(),
+                radiance ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
+                         : "ambient light");
+
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2},
+                                           .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::FrameLoop& loop = app.loop;
+    const VkDevice device = app.device.handle;
+    const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
+    if ((msaa & (msaa - 1)) != 0 || (app.device.info.limits.framebufferColorSampleCounts & samples) == 0)
+        throw vkt::UsageError("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
+                              vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) + " samples");
+
+    //> ibl
+    // The environment light's maps are computed once, here; without one, black 1x1 stand-ins fill
+    // the bindings and the shader's ambient branch runs instead.
+    const vkt::Ibl ibl = radiance ? vkt::buildIbl(app.device, *radiance, iblSettings, dir) : vkt::placeholderIbl(app.device);
+    if (radiance)
+        std::printf("environment light: %ux%u, maps built in %.1f ms (samples: irradiance %u, prefilter %u, table %u)\n",
+                    radiance->width, radiance->height, ibl.buildMs, iblSettings.irradianceSamples,
+                    iblSettings.prefilterSamples, iblSettings.lutSamples);
+    //< ibl
+
+    //> hdr-pass
+    // Pass 1 renders into the HDR image and leaves it for the tone-map pass to sample. All frames
+    // in flight share that image (and the depth and multisampled ones): this frame's writes wait
+    // for the previous frame's tone-map reads and float read-back (write-after-read), which the
+    // pass's incoming dependency adds to chapter 04's.
+    const VkFormat depthFormat = vkt::chooseDepthFormat(app.device);
+    vkt::RenderPassDesc hdrDesc = vkt::colourPass(hdr, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    hdrDesc.attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    hdrDesc.in.srcStageMask |= VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+    hdrDesc.out = {.srcSubpass = 0,
+                   .dstSubpass = VK_SUBPASS_EXTERNAL,
+                   .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   .dstStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                   .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                   .dstAccessMask = VK_ACCESS_SHADER_READ_BIT};
+    if (msaa > 1) vkt::addMultisampling(hdrDesc, samples); // attachment 0 multisampled, 1 the HDR image
+    vkt::addDepth(hdrDesc, depthFormat);
+    const vkt::RenderPass hdrPass = vkt::createRenderPass(device, hdrDesc);
+    //< hdr-pass
+    const vkt::RenderPass tonemapPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+
+    // Samplers: one for material textures (trilinear, anisotropic where offered), one for the
+    // environment maps (u wraps around, v clamps at the poles), one nearest for the HDR image.
+    uint32_t maxLevels = 1;
+    std::map<std::pair<int, bool>, vkt::Texture> textures; // (image, sRGB) -> texture
+    auto textureFor = [&](int image, bool srgb) -> const vkt::Texture& {
+        auto it = textures.find({image, srgb});
+        if (it == textures.end()) {
+            it = textures.emplace(std::pair(image, srgb), vkt::createTexture(app.device, scene.images[size_t(image)].pixels,
+                                                                           {.srgb = srgb})).first;
+            maxLevels = std::max(maxLevels, it->second.image.mipLevels);
+        }
+        return it->second;
+    };
+    const vkt::Texture white = vkt::createTexture(app.device, {1, 1, {255, 255, 255, 255}}, {.srgb = false});
+    const vkt::Texture flatNormal = vkt::createTexture(app.device, {1, 1, {128, 128, 255, 255}}, {.srgb = false});
+    for (const vkt::PbrMaterial& m : scene.materials) {
+        const vkt::MaterialTextures& t = m.textures;
+        for (const auto& [index, srgb] : {std::pair(t.baseColour, true), std::pair(t.metallicRoughness, false),
+                                           std::pair(t.normal, false), std::pair(t.occlusion, false), std::pair(t.emissive, true)})
+            if (index >= 0) textureFor(index, srgb);
+    }
+    const vkt::Sampler materialSampler = vkt::createSampler(
+        app.device, {.anisotropy = app.device.info.limits.maxSamplerAnisotropy, .mipLevels = maxLevels});
+    const vkt::Sampler environmentSampler = [&] {
+        const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                       .magFilter = VK_FILTER_LINEAR,
+                                       .minFilter = VK_FILTER_LINEAR,
+                                       .mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR,
+                                       .addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                                       .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                       .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                       .maxLod = float(ibl.levels)};
+        vkt::Sampler s(device);
+        VK_CHECK(vkCreateSampler(device, &info, nullptr, &s.handle));
+        return s;
+    }();
+    const vkt::Sampler lutSampler = vkt::createSampler(app.device, {.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    const vkt::Sampler hdrSampler =
+        vkt::createSampler(app.device, {.filter = VK_FILTER_NEAREST, .addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+
+    //> descriptors
+    // Set 0 (per frame in flight): the frame's uniforms, the lights, the environment maps.
+    // Set 1 (per material): five textures, a 1x1 stand-in where the material has none.
+    constexpr VkShaderStageFlags kFrag = VK_SHADER_STAGE_FRAGMENT_BIT;
+    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | kFrag, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kFrag, nullptr},
+        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr},
+        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr},
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
+    std::vector<VkDescriptorSetLayoutBinding> materialBindings;
+    for (uint32_t b = 0; b < 5; ++b) materialBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr});
+    const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
+    const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
+    const uint32_t materialCount = std::max<uint32_t>(uint32_t(scene.materials.size()), 1);
+    const vkt::DescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
+    const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, materialCount);
+    const std::vector<vkt::Buffer> uniforms =
+        vkt::createUniformBuffers(app.device, sizeof(vkt::shared::PbrFrame), vkt::kFramesInFlight);
+    std::vector<vkt::shared::GpuLight> lightData;
+    for (const vkt::Light& l : scene.lights) lightData.push_back(gpuLight(l));
+    if (lightData.empty()) lightData.push_back({}); // a buffer cannot be empty; counts.x = 0 reads none
+    const vkt::Buffer lights = vkt::uploadBuffer(app.device, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    const std::vector<VkDescriptorSet> frameSets = vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
+        vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
+        vkt::writeBufferDescriptor(device, frameSets[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.handle);
+        vkt::writeSamplerDescriptor(device, frameSets[i], 2, ibl.irradiance.view, environmentSampler);
+        vkt::writeSamplerDescriptor(device, frameSets[i], 3, ibl.prefiltered.view, environmentSampler);
+        vkt::writeSamplerDescriptor(device, frameSets[i], 4, ibl.brdfLut.view, lutSampler);
+    }
+    const std::vector<VkDescriptorSet> materialSets = vkt::allocateSets(device, materialPool, materialLayout, materialCount);
+    for (size_t i = 0; i < scene.materials.size(); ++i) {
+        const vkt::MaterialTextures& t = scene.materials[i].textures;
+        auto view = [&](int index, bool srgb, const vkt::Texture& fallback) {
+            return index >= 0 ? textureFor(index, srgb).image.view : fallback.image.view;
+        };
+        const VkImageView views[5] = {view(t.baseColour, true, white), view(t.metallicRoughness, false, white),
+                                      view(t.normal, false, flatNormal), view(t.occlusion, false, white),
+                                      view(t.emissive, true, white)};
+        for (uint32_t b = 0; b < 5; ++b) vkt::writeSamplerDescriptor(device, materialSets[i], b, views[b], materialSampler);
+    }
+    //< descriptors
+
+    //> pipelines
+    // One pipeline per (blended, double-sided) pair the scene uses: blending turns off depth
+    // writes; double-sided materials turn off culling.
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | kFrag, 0, sizeof(vkt::shared::PbrPush)};
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
+    vkt::PipelineCache cache(app.device);
+    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    std::map<std::pair<bool, bool>, vkt::Pipeline> pipelines;
+    auto pipelineFor = [&](const vkt::PbrMaterial& m) -> VkPipeline {
+        const std::pair key(m.alphaMode == vkt::AlphaMode::Blend, m.doubleSided);
+        auto it = pipelines.find(key);
+        if (it != pipelines.end()) return it->second.handle;
+        vkt::GraphicsPipelineDesc desc{.vertex = vertex.handle,
+                                       .fragment = fragment.handle,
+                                       .vertexCode = &vertexCode,
+                                       .fragmentCode = &fragmentCode,
+                                       .bindings = {vkt::PbrVertex::binding()},
+                                       .cullMode = key.second ? VkCullModeFlags(VK_CULL_MODE_NONE) : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
+                                       .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                                       .samples = samples,
+                                       .blend = key.first,
+                                       .depthStencil = vkt::depthState({}),
+                                       .layout = layout,
+                                       .renderPass = hdrPass};
+        const auto attributes = vkt::PbrVertex::attributes();
+        desc.attributes.assign(attributes.begin(), attributes.end());
+        if (key.first) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
+        return pipelines.emplace(key, vkt::createGraphicsPipeline(device, cache.handle, desc)).first->second.handle;
+    };
+    for (const vkt::SceneObject& o : scene.objects)
+        for (const vkt::PbrSubmesh& s : scene.meshes[size_t(o.mesh)].submeshes) {
+            const int mat = o.material >= 0 ? o.material : s.material;
+            pipelineFor(mat >= 0 ? scene.materials[size_t(mat)] : vkt::PbrMaterial{});
+        }
+    std::printf("%zu pipeline(s) for the scene's materials\n", pipelines.size());
+
+    // The tone-map pass: a screen-filling triangle that reads the HDR image.
+    const std::vector<VkDescriptorSetLayoutBinding> tonemapBindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
+    const vkt::DescriptorSetLayout tonemapSetLayout = vkt::createSetLayout(device, tonemapBindings);
+    const vkt::DescriptorPool tonemapPool = vkt::createPoolFor(device, tonemapBindings, 1);
+    const VkDescriptorSet tonemapSet = vkt::allocateSets(device, tonemapPool, tonemapSetLayout, 1)[0];
+    const VkPushConstantRange tonemapRange{kFrag, 0, sizeof(vkt::shared::TonemapPush)};
+    const vkt::PipelineLayout tonemapLayout = vkt::createPipelineLayout(device, {tonemapSetLayout}, {tonemapRange});
+    const vkt::ShaderModule fullscreen = vkt::createShaderModule(device, fullscreenCode);
+    const vkt::ShaderModule tonemapFragment = vkt::createShaderModule(device, tonemapCode);
+    const vkt::Pipeline tonemapPipeline = vkt::createGraphicsPipeline(
+        device, cache.handle,
+        {.vertex = fullscreen.handle, .fragment = tonemapFragment.handle, .vertexCode = &fullscreenCode,
+         .fragmentCode = &tonemapCode, .cullMode = VK_CULL_MODE_NONE, .layout = tonemapLayout, .renderPass = tonemapPass});
+    //< pipelines
+
+    //> targets
+    // The HDR image, the multisampled colour and the depth follow the display's size: recreated
+    // with the swapchain, and the tone-map pass's descriptor pointed at the new HDR image (the
+    // frame loop has waited for the GPU before a recreation, so no frame uses the old one).
+    vkt::Image hdrImage, msaaImage, depthImage;
+    vkt::FramebufferSet hdrFramebuffers(
+        device, hdrPass,
+        [&](VkExtent2D extent) {
+            hdrImage = vkt::createImage2D(app.device, extent, hdr,
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                              VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+            if (msaa > 1)
+                msaaImage = vkt::createImage2D(
+                    app.device, extent, hdr, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                    samples);
+            depthImage = vkt::createDepthImage(app.device, extent, depthFormat, samples);
+            vkt::writeSamplerDescriptor(device, tonemapSet, 0, hdrImage.view, hdrSampler);
+        },
+        [&](VkImageView) {
+            return msaa > 1 ? std::vector<VkImageView>{msaaImage.view, hdrImage.view, depthImage.view}
+                            : std::vector<VkImageView>{hdrImage.view, depthImage.view};
+        });
+    vkt::FramebufferSet tonemapFramebuffers(device, tonemapPass);
+    //< targets
+
+    std::vector<vkt::GpuMesh> meshes;
+    for (const vkt::PbrMesh& m : scene.meshes) {
+        meshes.push_back({vkt::uploadBuffer(app.device, m.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
+                          vkt::uploadBuffer(app.device, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                            VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT),
+                          uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
+    }
+    const std::vector<size_t> order = drawOrder(scene);
+    const bool readFloat = !options.outputFloat.empty();
+    const uint32_t texelBytes = hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
+    std::vector<vkt::Buffer> floatReadback(vkt::kFramesInFlight);
+    std::vector<VkExtent2D> floatExtent(vkt::kFramesInFlight);
+    std::optional<uint32_t> lastFloatSlot;
+
+    //> record
+    auto record = [&](const vkt::Frame& frame) {
+        const float aspect = float(frame.extent.width) / float(frame.extent.height);
+        const vkt::Camera& cam = scene.camera;
+        const vkt::shared::PbrFrame frameData{
+            .view = glm::lookAt(cam.position, cam.target, cam.up),
+            .projection = vkt::perspectiveDepth(cam.fovY, aspect, cam.nearPlane, cam.farPlane, false),
+            .cameraPosition = {cam.position, 1.0f},
+            .ambient = {scene.ambient, 0.0f},
+            .environment = {radiance ? 1.0f : 0.0f, float(ibl.levels), 0.0f, 0.0f},
+            .counts = {uint32_t(scene.lights.size()), 0u, 0u, 0u}};
+        std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
+
+        loop.beginPass(frame, "pbr pass");
+        vkt::beginRenderPass(frame.cmd, hdrPass, hdrFramebuffers.get(loop, frame.imageIndex), frame.extent,
+                             msaa > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
+                                      : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
+        VkPipeline bound = VK_NULL_HANDLE;
+        for (const size_t index : order) {
+            const vkt::SceneObject& object = scene.objects[index];
+            const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
+            meshes[size_t(object.mesh)].bind(frame.cmd);
+            for (const vkt::PbrSubmesh& part : mesh.submeshes) {
+                const int mat = object.material >= 0 ? object.material : part.material;
+                const vkt::PbrMaterial material = mat >= 0 ? scene.materials[size_t(mat)] : vkt::PbrMaterial{};
+                const VkPipeline pipeline = pipelineFor(material);
+                if (pipeline != bound) vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
+                const vkt::shared::PbrPush push = materialPush(material, object.transform);
+                vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
+                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1,
+                                        &materialSets[size_t(std::max(mat, 0))], 0, nullptr);
+                vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
+            }
+        }
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+
+        loop.beginPass(frame, "tone-map pass");
+        vkt::beginRenderPass(frame.cmd, tonemapPass, tonemapFramebuffers.get(loop, frame.imageIndex), frame.extent,
+                             {{.color = {{0, 0, 0, 1}}}});
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapPipeline);
+        vkt::setViewportAndScissor(frame.cmd, frame.extent);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapLayout, 0, 1, &tonemapSet, 0, nullptr);
+        const bool unorm = loop.format() == VK_FORMAT_B8G8R8A8_UNORM || loop.format() == VK_FORMAT_R8G8B8A8_UNORM;
+        const vkt::shared::TonemapPush tonePush{scene.exposure, uint32_t(scene.toneMap), unorm ? 1u : 0u, 0.0f};
+        vkCmdPushConstants(frame.cmd, tonemapLayout, kFrag, 0, sizeof tonePush, &tonePush);
+        vkCmdDraw(frame.cmd, 3, 1, 0, 0);
+        vkCmdEndRenderPass(frame.cmd);
+        loop.endPass(frame);
+
+        // --output-float: the HDR image as rendered, before exposure and tone mapping.
+        if (readFloat && loop.readsBack(frame)) {
+            vkt::Buffer& buffer = floatReadback[frame.slot];
+            const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * texelBytes;
+            if (buffer.size < bytes)
+                buffer = vkt::createBuffer(app.device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+            vkt::imageBarrier(frame.cmd, hdrImage.handle,
+                              {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE},
+                              {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+            vkt::copyImageToBuffer(frame.cmd, hdrImage.handle, frame.extent, buffer.handle);
+            vkt::copyToHostBarrier(frame.cmd);
+            floatExtent[frame.slot] = frame.extent;
+            lastFloatSlot = frame.slot;
+        }
+        return vkt::renderPassResult(loop.finalLayout());
+    };
+    //< record
+
+    while (const std::optional<vkt::Frame> frame = loop.begin()) loop.end(*frame, record(*frame));
+
+    // The HDR read-back as linear RGB floats.
+    std::optional<vkt::FloatImage> linear;
+    if (lastFloatSlot) {
+        loop.waitIdle();
+        const vkt::Buffer& buffer = floatReadback[*lastFloatSlot];
+        buffer.invalidate();
+        const VkExtent2D e = floatExtent[*lastFloatSlot];
+        linear = vkt::FloatImage{e.width, e.height, std::vector<float>(size_t(e.width) * e.height * 3)};
+        for (size_t i = 0; i < size_t(e.width) * e.height; ++i)
+            for (size_t c = 0; c < 3; ++c)
+                linear->rgb[i * 3 + c] = texelBytes == 16
+                                             ? static_cast<const float*>(buffer.mapped)[i * 4 + c]
+                                             : glm::unpackHalf1x16(static_cast<const uint16_t*>(buffer.mapped)[i * 4 + c]);
+    }
+    app.finish(linear ? &*linear : nullptr);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

@@ -1,0 +1,412 @@
+#include "scene.hpp"
+
+#include "error.hpp"
+#include "texture.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace vkt {
+
+namespace {
+
+using Json = nlohmann::json;
+constexpr uint64_t kMaxSceneBytes = uint64_t(64) << 20;
+constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+
+//> json-fields
+// One JSON value and where it is in the file ("objects[2].material"), so that every error names
+// the field. Reading a key marks it used; keys never read are warned about by checkKeys().
+class Field {
+  public:
+    Field(const std::string& file, const Json& value, std::string path) : file_(file), v_(value), path_(std::move(path)) {}
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error("scene " + file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+    }
+    const std::string& path() const { return path_; }
+    const Json& json() const { return v_; }
+    bool has(const char* key) {
+        used_.insert(key);
+        return v_.is_object() && v_.contains(key);
+    }
+    Field at(const char* key) {
+        used_.insert(key);
+        return Field(file_, v_.at(key), join(key));
+    }
+    Field item(size_t i) const { return Field(file_, v_.at(i), path_ + "[" + std::to_string(i) + "]"); }
+    size_t size() const { return v_.size(); }
+
+    void expect(Json::value_t type, const char* what) const {
+        const bool ok = type == Json::value_t::number_float ? v_.is_number() : v_.type() == type;
+        if (!ok) fail(std::string("expected ") + what + ", got " + describe());
+    }
+    double number(double lo, double hi) const {
+        expect(Json::value_t::number_float, "a number");
+        const double d = v_.get<double>();
+        if (!std::isfinite(d)) fail("the number is not finite");
+        if (d < lo || d > hi) fail("must be in [" + format(lo) + ", " + format(hi) + "], got " + format(d));
+        return d;
+    }
+    glm::vec3 vec3(double lo, double hi) const {
+        if (!v_.is_array() || v_.size() != 3) fail("expected an array of 3 numbers, got " + describe());
+        return {float(item(0).number(lo, hi)), float(item(1).number(lo, hi)), float(item(2).number(lo, hi))};
+    }
+    std::string string() const {
+        expect(Json::value_t::string, "a string");
+        return v_.get<std::string>();
+    }
+    bool boolean() const {
+        expect(Json::value_t::boolean, "true or false");
+        return v_.get<bool>();
+    }
+    // Optional members with defaults.
+    double number(const char* key, double fallback, double lo, double hi) { return has(key) ? at(key).number(lo, hi) : fallback; }
+    glm::vec3 vec3(const char* key, glm::vec3 fallback, double lo, double hi) { return has(key) ? at(key).vec3(lo, hi) : fallback; }
+    std::string string(const char* key, const std::string& fallback) { return has(key) ? at(key).string() : fallback; }
+
+    void checkKeys() const {
+        if (!v_.is_object()) return;
+        for (const auto& [key, value] : v_.items())
+            if (!used_.count(key))
+                std::printf("warning: scene %s: %s: unknown key \"%s\" ignored\n", file_.c_str(),
+                            path_.empty() ? "(top level)" : path_.c_str(), key.c_str());
+    }
+
+  private:
+    std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+    std::string describe() const {
+        const std::string text = v_.dump();
+        return std::string(v_.type_name()) + " " + (text.size() > 40 ? text.substr(0, 37) + "..." : text);
+    }
+    static std::string format(double d) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", d);
+        return buf;
+    }
+    const std::string& file_;
+    const Json& v_;
+    std::string path_;
+    std::set<std::string, std::less<>> used_;
+};
+//< json-fields
+
+// Loads the image files that materials name, once each.
+class ImageFiles {
+  public:
+    ImageFiles(Scene& scene, std::string folder) : scene_(scene), folder_(std::move(folder)) {}
+    int get(Field&& field) {
+        const std::string name = field.string();
+        const std::string path = (std::filesystem::path(folder_) / name).lexically_normal().string();
+        if (const auto it = index_.find(path); it != index_.end()) return it->second;
+        try {
+            scene_.images.push_back({path, loadImageFile(path)});
+        } catch (const Error& e) {
+            field.fail(e.what());
+        }
+        return index_[path] = int(scene_.images.size() - 1);
+    }
+
+  private:
+    Scene& scene_;
+    std::string folder_;
+    std::map<std::string, int> index_;
+};
+
+//> parse-material
+PbrMaterial parseMaterial(Field f, const std::string& name, ImageFiles& images) {
+    f.expect(Json::value_t::object, "an object");
+    PbrMaterial m;
+    m.name = name;
+    m.baseColour = glm::vec4(f.vec3("baseColor", glm::vec3(1.0f), 0.0, 1.0), float(f.number("alpha", 1.0, 0.0, 1.0)));
+    m.metallic = float(f.number("metallic", 0.0, 0.0, 1.0));
+    m.roughness = float(f.number("roughness", 0.5, 0.0, 1.0));
+    m.emissive = f.vec3("emissive", glm::vec3(0.0f), 0.0, 1e6);
+    m.normalScale = float(f.number("normalScale", 1.0, -10.0, 10.0));
+    m.occlusionStrength = float(f.number("occlusionStrength", 1.0, 0.0, 1.0));
+    const std::string mode = f.string("alphaMode", "opaque");
+    if (mode == "opaque") m.alphaMode = AlphaMode::Opaque;
+    else if (mode == "mask") m.alphaMode = AlphaMode::Mask;
+    else if (mode == "blend") m.alphaMode = AlphaMode::Blend;
+    else f.at("alphaMode").fail("expected opaque, mask or blend, got \"" + mode + "\"");
+    m.alphaCutoff = float(f.number("alphaCutoff", 0.5, 0.0, 1.0));
+    m.doubleSided = f.has("doubleSided") && f.at("doubleSided").boolean();
+    if (f.has("baseColorTexture")) m.textures.baseColour = images.get(f.at("baseColorTexture"));
+    if (f.has("metallicRoughnessTexture")) m.textures.metallicRoughness = images.get(f.at("metallicRoughnessTexture"));
+    if (f.has("normalTexture")) m.textures.normal = images.get(f.at("normalTexture"));
+    if (f.has("occlusionTexture")) m.textures.occlusion = images.get(f.at("occlusionTexture"));
+    if (f.has("emissiveTexture")) m.textures.emissive = images.get(f.at("emissiveTexture"));
+    f.checkKeys();
+    return m;
+}
+//< parse-material
+
+glm::mat4 parseTransform(Field& f) {
+    const glm::vec3 position = f.vec3("position", glm::vec3(0.0f), -1e6, 1e6);
+    const glm::vec3 rotation = f.vec3("rotation", glm::vec3(0.0f), -3600.0, 3600.0); // degrees about X, Y, Z
+    glm::vec3 scale(1.0f);
+    if (f.has("scale")) {
+        Field s = f.at("scale");
+        scale = s.json().is_array() ? s.vec3(1e-6, 1e6) : glm::vec3(float(s.number(1e-6, 1e6)));
+    }
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+    m = glm::rotate(m, float(double(rotation.z) * kDegrees), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, float(double(rotation.y) * kDegrees), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, float(double(rotation.x) * kDegrees), glm::vec3(1, 0, 0));
+    return glm::scale(m, scale);
+}
+
+glm::vec3 unitDirection(Field f) {
+    const glm::vec3 d = f.vec3(-1e6, 1e6);
+    if (!(glm::length(d) > 1e-6f)) f.fail("a direction must not be zero");
+    return glm::normalize(d);
+}
+
+Light parseLight(Field f) {
+    f.expect(Json::value_t::object, "an object");
+    Light l;
+    const std::string type = f.has("type") ? f.at("type").string() : "";
+    if (type == "point") l.type = LightType::Point;
+    else if (type == "spot") l.type = LightType::Spot;
+    else if (type == "directional") l.type = LightType::Directional;
+    else if (f.has("type")) f.at("type").fail("expected point, spot or directional, got \"" + type + "\"");
+    else f.fail("a light needs a \"type\": point, spot or directional");
+    if (l.type != LightType::Directional) l.position = f.vec3("position", l.position, -1e6, 1e6);
+    if (l.type != LightType::Point) {
+        if (!f.has("direction")) f.fail("a " + type + " light needs a \"direction\"");
+        l.direction = unitDirection(f.at("direction"));
+    }
+    l.colour = f.vec3("colour", l.colour, 0.0, 1.0);
+    l.intensity = float(f.number("intensity", 1.0, 0.0, 1e9));
+    if (l.type == LightType::Spot) {
+        l.outerAngle = float(f.number("outerAngle", 45.0, 0.01, 90.0) * kDegrees);
+        l.innerAngle = float(f.number("innerAngle", 0.0, 0.0, 90.0) * kDegrees);
+        if (l.innerAngle >= l.outerAngle) f.at("innerAngle").fail("must be smaller than outerAngle");
+    }
+    f.checkKeys();
+    return l;
+}
+
+void addModel(Scene& scene, Field& f, const std::string& file, int material, const glm::mat4& transform,
+              const std::string& name) {
+    Model model;
+    try {
+        model = loadModel(file);
+    } catch (const Error& e) {
+        f.at("model").fail(e.what());
+    }
+    for (const std::string& note : model.notes) std::printf("note: %s\n", note.c_str());
+    const int meshBase = int(scene.meshes.size()), materialBase = int(scene.materials.size());
+    const int imageBase = int(scene.images.size());
+    for (ModelImage& image : model.images) scene.images.push_back(std::move(image));
+    for (PbrMaterial m : model.materials) {
+        for (int* t : {&m.textures.baseColour, &m.textures.metallicRoughness, &m.textures.normal, &m.textures.occlusion,
+                       &m.textures.emissive})
+            if (*t >= 0) *t += imageBase;
+        scene.materials.push_back(m);
+    }
+    for (PbrMesh& mesh : model.meshes) {
+        for (PbrSubmesh& s : mesh.submeshes)
+            if (s.material >= 0) s.material += materialBase;
+        scene.meshes.push_back(std::move(mesh));
+    }
+    for (const ModelInstance& i : model.instances)
+        scene.objects.push_back({name, meshBase + i.mesh, material, transform * i.transform});
+}
+
+Scene parseScene(const std::string& path, const Json& root) {
+    Scene scene;
+    scene.file = path;
+    Field top(path, root, "");
+    top.expect(Json::value_t::object, "an object at the top level");
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    ImageFiles images(scene, folder);
+
+    if (top.has("camera")) {
+        Field c = top.at("camera");
+        c.expect(Json::value_t::object, "an object");
+        scene.camera.position = c.vec3("position", scene.camera.position, -1e6, 1e6);
+        scene.camera.target = c.vec3("target", scene.camera.target, -1e6, 1e6);
+        scene.camera.up = c.vec3("up", scene.camera.up, -1.0, 1.0);
+        scene.camera.fovY = float(c.number("fov", 45.0, 1.0, 170.0) * kDegrees);
+        scene.camera.nearPlane = float(c.number("near", 0.05, 1e-6, 1e6));
+        scene.camera.farPlane = float(c.number("far", 100.0, 1e-6, 1e9));
+        if (scene.camera.farPlane <= scene.camera.nearPlane) c.at("far").fail("must be greater than near");
+        const glm::vec3 forward = scene.camera.target - scene.camera.position;
+        if (!(glm::length(forward) > 1e-6f)) c.fail("position and target are the same point");
+        if (!(glm::length(glm::cross(forward, scene.camera.up)) > 1e-6f * glm::length(forward)))
+            c.fail("up is zero or parallel to the view direction");
+        c.checkKeys();
+    }
+    scene.exposure = float(top.number("exposure", 1.0, 1e-6, 1e6));
+    if (top.has("tonemap")) {
+        Field t = top.at("tonemap");
+        try {
+            scene.toneMap = parseToneMap(t.string());
+        } catch (const UsageError& e) {
+            t.fail(e.what());
+        }
+    }
+    scene.ambient = top.vec3("ambient", scene.ambient, 0.0, 1e6);
+    if (top.has("environment")) {
+        Field e = top.at("environment");
+        e.expect(Json::value_t::object, "an object");
+        Environment env;
+        env.colour = e.vec3("colour", env.colour, 0.0, 1e6);
+        if (e.has("image")) {
+            env.image = (std::filesystem::path(folder) / e.at("image").string()).lexically_normal().string();
+            std::error_code ec;
+            if (!std::filesystem::is_regular_file(env.image, ec)) e.at("image").fail(env.image + ": no such file");
+        }
+        env.intensity = float(e.number("intensity", 1.0, 0.0, 1e6));
+        e.checkKeys();
+        scene.environment = env;
+    }
+
+    std::map<std::string, int> named;
+    if (top.has("materials")) {
+        Field ms = top.at("materials");
+        ms.expect(Json::value_t::object, "an object of named materials");
+        for (const auto& [name, value] : ms.json().items()) {
+            named[name] = int(scene.materials.size());
+            scene.materials.push_back(parseMaterial(Field(path, value, ms.path() + "." + name), name, images));
+        }
+    }
+
+    if (!top.has("objects")) top.fail("the scene has no \"objects\"");
+    Field objects = top.at("objects");
+    objects.expect(Json::value_t::array, "an array");
+    std::map<std::string, int> shapes;
+    for (size_t i = 0; i < objects.size(); ++i) {
+        Field o = objects.item(i);
+        o.expect(Json::value_t::object, "an object");
+        const std::string name = o.string("name", o.path());
+        int material = -1;
+        if (o.has("material")) {
+            Field m = o.at("material");
+            if (m.json().is_string()) {
+                const auto it = named.find(m.string());
+                if (it == named.end()) m.fail("unknown material \"" + m.string() + "\"");
+                material = it->second;
+            } else {
+                material = int(scene.materials.size());
+                scene.materials.push_back(parseMaterial(m, name, images));
+            }
+        }
+        const glm::mat4 transform = parseTransform(o);
+        const bool shape = o.has("shape"), model = o.has("model");
+        if (shape == model) o.fail("an object needs exactly one of \"shape\" or \"model\"");
+        if (shape) {
+            const std::string kind = o.at("shape").string();
+            if (!shapes.count(kind)) {
+                if (kind == "sphere") scene.meshes.push_back(makeSphere());
+                else if (kind == "plane") scene.meshes.push_back(makePlane());
+                else if (kind == "cube") scene.meshes.push_back(makeCube());
+                else o.at("shape").fail("unknown shape \"" + kind + "\" (sphere, plane or cube)");
+                shapes[kind] = int(scene.meshes.size() - 1);
+            }
+            if (material < 0) { // a shape without a material gets the default one
+                material = int(scene.materials.size());
+                scene.materials.push_back(PbrMaterial{.name = name});
+            }
+            scene.objects.push_back({name, shapes[kind], material, transform});
+        } else {
+            const std::string file = (std::filesystem::path(folder) / o.at("model").string()).lexically_normal().string();
+            addModel(scene, o, file, material, transform, name);
+        }
+        o.checkKeys();
+    }
+
+    if (top.has("lights")) {
+        Field ls = top.at("lights");
+        ls.expect(Json::value_t::array, "an array");
+        if (ls.size() > kMaxLights)
+            ls.fail(std::to_string(ls.size()) + " lights; at most " + std::to_string(kMaxLights) + " are supported");
+        for (size_t i = 0; i < ls.size(); ++i) scene.lights.push_back(parseLight(ls.item(i)));
+    }
+    top.checkKeys();
+    return scene;
+}
+
+} // namespace
+
+Scene loadScene(const std::string& path) {
+    const std::vector<uint8_t> bytes = readFileBytes(path, "scene", kMaxSceneBytes);
+    Json root;
+    try {
+        root = Json::parse(bytes.begin(), bytes.end());
+    } catch (const Json::parse_error& e) {
+        std::string what = e.what(); // "[json.exception.parse_error.101] parse error at line 3, column 9: ..."
+        if (const size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        throw Error("scene " + path + ": " + what);
+    }
+    try {
+        return parseScene(path, root);
+    } catch (const Json::exception& e) { // a type the checks above let through
+        throw Error("scene " + path + ": " + e.what());
+    }
+}
+
+Scene modelScene(const std::string& defaultScene, const std::string& modelPath) {
+    Scene scene = loadScene(defaultScene);
+    scene.objects.clear();
+    scene.meshes.clear();
+    scene.materials.clear();
+    scene.images.clear();
+    Model model = loadModel(modelPath);
+    for (const std::string& note : model.notes) std::printf("note: %s\n", note.c_str());
+    scene.meshes = std::move(model.meshes);
+    scene.materials = std::move(model.materials);
+    scene.images = std::move(model.images);
+    // Frame the model: its bounds (through each instance's transform) fill the view.
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const ModelInstance& i : model.instances) {
+        const PbrMesh& m = scene.meshes[size_t(i.mesh)];
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner{c & 1 ? m.boundsMax.x : m.boundsMin.x, c & 2 ? m.boundsMax.y : m.boundsMin.y,
+                                   c & 4 ? m.boundsMax.z : m.boundsMin.z};
+            const glm::vec3 p = glm::vec3(i.transform * glm::vec4(corner, 1.0f));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        scene.objects.push_back({modelPath, i.mesh, -1, i.transform});
+    }
+    // Centre it at the origin with a radius of 1, where the default scene's camera looks.
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
+    const glm::mat4 fit = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / radius)) * glm::translate(glm::mat4(1.0f), -centre);
+    for (SceneObject& o : scene.objects) o.transform = fit * o.transform;
+    const glm::vec3 dir = glm::normalize(scene.camera.position - scene.camera.target);
+    scene.camera.target = glm::vec3(0.0f);
+    scene.camera.position = dir * (1.2f / std::sin(scene.camera.fovY * 0.5f));
+    scene.camera.nearPlane = 0.01f;
+    scene.camera.farPlane = 100.0f;
+    return scene;
+}
+
+ToneMap parseToneMap(const std::string& name) {
+    if (name == "none") return ToneMap::None;
+    if (name == "reinhard") return ToneMap::Reinhard;
+    if (name == "aces") return ToneMap::Aces;
+    if (name == "neutral") return ToneMap::Neutral;
+    throw UsageError("unknown tone map \"" + name + "\" (none, reinhard, aces or neutral)");
+}
+
+const char* toneMapName(ToneMap t) {
+    switch (t) {
+    case ToneMap::None: return "none";
+    case ToneMap::Reinhard: return "reinhard";
+    case ToneMap::Aces: return "aces";
+    case ToneMap::Neutral: return "neutral";
+    }
+    return "?";
+}
+
+} // namespace vkt

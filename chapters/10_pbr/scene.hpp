@@ -1,0 +1,80 @@
+// Chapter 10: a scene in JSON. Camera, materials, objects (built-in shapes and model files),
+// lights, ambient light or an environment, exposure and tone mapping. Everything is read and
+// checked before any Vulkan object exists, so that a bad scene is one clear error.
+#pragma once
+
+#include "geometry.hpp"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+enum class LightType { Point = 0, Spot = 1, Directional = 2 };
+
+//> scene
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // where the light travels (unit)
+    glm::vec3 colour{1.0f};
+    float intensity = 1.0f;    // point, spot: radiant intensity (W/sr); directional: irradiance (W/m^2)
+    float innerAngle = 0.0f;   // spot: radians from the axis, full strength inside
+    float outerAngle = 0.785f; // spot: nothing outside
+};
+
+struct Camera {
+    glm::vec3 position{0.0f, 0.0f, 5.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovY = 0.7853982f; // radians, vertical
+    float nearPlane = 0.05f, farPlane = 100.0f;
+};
+
+struct Environment {
+    glm::vec3 colour{1.0f};  // a constant environment ...
+    std::string image;       // ... or an equirectangular Radiance .hdr file
+    float intensity = 1.0f;  // multiplies either
+};
+
+enum class ToneMap { None = 0, Reinhard = 1, Aces = 2, Neutral = 3 };
+
+struct SceneObject {
+    std::string name;
+    int mesh = 0;       // into Scene::meshes
+    int material = -1;  // into Scene::materials, for every submesh; -1: the submeshes' own
+    glm::mat4 transform{1.0f};
+};
+
+struct Scene {
+    std::string file;
+    Camera camera;
+    std::vector<PbrMesh> meshes;
+    std::vector<PbrMaterial> materials;
+    std::vector<ModelImage> images;
+    std::vector<SceneObject> objects;
+    std::vector<Light> lights;
+    glm::vec3 ambient{0.0f};
+    std::optional<Environment> environment;
+    float exposure = 1.0f;
+    ToneMap toneMap = ToneMap::Aces;
+};
+//< scene
+
+inline constexpr size_t kMaxLights = 1024;
+
+// Reads and checks a scene. vkt::Error "scene FILE: JSON.PATH: problem" for a bad field; a key the
+// format does not have is a warning on stdout. Paths inside are relative to the scene's folder.
+Scene loadScene(const std::string& path);
+
+// The default scene's camera, lights and environment around `modelPath` alone, the camera framing
+// its bounds (--model).
+Scene modelScene(const std::string& defaultScene, const std::string& modelPath);
+
+ToneMap parseToneMap(const std::string& name); // none, reinhard, aces, neutral; vkt::UsageError otherwise
+const char* toneMapName(ToneMap t);
+
+} // namespace vkt

@@ -1,0 +1,107 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+//> shader
+// Chapter 10's environment-light precomputation, run once at load time. MODE (a specialization
+// constant) picks the output:
+//   0  irradiance: for each normal, the cosine-weighted mean radiance of the hemisphere around it
+//      (Lambert's diffuse is base colour times this);
+//   1  prefiltered: for each reflection direction, the environment convolved with the GGX lobe of
+//      push.roughness (one mip level per roughness), importance-sampled;
+//   2  BRDF table: for (N.V, roughness), the scale A and bias B with which F0 * A + B is the
+//      directional albedo of the specular lobe (the split sum's second factor).
+// The sample counts are push constants: they are accuracy knobs.
+#include "shared.h"
+#include "include/brdf.glsl"
+#include "include/environment.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(constant_id = 0) const int MODE = 0;
+
+layout(set = 0, binding = 0) uniform sampler2D environment; // equirect, linear radiance
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D result;
+layout(push_constant) uniform Push { IblPush push; };
+
+// The i-th of n points of the Hammersley set: a low-discrepancy sequence on [0,1)^2.
+vec2 hammersley(uint i, uint n) {
+    return vec2((float(i) + 0.5) / float(n), float(bitfieldReverse(i)) * 2.3283064365386963e-10);
+}
+
+// An orthonormal frame around unit n (Frisvad's construction, revised by Duff et al.).
+mat3 frameAround(vec3 n) {
+    const float s = n.z >= 0.0 ? 1.0 : -1.0;
+    const float a = -1.0 / (s + n.z), b = n.x * n.y * a;
+    return mat3(vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x), vec3(b, s + n.y * n.y * a, -n.y), n);
+}
+
+// A half vector around +Z distributed as GGX's D(h) (h.z) for roughness alpha.
+vec3 ggxHalfVector(vec2 xi, float alpha) {
+    const float cosTheta = sqrt((1.0 - xi.y) / (1.0 + (alpha * alpha - 1.0) * xi.y));
+    const float sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
+    const float phi = kTwoPi * xi.x;
+    return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+}
+
+vec3 radiance(vec3 d) {
+    return textureLod(environment, equirectUv(d), 0.0).rgb;
+}
+
+vec4 irradiance(vec3 n) {
+    const mat3 tbn = frameAround(n);
+    vec3 sum = vec3(0.0);
+    for (uint i = 0u; i < push.samples; ++i) { // cosine-weighted: pdf cos/pi, so the mean is the answer
+        const vec2 xi = hammersley(i, push.samples);
+        const float r = sqrt(xi.y), phi = kTwoPi * xi.x;
+        sum += radiance(tbn * vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.y, 0.0))));
+    }
+    return vec4(sum / float(push.samples), 1.0);
+}
+
+vec4 prefiltered(vec3 n) {
+    // The split sum's assumption: view = normal = reflection direction.
+    const float r = clamp(push.roughness, kMinPerceptualRoughness, 1.0);
+    const mat3 tbn = frameAround(n);
+    vec3 sum = vec3(0.0);
+    float weight = 0.0;
+    for (uint i = 0u; i < push.samples; ++i) {
+        const vec3 h = tbn * ggxHalfVector(hammersley(i, push.samples), r * r);
+        const vec3 l = reflect(-n, h);
+        const float NdotL = dot(n, l);
+        if (NdotL > 0.0) {
+            sum += radiance(l) * NdotL;
+            weight += NdotL;
+        }
+    }
+    return vec4(weight > 0.0 ? sum / weight : radiance(n), 1.0);
+}
+
+vec4 brdfTable(float NdotV, float roughness) {
+    const float r = clamp(roughness, kMinPerceptualRoughness, 1.0), alpha = r * r;
+    const float nv = clamp(NdotV, kMinNdotV, 1.0);
+    const vec3 v = vec3(sqrt(max(1.0 - nv * nv, 0.0)), 0.0, nv);
+    float a = 0.0, b = 0.0;
+    for (uint i = 0u; i < push.samples; ++i) {
+        const vec3 h = ggxHalfVector(hammersley(i, push.samples), alpha);
+        const vec3 l = reflect(-v, h);
+        const float NdotL = l.z, NdotH = clamp(h.z, 0.0, 1.0), VdotH = clamp(dot(v, h), 0.0, 1.0);
+        if (NdotL > 0.0) {
+            // With pdf D N.H / (4 V.H), the estimator of (D G / (4 N.V N.L)) N.L is G V.H / (N.H N.V).
+            const float g = geometrySmithK(nv, NdotL, alpha / 2.0) * VdotH / max(NdotH * nv, 1e-12);
+            const float fc = pow(1.0 - VdotH, 5.0);
+            a += (1.0 - fc) * g;
+            b += fc * g;
+        }
+    }
+    return vec4(a / float(push.samples), b / float(push.samples), 0.0, 1.0);
+}
+
+void main() {
+    const uvec2 texel = gl_GlobalInvocationID.xy;
+    if (texel.x >= push.width || texel.y >= push.height) return; // the grid rounds up
+    const vec2 uv = (vec2(texel) + 0.5) / vec2(push.width, push.height);
+    vec4 value;
+    if (MODE == 0) value = irradiance(equirectDirection(uv));
+    else if (MODE == 1) value = prefiltered(equirectDirection(uv));
+    else value = brdfTable(uv.x, uv.y);
+    imageStore(result, ivec2(texel), value);
+}
+//< shader

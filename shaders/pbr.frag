@@ -1,0 +1,113 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+//> shader
+// Chapter 10: metallic-roughness materials lit by point, spot and directional lights, an ambient
+// term or an environment light (split-sum image-based lighting), and emission. The shading
+// functions are brdf.glsl's, the ones the numerics harness tests.
+#include "shared.h"
+#include "include/brdf.glsl"
+#include "include/environment.glsl"
+
+layout(set = 0, binding = 0) uniform Frame { PbrFrame frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Lights { GpuLight lights[]; };
+layout(set = 0, binding = 2) uniform sampler2D irradianceMap; // equirect: mean radiance around a normal
+layout(set = 0, binding = 3) uniform sampler2D prefilteredMap; // equirect, one mip level per roughness
+layout(set = 0, binding = 4) uniform sampler2D brdfLut;        // (N.V, roughness) -> (scale, bias) of F0
+
+layout(set = 1, binding = 0) uniform sampler2D baseColourMap;        // sRGB
+layout(set = 1, binding = 1) uniform sampler2D metallicRoughnessMap; // linear: G roughness, B metallic
+layout(set = 1, binding = 2) uniform sampler2D normalMap;            // linear, tangent space
+layout(set = 1, binding = 3) uniform sampler2D occlusionMap;         // linear: R
+layout(set = 1, binding = 4) uniform sampler2D emissiveMap;          // sRGB
+
+layout(push_constant) uniform Push { PbrPush push; };
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 tangent;
+layout(location = 0) out vec4 outColour;
+
+bool has(uint bit) { return (push.flags.x & bit) != 0u; }
+//< shader
+
+//> normal
+// The shading normal: the interpolated one (flipped for the back of a double-sided surface), or
+// the normal map's, rotated from tangent space by the tangent frame. Each step guards the zero
+// vector a degenerate triangle or a collapsed UV mapping produces.
+vec3 shadingNormal() {
+    vec3 n = safeNormalize(normal, vec3(0.0, 1.0, 0.0));
+    if (push.flags.z != 0u && !gl_FrontFacing) n = -n;
+    if (!has(kTexNormal)) return n;
+    vec3 mapped = texture(normalMap, uv).xyz * 2.0 - 1.0;
+    mapped.xy *= push.material.z;
+    // Gram-Schmidt: the interpolated tangent is no longer perpendicular to the interpolated normal.
+    const vec3 t = safeNormalize(tangent.xyz - n * dot(n, tangent.xyz), vec3(0.0));
+    if (dot(t, t) == 0.0) return n; // no usable tangent (collapsed UVs): the map cannot be applied
+    const vec3 b = cross(n, t) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    return safeNormalize(mat3(t, b, n) * mapped, n);
+}
+//< normal
+
+//> lights
+// Radiance arriving from light i along L (unit, towards the light).
+vec3 incoming(GpuLight light, vec3 position, out vec3 L) {
+    const uint type = uint(light.position.w);
+    if (type == 2u) { // directional: parallel rays, no falloff
+        L = -light.direction.xyz;
+        return light.radiance.rgb;
+    }
+    const vec3 toLight = light.position.xyz - position;
+    const float distance = length(toLight);
+    L = safeNormalize(toLight, vec3(0.0, 1.0, 0.0)); // a light on the surface: any direction, no NaN
+    vec3 radiance = light.radiance.rgb * inverseSquare(distance);
+    if (type == 1u) { // spot: full inside the inner cone, smoothly to 0 at the outer
+        const float t = clamp((dot(-L, light.direction.xyz) - light.cone.x) * light.cone.y, 0.0, 1.0);
+        radiance *= t * t;
+    }
+    return radiance;
+}
+//< lights
+
+//> main
+void main() {
+    vec4 base = push.baseColour;
+    if (has(kTexBaseColour)) base *= texture(baseColourMap, uv);
+    if (push.flags.y == 1u && base.a < push.material.y) discard; // alpha mask
+    float roughness = push.material.x, metallic = push.emissiveMetallic.w;
+    if (has(kTexMetallicRoughness)) {
+        const vec4 mr = texture(metallicRoughnessMap, uv);
+        roughness *= mr.g;
+        metallic *= mr.b;
+    }
+    const float occlusion = has(kTexOcclusion) ? mix(1.0, texture(occlusionMap, uv).r, push.material.w) : 1.0;
+    vec3 emitted = push.emissiveMetallic.rgb;
+    if (has(kTexEmissive)) emitted *= texture(emissiveMap, uv).rgb;
+
+    const vec3 N = shadingNormal();
+    const vec3 V = safeNormalize(frame.cameraPosition.xyz - worldPosition, N);
+    vec3 colour = emitted;
+    for (uint i = 0u; i < frame.counts.x; ++i) {
+        vec3 L;
+        const vec3 radiance = incoming(lights[i], worldPosition, L);
+        colour += cookTorrance(N, V, L, base.rgb, metallic, roughness) * radiance;
+    }
+
+    if (frame.environment.x > 0.0) {
+        // Split sum: diffuse from the irradiance map; specular from the prefiltered level of this
+        // roughness, scaled and biased per F0 by the BRDF table.
+        const float NdotV = clamp(dot(N, V), kMinNdotV, 1.0);
+        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0);
+        const vec3 F0 = mix(vec3(0.04), base.rgb, metallic);
+        const vec3 F = fresnelSchlick(F0, NdotV);
+        const vec2 ab = texture(brdfLut, vec2(NdotV, r)).xy;
+        const vec3 R = reflect(-V, N);
+        const vec3 prefiltered = textureLod(prefilteredMap, equirectUv(R), r * (frame.environment.y - 1.0)).rgb;
+        const vec3 diffuse = texture(irradianceMap, equirectUv(N)).rgb * base.rgb * (1.0 - F) * (1.0 - metallic);
+        colour += (diffuse + prefiltered * (F0 * ab.x + ab.y)) * occlusion;
+    } else {
+        colour += frame.ambient.rgb * base.rgb * occlusion;
+    }
+    outColour = vec4(colour, base.a);
+}
+//< main

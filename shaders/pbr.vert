@@ -1,0 +1,32 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+//> shader
+// Chapter 10: world-space position, normal and tangent for the fragment shader's lighting.
+#include "shared.h"
+
+layout(set = 0, binding = 0) uniform Frame { PbrFrame frame; };
+layout(push_constant) uniform Push { PbrPush push; };
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent; // xyz: tangent, w: +1 or -1, the bitangent's handedness
+
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 normal;
+layout(location = 2) out vec2 uv;
+layout(location = 3) out vec4 tangent;
+
+void main() {
+    const vec4 world = push.model * vec4(inPosition, 1.0);
+    worldPosition = world.xyz;
+    gl_Position = frame.projection * frame.view * world;
+    // Normals transform by the inverse transpose: a non-uniform scale would tilt them otherwise.
+    // Tangents lie in the surface and transform like positions.
+    const mat3 linearPart = mat3(push.model);
+    normal = transpose(inverse(linearPart)) * inNormal;
+    // A mirroring transform (negative determinant) flips the bitangent too.
+    tangent = vec4(linearPart * inTangent.xyz, determinant(linearPart) < 0.0 ? -inTangent.w : inTangent.w);
+    uv = inUv;
+}
+//< shader

@@ -1,0 +1,25 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+//> shader
+// Chapter 10's second pass: the linear HDR image, times the exposure, through the tone-map
+// operator into [0, 1], then sRGB-encoded (by the target's format, or here when it is UNORM).
+#include "shared.h"
+#include "include/colour.glsl"
+
+layout(set = 0, binding = 0) uniform sampler2D hdr;
+layout(push_constant) uniform Push { TonemapPush push; };
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 outColour;
+
+void main() {
+    // One texel per pixel: texelFetch, no filtering.
+    const vec3 linear = texelFetch(hdr, ivec2(gl_FragCoord.xy), 0).rgb * push.exposure;
+    vec3 mapped;
+    if (push.tonemap == 1u) mapped = vec3(reinhard(linear.r), reinhard(linear.g), reinhard(linear.b));
+    else if (push.tonemap == 2u) mapped = vec3(acesFilmic(linear.r), acesFilmic(linear.g), acesFilmic(linear.b));
+    else if (push.tonemap == 3u) mapped = pbrNeutral(linear);
+    else mapped = clamp(linear, vec3(0.0), vec3(1.0));
+    if (push.encodeSrgb == 1u) mapped = vec3(srgbEncode(mapped.r), srgbEncode(mapped.g), srgbEncode(mapped.b));
+    outColour = vec4(mapped, 1.0);
+}
+//< shader
