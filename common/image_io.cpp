@@ -95,7 +95,8 @@ std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vecto
 std::vector<uint8_t> readFileBytes(const std::string& path, const std::string& what, uint64_t maxBytes) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(what + " " + path + (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file"));
+        throw Error(what + " " + path +
+                    (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file"));
     const uint64_t bytes = std::filesystem::file_size(path, ec);
     if (ec) throw Error(what + " " + path + ": cannot read its size: " + ec.message());
     if (bytes == 0) throw Error(what + " " + path + ": the file is empty");

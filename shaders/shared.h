@@ -9,9 +9,9 @@
 #include <cstddef>
 namespace vkt::shared {
 using glm::mat4;
+using glm::uvec4;
 using glm::vec2;
 using glm::vec3;
-using glm::uvec4;
 using glm::vec4;
 using uint = unsigned int;
 #endif
@@ -119,7 +119,8 @@ static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 6
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
 static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 &&
               offsetof(DepthPairPush, distance) == 80);
-static_assert(sizeof(PbrFrame) == 192 && offsetof(PbrFrame, cameraPosition) == 128 && offsetof(PbrFrame, counts) == 176);
+static_assert(sizeof(PbrFrame) == 192 && offsetof(PbrFrame, cameraPosition) == 128 &&
+              offsetof(PbrFrame, counts) == 176);
 static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, cone) == 48);
 static_assert(sizeof(PbrPush) == 128 && offsetof(PbrPush, baseColour) == 64 && offsetof(PbrPush, flags) == 112);
 static_assert(sizeof(TonemapPush) == 16 && sizeof(IblPush) == 16);

@@ -528,3 +528,6 @@ vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validatio
          --albedo ${VKT_TEST_OUT}/albedo.csv --report ${VKT_TEST_OUT}/numerics.md
          STDOUT_HAS "0 non-finite outputs of ours, 0 outside the precision bound" "0 outputs non-finite or outside \\[0, 1\\], 0 outside the bound" "directional albedo")
 
+
+# ---- Chapter 10 ----
+include(pbr/chapter10.cmake)

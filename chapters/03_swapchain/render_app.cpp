@@ -82,8 +82,9 @@ void RenderApp::finish(const FloatImage* linear) {
         if (!options.output.empty()) files.push_back({options.output, encodePng(image)});
         // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
         if (!options.outputFloat.empty())
-            files.push_back({options.outputFloat, linear ? encodePfm(linear->width, linear->height, linear->rgb)
-                                                         : encodePfm(image.width, image.height, decodeToLinear(image))});
+            files.push_back({options.outputFloat, linear
+                                                      ? encodePfm(linear->width, linear->height, linear->rgb)
+                                                      : encodePfm(image.width, image.height, decodeToLinear(image))});
     }
     if (!options.timings.empty()) {
         const std::string json = loop.timingsJson();

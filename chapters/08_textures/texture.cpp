@@ -25,7 +25,7 @@ std::string explainFailure(const char* stbReason) {
     if (reason == "too large") return "it is larger than 16384 pixels on a side";
     return "cannot decode it (" + reason + ")";
 }
-constexpr uint64_t kMaxPixels = uint64_t(1) << 26; // 64 Mpixel: 256 MiB of RGBA8
+constexpr uint64_t kMaxPixels = uint64_t(1) << 26;    // 64 Mpixel: 256 MiB of RGBA8
 constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30; // no image format here needs more for 64 Mpixel
 } // namespace
 
@@ -156,7 +156,7 @@ Sampler createSampler(const Device& device, const SamplerOptions& o) {
         .minFilter = o.filter,
         .mipmapMode = o.filter == VK_FILTER_NEAREST ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR,
         .addressModeU = o.addressMode,
-        .addressModeV = o.addressMode,
+        .addressModeV = o.addressModeV.value_or(o.addressMode),
         .addressModeW = o.addressMode,
         .anisotropyEnable = anisotropic ? VK_TRUE : VK_FALSE,
         .maxAnisotropy = anisotropic ? std::min(o.anisotropy, device.info.limits.maxSamplerAnisotropy) : 1.0f,

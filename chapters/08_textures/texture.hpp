@@ -8,6 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,8 @@ struct SamplerOptions {
     float anisotropy = 1; // > 1: with a linear filter and the samplerAnisotropy feature; clamped to the limit
     uint32_t mipLevels = 1;
     VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    // v alone, when it differs (chapter 10's latitude-longitude maps wrap in u, clamp at the poles)
+    std::optional<VkSamplerAddressMode> addressModeV;
 };
 using Sampler = DeviceObject<VkSampler, vkDestroySampler>;
 Sampler createSampler(const Device& device, const SamplerOptions& options);

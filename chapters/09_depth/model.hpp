@@ -15,11 +15,11 @@ struct Material {
     glm::vec3 diffuse{1.0f};    // Kd
     std::string diffuseTexture; // map_Kd, resolved against the .mtl's folder; empty when none
     // The MTL PBR extension, for chapter 10 (tinyobjloader's defaults when the file has none).
-    float roughness = 0.0f;      // Pr (0 when the file has none: chapter 10 then derives it from Ns)
-    float shininess = 0.0f;      // Ns
-    float metallic = 0.0f;       // Pm
-    glm::vec3 emission{0.0f};    // Ke
-    std::string normalTexture;   // norm (or bump)
+    float roughness = 0.0f;                        // Pr (0 when the file has none: chapter 10 then derives it from Ns)
+    float shininess = 0.0f;                        // Ns
+    float metallic = 0.0f;                         // Pm
+    glm::vec3 emission{0.0f};                      // Ke
+    std::string normalTexture;                     // norm (or bump)
     std::string roughnessTexture, metallicTexture; // map_Pr, map_Pm
 };
 

@@ -63,7 +63,8 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
         const uint8_t* p = &bytes[pos];
         const bool rle = w >= 8 && w < 32768 && p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0;
         if (rle) { // each of the 4 channels run-length encoded separately
-            if ((uint32_t(p[2]) << 8 | p[3]) != uint32_t(w)) fail("scanline " + std::to_string(y) + " has the wrong width");
+            if ((uint32_t(p[2]) << 8 | p[3]) != uint32_t(w))
+                fail("scanline " + std::to_string(y) + " has the wrong width");
             pos += 4;
             for (int c = 0; c < 4; ++c)
                 for (size_t x = 0; x < size_t(w);) {
@@ -124,8 +125,9 @@ Image uploadRadiance(const Device& device, const HdrImage& radiance, VkCommandBu
                                    .imageExtent = {radiance.width, radiance.height, 1}};
     vkCmdCopyBufferToImage(cmd, staging.handle, image.handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     imageBarrier(cmd, image.handle, copyDst,
-                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     return image;
 }
 
@@ -134,7 +136,8 @@ using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
 } // namespace
 
 //> build-ibl
-Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings, const std::string& shaderDir) {
+Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings,
+             const std::string& shaderDir) {
     const VkDevice dev = device.handle;
     Ibl ibl;
     ibl.levels = std::max(1u, settings.prefilterLevels);
@@ -163,16 +166,7 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         pipelines[mode] = createComputePipeline(dev, module, layout, &constants);
     }
     // Linear filtering, wrapping around in u (longitude), clamped in v (the poles).
-    const VkSamplerCreateInfo samplerInfo{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                          .magFilter = VK_FILTER_LINEAR,
-                                          .minFilter = VK_FILTER_LINEAR,
-                                          .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                          .addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                                          .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                          .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                          .maxLod = 0.0f};
-    Sampler sampler(dev);
-    VK_CHECK(vkCreateSampler(dev, &samplerInfo, nullptr, &sampler.handle));
+    const Sampler sampler = createSampler(device, {.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     struct Pass {
         int mode;
@@ -185,9 +179,13 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
     std::vector<Pass> work = {{0, ibl.irradiance.handle, 0, ibl.irradiance.extent, settings.irradianceSamples, 0.0f},
                               {2, ibl.brdfLut.handle, 0, ibl.brdfLut.extent, settings.lutSamples, 0.0f}};
     for (uint32_t l = 0; l < ibl.levels; ++l)
-        work.push_back({1, ibl.prefiltered.handle, l,
-                        {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
-                        settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1)});
+        work.push_back(
+            {1,
+             ibl.prefiltered.handle,
+             l,
+             {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
+             settings.prefilterSamples,
+             ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1)});
 
     Buffer staging;
     std::vector<ImageViewOwner> views;
@@ -203,13 +201,21 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         for (size_t i = 0; i < work.size(); ++i) {
             const Pass& p = work[i];
             views.emplace_back(dev, levelView(dev, p.image, p.level));
-            const VkDescriptorImageInfo source{sampler.handle, ibl.environment.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            const VkDescriptorImageInfo source{sampler.handle, ibl.environment.view,
+                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             const VkDescriptorImageInfo target{VK_NULL_HANDLE, views.back().handle, VK_IMAGE_LAYOUT_GENERAL};
-            const VkWriteDescriptorSet writes[2] = {
-                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets[i], .dstBinding = 0, .descriptorCount = 1,
-                 .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &source},
-                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets[i], .dstBinding = 1, .descriptorCount = 1,
-                 .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .pImageInfo = &target}};
+            const VkWriteDescriptorSet writes[2] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                                     .dstSet = sets[i],
+                                                     .dstBinding = 0,
+                                                     .descriptorCount = 1,
+                                                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                     .pImageInfo = &source},
+                                                    {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                                     .dstSet = sets[i],
+                                                     .dstBinding = 1,
+                                                     .descriptorCount = 1,
+                                                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                                     .pImageInfo = &target}};
             vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[p.mode]);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &sets[i], 0, nullptr);
@@ -234,7 +240,8 @@ Ibl placeholderIbl(const Device& device) {
     ibl.prefiltered = createImage2D(device, {1, 1}, kFloatFormat, usage);
     ibl.brdfLut = createImage2D(device, {1, 1}, kFloatFormat, usage);
     submitAndWait(device, [&](VkCommandBuffer cmd) {
-        const ImageState dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+        const ImageState dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                             VK_ACCESS_2_TRANSFER_WRITE_BIT};
         const VkClearColorValue black{};
         const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         for (const Image* i : {&ibl.environment, &ibl.irradiance, &ibl.prefiltered, &ibl.brdfLut}) {

@@ -58,7 +58,10 @@ PbrMesh makeSphere(uint32_t segments) {
 PbrMesh makePlane() {
     PbrMesh m;
     const glm::vec3 n{0, 1, 0};
-    m.vertices = {{{-1, 0, -1}, n, {0, 0}, {}}, {{-1, 0, 1}, n, {0, 1}, {}}, {{1, 0, 1}, n, {1, 1}, {}}, {{1, 0, -1}, n, {1, 0}, {}}};
+    m.vertices = {{{-1, 0, -1}, n, {0, 0}, {}},
+                  {{-1, 0, 1}, n, {0, 1}, {}},
+                  {{1, 0, 1}, n, {1, 1}, {}},
+                  {{1, 0, -1}, n, {1, 0}, {}}};
     m.indices = {0, 1, 2, 2, 3, 0};
     return finish(std::move(m), "plane");
 }
@@ -149,7 +152,7 @@ Model loadObjModel(const std::string& path) {
         p.baseColour = {m.diffuse, 1.0f};
         p.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
         p.roughness = m.roughness > 0.0f ? std::min(m.roughness, 1.0f)
-                                          : float(std::sqrt(2.0 / (std::max(double(m.shininess), 0.0) + 2.0)));
+                                         : float(std::sqrt(2.0 / (std::max(double(m.shininess), 0.0) + 2.0)));
         p.emissive = glm::max(m.emission, glm::vec3(0.0f));
         p.textures.baseColour = image(m.diffuseTexture);
         p.textures.normal = image(m.normalTexture);

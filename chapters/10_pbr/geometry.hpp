@@ -100,7 +100,7 @@ struct Model {
     std::vector<PbrMaterial> materials; // submesh material indices refer to these
     std::vector<ModelImage> images;     // material texture indices refer to these
     std::vector<ModelInstance> instances;
-    std::vector<std::string> notes;     // what was approximated, for the log
+    std::vector<std::string> notes; // what was approximated, for the log
 };
 
 // By extension: .obj (chapter 09's loader, with the MTL PBR extension Pr/Pm/Ke/norm), .gltf or

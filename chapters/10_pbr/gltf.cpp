@@ -54,10 +54,12 @@ class Reader {
         const auto [acc, data, stride, components, componentSize] = locate(index, where);
         if (components < minComponents || components > maxComponents)
             fail(where, "has " + std::to_string(components) + " components per element, expected " +
-                            std::to_string(minComponents) + (minComponents == maxComponents ? "" : " to " + std::to_string(maxComponents)));
+                            std::to_string(minComponents) +
+                            (minComponents == maxComponents ? "" : " to " + std::to_string(maxComponents)));
         std::vector<glm::vec4> out(acc->count, glm::vec4(0, 0, 0, 1));
         for (size_t i = 0; i < acc->count; ++i)
-            for (int c = 0; c < components; ++c) out[i][c] = component(data + i * stride + size_t(c) * componentSize, acc);
+            for (int c = 0; c < components; ++c)
+                out[i][c] = component(data + i * stride + size_t(c) * componentSize, acc);
         return out;
     }
 
@@ -68,9 +70,12 @@ class Reader {
         std::vector<uint32_t> out(acc->count);
         for (size_t i = 0; i < acc->count; ++i) {
             const uint8_t* p = data + i * stride;
-            if (componentSize == 1) out[i] = *p;
-            else if (componentSize == 2) out[i] = uint32_t(p[0]) | uint32_t(p[1]) << 8;
-            else std::memcpy(&out[i], p, 4);
+            if (componentSize == 1)
+                out[i] = *p;
+            else if (componentSize == 2)
+                out[i] = uint32_t(p[0]) | uint32_t(p[1]) << 8;
+            else
+                std::memcpy(&out[i], p, 4);
         }
         return out;
     }
@@ -85,7 +90,8 @@ class Reader {
     };
 
     Located locate(int index, const std::string& where) const {
-        if (index < 0 || size_t(index) >= m_.accessors.size()) fail(where, "accessor " + std::to_string(index) + " does not exist");
+        if (index < 0 || size_t(index) >= m_.accessors.size())
+            fail(where, "accessor " + std::to_string(index) + " does not exist");
         const tinygltf::Accessor& acc = m_.accessors[size_t(index)];
         const std::string at = "accessors[" + std::to_string(index) + "]";
         if (acc.sparse.isSparse) fail(at, "sparse accessors are not supported");
@@ -173,7 +179,8 @@ Model loadGltf(const std::string& path) {
     // What this chapter does not draw is named, never ignored.
     for (const std::string& ext : g.extensionsRequired)
         r.fail("extensionsRequired", "the extension " + ext + " is required and this chapter does not support it");
-    if (!g.skins.empty()) r.fail("skins", "skinned meshes are not supported (" + std::to_string(g.skins.size()) + " skins)");
+    if (!g.skins.empty())
+        r.fail("skins", "skinned meshes are not supported (" + std::to_string(g.skins.size()) + " skins)");
     for (const std::string& ext : g.extensionsUsed) model.notes.push_back("extension " + ext + " is used and ignored");
     if (!g.animations.empty()) model.notes.push_back(std::to_string(g.animations.size()) + " animation(s) not played");
 
@@ -201,17 +208,21 @@ Model loadGltf(const std::string& path) {
             r.fail(at, "a factor is not a finite number");
         p.normalScale = float(m.normalTexture.scale);
         p.occlusionStrength = float(m.occlusionTexture.strength);
-        p.alphaMode = m.alphaMode == "MASK" ? AlphaMode::Mask : m.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+        p.alphaMode = m.alphaMode == "MASK"    ? AlphaMode::Mask
+                      : m.alphaMode == "BLEND" ? AlphaMode::Blend
+                                               : AlphaMode::Opaque;
         p.alphaCutoff = float(m.alphaCutoff);
         p.doubleSided = m.doubleSided;
-        p.textures = {texture(pbr.baseColorTexture.index, at + ".pbrMetallicRoughness.baseColorTexture"),
-                      texture(pbr.metallicRoughnessTexture.index, at + ".pbrMetallicRoughness.metallicRoughnessTexture"),
-                      texture(m.normalTexture.index, at + ".normalTexture"),
-                      texture(m.occlusionTexture.index, at + ".occlusionTexture"),
-                      texture(m.emissiveTexture.index, at + ".emissiveTexture")};
+        p.textures = {
+            texture(pbr.baseColorTexture.index, at + ".pbrMetallicRoughness.baseColorTexture"),
+            texture(pbr.metallicRoughnessTexture.index, at + ".pbrMetallicRoughness.metallicRoughnessTexture"),
+            texture(m.normalTexture.index, at + ".normalTexture"),
+            texture(m.occlusionTexture.index, at + ".occlusionTexture"),
+            texture(m.emissiveTexture.index, at + ".emissiveTexture")};
         for (int set : {pbr.baseColorTexture.texCoord, pbr.metallicRoughnessTexture.texCoord, m.normalTexture.texCoord,
                         m.occlusionTexture.texCoord, m.emissiveTexture.texCoord})
-            if (set != 0) model.notes.push_back(at + ": a texture uses TEXCOORD_" + std::to_string(set) + "; TEXCOORD_0 is used");
+            if (set != 0)
+                model.notes.push_back(at + ": a texture uses TEXCOORD_" + std::to_string(set) + "; TEXCOORD_0 is used");
         model.materials.push_back(p);
     }
 
@@ -237,23 +248,29 @@ Model loadGltf(const std::string& path) {
                 if (index < 0) return std::vector<glm::vec4>{};
                 auto values = r.floats(index, at + ".attributes." + name, minC, maxC);
                 if (values.size() != n)
-                    r.fail(at + ".attributes." + name, std::to_string(values.size()) + " elements for " + std::to_string(n) + " positions");
+                    r.fail(at + ".attributes." + name,
+                           std::to_string(values.size()) + " elements for " + std::to_string(n) + " positions");
                 return values;
             };
-            const auto normals = optional("NORMAL", 3, 3), uvs = optional("TEXCOORD_0", 2, 2), tangents = optional("TANGENT", 4, 4);
+            const auto normals = optional("NORMAL", 3, 3), uvs = optional("TEXCOORD_0", 2, 2),
+                       tangents = optional("TANGENT", 4, 4);
             std::vector<uint32_t> idx;
-            if (prim.indices >= 0) idx = r.indices(prim.indices, at + ".indices");
+            if (prim.indices >= 0)
+                idx = r.indices(prim.indices, at + ".indices");
             else
                 for (uint32_t i = 0; i < n; ++i) idx.push_back(i);
-            if (idx.size() % 3 != 0) r.fail(at, std::to_string(idx.size()) + " indices is not a whole number of triangles");
+            if (idx.size() % 3 != 0)
+                r.fail(at, std::to_string(idx.size()) + " indices is not a whole number of triangles");
             for (size_t i = 0; i < idx.size(); ++i)
                 if (idx[i] >= n)
                     r.fail(at + ".indices", "index " + std::to_string(idx[i]) + " at position " + std::to_string(i) +
                                                 " is out of range (" + std::to_string(n) + " vertices)");
             const uint32_t first = uint32_t(mesh.vertices.size());
             for (size_t v = 0; v < n; ++v) {
-                if (!finite(positions[v])) r.fail(at + ".attributes.POSITION", "element " + std::to_string(v) + " is not finite");
-                mesh.vertices.push_back({glm::vec3(positions[v]), normals.empty() ? glm::vec3(0) : glm::vec3(normals[v]),
+                if (!finite(positions[v]))
+                    r.fail(at + ".attributes.POSITION", "element " + std::to_string(v) + " is not finite");
+                mesh.vertices.push_back({glm::vec3(positions[v]),
+                                         normals.empty() ? glm::vec3(0) : glm::vec3(normals[v]),
                                          uvs.empty() ? glm::vec2(0) : glm::vec2(uvs[v]),
                                          tangents.empty() ? glm::vec4(1, 0, 0, 1) : tangents[v]});
             }
@@ -267,7 +284,8 @@ Model loadGltf(const std::string& path) {
                 model.notes.push_back(at + ": no normals; computed from the faces");
             }
             const PbrSubmesh sub{uint32_t(mesh.indices.size()), uint32_t(idx.size()), prim.material};
-            if (prim.material >= int(model.materials.size())) r.fail(at, "material " + std::to_string(prim.material) + " does not exist");
+            if (prim.material >= int(model.materials.size()))
+                r.fail(at, "material " + std::to_string(prim.material) + " does not exist");
             for (uint32_t i : idx) mesh.indices.push_back(first + i);
             mesh.submeshes.push_back(sub);
             if (tangents.empty() && prim.material >= 0 && model.materials[size_t(prim.material)].textures.normal >= 0)
@@ -289,12 +307,14 @@ Model loadGltf(const std::string& path) {
         for (size_t i = 0; i < g.nodes.size(); ++i) roots.push_back(int(i));
     }
     std::function<void(int, const glm::mat4&, int)> visit = [&](int index, const glm::mat4& parent, int depth) {
-        if (index < 0 || size_t(index) >= g.nodes.size()) r.fail("nodes", "node " + std::to_string(index) + " does not exist");
+        if (index < 0 || size_t(index) >= g.nodes.size())
+            r.fail("nodes", "node " + std::to_string(index) + " does not exist");
         if (depth > 64) r.fail("nodes", "the hierarchy is deeper than 64 levels (a cycle?)");
         const tinygltf::Node& node = g.nodes[size_t(index)];
         const glm::mat4 world = parent * nodeTransform(node);
         if (node.mesh >= 0) {
-            if (size_t(node.mesh) >= model.meshes.size()) r.fail("nodes[" + std::to_string(index) + "]", "mesh does not exist");
+            if (size_t(node.mesh) >= model.meshes.size())
+                r.fail("nodes[" + std::to_string(index) + "]", "mesh does not exist");
             model.instances.push_back({node.mesh, world});
         }
         for (int child : node.children) visit(child, world, depth + 1);

@@ -107,7 +107,8 @@ std::vector<size_t> drawOrder(const vkt::Scene& scene) {
 
 void run(const vkt::Options& options) {
     const std::string defaultScene = vkt::buildDirectory() + "/assets/scenes/default.json";
-    if (!options.scene.empty() && options.has("--model")) throw vkt::UsageError("--scene and --model exclude each other");
+    if (!options.scene.empty() && options.has("--model"))
+        throw vkt::UsageError("--scene and --model exclude each other");
     // Files first, before any Vulkan object: a bad scene is one clear error.
     vkt::Scene scene = options.has("--model") ? vkt::modelScene(defaultScene, options.value("--model", ""))
                                               : vkt::loadScene(options.scene.empty() ? defaultScene : options.scene);
@@ -120,7 +121,8 @@ void run(const vkt::Options& options) {
     const VkFormat hdr = hdrFormat(options);
     const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
     vkt::IblSettings iblSettings;
-    iblSettings.irradianceSamples = options.uintValue("--irradiance-samples", iblSettings.irradianceSamples, 1, 1u << 16);
+    iblSettings.irradianceSamples =
+        options.uintValue("--irradiance-samples", iblSettings.irradianceSamples, 1, 1u << 16);
     iblSettings.prefilterSamples = options.uintValue("--prefilter-samples", iblSettings.prefilterSamples, 1, 1u << 16);
     iblSettings.lutSamples = options.uintValue("--lut-samples", iblSettings.lutSamples, 1, 1u << 16);
     const std::optional<vkt::HdrImage> radiance =
@@ -138,23 +140,27 @@ void run(const vkt::Options& options) {
                 radiance ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
                          : "ambient light");
 
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2},
-                                           .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::RenderApp app(
+        kChapter, options,
+        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
     const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
     if ((msaa & (msaa - 1)) != 0 || (app.device.info.limits.framebufferColorSampleCounts & samples) == 0)
         throw vkt::UsageError("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
-                              vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) + " samples");
+                              vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) +
+                              " samples");
 
     //> ibl
     // The environment light's maps are computed once, here; without one, black 1x1 stand-ins fill
     // the bindings and the shader's ambient branch runs instead.
-    const vkt::Ibl ibl = radiance ? vkt::buildIbl(app.device, *radiance, iblSettings, dir) : vkt::placeholderIbl(app.device);
+    const vkt::Ibl ibl =
+        radiance ? vkt::buildIbl(app.device, *radiance, iblSettings, dir) : vkt::placeholderIbl(app.device);
     if (radiance)
-        std::printf("environment light: %ux%u, maps built in %.1f ms (samples: irradiance %u, prefilter %u, table %u)\n",
-                    radiance->width, radiance->height, ibl.buildMs, iblSettings.irradianceSamples,
-                    iblSettings.prefilterSamples, iblSettings.lutSamples);
+        std::printf(
+            "environment light: %ux%u, maps built in %.1f ms (samples: irradiance %u, prefilter %u, table %u)\n",
+            radiance->width, radiance->height, ibl.buildMs, iblSettings.irradianceSamples, iblSettings.prefilterSamples,
+            iblSettings.lutSamples);
     //< ibl
 
     //> hdr-pass
@@ -176,7 +182,8 @@ void run(const vkt::Options& options) {
     vkt::addDepth(hdrDesc, depthFormat);
     const vkt::RenderPass hdrPass = vkt::createRenderPass(device, hdrDesc);
     //< hdr-pass
-    const vkt::RenderPass tonemapPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    const vkt::RenderPass tonemapPass =
+        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
 
     // Samplers: one for material textures (trilinear, anisotropic where offered), one for the
     // environment maps (u wraps around, v clamps at the poles), one nearest for the HDR image.
@@ -185,8 +192,10 @@ void run(const vkt::Options& options) {
     auto textureFor = [&](int image, bool srgb) -> const vkt::Texture& {
         auto it = textures.find({image, srgb});
         if (it == textures.end()) {
-            it = textures.emplace(std::pair(image, srgb), vkt::createTexture(app.device, scene.images[size_t(image)].pixels,
-                                                                           {.srgb = srgb})).first;
+            it = textures
+                     .emplace(std::pair(image, srgb),
+                              vkt::createTexture(app.device, scene.images[size_t(image)].pixels, {.srgb = srgb}))
+                     .first;
             maxLevels = std::max(maxLevels, it->second.image.mipLevels);
         }
         return it->second;
@@ -195,28 +204,19 @@ void run(const vkt::Options& options) {
     const vkt::Texture flatNormal = vkt::createTexture(app.device, {1, 1, {128, 128, 255, 255}}, {.srgb = false});
     for (const vkt::PbrMaterial& m : scene.materials) {
         const vkt::MaterialTextures& t = m.textures;
-        for (const auto& [index, srgb] : {std::pair(t.baseColour, true), std::pair(t.metallicRoughness, false),
-                                           std::pair(t.normal, false), std::pair(t.occlusion, false), std::pair(t.emissive, true)})
+        for (const auto& [index, srgb] :
+             {std::pair(t.baseColour, true), std::pair(t.metallicRoughness, false), std::pair(t.normal, false),
+              std::pair(t.occlusion, false), std::pair(t.emissive, true)})
             if (index >= 0) textureFor(index, srgb);
     }
     const vkt::Sampler materialSampler = vkt::createSampler(
         app.device, {.anisotropy = app.device.info.limits.maxSamplerAnisotropy, .mipLevels = maxLevels});
-    const vkt::Sampler environmentSampler = [&] {
-        const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                       .magFilter = VK_FILTER_LINEAR,
-                                       .minFilter = VK_FILTER_LINEAR,
-                                       .mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR,
-                                       .addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                                       .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                       .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                       .maxLod = float(ibl.levels)};
-        vkt::Sampler s(device);
-        VK_CHECK(vkCreateSampler(device, &info, nullptr, &s.handle));
-        return s;
-    }();
-    const vkt::Sampler lutSampler = vkt::createSampler(app.device, {.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
-    const vkt::Sampler hdrSampler =
-        vkt::createSampler(app.device, {.filter = VK_FILTER_NEAREST, .addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    const vkt::Sampler environmentSampler = vkt::createSampler(
+        app.device, {.mipLevels = ibl.levels, .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    const vkt::Sampler lutSampler =
+        vkt::createSampler(app.device, {.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    const vkt::Sampler hdrSampler = vkt::createSampler(
+        app.device, {.filter = VK_FILTER_NEAREST, .addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     //> descriptors
     // Set 0 (per frame in flight): the frame's uniforms, the lights, the environment maps.
@@ -229,7 +229,8 @@ void run(const vkt::Options& options) {
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr},
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
     std::vector<VkDescriptorSetLayoutBinding> materialBindings;
-    for (uint32_t b = 0; b < 5; ++b) materialBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr});
+    for (uint32_t b = 0; b < 5; ++b)
+        materialBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr});
     const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
     const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
     const uint32_t materialCount = std::max<uint32_t>(uint32_t(scene.materials.size()), 1);
@@ -240,9 +241,11 @@ void run(const vkt::Options& options) {
     std::vector<vkt::shared::GpuLight> lightData;
     for (const vkt::Light& l : scene.lights) lightData.push_back(gpuLight(l));
     if (lightData.empty()) lightData.push_back({}); // a buffer cannot be empty; counts.x = 0 reads none
-    const vkt::Buffer lights = vkt::uploadBuffer(app.device, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    const std::vector<VkDescriptorSet> frameSets = vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
+    const vkt::Buffer lights =
+        vkt::uploadBuffer(app.device, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    const std::vector<VkDescriptorSet> frameSets =
+        vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
     for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
         vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
         vkt::writeBufferDescriptor(device, frameSets[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.handle);
@@ -250,7 +253,8 @@ void run(const vkt::Options& options) {
         vkt::writeSamplerDescriptor(device, frameSets[i], 3, ibl.prefiltered.view, environmentSampler);
         vkt::writeSamplerDescriptor(device, frameSets[i], 4, ibl.brdfLut.view, lutSampler);
     }
-    const std::vector<VkDescriptorSet> materialSets = vkt::allocateSets(device, materialPool, materialLayout, materialCount);
+    const std::vector<VkDescriptorSet> materialSets =
+        vkt::allocateSets(device, materialPool, materialLayout, materialCount);
     for (size_t i = 0; i < scene.materials.size(); ++i) {
         const vkt::MaterialTextures& t = scene.materials[i].textures;
         auto view = [&](int index, bool srgb, const vkt::Texture& fallback) {
@@ -259,7 +263,8 @@ void run(const vkt::Options& options) {
         const VkImageView views[5] = {view(t.baseColour, true, white), view(t.metallicRoughness, false, white),
                                       view(t.normal, false, flatNormal), view(t.occlusion, false, white),
                                       view(t.emissive, true, white)};
-        for (uint32_t b = 0; b < 5; ++b) vkt::writeSamplerDescriptor(device, materialSets[i], b, views[b], materialSampler);
+        for (uint32_t b = 0; b < 5; ++b)
+            vkt::writeSamplerDescriptor(device, materialSets[i], b, views[b], materialSampler);
     }
     //< descriptors
 
@@ -281,7 +286,8 @@ void run(const vkt::Options& options) {
                                        .vertexCode = &vertexCode,
                                        .fragmentCode = &fragmentCode,
                                        .bindings = {vkt::PbrVertex::binding()},
-                                       .cullMode = key.second ? VkCullModeFlags(VK_CULL_MODE_NONE) : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
+                                       .cullMode = key.second ? VkCullModeFlags(VK_CULL_MODE_NONE)
+                                                              : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
                                        .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                                        .samples = samples,
                                        .blend = key.first,
@@ -310,10 +316,14 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout tonemapLayout = vkt::createPipelineLayout(device, {tonemapSetLayout}, {tonemapRange});
     const vkt::ShaderModule fullscreen = vkt::createShaderModule(device, fullscreenCode);
     const vkt::ShaderModule tonemapFragment = vkt::createShaderModule(device, tonemapCode);
-    const vkt::Pipeline tonemapPipeline = vkt::createGraphicsPipeline(
-        device, cache.handle,
-        {.vertex = fullscreen.handle, .fragment = tonemapFragment.handle, .vertexCode = &fullscreenCode,
-         .fragmentCode = &tonemapCode, .cullMode = VK_CULL_MODE_NONE, .layout = tonemapLayout, .renderPass = tonemapPass});
+    const vkt::Pipeline tonemapPipeline = vkt::createGraphicsPipeline(device, cache.handle,
+                                                                      {.vertex = fullscreen.handle,
+                                                                       .fragment = tonemapFragment.handle,
+                                                                       .vertexCode = &fullscreenCode,
+                                                                       .fragmentCode = &tonemapCode,
+                                                                       .cullMode = VK_CULL_MODE_NONE,
+                                                                       .layout = tonemapLayout,
+                                                                       .renderPass = tonemapPass});
     //< pipelines
 
     //> targets
@@ -329,8 +339,8 @@ void run(const vkt::Options& options) {
                                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
             if (msaa > 1)
                 msaaImage = vkt::createImage2D(
-                    app.device, extent, hdr, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                    samples);
+                    app.device, extent, hdr,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
             depthImage = vkt::createDepthImage(app.device, extent, depthFormat, samples);
             vkt::writeSamplerDescriptor(device, tonemapSet, 0, hdrImage.view, hdrSampler);
         },
@@ -343,11 +353,12 @@ void run(const vkt::Options& options) {
 
     std::vector<vkt::GpuMesh> meshes;
     for (const vkt::PbrMesh& m : scene.meshes) {
-        meshes.push_back({vkt::uploadBuffer(app.device, m.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                            VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
-                          vkt::uploadBuffer(app.device, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                            VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT),
-                          uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
+        meshes.push_back(
+            {vkt::uploadBuffer(app.device, m.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                               VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
+             vkt::uploadBuffer(app.device, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                               VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT),
+             uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
     }
     const std::vector<size_t> order = drawOrder(scene);
     const bool readFloat = !options.outputFloat.empty();
@@ -370,11 +381,13 @@ void run(const vkt::Options& options) {
         std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
 
         loop.beginPass(frame, "pbr pass");
-        vkt::beginRenderPass(frame.cmd, hdrPass, hdrFramebuffers.get(loop, frame.imageIndex), frame.extent,
-                             msaa > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
-                                      : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
+        vkt::beginRenderPass(
+            frame.cmd, hdrPass, hdrFramebuffers.get(loop, frame.imageIndex), frame.extent,
+            msaa > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
+                     : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0, nullptr);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0,
+                                nullptr);
         VkPipeline bound = VK_NULL_HANDLE;
         for (const size_t index : order) {
             const vkt::SceneObject& object = scene.objects[index];
@@ -400,7 +413,8 @@ void run(const vkt::Options& options) {
                              {{.color = {{0, 0, 0, 1}}}});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapPipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapLayout, 0, 1, &tonemapSet, 0, nullptr);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapLayout, 0, 1, &tonemapSet, 0,
+                                nullptr);
         const bool unorm = loop.format() == VK_FORMAT_B8G8R8A8_UNORM || loop.format() == VK_FORMAT_R8G8B8A8_UNORM;
         const vkt::shared::TonemapPush tonePush{scene.exposure, uint32_t(scene.toneMap), unorm ? 1u : 0u, 0.0f};
         vkCmdPushConstants(frame.cmd, tonemapLayout, kFrag, 0, sizeof tonePush, &tonePush);
@@ -413,10 +427,12 @@ void run(const vkt::Options& options) {
             vkt::Buffer& buffer = floatReadback[frame.slot];
             const VkDeviceSize bytes = VkDeviceSize(frame.extent.width) * frame.extent.height * texelBytes;
             if (buffer.size < bytes)
-                buffer = vkt::createBuffer(app.device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-            vkt::imageBarrier(frame.cmd, hdrImage.handle,
-                              {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE},
-                              {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+                buffer = vkt::createBuffer(app.device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+            vkt::imageBarrier(
+                frame.cmd, hdrImage.handle,
+                {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE},
+                {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
             vkt::copyImageToBuffer(frame.cmd, hdrImage.handle, frame.extent, buffer.handle);
             vkt::copyToHostBarrier(frame.cmd);
             floatExtent[frame.slot] = frame.extent;
@@ -438,9 +454,9 @@ void run(const vkt::Options& options) {
         linear = vkt::FloatImage{e.width, e.height, std::vector<float>(size_t(e.width) * e.height * 3)};
         for (size_t i = 0; i < size_t(e.width) * e.height; ++i)
             for (size_t c = 0; c < 3; ++c)
-                linear->rgb[i * 3 + c] = texelBytes == 16
-                                             ? static_cast<const float*>(buffer.mapped)[i * 4 + c]
-                                             : glm::unpackHalf1x16(static_cast<const uint16_t*>(buffer.mapped)[i * 4 + c]);
+                linear->rgb[i * 3 + c] =
+                    texelBytes == 16 ? static_cast<const float*>(buffer.mapped)[i * 4 + c]
+                                     : glm::unpackHalf1x16(static_cast<const uint16_t*>(buffer.mapped)[i * 4 + c]);
     }
     app.finish(linear ? &*linear : nullptr);
 }

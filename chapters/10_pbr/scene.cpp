@@ -26,7 +26,8 @@ constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 // the field. Reading a key marks it used; keys never read are warned about by checkKeys().
 class Field {
   public:
-    Field(const std::string& file, const Json& value, std::string path) : file_(file), v_(value), path_(std::move(path)) {}
+    Field(const std::string& file, const Json& value, std::string path)
+        : file_(file), v_(value), path_(std::move(path)) {}
 
     [[noreturn]] void fail(const std::string& what) const {
         throw Error("scene " + file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
@@ -68,8 +69,12 @@ class Field {
         return v_.get<bool>();
     }
     // Optional members with defaults.
-    double number(const char* key, double fallback, double lo, double hi) { return has(key) ? at(key).number(lo, hi) : fallback; }
-    glm::vec3 vec3(const char* key, glm::vec3 fallback, double lo, double hi) { return has(key) ? at(key).vec3(lo, hi) : fallback; }
+    double number(const char* key, double fallback, double lo, double hi) {
+        return has(key) ? at(key).number(lo, hi) : fallback;
+    }
+    glm::vec3 vec3(const char* key, glm::vec3 fallback, double lo, double hi) {
+        return has(key) ? at(key).vec3(lo, hi) : fallback;
+    }
     std::string string(const char* key, const std::string& fallback) { return has(key) ? at(key).string() : fallback; }
 
     void checkKeys() const {
@@ -132,10 +137,14 @@ PbrMaterial parseMaterial(Field f, const std::string& name, ImageFiles& images) 
     m.normalScale = float(f.number("normalScale", 1.0, -10.0, 10.0));
     m.occlusionStrength = float(f.number("occlusionStrength", 1.0, 0.0, 1.0));
     const std::string mode = f.string("alphaMode", "opaque");
-    if (mode == "opaque") m.alphaMode = AlphaMode::Opaque;
-    else if (mode == "mask") m.alphaMode = AlphaMode::Mask;
-    else if (mode == "blend") m.alphaMode = AlphaMode::Blend;
-    else f.at("alphaMode").fail("expected opaque, mask or blend, got \"" + mode + "\"");
+    if (mode == "opaque")
+        m.alphaMode = AlphaMode::Opaque;
+    else if (mode == "mask")
+        m.alphaMode = AlphaMode::Mask;
+    else if (mode == "blend")
+        m.alphaMode = AlphaMode::Blend;
+    else
+        f.at("alphaMode").fail("expected opaque, mask or blend, got \"" + mode + "\"");
     m.alphaCutoff = float(f.number("alphaCutoff", 0.5, 0.0, 1.0));
     m.doubleSided = f.has("doubleSided") && f.at("doubleSided").boolean();
     if (f.has("baseColorTexture")) m.textures.baseColour = images.get(f.at("baseColorTexture"));
@@ -173,11 +182,16 @@ Light parseLight(Field f) {
     f.expect(Json::value_t::object, "an object");
     Light l;
     const std::string type = f.has("type") ? f.at("type").string() : "";
-    if (type == "point") l.type = LightType::Point;
-    else if (type == "spot") l.type = LightType::Spot;
-    else if (type == "directional") l.type = LightType::Directional;
-    else if (f.has("type")) f.at("type").fail("expected point, spot or directional, got \"" + type + "\"");
-    else f.fail("a light needs a \"type\": point, spot or directional");
+    if (type == "point")
+        l.type = LightType::Point;
+    else if (type == "spot")
+        l.type = LightType::Spot;
+    else if (type == "directional")
+        l.type = LightType::Directional;
+    else if (f.has("type"))
+        f.at("type").fail("expected point, spot or directional, got \"" + type + "\"");
+    else
+        f.fail("a light needs a \"type\": point, spot or directional");
     if (l.type != LightType::Directional) l.position = f.vec3("position", l.position, -1e6, 1e6);
     if (l.type != LightType::Point) {
         if (!f.has("direction")) f.fail("a " + type + " light needs a \"direction\"");
@@ -306,10 +320,14 @@ Scene parseScene(const std::string& path, const Json& root) {
         if (shape) {
             const std::string kind = o.at("shape").string();
             if (!shapes.count(kind)) {
-                if (kind == "sphere") scene.meshes.push_back(makeSphere());
-                else if (kind == "plane") scene.meshes.push_back(makePlane());
-                else if (kind == "cube") scene.meshes.push_back(makeCube());
-                else o.at("shape").fail("unknown shape \"" + kind + "\" (sphere, plane or cube)");
+                if (kind == "sphere")
+                    scene.meshes.push_back(makeSphere());
+                else if (kind == "plane")
+                    scene.meshes.push_back(makePlane());
+                else if (kind == "cube")
+                    scene.meshes.push_back(makeCube());
+                else
+                    o.at("shape").fail("unknown shape \"" + kind + "\" (sphere, plane or cube)");
                 shapes[kind] = int(scene.meshes.size() - 1);
             }
             if (material < 0) { // a shape without a material gets the default one
@@ -318,7 +336,8 @@ Scene parseScene(const std::string& path, const Json& root) {
             }
             scene.objects.push_back({name, shapes[kind], material, transform});
         } else {
-            const std::string file = (std::filesystem::path(folder) / o.at("model").string()).lexically_normal().string();
+            const std::string file =
+                (std::filesystem::path(folder) / o.at("model").string()).lexically_normal().string();
             addModel(scene, o, file, material, transform, name);
         }
         o.checkKeys();
@@ -342,8 +361,8 @@ Scene loadScene(const std::string& path) {
     Json root;
     try {
         root = Json::parse(bytes.begin(), bytes.end());
-    } catch (const Json::parse_error& e) {
-        std::string what = e.what(); // "[json.exception.parse_error.101] parse error at line 3, column 9: ..."
+    } catch (const Json::exception& e) { // a syntax error, or a number too large for a double
+        std::string what = e.what();     // "[json.exception.parse_error.101] parse error at line 3, column 9: ..."
         if (const size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
         throw Error("scene " + path + ": " + what);
     }
@@ -381,7 +400,8 @@ Scene modelScene(const std::string& defaultScene, const std::string& modelPath) 
     // Centre it at the origin with a radius of 1, where the default scene's camera looks.
     const glm::vec3 centre = (lo + hi) * 0.5f;
     const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
-    const glm::mat4 fit = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / radius)) * glm::translate(glm::mat4(1.0f), -centre);
+    const glm::mat4 fit =
+        glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / radius)) * glm::translate(glm::mat4(1.0f), -centre);
     for (SceneObject& o : scene.objects) o.transform = fit * o.transform;
     const glm::vec3 dir = glm::normalize(scene.camera.position - scene.camera.target);
     scene.camera.target = glm::vec3(0.0f);

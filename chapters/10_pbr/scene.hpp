@@ -35,17 +35,17 @@ struct Camera {
 };
 
 struct Environment {
-    glm::vec3 colour{1.0f};  // a constant environment ...
-    std::string image;       // ... or an equirectangular Radiance .hdr file
-    float intensity = 1.0f;  // multiplies either
+    glm::vec3 colour{1.0f}; // a constant environment ...
+    std::string image;      // ... or an equirectangular Radiance .hdr file
+    float intensity = 1.0f; // multiplies either
 };
 
 enum class ToneMap { None = 0, Reinhard = 1, Aces = 2, Neutral = 3 };
 
 struct SceneObject {
     std::string name;
-    int mesh = 0;       // into Scene::meshes
-    int material = -1;  // into Scene::materials, for every submesh; -1: the submeshes' own
+    int mesh = 0;      // into Scene::meshes
+    int material = -1; // into Scene::materials, for every submesh; -1: the submeshes' own
     glm::mat4 transform{1.0f};
 };
 

@@ -1,0 +1,90 @@
+# Chapter 10: the double-precision reference, the white furnace, glTF texel paths, bad scenes.
+set(ch10 $<TARGET_FILE:10_pbr>)
+add_executable(pbr_reference pbr/reference.cpp)
+target_link_libraries(pbr_reference PRIVATE vkt::pbr vkt_warnings)
+set(VKT_SCENES "${PROJECT_SOURCE_DIR}/assets/scenes")
+set(VKT_TEST_SCENES "${CMAKE_CURRENT_SOURCE_DIR}/data/scenes")
+
+# The default scene (the sphere grid and the textured glTF panel) against the reference.
+vkt_test(10_pbr_reference LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_reference --hdr-format rgba32f
+         STDOUT_HAS "reference ok")
+
+# The white furnace: perfectly reflective metal spheres (F0 = 1) at five roughnesses under a
+# constant white environment are never brighter than it; the output names the energy each loses.
+vkt_test(10_pbr_furnace LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/furnace.json ${VKT_TEST_OUT}/10_furnace --hdr-format rgba32f --check --furnace 1
+         STDOUT_HAS "roughness 1.00 metallic 1.00: mean 0\\.[0-9]+" "furnace ok")
+# The same shading in the default RGBA16F target, and with 4x MSAA: the reference still holds
+# where an fp16 value can (2^-11 relative rounding); 4x MSAA runs clean.
+vkt_test(10_pbr_reference_fp16 LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_reference16 --check --tolerance 2e-3
+         STDOUT_HAS "reference ok")
+vkt_test(10_pbr_msaa LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180 --msaa 4
+         --output ${VKT_TEST_OUT}/10_msaa.png STDOUT_HAS "wrote .*10_msaa.png")
+# The chapter's default run: its float read-back is finite everywhere (and the reference agrees).
+vkt_test(10_pbr_default LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180
+         --output ${VKT_TEST_OUT}/10_default.png --output-float ${VKT_TEST_OUT}/10_default.pfm
+         STDOUT_HAS "26 objects" "wrote .*10_default.pfm")
+vkt_test(10_pbr_default_finite LABEL 10_pbr CMD $<TARGET_FILE:pbr_reference> --finite ${VKT_TEST_OUT}/10_default.pfm 1e3
+         STDOUT_HAS "finite ok")
+set_tests_properties(10_pbr_default_finite PROPERTIES DEPENDS 10_pbr_default)
+# --model: a glTF alone in the default scene's light; tone maps; an environment light.
+vkt_test(10_pbr_model_gltf LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120
+         --model ${PROJECT_SOURCE_DIR}/assets/models/panel.gltf STDOUT_HAS "1 objects, 1 meshes \\(2 triangles\\), 1 materials, 3 images")
+vkt_test(10_pbr_model_obj LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120
+         --model ${PROJECT_SOURCE_DIR}/assets/models/torus.obj STDOUT_HAS "1 objects, 1 meshes")
+foreach(t none reinhard aces neutral)
+  vkt_test(10_pbr_tonemap_${t} LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 96x54 --tonemap ${t}
+           --output ${VKT_TEST_OUT}/10_tonemap_${t}.png)
+endforeach()
+vkt_test(10_pbr_bad_tonemap LABEL 10_pbr EXIT 2 CMD ${ch10} --tonemap filmic STDERR_HAS "unknown tone map \"filmic\"")
+vkt_test(10_pbr_bad_hdr_format LABEL 10_pbr EXIT 2 CMD ${ch10} --hdr-format rgb8 STDERR_HAS "--hdr-format expects rgba16f or rgba32f")
+vkt_test(10_pbr_bad_msaa LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --msaa 3 STDERR_HAS "--msaa 3: .* offers")
+vkt_test(10_pbr_scene_and_model LABEL 10_pbr EXIT 2 CMD ${ch10} --scene a.json --model b.obj STDERR_HAS "exclude each other")
+vkt_test(10_pbr_environment LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x90
+         --scene ${VKT_TEST_SCENES}/furnace.json --irradiance-samples 64 --prefilter-samples 64 --lut-samples 64
+         STDOUT_HAS "environment light: 1x1, maps built")
+vkt_test(10_pbr_bad_environment LABEL 10_pbr EXIT 1 CMD ${ch10} --headless --validation strict --size 64x48
+         --scene ${VKT_TEST_SCENES}/bad_environment.json STDERR_HAS "^10_pbr: error: environment .*truncated_rle.hdr: truncated" STDERR_LINES_MAX 1)
+vkt_test(10_pbr_unknown_key_warns LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
+         --scene ${VKT_TEST_SCENES}/warn_unknown_key.json STDOUT_HAS "warning: scene .*: objects\\[0\\]: unknown key \"colour\" ignored")
+
+# Bad scenes and models: one line naming the file and the field, exit 1, no output written.
+foreach(c
+    "bad_syntax.json|parse error at line 3, column 22"
+    "bad_unknown_material.json|objects\\[2\\].material: unknown material \"gold\""
+    "bad_unknown_shape.json|objects\\[0\\].shape: unknown shape \"torus\""
+    "bad_missing_model.json|objects\\[0\\].model: model .*no_such_model.gltf: no such file"
+    "bad_missing_texture.json|materials.m.baseColorTexture: image .*no_such_texture.png: no such file"
+    "bad_negative_roughness.json|objects\\[0\\].material.roughness: must be in \\[0, 1\\], got -0.2"
+    "bad_nan.json|parse error at line 1, column 50"
+    "bad_infinite.json|number overflow parsing '1e999'"
+    "bad_million_lights.json|lights: 1000000 lights; at most 1024 are supported"
+    "bad_light_type.json|lights\\[0\\].type: expected point, spot or directional"
+    "bad_zero_scale.json|objects\\[0\\].scale: must be in"
+    "bad_camera.json|camera: position and target are the same point"
+    "bad_gltf_buffer.json|objects\\[0\\].model: model .*bad_missing_buffer.gltf: File not found"
+    "bad_gltf_index.json|meshes\\[0\\].primitives\\[0\\].indices: index 7 at position 2 is out of range \\(3 vertices\\)"
+    )
+  string(REPLACE "|" ";" c "${c}")
+  list(GET c 0 file)
+  list(GET c 1 message)
+  string(REPLACE ".json" "" case "${file}")
+  vkt_test(10_pbr_${case} LABEL 10_pbr EXIT 1 CMD ${ch10} --headless --validation strict --size 64x48
+           --scene ${VKT_TEST_SCENES}/${file} --output ${VKT_TEST_OUT}/10_${case}.png
+           STDERR_HAS "^10_pbr: error: .*${file}.*${message}" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/10_${case}.png)
+endforeach()
+foreach(c
+    "bad_skin.gltf|skins: skinned meshes are not supported"
+    "bad_morph.gltf|meshes\\[0\\].primitives\\[0\\]: morph targets are not supported"
+    "bad_required_extension.gltf|extensionsRequired: the extension KHR_draco_mesh_compression is required"
+    "bad_accessor_count.gltf|accessors\\[0\\]: 300 elements run past the end of its buffer view"
+    "bad_index_range.gltf|index 7 at position 2 is out of range")
+  string(REPLACE "|" ";" c "${c}")
+  list(GET c 0 file)
+  list(GET c 1 message)
+  string(REPLACE ".gltf" "" case "${file}")
+  vkt_test(10_pbr_model_${case} LABEL 10_pbr EXIT 1 CMD ${ch10} --headless --validation strict --size 64x48
+           --model ${VKT_TEST_SCENES}/${file} STDERR_HAS "^10_pbr: error: model .*${file}: (.*: )?${message}" STDERR_LINES_MAX 1)
+endforeach()

@@ -1,0 +1,448 @@
+// The double-precision reference of chapter 10's shading, written from the formulas (Cook-Torrance
+// with GGX, Smith-Schlick-GGX with k = (r+1)^2/8, Fresnel-Schlick, Lambert weighted by
+// (1 - F)(1 - metallic); inverse-square lights; the ambient term), and a comparison with the GPU.
+//
+//   pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]
+//   pbr_reference SCENE.json IMAGE.pfm --furnace LIMIT
+//   pbr_reference --finite IMAGE.pfm MAX_LUMINANCE
+//
+// --finite: every channel of every pixel is a finite number, none negative, and the largest
+// luminance (Rec. 709 weights) is at most MAX_LUMINANCE.
+//
+// --furnace: the white furnace. Every pixel must be finite and no brighter than LIMIT (the
+// environment's radiance) plus 1e-3 relative; per object, the mean, minimum and maximum are printed.
+//
+// For a grid of pixels and for the centre and three rings of every built-in sphere, the camera ray
+// through the pixel centre is intersected (in double) with every triangle of the scene as the GPU
+// draws it, and the hit's interpolated normal, UV and tangent shade it. A sample is skipped, and
+// counted, where the GPU cannot be expected to agree to the tolerance: at an object's edge (the
+// neighbouring pixels hit something else), where a texture is not uniform around the texel, and
+// where the result is ill-conditioned (turning the normal by 1e-6 rad, more than fp32 rounding
+// does, moves it by more than a tenth of the tolerance).
+#include "error.hpp"
+#include "scene.hpp"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+using glm::dvec4;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Pfm {
+    int width = 0, height = 0;
+    std::vector<float> rgb; // rows top to bottom
+    dvec3 at(int x, int y) const {
+        const float* p = &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3];
+        return {p[0], p[1], p[2]};
+    }
+};
+
+Pfm readPfm(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    double scale = 0;
+    Pfm p;
+    if (!(in >> magic >> p.width >> p.height >> scale) || magic != "PF" || scale >= 0)
+        throw vkt::Error(path + ": not a little-endian colour PFM");
+    in.get();
+    p.rgb.resize(size_t(p.width) * size_t(p.height) * 3);
+    for (int y = p.height - 1; y >= 0; --y) // the file's first row is the bottom one
+        in.read(reinterpret_cast<char*>(&p.rgb[size_t(y) * size_t(p.width) * 3]), std::streamsize(p.width) * 12);
+    if (!in) throw vkt::Error(path + ": truncated");
+    return p;
+}
+
+//> reference-brdf
+// Each term as the literature writes it, in double.
+double ggxD(double nh, double alpha) {
+    const double a2 = alpha * alpha, d = nh * nh * (a2 - 1.0) + 1.0;
+    return a2 / (kPi * d * d);
+}
+double smithG(double nv, double nl, double r) {
+    const double k = (r + 1.0) * (r + 1.0) / 8.0;
+    return nv / (nv * (1.0 - k) + k) * (nl / (nl * (1.0 - k) + k));
+}
+dvec3 schlick(dvec3 f0, double vh) {
+    return f0 + (1.0 - f0) * std::pow(1.0 - vh, 5.0);
+}
+
+struct Surface {
+    dvec3 position, normal, base;
+    double metallic, roughness, occlusion;
+    dvec3 emissive;
+};
+
+// The outgoing radiance towards `eye`.
+dvec3 shade(const vkt::Scene& scene, const Surface& s, const dvec3& eye) {
+    const dvec3 n = glm::normalize(s.normal), v = glm::normalize(eye - s.position);
+    const double nv = std::clamp(glm::dot(n, v), 1e-4, 1.0); // the model's grazing-view floor
+    const double r = std::clamp(s.roughness, 0.045, 1.0);    // and its roughness floor
+    const dvec3 f0 = glm::mix(dvec3(0.04), s.base, s.metallic);
+    dvec3 out = s.emissive + dvec3(scene.ambient) * s.base * s.occlusion;
+    for (const vkt::Light& light : scene.lights) {
+        dvec3 l, radiance = dvec3(light.colour) * double(light.intensity);
+        if (light.type == vkt::LightType::Directional) {
+            l = -dvec3(light.direction);
+        } else {
+            const dvec3 d = dvec3(light.position) - s.position;
+            const double dist = std::max(glm::length(d), 0.01);
+            l = glm::normalize(d);
+            radiance /= dist * dist;
+            if (light.type == vkt::LightType::Spot) {
+                const double co = std::cos(double(light.outerAngle)), ci = std::cos(double(light.innerAngle));
+                const double t = std::clamp((glm::dot(-l, dvec3(light.direction)) - co) / (ci - co), 0.0, 1.0);
+                radiance *= t * t;
+            }
+        }
+        const double nl = glm::dot(n, l);
+        if (nl <= 0.0) continue;
+        const dvec3 h = glm::normalize(v + l);
+        const dvec3 f = schlick(f0, std::clamp(glm::dot(v, h), 0.0, 1.0));
+        const dvec3 specular = f * ggxD(std::clamp(glm::dot(n, h), 0.0, 1.0), r * r) *
+                               smithG(nv, std::max(nl, 1e-4), r) / (4.0 * nv * std::max(nl, 1e-4));
+        const dvec3 diffuse = (1.0 - f) * (1.0 - s.metallic) * s.base / kPi;
+        out += (diffuse + specular) * radiance * nl;
+    }
+    return out;
+}
+//< reference-brdf
+
+double srgbDecode(double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+struct Hit {
+    double t = 1e300;
+    size_t object = 0;
+    uint32_t tri = 0;
+    double b1 = 0, b2 = 0;
+};
+
+class Tracer {
+  public:
+    explicit Tracer(const vkt::Scene& scene) : scene_(scene) {
+        for (const vkt::SceneObject& o : scene.objects) {
+            const vkt::PbrMesh& m = scene.meshes[size_t(o.mesh)];
+            const glm::dmat4 model(o.transform);
+            std::vector<dvec3> p;
+            dvec3 centre(0);
+            for (const vkt::PbrVertex& v : m.vertices) p.push_back(dvec3(model * dvec4(dvec3(v.position), 1.0)));
+            for (const dvec3& q : p) centre += q / double(p.size());
+            double radius = 0;
+            for (const dvec3& q : p) radius = std::max(radius, glm::length(q - centre));
+            world_.push_back(std::move(p));
+            bounds_.push_back({centre, radius});
+        }
+    }
+
+    std::optional<Hit> trace(const dvec3& origin, const dvec3& dir) const {
+        Hit best;
+        bool any = false;
+        for (size_t o = 0; o < world_.size(); ++o) {
+            const dvec3 oc = origin - bounds_[o].first;
+            const double b = glm::dot(oc, dir), c = glm::dot(oc, oc) - bounds_[o].second * bounds_[o].second * 1.0001;
+            if (b * b - c < 0) continue;
+            const std::vector<uint32_t>& idx = scene_.meshes[size_t(scene_.objects[o].mesh)].indices;
+            for (uint32_t t = 0; t + 2 < idx.size(); t += 3) {
+                const dvec3 &a = world_[o][idx[t]], &e1 = world_[o][idx[t + 1]] - a, &e2 = world_[o][idx[t + 2]] - a;
+                const dvec3 pv = glm::cross(dir, e2);
+                const double det = glm::dot(e1, pv);
+                if (std::abs(det) < 1e-300) continue;
+                const dvec3 tv = origin - a;
+                const double u = glm::dot(tv, pv) / det;
+                if (u < 0 || u > 1) continue;
+                const dvec3 qv = glm::cross(tv, e1);
+                const double v = glm::dot(dir, qv) / det;
+                if (v < 0 || u + v > 1) continue;
+                const double dist = glm::dot(e2, qv) / det;
+                if (dist > 1e-9 && dist < best.t) {
+                    best = {dist, o, t, u, v};
+                    any = true;
+                }
+            }
+        }
+        return any ? std::optional(best) : std::nullopt;
+    }
+
+  private:
+    const vkt::Scene& scene_;
+    std::vector<std::vector<dvec3>> world_;
+    std::vector<std::pair<dvec3, double>> bounds_;
+};
+
+// A texel of a material's image, or nothing when the texels around it (radius 8) differ: there
+// the GPU's filtering blends neighbours and the reference would need its exact footprint.
+std::optional<glm::dvec4> uniformTexel(const vkt::Image8& image, dvec2 uv) {
+    const int w = int(image.width), h = int(image.height);
+    const int x = int(std::floor((uv.x - std::floor(uv.x)) * w)), y = int(std::floor((uv.y - std::floor(uv.y)) * h));
+    const uint8_t* centre = &image.rgba[(size_t(y) * size_t(w) + size_t(x)) * 4];
+    for (int dy = -8; dy <= 8; ++dy)
+        for (int dx = -8; dx <= 8; ++dx) {
+            const int sx = std::clamp(x + dx, 0, w - 1), sy = std::clamp(y + dy, 0, h - 1);
+            if (std::memcmp(&image.rgba[(size_t(sy) * size_t(w) + size_t(sx)) * 4], centre, 4) != 0)
+                return std::nullopt;
+        }
+    return glm::dvec4(centre[0], centre[1], centre[2], centre[3]) / 255.0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) try {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]\n");
+        return 2;
+    }
+    if (std::strcmp(argv[1], "--finite") == 0 && argc == 4) { //> finite
+        const Pfm image = readPfm(argv[2]);
+        const double bound = std::stod(argv[3]);
+        size_t bad = 0;
+        double brightest = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const dvec3 c = image.at(x, y);
+                for (int k = 0; k < 3; ++k) bad += !std::isfinite(c[k]) || c[k] < 0;
+                brightest = std::max(brightest, 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b);
+            }
+        std::printf("%dx%d pixels, %zu channel(s) not finite or negative, largest luminance %.6g (bound %.6g)\n",
+                    image.width, image.height, bad, brightest, bound);
+        if (bad || !(brightest <= bound)) return 1;
+        std::printf("finite ok\n");
+        return 0;
+    } //< finite
+    size_t minSamples = 100;
+    double tolerance = 1e-3;
+    std::optional<double> furnace;
+    for (int i = 3; i + 1 < argc; i += 2) {
+        if (std::strcmp(argv[i], "--min-samples") == 0) minSamples = std::stoul(argv[i + 1]);
+        if (std::strcmp(argv[i], "--tolerance") == 0) tolerance = std::stod(argv[i + 1]);
+        if (std::strcmp(argv[i], "--furnace") == 0) furnace = std::stod(argv[i + 1]);
+    }
+    const vkt::Scene scene = vkt::loadScene(argv[1]);
+    const Pfm image = readPfm(argv[2]);
+    const Tracer tracer(scene);
+
+    // The camera ray through pixel (x + 0.5, y + 0.5), from the scene's camera, in double.
+    const vkt::Camera& cam = scene.camera;
+    const dvec3 eye(cam.position), forward = glm::normalize(dvec3(cam.target) - eye);
+    const dvec3 right = glm::normalize(glm::cross(forward, dvec3(cam.up))), up = glm::cross(right, forward);
+    const double tanHalf = std::tan(double(cam.fovY) / 2), aspect = double(image.width) / image.height;
+    auto ray = [&](double px, double py) {
+        const double nx = 2.0 * px / image.width - 1.0, ny = 1.0 - 2.0 * py / image.height; // +Y up
+        return glm::normalize(forward + right * (nx * tanHalf * aspect) + up * (ny * tanHalf));
+    };
+
+    if (furnace) { //> furnace
+        std::vector<double> sum(scene.objects.size()), lo(scene.objects.size(), 1e300), hi(scene.objects.size());
+        std::vector<size_t> count(scene.objects.size());
+        size_t bad = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const dvec3 c = image.at(x, y);
+                for (int k = 0; k < 3; ++k)
+                    if (!std::isfinite(c[k]) || c[k] > *furnace * (1 + 1e-3)) ++bad;
+                if ((x | y) & 1) continue; // every other pixel is enough for the statistics
+                if (const auto hit = tracer.trace(eye, ray(x + 0.5, y + 0.5))) {
+                    sum[hit->object] += c.g;
+                    lo[hit->object] = std::min(lo[hit->object], c.g);
+                    hi[hit->object] = std::max(hi[hit->object], c.g);
+                    ++count[hit->object];
+                }
+            }
+        for (size_t o = 0; o < scene.objects.size(); ++o) {
+            const vkt::PbrMaterial& m = scene.materials[size_t(scene.objects[o].material)];
+            std::printf("roughness %.2f metallic %.2f: mean %.4f min %.4f max %.4f of %.4g (%zu pixels)\n",
+                        double(m.roughness), double(m.metallic), count[o] ? sum[o] / double(count[o]) : 0.0, lo[o],
+                        hi[o], *furnace, count[o]);
+        }
+        if (bad) {
+            std::printf("FAIL: %zu channel(s) not finite or brighter than the environment\n", bad);
+            return 1;
+        }
+        std::printf("furnace ok\n");
+        return 0;
+    } //< furnace
+
+    // Where to sample: a grid, and the centre and rings of each sphere as the camera sees it.
+    std::vector<dvec2> pixels;
+    for (int y = 3; y < image.height; y += 6)
+        for (int x = 3; x < image.width; x += 6) pixels.push_back({x, y});
+    for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const vkt::PbrMesh& m = scene.meshes[size_t(scene.objects[o].mesh)];
+        if (m.name != "sphere") continue;
+        const glm::dmat4 model(scene.objects[o].transform);
+        const dvec3 c(model[3]);
+        const double radius = glm::length(dvec3(model[0]));
+        const dvec3 toEye = glm::normalize(eye - c), a = glm::normalize(glm::cross(toEye, up)),
+                    b = glm::cross(a, toEye);
+        for (double ring : {0.0, 0.35, 0.7, 1.0}) // angle from the view direction, radians
+            for (int k = 0; k < (ring == 0.0 ? 1 : 8); ++k) {
+                const double phi = 2 * kPi * k / 8;
+                const dvec3 p =
+                    c + radius * (std::cos(ring) * toEye + std::sin(ring) * (std::cos(phi) * a + std::sin(phi) * b));
+                const dvec3 d = glm::normalize(p - eye);
+                const double fx = glm::dot(d, right) / glm::dot(d, forward) / (tanHalf * aspect);
+                const double fy = glm::dot(d, up) / glm::dot(d, forward) / tanHalf;
+                pixels.push_back({std::floor((fx + 1) * 0.5 * image.width), std::floor((1 - fy) * 0.5 * image.height)});
+            }
+    }
+
+    size_t compared = 0, texturedCompared = 0, edges = 0, textured = 0, illConditioned = 0, failures = 0;
+    double worst = 0;
+    for (const dvec2& px : pixels) {
+        if (px.x < 1 || px.y < 1 || px.x >= image.width - 1 || px.y >= image.height - 1) continue;
+        const auto hit = tracer.trace(eye, ray(px.x + 0.5, px.y + 0.5));
+        if (!hit) continue;
+        bool edge = false; // the GPU samples the pixel centre; near an edge a triangle boundary matters
+        for (const dvec2 d : {dvec2(-1, 0), dvec2(1, 0), dvec2(0, -1), dvec2(0, 1)}) {
+            const auto other = tracer.trace(eye, ray(px.x + 0.5 + d.x, px.y + 0.5 + d.y));
+            edge |= !other || other->object != hit->object;
+        }
+        if (edge) {
+            ++edges;
+            continue;
+        }
+        const vkt::SceneObject& object = scene.objects[hit->object];
+        const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
+        int matIndex = object.material;
+        if (matIndex < 0)
+            for (const vkt::PbrSubmesh& s : mesh.submeshes)
+                if (hit->tri >= s.firstIndex && hit->tri < s.firstIndex + s.indexCount) matIndex = s.material;
+        const vkt::PbrMaterial material = matIndex >= 0 ? scene.materials[size_t(matIndex)] : vkt::PbrMaterial{};
+        const vkt::PbrVertex* v[3] = {&mesh.vertices[mesh.indices[hit->tri]],
+                                      &mesh.vertices[mesh.indices[hit->tri + 1]],
+                                      &mesh.vertices[mesh.indices[hit->tri + 2]]};
+        const double w0 = 1 - hit->b1 - hit->b2;
+        auto lerp = [&](auto member) {
+            return w0 * glm::dvec4(member(*v[0])) + hit->b1 * glm::dvec4(member(*v[1])) +
+                   hit->b2 * glm::dvec4(member(*v[2]));
+        };
+        const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(glm::dmat4(object.transform)));
+        dvec3 n =
+            glm::normalize(normalMatrix * dvec3(lerp([](const vkt::PbrVertex& q) { return glm::vec4(q.normal, 0); })));
+        const dvec2 uv = dvec2(lerp([](const vkt::PbrVertex& q) { return glm::vec4(q.uv, 0, 0); }));
+        const dvec4 tan4 = lerp([](const vkt::PbrVertex& q) { return q.tangent; });
+        bool uniform = true, anyTexture = false;
+        double step = 0; // the 8-bit steps added to every texel (see the bracket below)
+        auto texel = [&](int index) -> glm::dvec4 {
+            if (index < 0) return glm::dvec4(1.0);
+            anyTexture = true;
+            const auto t = uniformTexel(scene.images[size_t(index)].pixels, uv);
+            if (!t) uniform = false;
+            return glm::clamp(t.value_or(glm::dvec4(1.0)) + step / 255.0, 0.0, 1.0);
+        };
+        auto surfaceAt = [&](double texelStep) {
+            step = texelStep;
+            Surface s0{eye + ray(px.x + 0.5, px.y + 0.5) * hit->t,
+                       n,
+                       dvec3(material.baseColour),
+                       double(material.metallic),
+                       double(material.roughness),
+                       1.0,
+                       dvec3(material.emissive)};
+            const vkt::MaterialTextures& tx = material.textures;
+            if (tx.baseColour >= 0) {
+                const glm::dvec4 c = texel(tx.baseColour);
+                s0.base *= dvec3(srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b));
+            }
+            if (tx.metallicRoughness >= 0) {
+                const glm::dvec4 mr = texel(tx.metallicRoughness);
+                s0.roughness *= mr.g;
+                s0.metallic *= mr.b;
+            }
+            if (tx.emissive >= 0) {
+                const glm::dvec4 e = texel(tx.emissive);
+                s0.emissive *= dvec3(srgbDecode(e.r), srgbDecode(e.g), srgbDecode(e.b));
+            }
+            if (tx.occlusion >= 0)
+                s0.occlusion = 1.0 + (texel(tx.occlusion).r - 1.0) * double(material.occlusionStrength);
+            if (tx.normal >= 0) { // tangent space: T, B = cross(N, T) * w, N
+                dvec3 m = dvec3(texel(tx.normal)) * 2.0 - 1.0;
+                m.x *= double(material.normalScale);
+                m.y *= double(material.normalScale);
+                const dvec3 t = glm::normalize(glm::dmat3(glm::dmat4(object.transform)) * dvec3(tan4));
+                const dvec3 tt = glm::normalize(t - n * glm::dot(n, t));
+                const dvec3 b = glm::cross(n, tt) * (tan4.w < 0 ? -1.0 : 1.0);
+                s0.normal = glm::normalize(tt * m.x + b * m.y + n * m.z);
+            }
+            return s0;
+        };
+        const Surface s = surfaceAt(0.0);
+        if (!uniform) {
+            ++textured;
+            continue;
+        }
+        const dvec3 expected = shade(scene, s, eye);
+        // Conditioning: the normal turned by 1e-6 rad both ways about two axes.
+        const dvec3 axis1 =
+            glm::normalize(glm::cross(s.normal, std::abs(s.normal.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0)));
+        const dvec3 axis2 = glm::cross(s.normal, axis1);
+        double sensitivity = 0;
+        for (const dvec3 d : {axis1, -axis1, axis2, -axis2}) {
+            Surface turned = s;
+            turned.normal = glm::normalize(s.normal + d * 1e-6);
+            const dvec3 e = shade(scene, turned, eye);
+            for (int c = 0; c < 3; ++c)
+                sensitivity = std::max(sensitivity, std::abs(e[c] - expected[c]) / std::max(expected[c], 1e-6));
+        }
+        if (sensitivity > tolerance * 0.1) {
+            ++illConditioned;
+            continue;
+        }
+        // A value from an 8-bit texture is known to one step: the GPU's sRGB decode and its mip
+        // chain (blitted, so decoded, filtered and encoded again) may each differ from the exact
+        // conversion by that much. Textured pixels are compared against the bracket of the
+        // reference at every texel one step down and one step up.
+        dvec3 lo = expected, hi = expected;
+        if (anyTexture) {
+            for (double d : {-1.0, 1.0}) {
+                const dvec3 e = shade(scene, surfaceAt(d), eye);
+                lo = glm::min(lo, e);
+                hi = glm::max(hi, e);
+            }
+            ++texturedCompared;
+        }
+        const dvec3 gpu = image.at(int(px.x), int(px.y));
+        ++compared;
+        for (int c = 0; c < 3; ++c) {
+            const double outside = std::max({lo[c] - gpu[c], gpu[c] - hi[c], 0.0});
+            const double err = outside / std::max(expected[c], 1e-4);
+            worst = std::max(worst, err);
+            if (!(err <= tolerance)) {
+                if (failures++ < 10)
+                    std::printf("pixel (%d, %d) %s channel %d: GPU %.7g, reference %.7g (relative error %.3g)\n",
+                                int(px.x), int(px.y), object.name.c_str(), c, gpu[c], expected[c], err);
+            }
+        }
+    }
+    std::printf("compared %zu pixels, %zu of them textured (skipped: %zu at edges, %zu on non-uniform texels, %zu "
+                "ill-conditioned); "
+                "largest relative error %.3g, tolerance %.3g\n",
+                compared, texturedCompared, edges, textured, illConditioned, worst, tolerance);
+    if (compared < minSamples) {
+        std::printf("FAIL: fewer than %zu pixels compared\n", minSamples);
+        return 1;
+    }
+    if (failures) {
+        std::printf("FAIL: %zu channel(s) outside the tolerance\n", failures);
+        return 1;
+    }
+    std::printf("reference ok\n");
+    return 0;
+} catch (const std::exception& e) {
+    std::fprintf(stderr, "pbr_reference: %s\n", e.what());
+    return 1;
+}
