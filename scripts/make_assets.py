@@ -179,9 +179,88 @@ def default_scene():
         f.write("\n")
 
 
+def write_hdr(path, width, height, pixel):
+    """A Radiance RGBE file with run-length-encoded scanlines (the format readers meet most)."""
+
+    def rgbe(r, g, b):
+        m = max(r, g, b)
+        if m < 1e-32:
+            return (0, 0, 0, 0)
+        mantissa, exponent = math.frexp(m)
+        scale = mantissa * 256.0 / m
+        return (int(r * scale), int(g * scale), int(b * scale), exponent + 128)
+
+    def encode(channel):
+        out, i = bytearray(), 0
+        while i < len(channel):
+            run = 1
+            while i + run < len(channel) and run < 127 and channel[i + run] == channel[i]:
+                run += 1
+            if run >= 3:
+                out += bytes([128 + run, channel[i]])
+                i += run
+                continue
+            start = i  # a literal dump up to the next run of 3
+            while i < len(channel) and i - start < 128:
+                if i + 2 < len(channel) and channel[i] == channel[i + 1] == channel[i + 2]:
+                    break
+                i += 1
+            out += bytes([i - start]) + bytes(channel[start:i])
+        return out
+
+    data = bytearray(b"#?RADIANCE\n# Made by scripts/make_assets.py\nFORMAT=32-bit_rle_rgbe\n\n")
+    data += b"-Y %d +X %d\n" % (height, width)
+    for y in range(height):
+        row = [rgbe(*pixel(x, y)) for x in range(width)]
+        data += bytes([2, 2, width >> 8, width & 255])
+        for c in range(4):
+            data += encode([p[c] for p in row])
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+def sky():
+    """A 256x128 equirectangular sky: blue above, a warm horizon, grey ground, and a small sun
+    of radiance 2000 at 35 degrees elevation (u = 0.3), for chapter 10's environment light."""
+    w, h = 256, 128
+    sun = (math.radians(35), (0.3 - 0.5) * 2 * math.pi)
+
+    def pixel(x, y):
+        theta = math.pi * (y + 0.5) / h  # from +Y
+        phi = ((x + 0.5) / w - 0.5) * 2 * math.pi
+        d = (math.sin(theta) * math.cos(phi), math.cos(theta), math.sin(theta) * math.sin(phi))
+        e = math.pi / 2 - theta  # elevation
+        s = (math.cos(sun[0]) * math.cos(sun[1]), math.sin(sun[0]), math.cos(sun[0]) * math.sin(sun[1]))
+        if sum(a * b for a, b in zip(d, s)) > math.cos(math.radians(2.5)):
+            return (2000.0, 1900.0, 1700.0)
+        if e < 0:
+            return (0.25, 0.24, 0.22)
+        t = math.exp(-e * 4)
+        return (0.25 + 0.9 * t, 0.45 + 0.6 * t, 0.95 + 0.2 * t)
+
+    os.makedirs(os.path.join(ROOT, "environments"), exist_ok=True)
+    write_hdr(os.path.join(ROOT, "environments", "sky.hdr"), w, h, pixel)
+
+
+def environment_scene():
+    """The sphere grid of the default scene under the sky, with no other light."""
+    import json
+
+    with open(os.path.join(ROOT, "scenes", "default.json")) as f:
+        scene = json.load(f)
+    scene["lights"] = []
+    del scene["ambient"]
+    scene["environment"] = {"image": "../environments/sky.hdr", "intensity": 1.0}
+    with open(os.path.join(ROOT, "scenes", "environment.json"), "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+
+
 if __name__ == "__main__":
     tiles()
     torus()
     odd_size_test_image()
     panel()
     default_scene()
+    sky()
+    environment_scene()

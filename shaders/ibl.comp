@@ -8,7 +8,11 @@
 //   1  prefiltered: for each reflection direction, the environment convolved with the GGX lobe of
 //      push.roughness (one mip level per roughness), importance-sampled;
 //   2  BRDF table: for (N.V, roughness), the scale A and bias B with which F0 * A + B is the
-//      directional albedo of the specular lobe (the split sum's second factor).
+//      directional albedo of the specular lobe (the split sum's second factor);
+//   3  downsample: one mip level of the environment from the level above (a 2x2 box).
+// Modes 0 and 1 read the environment's mip level whose texels cover about the solid angle each
+// sample stands for (filtered importance sampling): a few hundred samples of a small, bright sun
+// then blur smoothly instead of leaving a pattern of dots.
 // The sample counts are push constants: they are accuracy knobs.
 #include "shared.h"
 #include "include/brdf.glsl"
@@ -41,8 +45,16 @@ vec3 ggxHalfVector(vec2 xi, float alpha) {
     return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
 }
 
-vec3 radiance(vec3 d) {
-    return textureLod(environment, equirectUv(d), 0.0).rgb;
+vec3 radiance(vec3 d, float lod) {
+    return textureLod(environment, equirectUv(d), lod).rgb;
+}
+
+// The mip level whose texel solid angle matches a sample of probability density `pdf` (per
+// steradian): log4 of their ratio. An equirect texel covers about 4 pi / (w h) at the equator.
+float sampleLod(float pdf) {
+    const float texel = 4.0 * kPi / float(push.environmentWidth * push.environmentHeight);
+    const float perSample = 1.0 / (float(push.samples) * max(pdf, 1e-8));
+    return clamp(0.5 * log2(perSample / texel) + 1.0, 0.0, float(push.environmentLevels - 1u));
 }
 
 vec4 irradiance(vec3 n) {
@@ -51,7 +63,8 @@ vec4 irradiance(vec3 n) {
     for (uint i = 0u; i < push.samples; ++i) { // cosine-weighted: pdf cos/pi, so the mean is the answer
         const vec2 xi = hammersley(i, push.samples);
         const float r = sqrt(xi.y), phi = kTwoPi * xi.x;
-        sum += radiance(tbn * vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.y, 0.0))));
+        const float cosTheta = sqrt(max(1.0 - xi.y, 0.0));
+        sum += radiance(tbn * vec3(r * cos(phi), r * sin(phi), cosTheta), sampleLod(cosTheta / kPi));
     }
     return vec4(sum / float(push.samples), 1.0);
 }
@@ -63,15 +76,16 @@ vec4 prefiltered(vec3 n) {
     vec3 sum = vec3(0.0);
     float weight = 0.0;
     for (uint i = 0u; i < push.samples; ++i) {
-        const vec3 h = tbn * ggxHalfVector(hammersley(i, push.samples), r * r);
-        const vec3 l = reflect(-n, h);
+        const vec3 hLocal = ggxHalfVector(hammersley(i, push.samples), r * r);
+        const vec3 l = reflect(-n, tbn * hLocal);
         const float NdotL = dot(n, l);
         if (NdotL > 0.0) {
-            sum += radiance(l) * NdotL;
+            // With N = V the pdf of l is D(h) N.H / (4 V.H) = D(h) / 4.
+            sum += radiance(l, sampleLod(distributionGgx(hLocal.z, r * r) / 4.0)) * NdotL;
             weight += NdotL;
         }
     }
-    return vec4(weight > 0.0 ? sum / weight : radiance(n), 1.0);
+    return vec4(weight > 0.0 ? sum / weight : radiance(n, 0.0), 1.0);
 }
 
 vec4 brdfTable(float NdotV, float roughness) {
@@ -101,7 +115,13 @@ void main() {
     vec4 value;
     if (MODE == 0) value = irradiance(equirectDirection(uv));
     else if (MODE == 1) value = prefiltered(equirectDirection(uv));
-    else value = brdfTable(uv.x, uv.y);
+    else if (MODE == 2) value = brdfTable(uv.x, uv.y);
+    else { // the environment bound here is a view of the level above alone
+        const ivec2 size = textureSize(environment, 0), t = ivec2(texel) * 2;
+        value = vec4(0.0);
+        for (int k = 0; k < 4; ++k) value += texelFetch(environment, min(t + ivec2(k & 1, k >> 1), size - 1), 0);
+        value *= 0.25;
+    }
     imageStore(result, ivec2(texel), value);
 }
 //< shader

@@ -94,8 +94,12 @@ struct TonemapPush {
 struct IblPush {
     uint samples;
     float roughness; // prefilter: this level's perceptual roughness
-    uint width;
+    uint width;      // the output's size
     uint height;
+    uint environmentWidth; // level 0 of the environment (its mip chain is sampled by solid angle)
+    uint environmentHeight;
+    uint environmentLevels;
+    uint pad;
 };
 //< pbr-layouts
 
@@ -123,7 +127,7 @@ static_assert(sizeof(PbrFrame) == 192 && offsetof(PbrFrame, cameraPosition) == 1
               offsetof(PbrFrame, counts) == 176);
 static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, cone) == 48);
 static_assert(sizeof(PbrPush) == 128 && offsetof(PbrPush, baseColour) == 64 && offsetof(PbrPush, flags) == 112);
-static_assert(sizeof(TonemapPush) == 16 && sizeof(IblPush) == 16);
+static_assert(sizeof(TonemapPush) == 16 && sizeof(IblPush) == 32);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
 //< layout-checks
 } // namespace vkt::shared

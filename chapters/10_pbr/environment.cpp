@@ -96,38 +96,32 @@ namespace {
 
 constexpr VkFormat kFloatFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
-VkImageView levelView(VkDevice device, VkImage image, uint32_t level) {
-    const VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                                     .image = image,
-                                     .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                                     .format = kFloatFormat,
-                                     .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, 1}};
-    VkImageView view = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
-    return view;
-}
 
-Image uploadRadiance(const Device& device, const HdrImage& radiance, VkCommandBuffer cmd, Buffer& staging) {
+// Level 0 of the environment's mip chain from `radiance`, left in GENERAL for ibl.comp.
+Image uploadRadiance(const Device& device, const HdrImage& radiance, uint32_t levels, VkCommandBuffer cmd,
+                     Buffer& staging) {
     Image image = createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,
-                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels);
     const size_t texels = size_t(radiance.width) * radiance.height;
     staging = createBuffer(device, texels * 16, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     auto* dst = static_cast<float*>(staging.mapped);
     for (size_t i = 0; i < texels; ++i) {
-        for (int c = 0; c < 3; ++c) dst[i * 4 + size_t(c)] = radiance.rgb[i * 3 + size_t(c)];
+        for (size_t c = 0; c < 3; ++c) dst[i * 4 + c] = radiance.rgb[i * 3 + c];
         dst[i * 4 + 3] = 1.0f;
     }
     const ImageState copyDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                              VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    imageBarrier(cmd, image.handle, {}, copyDst);
+    const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
+    imageBarrier(cmd, image.handle, {}, copyDst, all);
     const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                                    .imageExtent = {radiance.width, radiance.height, 1}};
     vkCmdCopyBufferToImage(cmd, staging.handle, image.handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     imageBarrier(cmd, image.handle, copyDst,
-                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+                 {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                 all);
     return image;
 }
 
@@ -136,8 +130,7 @@ using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
 } // namespace
 
 //> build-ibl
-Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings,
-             const std::string& shaderDir) {
+Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings, const std::string& shaderDir) {
     const VkDevice dev = device.handle;
     Ibl ibl;
     ibl.levels = std::max(1u, settings.prefilterLevels);
@@ -147,6 +140,7 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
     ibl.prefiltered = createImage2D(device, {w0, std::max(w0 / 2, 1u)}, kFloatFormat, usage, VK_SAMPLE_COUNT_1_BIT,
                                     VK_IMAGE_ASPECT_COLOR_BIT, ibl.levels);
     ibl.brdfLut = createImage2D(device, {128, 128}, kFloatFormat, usage);
+    const uint32_t envLevels = mipLevelCount({radiance.width, radiance.height});
 
     const SpirvShader code = loadSpirv(shaderDir + "/ibl.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
     const ShaderModule module = createShaderModule(dev, code);
@@ -154,78 +148,82 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
     const DescriptorSetLayout setLayout = createSetLayout(dev, bindings);
-    const uint32_t passes = 2 + ibl.levels; // irradiance, LUT, one per prefiltered level
+    const uint32_t passes = (envLevels - 1) + 2 + ibl.levels; // downsamples, irradiance, table, prefiltered levels
     const DescriptorPool pool = createPoolFor(dev, bindings, passes);
     const std::vector<VkDescriptorSet> sets = allocateSets(dev, pool, setLayout, passes);
     const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(shared::IblPush)};
     const PipelineLayout layout = createPipelineLayout(dev, {setLayout}, {range});
-    Pipeline pipelines[3];
-    for (int mode = 0; mode < 3; ++mode) {
+    Pipeline pipelines[4];
+    for (int mode = 0; mode < 4; ++mode) {
         Specialization constants;
         constants.set(0, int32_t(mode));
         pipelines[mode] = createComputePipeline(dev, module, layout, &constants);
     }
-    // Linear filtering, wrapping around in u (longitude), clamped in v (the poles).
-    const Sampler sampler = createSampler(device, {.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
-
-    struct Pass {
-        int mode;
-        VkImage image;
-        uint32_t level;
-        VkExtent2D extent;
-        uint32_t samples;
-        float roughness;
-    };
-    std::vector<Pass> work = {{0, ibl.irradiance.handle, 0, ibl.irradiance.extent, settings.irradianceSamples, 0.0f},
-                              {2, ibl.brdfLut.handle, 0, ibl.brdfLut.extent, settings.lutSamples, 0.0f}};
-    for (uint32_t l = 0; l < ibl.levels; ++l)
-        work.push_back(
-            {1,
-             ibl.prefiltered.handle,
-             l,
-             {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
-             settings.prefilterSamples,
-             ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1)});
+    // Linear filtering between texels and levels, wrapping around in u (longitude), clamped in v
+    // (the poles).
+    const Sampler sampler = createSampler(
+        device, {.mipLevels = envLevels, .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     Buffer staging;
     std::vector<ImageViewOwner> views;
+    auto view = [&](VkImage image, uint32_t level, uint32_t count) {
+        const VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                                         .image = image,
+                                         .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                         .format = kFloatFormat,
+                                         .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, count, 0, 1}};
+        views.emplace_back(dev);
+        VK_CHECK(vkCreateImageView(dev, &info, nullptr, &views.back().handle));
+        return views.back().handle;
+    };
+    uint32_t nextSet = 0;
+    // One dispatch of ibl.comp: `mode` reads `source` (GENERAL) and writes `target`.
+    auto dispatch = [&](VkCommandBuffer cmd, int mode, VkImageView source, VkImageView target, VkExtent2D extent,
+                        uint32_t samples, float roughness) {
+        const VkDescriptorSet set = sets[nextSet++];
+        const VkDescriptorImageInfo in{sampler.handle, source, VK_IMAGE_LAYOUT_GENERAL};
+        const VkDescriptorImageInfo out{VK_NULL_HANDLE, target, VK_IMAGE_LAYOUT_GENERAL};
+        const VkWriteDescriptorSet writes[2] = {
+            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 0, .descriptorCount = 1,
+             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &in},
+            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 1, .descriptorCount = 1,
+             .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .pImageInfo = &out}};
+        vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[mode]);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        const shared::IblPush push{std::max(samples, 1u), roughness, extent.width, extent.height,
+                                   radiance.width, radiance.height, envLevels, 0};
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+    };
+
     const auto start = std::chrono::steady_clock::now();
     submitAndWait(device, [&](VkCommandBuffer cmd) {
-        ibl.environment = uploadRadiance(device, radiance, cmd, staging);
-        const ImageState general{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        ibl.environment = uploadRadiance(device, radiance, envLevels, cmd, staging);
+        const ImageState written{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+        const ImageState read{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+        // The environment's mip chain, each level from the one above once that one is written.
+        for (uint32_t l = 1; l < envLevels; ++l) {
+            dispatch(cmd, 3, view(ibl.environment.handle, l - 1, 1), view(ibl.environment.handle, l, 1),
+                     {std::max(radiance.width >> l, 1u), std::max(radiance.height >> l, 1u)}, 1, 0.0f);
+            imageBarrier(cmd, ibl.environment.handle, written, read, {VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, 1});
+        }
+        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+            imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+        const VkImageView whole = view(ibl.environment.handle, 0, envLevels);
+        dispatch(cmd, 0, whole, view(ibl.irradiance.handle, 0, 1), ibl.irradiance.extent, settings.irradianceSamples, 0);
+        dispatch(cmd, 2, whole, view(ibl.brdfLut.handle, 0, 1), ibl.brdfLut.extent, settings.lutSamples, 0);
+        for (uint32_t l = 0; l < ibl.levels; ++l)
+            dispatch(cmd, 1, whole, view(ibl.prefiltered.handle, l, 1),
+                     {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
+                     settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
+        // Every pass wrote its own image or level; the fragment shader samples them all.
         const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
         for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
-            imageBarrier(cmd, out->handle, {}, general, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
-        for (size_t i = 0; i < work.size(); ++i) {
-            const Pass& p = work[i];
-            views.emplace_back(dev, levelView(dev, p.image, p.level));
-            const VkDescriptorImageInfo source{sampler.handle, ibl.environment.view,
-                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            const VkDescriptorImageInfo target{VK_NULL_HANDLE, views.back().handle, VK_IMAGE_LAYOUT_GENERAL};
-            const VkWriteDescriptorSet writes[2] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                                     .dstSet = sets[i],
-                                                     .dstBinding = 0,
-                                                     .descriptorCount = 1,
-                                                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                                     .pImageInfo = &source},
-                                                    {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                                     .dstSet = sets[i],
-                                                     .dstBinding = 1,
-                                                     .descriptorCount = 1,
-                                                     .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                                     .pImageInfo = &target}};
-            vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[p.mode]);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &sets[i], 0, nullptr);
-            const shared::IblPush push{std::max(p.samples, 1u), p.roughness, p.extent.width, p.extent.height};
-            vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            vkCmdDispatch(cmd, (p.extent.width + 7) / 8, (p.extent.height + 7) / 8, 1);
-        }
-        // Every pass wrote its own image or level; the fragment shader reads them all.
-        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
-            imageBarrier(cmd, out->handle, general, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+            imageBarrier(cmd, out->handle, written, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
     });
     ibl.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return ibl;
