@@ -256,6 +256,58 @@ def environment_scene():
         f.write("\n")
 
 
+def hard_cases():
+    """Scenes where the shading meets its edge cases (docs/numerics.md): each must render finite."""
+    import json
+
+    folder = os.path.join(ROOT, "scenes", "hard")
+    os.makedirs(folder, exist_ok=True)
+    ground = {"shape": "plane", "scale": 50, "material": {"baseColor": [0.8, 0.8, 0.8], "roughness": 0.3}}
+
+    def scene(name, **fields):
+        with open(os.path.join(folder, name + ".json"), "w") as f:
+            json.dump(fields, f, indent=1)
+            f.write("\n")
+
+    sun = {"type": "directional", "direction": [0.3, -1, 0.2], "intensity": 3}
+    scene("grazing", camera={"position": [0, 1e-3, 10], "target": [0, 1e-3, -10], "fov": 60, "near": 1e-4},
+          objects=[ground], lights=[sun, {"type": "point", "position": [0, 0.5, -5], "intensity": 10}])
+    # A point light touching a sphere, between it and the camera: the distance goes to 0 there.
+    scene("light_on_surface", camera={"position": [0, 0, 4], "target": [0, 0, 0]},
+          objects=[{"shape": "sphere", "material": {"baseColor": [0.8, 0.8, 0.8], "roughness": 0.5}}],
+          lights=[{"type": "point", "position": [0, 0, 1], "intensity": 5}])
+    # A mirror (roughness 0) facing the camera, the light at the camera: at the centre pixel of an
+    # image of odd size, N = V = L exactly and N.H = 1.
+    scene("mirror_highlight", camera={"position": [0, 0, 5], "target": [0, 0, 0], "fov": 30},
+          objects=[{"shape": "plane", "rotation": [90, 0, 0], "material": {"baseColor": [1, 1, 1], "metallic": 1, "roughness": 0}},
+                   {"shape": "sphere", "position": [1.2, 0, 0], "scale": 0.5,
+                    "material": {"baseColor": [1, 1, 1], "metallic": 1, "roughness": 0}}],
+          lights=[{"type": "point", "position": [0, 0, 5], "intensity": 100}])
+    scene("sun_fp16", camera={"position": [0, 2, 4], "target": [0, 0, 0]},
+          objects=[ground, {"shape": "sphere", "position": [0, 1, 0], "material": {"baseColor": [1, 1, 1], "roughness": 0}}],
+          lights=[{"type": "directional", "direction": [0, -1, -0.5], "intensity": 1e5}], exposure=1e-5)
+    scene("normal_away", camera={"position": [0, 0.3, 4], "target": [0, 0, 0]},
+          objects=[{"shape": "plane", "scale": 3, "material": {"normalTexture": "../../textures/tilted_normal.png", "roughness": 0.2}}],
+          lights=[{"type": "point", "position": [0, 1, -1], "intensity": 10}, sun])
+    scene("degenerate", camera={"position": [0, 1, 3], "target": [0, 0, 0]},
+          objects=[{"model": "../../models/degenerate.obj"}], lights=[sun, {"type": "point", "position": [0, 1, 1], "intensity": 5}],
+          materials={})
+    # The normal map: every texel tilted 80 degrees towards -Y of the map, away from a viewer above.
+    t = math.radians(80)
+    n = tuple(int(round((v * 0.5 + 0.5) * 255)) for v in (0.0, -math.sin(t), math.cos(t)))
+    write_png(os.path.join(ROOT, "textures", "tilted_normal.png"), 8, 8, [list(n + (255,)) * 8 for _ in range(8)])
+    # A model with a zero-area triangle (two corners equal) and one whose UVs all coincide.
+    with open(os.path.join(ROOT, "models", "degenerate.obj"), "w") as f:
+        f.write("# Made by scripts/make_assets.py: a degenerate triangle and a collapsed UV mapping.\n")
+        f.write("mtllib degenerate.mtl\nusemtl bumpy\n")
+        for v in [(-1, 0, 0), (1, 0, 0), (0, 1, 0), (1, 0, 0), (-1, 0, 1), (1, 0, 1), (0, 0, -1)]:
+            f.write("v %g %g %g\n" % v)
+        f.write("vt 0 0\nvt 1 0\nvt 0.5 1\nvt 0.5 0.5\n")
+        f.write("f 1/1 2/2 3/3\nf 2/1 4/2 3/3\nf 5/4 6/4 7/4\n")
+    with open(os.path.join(ROOT, "models", "degenerate.mtl"), "w") as f:
+        f.write("# Made by scripts/make_assets.py\nnewmtl bumpy\nKd 0.8 0.8 0.8\nPr 0.4\nnorm ../textures/tilted_normal.png\n")
+
+
 if __name__ == "__main__":
     tiles()
     torus()
@@ -264,3 +316,4 @@ if __name__ == "__main__":
     default_scene()
     sky()
     environment_scene()
+    hard_cases()

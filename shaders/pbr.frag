@@ -6,7 +6,15 @@
 // functions are brdf.glsl's, the ones the numerics harness tests.
 #include "shared.h"
 #include "include/brdf.glsl"
+#include "include/brdf_guide.glsl"
 #include "include/environment.glsl"
+
+// Fixed when the pipeline is created (--show, --brdf): what to output, and whose shading.
+// VIEW: 0 the shaded colour; 1 base colour; 2 shading normal; 3 metallic (blue) and roughness
+// (green); 4 diffuse alone; 5 specular alone; 6 D, 7 G, 8 F (red channel) of the first light.
+layout(constant_id = 0) const uint VIEW = 0u;
+// The guide's unguarded functions instead of brdf.glsl's, to show what the guards prevent.
+layout(constant_id = 1) const bool GUIDE_BRDF = false;
 
 layout(set = 0, binding = 0) uniform Frame { PbrFrame frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Lights { GpuLight lights[]; };
@@ -84,13 +92,47 @@ void main() {
     vec3 emitted = push.emissiveMetallic.rgb;
     if (has(kTexEmissive)) emitted *= texture(emissiveMap, uv).rgb;
 
+    if (GUIDE_BRDF) { // no guard anywhere: normalize(0), 1/0 at a light on the surface, no roughness floor
+        const vec3 n = normalize(normal), v = normalize(frame.cameraPosition.xyz - worldPosition);
+        vec3 c = emitted + frame.ambient.rgb * base.rgb * occlusion;
+        for (uint i = 0u; i < frame.counts.x; ++i) {
+            const GpuLight light = lights[i];
+            const bool directional = uint(light.position.w) == 2u;
+            const vec3 toLight = directional ? -light.direction.xyz : light.position.xyz - worldPosition;
+            const float falloff = directional ? 1.0 : guideAttenuation(length(toLight), vec3(0.0, 0.0, 1.0));
+            c += guideCookTorrance(n, v, toLight, base.rgb, metallic, roughness) * light.radiance.rgb * falloff;
+        }
+        outColour = vec4(c, base.a);
+        return;
+    }
     const vec3 N = shadingNormal();
     const vec3 V = safeNormalize(frame.cameraPosition.xyz - worldPosition, N);
+    if (VIEW == 1u || VIEW == 2u || VIEW == 3u) {
+        outColour = vec4(VIEW == 1u ? base.rgb : VIEW == 2u ? N * 0.5 + 0.5 : vec3(0.0, roughness, metallic), 1.0);
+        return;
+    }
     vec3 colour = emitted;
     for (uint i = 0u; i < frame.counts.x; ++i) {
         vec3 L;
         const vec3 radiance = incoming(lights[i], worldPosition, L);
-        colour += cookTorrance(N, V, L, base.rgb, metallic, roughness) * radiance;
+        if (VIEW == 0u) {
+            colour += cookTorrance(N, V, L, base.rgb, metallic, roughness) * radiance;
+            continue;
+        }
+        // One term alone, from the same functions cookTorrance uses.
+        const vec3 h = safeNormalize(V + L, N);
+        const float NdotL = clamp(dot(N, L), 0.0, 1.0), VdotH = clamp(dot(V, h), 0.0, 1.0);
+        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0);
+        const vec3 F = fresnelSchlick(mix(vec3(0.04), base.rgb, metallic), VdotH);
+        if (VIEW == 4u) colour += (1.0 - F) * (1.0 - metallic) * base.rgb / kPi * NdotL * radiance;
+        if (VIEW == 5u) colour += F * specularGgx(dot(N, V), NdotL, dot(N, h), roughness) * NdotL * radiance;
+        if (i == 0u && VIEW == 6u) colour = vec3(distributionGgx(clamp(dot(N, h), 0.0, 1.0), r * r), 0.0, 0.0);
+        if (i == 0u && VIEW == 7u) colour = vec3(geometrySmith(clamp(dot(N, V), kMinNdotV, 1.0), max(NdotL, kMinNdotV), r), 0.0, 0.0);
+        if (i == 0u && VIEW == 8u) colour = vec3(F.r, 0.0, 0.0);
+    }
+    if (VIEW != 0u) {
+        outColour = vec4(colour, 1.0);
+        return;
     }
 
     if (frame.environment.x > 0.0) {
@@ -108,6 +150,8 @@ void main() {
     } else {
         colour += frame.ambient.rgb * base.rgb * occlusion;
     }
-    outColour = vec4(colour, base.a);
+    // An RGBA16F target turns anything above 65504 into infinity (a sun-strength light on a white
+    // surface gets there): clamp to what the target holds.
+    outColour = vec4(min(colour, vec3(frame.environment.z)), base.a);
 }
 //< main

@@ -61,7 +61,8 @@ struct PbrFrame {
     mat4 projection;
     vec4 cameraPosition; // xyz: world space
     vec4 ambient;        // rgb: radiance from every direction when there is no environment
-    vec4 environment;    // x: 1 when the scene has an environment light, y: its prefiltered levels
+    vec4 environment;    // x: 1 when the scene has an environment light, y: its prefiltered levels,
+                         // z: the largest value the HDR target stores (65504 for RGBA16F)
     uvec4 counts;        // x: lights
 };
 

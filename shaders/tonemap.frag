@@ -14,6 +14,13 @@ layout(location = 0) out vec4 outColour;
 void main() {
     // One texel per pixel: texelFetch, no filtering.
     const vec3 linear = texelFetch(hdr, ivec2(gl_FragCoord.xy), 0).rgb * push.exposure;
+    // A NaN or an infinity is painted magenta, so that it shows. The test reads the bits: a
+    // compiler may assume isnan() false unless told to preserve NaN (docs/numerics.md).
+    const uvec3 exponent = floatBitsToUint(linear) & 0x7f800000u;
+    if (any(equal(exponent, uvec3(0x7f800000u)))) {
+        outColour = vec4(1.0, 0.0, 1.0, 1.0);
+        return;
+    }
     vec3 mapped;
     if (push.tonemap == 1u) mapped = vec3(reinhard(linear.r), reinhard(linear.g), reinhard(linear.b));
     else if (push.tonemap == 2u) mapped = vec3(acesFilmic(linear.r), acesFilmic(linear.g), acesFilmic(linear.b));

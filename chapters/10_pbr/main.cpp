@@ -38,6 +38,9 @@ const vkt::ChapterInfo kChapter{
                    {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
                    {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
                    {"--exposure", "X", "override the scene's exposure"},
+                   {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
+                    "output one input or term of the shading instead of the colour"},
+                   {"--brdf", "ours|guide", "guide: the guide's unguarded shading functions, to see what the guards prevent"},
                    {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
                    {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
                    {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
@@ -71,6 +74,16 @@ vkt::shared::GpuLight gpuLight(const vkt::Light& l) {
             .cone = {cosOuter, 1.0f / std::max(cosInner - cosOuter, 1e-4f), 0.0f, 0.0f}};
 }
 //< gpu-lights
+
+//> debug-views
+uint32_t debugView(const vkt::Options& options) {
+    const std::string name = options.value("--show", "shaded");
+    const char* names[] = {"shaded", "base", "normal", "material", "diffuse", "specular", "D", "G", "F"};
+    for (uint32_t i = 0; i < std::size(names); ++i)
+        if (name == names[i]) return i;
+    throw vkt::UsageError("--show expects shaded, base, normal, material, diffuse, specular, D, G or F, got '" + name + "'");
+}
+//< debug-views
 
 VkFormat hdrFormat(const vkt::Options& options) {
     const std::string name = options.value("--hdr-format", "rgba16f");
@@ -119,6 +132,9 @@ void run(const vkt::Options& options) {
         scene.exposure = float(*x);
     }
     const VkFormat hdr = hdrFormat(options);
+    const uint32_t shown = debugView(options);
+    const std::string brdf = options.value("--brdf", "ours");
+    if (brdf != "ours" && brdf != "guide") throw vkt::UsageError("--brdf expects ours or guide, got '" + brdf + "'");
     const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
     vkt::IblSettings iblSettings;
     iblSettings.irradianceSamples =
@@ -276,6 +292,8 @@ void run(const vkt::Options& options) {
     vkt::PipelineCache cache(app.device);
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+    vkt::Specialization fragmentConstants;
+    fragmentConstants.set(0, shown).set(1, uint32_t(brdf == "guide"));
     std::map<std::pair<bool, bool>, vkt::Pipeline> pipelines;
     auto pipelineFor = [&](const vkt::PbrMaterial& m) -> VkPipeline {
         const std::pair key(m.alphaMode == vkt::AlphaMode::Blend, m.doubleSided);
@@ -285,6 +303,7 @@ void run(const vkt::Options& options) {
                                        .fragment = fragment.handle,
                                        .vertexCode = &vertexCode,
                                        .fragmentCode = &fragmentCode,
+                                       .fragmentConstants = fragmentConstants.info(),
                                        .bindings = {vkt::PbrVertex::binding()},
                                        .cullMode = key.second ? VkCullModeFlags(VK_CULL_MODE_NONE)
                                                               : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
@@ -363,6 +382,7 @@ void run(const vkt::Options& options) {
     const std::vector<size_t> order = drawOrder(scene);
     const bool readFloat = !options.outputFloat.empty();
     const uint32_t texelBytes = hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
+    const float hdrMax = texelBytes == 8 ? 65504.0f : 3.0e38f; // the largest finite half, or nearly float's
     std::vector<vkt::Buffer> floatReadback(vkt::kFramesInFlight);
     std::vector<VkExtent2D> floatExtent(vkt::kFramesInFlight);
     std::optional<uint32_t> lastFloatSlot;
@@ -376,7 +396,7 @@ void run(const vkt::Options& options) {
             .projection = vkt::perspectiveDepth(cam.fovY, aspect, cam.nearPlane, cam.farPlane, false),
             .cameraPosition = {cam.position, 1.0f},
             .ambient = {scene.ambient, 0.0f},
-            .environment = {radiance ? 1.0f : 0.0f, float(ibl.levels), 0.0f, 0.0f},
+            .environment = {radiance ? 1.0f : 0.0f, float(ibl.levels), hdrMax, 0.0f},
             .counts = {uint32_t(scene.lights.size()), 0u, 0u, 0u}};
         std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
 

@@ -1,7 +1,7 @@
 // The guide's shading functions with the defects its README lists, rewritten for comparison only:
 // no roughness floor, an unguarded half vector, attenuation 1 / (c + l d + q d^2) that is infinite
 // when c = 0 and the light sits on the surface. The numerics harness runs them beside brdf.glsl to
-// count what the guards prevent. Never used for rendering.
+// count what the guards prevent, and chapter 10 renders with them under --brdf guide to show it.
 #ifndef VKT_BRDF_GUIDE_GLSL
 #define VKT_BRDF_GUIDE_GLSL
 

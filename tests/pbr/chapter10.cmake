@@ -88,3 +88,25 @@ foreach(c
   vkt_test(10_pbr_model_${case} LABEL 10_pbr EXIT 1 CMD ${ch10} --headless --validation strict --size 64x48
            --model ${VKT_TEST_SCENES}/${file} STDERR_HAS "^10_pbr: error: model .*${file}: (.*: )?${message}" STDERR_LINES_MAX 1)
 endforeach()
+
+# Hard cases (docs/numerics.md): each renders with a finite float read-back and a bounded maximum
+# luminance, in RGBA16F (where the clamp to 65504 keeps a sun-strength highlight from becoming
+# infinity) and in RGBA32F (where the bound is the roughness floor's peak, 1 / (pi alpha^2) times
+# the light: below 1e5 for these scenes, 1e10 for the sun).
+foreach(sc grazing light_on_surface mirror_highlight sun_fp16 normal_away degenerate)
+  foreach(f "rgba16f;65504" "rgba32f;1e5")
+    list(GET f 0 format)
+    list(GET f 1 bound)
+    if(sc STREQUAL "sun_fp16" AND format STREQUAL "rgba32f")
+      set(bound 1e10) # a 1e5 W/m^2 sun times the floor's peak: about 2e9, stored as it is
+    endif()
+    vkt_test(10_pbr_hard_${sc}_${format} LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_finite.sh" ${ch10}
+             $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/hard/${sc}.json ${VKT_TEST_OUT}/10_hard_${sc}_${format} ${bound}
+             --hdr-format ${format} STDOUT_HAS "finite ok")
+  endforeach()
+endforeach()
+# The guide's unguarded functions on the same mirror: N.H = 1 at the centre pixel, 0 / 0 there.
+vkt_test(10_pbr_hard_mirror_highlight_guide LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_finite.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/hard/mirror_highlight.json ${VKT_TEST_OUT}/10_hard_guide 1e5
+         --hdr-format rgba32f --brdf guide STDOUT_HAS "3 channel\\(s\\) not finite" "render_finite: not finite, as expected")
+set_tests_properties(10_pbr_hard_mirror_highlight_guide PROPERTIES ENVIRONMENT_MODIFICATION "VKT_EXPECT_NOT_FINITE=set:1")
