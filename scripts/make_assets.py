@@ -308,6 +308,36 @@ def hard_cases():
         f.write("# Made by scripts/make_assets.py\nnewmtl bumpy\nKd 0.8 0.8 0.8\nPr 0.4\nnorm ../textures/tilted_normal.png\n")
 
 
+def panel_test_scenes():
+    """tests/data/scenes: the panel facing the camera, and the panel with each texture taken away,
+    so that the reference test can show each texel path matters (each variant must fail it)."""
+    import json
+
+    tests = os.path.join(ROOT, "..", "tests", "data", "scenes")
+    with open(os.path.join(ROOT, "models", "panel.gltf")) as f:
+        gltf = json.load(f)
+    for image in gltf["images"]:
+        image["uri"] = "../../../assets/models/" + image["uri"]
+    lights = [{"type": "point", "position": [1.5, 1, 3], "intensity": 12},
+              {"type": "directional", "direction": [-0.4, -0.3, -1], "intensity": 1.5}]
+    for variant, drop in [("panel", None), ("panel_no_basecolor", "baseColorTexture"),
+                          ("panel_no_mr", "metallicRoughnessTexture"), ("panel_no_normal", "normalTexture")]:
+        g = json.loads(json.dumps(gltf))
+        material = g["materials"][0]
+        if drop in material:
+            del material[drop]
+        elif drop:
+            del material["pbrMetallicRoughness"][drop]
+        with open(os.path.join(tests, variant + ".gltf"), "w") as f:
+            json.dump(g, f, indent=1)
+            f.write("\n")
+        scene = {"camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov": 40}, "ambient": [0.02, 0.02, 0.02],
+                 "objects": [{"model": variant + ".gltf"}], "lights": lights}
+        with open(os.path.join(tests, variant + ".json"), "w") as f:
+            json.dump(scene, f, indent=1)
+            f.write("\n")
+
+
 if __name__ == "__main__":
     tiles()
     torus()
@@ -317,3 +347,4 @@ if __name__ == "__main__":
     sky()
     environment_scene()
     hard_cases()
+    panel_test_scenes()

@@ -94,8 +94,9 @@ endif()
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
                           unit/test_model.cpp
-                          unit/test_lifetimes.cpp unit/test_swapchain.cpp)
-target_link_libraries(unit_tests PRIVATE vkt::depth GTest::gtest_main vkt_warnings)
+                          unit/test_lifetimes.cpp unit/test_swapchain.cpp unit/test_pbr.cpp)
+target_link_libraries(unit_tests PRIVATE vkt::pbr GTest::gtest_main vkt_warnings)
+target_compile_definitions(unit_tests PRIVATE VKT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
 # ---- chapter 01 ----

@@ -110,3 +110,15 @@ vkt_test(10_pbr_hard_mirror_highlight_guide LABEL 10_pbr CMD "${CMAKE_CURRENT_SO
          $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/hard/mirror_highlight.json ${VKT_TEST_OUT}/10_hard_guide 1e5
          --hdr-format rgba32f --brdf guide STDOUT_HAS "3 channel\\(s\\) not finite" "render_finite: not finite, as expected")
 set_tests_properties(10_pbr_hard_mirror_highlight_guide PROPERTIES ENVIRONMENT_MODIFICATION "VKT_EXPECT_NOT_FINITE=set:1")
+
+# glTF texel paths: the committed panel (made by scripts/make_assets.py) with a base-colour, a
+# metallic-roughness and a normal texture, each in four uniform quadrants, against the reference;
+# then the panel with each texture taken away must fail the same check, so each path is proven read.
+vkt_test(10_pbr_gltf_panel LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/panel.json ${VKT_TEST_OUT}/10_panel --hdr-format rgba32f
+         STDOUT_HAS "compared [0-9]+ pixels, [0-9]+ of them textured" "reference ok")
+foreach(v no_basecolor no_mr no_normal)
+  vkt_test(10_pbr_gltf_panel_${v}_fails LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+           $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/panel_${v}.json ${VKT_TEST_OUT}/10_panel_${v} --hdr-format rgba32f
+           --check --expect ${VKT_TEST_SCENES}/panel.json EXIT 1 STDOUT_HAS "FAIL: [0-9]+ channel\\(s\\) outside the tolerance")
+endforeach()

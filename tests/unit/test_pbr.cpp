@@ -1,0 +1,177 @@
+// Chapter 10 without a GPU: the Radiance HDR decoder against hand-made files, the built-in shapes'
+// normals, winding and tangent frames, tangents of a collapsed UV mapping, and the glTF panel.
+#include "environment.hpp"
+#include "error.hpp"
+#include "geometry.hpp"
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+std::vector<uint8_t> bytes(const std::string& text) {
+    return {text.begin(), text.end()};
+}
+
+const std::string kHeader = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n";
+
+// Ward's RGBE: (m + 0.5) * 2^(e - 136) for a non-zero exponent e.
+double rgbe(int m, int e) {
+    return (m + 0.5) * std::ldexp(1.0, e - 136);
+}
+
+TEST(RadianceHdr, FlatPixels) {
+    std::vector<uint8_t> file = bytes(kHeader + "-Y 1 +X 2\n");
+    for (uint8_t b : {128, 64, 32, 129, 0, 0, 0, 0}) file.push_back(b);
+    const vkt::HdrImage image = vkt::decodeRadianceHdr("flat.hdr", file);
+    ASSERT_EQ(image.width, 2u);
+    ASSERT_EQ(image.height, 1u);
+    EXPECT_FLOAT_EQ(image.rgb[0], float(rgbe(128, 129)));
+    EXPECT_FLOAT_EQ(image.rgb[1], float(rgbe(64, 129)));
+    EXPECT_FLOAT_EQ(image.rgb[2], float(rgbe(32, 129)));
+    EXPECT_EQ(image.rgb[3], 0.0f); // exponent 0: black
+}
+
+TEST(RadianceHdr, RunLengthEncodedScanline) {
+    // Width 8: per channel, a run of 8 (128 + 8, value), except green: a literal dump of 8.
+    std::vector<uint8_t> file = bytes(kHeader + "-Y 1 +X 8\n");
+    for (uint8_t b : {2, 2, 0, 8}) file.push_back(b);
+    for (uint8_t b : {136, 100}) file.push_back(b);                  // red: 8 x 100
+    for (uint8_t b : {8, 1, 2, 3, 4, 5, 6, 7, 8}) file.push_back(b); // green: 1..8
+    for (uint8_t b : {136, 50}) file.push_back(b);                   // blue: 8 x 50
+    for (uint8_t b : {136, 130}) file.push_back(b);                  // exponent: 8 x 130
+    const vkt::HdrImage image = vkt::decodeRadianceHdr("rle.hdr", file);
+    ASSERT_EQ(image.width, 8u);
+    for (int x = 0; x < 8; ++x) {
+        EXPECT_FLOAT_EQ(image.rgb[size_t(x) * 3 + 0], float(rgbe(100, 130)));
+        EXPECT_FLOAT_EQ(image.rgb[size_t(x) * 3 + 1], float(rgbe(x + 1, 130)));
+        EXPECT_FLOAT_EQ(image.rgb[size_t(x) * 3 + 2], float(rgbe(50, 130)));
+    }
+}
+
+void expectError(const std::string& text, const std::string& what) {
+    try {
+        vkt::decodeRadianceHdr("bad.hdr", bytes(text));
+        FAIL() << "no error for " << what;
+    } catch (const vkt::Error& e) {
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad.hdr"), std::string::npos) << e.what();
+    }
+}
+
+TEST(RadianceHdr, BadFilesAreNamedErrors) {
+    expectError("P6\n", "not a Radiance HDR file");
+    expectError("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n", "unsupported FORMAT=32-bit_rle_xyze");
+    expectError(kHeader + "+Y 1 +X 1\n", "the resolution line");
+    expectError(kHeader + "-Y 0 +X 1\n", "is not a size from 1 to 16384");
+    expectError(kHeader + "-Y 100000 +X 100000\n", "is not a size from 1 to 16384");
+    expectError(kHeader + "-Y 2 +X 1\n\x80\x80\x80\x80", "truncated at scanline 1");
+    // A run longer than the scanline must not write past it.
+    std::string overflow = kHeader + "-Y 1 +X 8\n";
+    overflow += std::string("\x02\x02\x00\x08", 4) + "\xff\x01";
+    expectError(overflow, "a run overflows scanline 0");
+    expectError(kHeader, "the header never ends");
+}
+
+// Every triangle of a closed convex shape centred at the origin winds counter-clockwise seen from
+// outside: its geometric normal points away from the centre.
+void expectOutwardWinding(const vkt::PbrMesh& m) {
+    for (size_t i = 0; i < m.indices.size(); i += 3) {
+        const glm::dvec3 a(m.vertices[m.indices[i]].position), b(m.vertices[m.indices[i + 1]].position),
+            c(m.vertices[m.indices[i + 2]].position);
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        ASSERT_GT(glm::length(n), 0.0) << "zero-area triangle " << i / 3;
+        EXPECT_GT(glm::dot(n, (a + b + c) / 3.0), 0.0) << "triangle " << i / 3 << " winds inwards";
+    }
+}
+
+// The tangent frame: T unit and perpendicular to N; B = cross(N, T) * w runs towards decreasing v.
+void expectTangentFrames(const vkt::PbrMesh& m) {
+    for (size_t i = 0; i < m.indices.size(); i += 3) {
+        const vkt::PbrVertex* v[3] = {&m.vertices[m.indices[i]], &m.vertices[m.indices[i + 1]],
+                                      &m.vertices[m.indices[i + 2]]};
+        const glm::dvec3 e1 = glm::dvec3(v[1]->position - v[0]->position),
+                         e2 = glm::dvec3(v[2]->position - v[0]->position);
+        const glm::dvec2 d1 = glm::dvec2(v[1]->uv - v[0]->uv), d2 = glm::dvec2(v[2]->uv - v[0]->uv);
+        const double det = d1.x * d2.y - d2.x * d1.y;
+        if (std::abs(det) < 1e-12) continue;
+        const glm::dvec3 dpdv = (e2 * d1.x - e1 * d2.x) / det;
+        for (const vkt::PbrVertex* p : v) {
+            const glm::dvec3 n(p->normal), t(p->tangent);
+            EXPECT_NEAR(glm::length(t), 1.0, 1e-5);
+            EXPECT_NEAR(glm::dot(n, t), 0.0, 1e-5);
+            if (glm::length(dpdv - n * glm::dot(n, dpdv)) > 1e-6) { // not at a pole
+                EXPECT_LT(glm::dot(glm::cross(n, t) * double(p->tangent.w), dpdv), 1e-9);
+            }
+        }
+    }
+}
+
+TEST(Shapes, SphereNormalsAreItsPositions) {
+    const vkt::PbrMesh m = vkt::makeSphere(64);
+    for (const vkt::PbrVertex& v : m.vertices) {
+        EXPECT_NEAR(glm::length(v.position), 1.0, 1e-6);
+        EXPECT_EQ(v.normal, v.position);
+    }
+    expectOutwardWinding(m);
+    expectTangentFrames(m);
+    EXPECT_EQ(m.boundsMin, glm::vec3(-1.0f));
+}
+
+TEST(Shapes, CubeAndPlane) {
+    const vkt::PbrMesh cube = vkt::makeCube();
+    EXPECT_EQ(cube.indices.size(), 36u);
+    expectOutwardWinding(cube);
+    expectTangentFrames(cube);
+    const vkt::PbrMesh plane = vkt::makePlane();
+    for (size_t i = 0; i < plane.indices.size(); i += 3) { // counter-clockwise seen from +Y
+        const glm::vec3 a = plane.vertices[plane.indices[i]].position,
+                        b = plane.vertices[plane.indices[i + 1]].position,
+                        c = plane.vertices[plane.indices[i + 2]].position;
+        EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f);
+    }
+    expectTangentFrames(plane);
+}
+
+TEST(Shapes, CollapsedUvsStillGiveAUnitTangent) {
+    vkt::PbrMesh m;
+    m.vertices = {{{0, 0, 0}, {0, 0, 1}, {0.5f, 0.5f}, {}},
+                  {{1, 0, 0}, {0, 0, 1}, {0.5f, 0.5f}, {}},
+                  {{0, 1, 0}, {0, 0, 1}, {0.5f, 0.5f}, {}}};
+    m.indices = {0, 1, 2};
+    vkt::computeTangents(m);
+    for (const vkt::PbrVertex& v : m.vertices) {
+        EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-6f);
+        EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-6f);
+    }
+}
+
+TEST(Gltf, PanelHasItsTexturesAndTangents) {
+    const vkt::Model m = vkt::loadGltf(std::string(VKT_SOURCE_DIR) + "/assets/models/panel.gltf");
+    ASSERT_EQ(m.meshes.size(), 1u);
+    EXPECT_EQ(m.meshes[0].vertices.size(), 4u);
+    EXPECT_EQ(m.meshes[0].indices.size(), 6u);
+    ASSERT_EQ(m.materials.size(), 1u);
+    EXPECT_EQ(m.materials[0].textures.baseColour, 0);
+    EXPECT_EQ(m.materials[0].textures.metallicRoughness, 1);
+    EXPECT_EQ(m.materials[0].textures.normal, 2);
+    EXPECT_EQ(m.materials[0].textures.occlusion, -1);
+    ASSERT_EQ(m.images.size(), 3u);
+    EXPECT_EQ(m.images[0].pixels.width, 128u);
+    EXPECT_EQ(m.meshes[0].vertices[0].tangent, glm::vec4(1, 0, 0, 1)); // from the file
+    ASSERT_EQ(m.instances.size(), 1u);
+}
+
+TEST(Scene, DefaultSceneIsTheSphereGridAndThePanel) {
+    const vkt::Scene s = vkt::loadScene(std::string(VKT_SOURCE_DIR) + "/assets/scenes/default.json");
+    EXPECT_EQ(s.objects.size(), 26u);
+    EXPECT_EQ(s.lights.size(), 4u);
+    EXPECT_FALSE(s.environment);
+    EXPECT_EQ(s.toneMap, vkt::ToneMap::Aces);
+    EXPECT_NEAR(glm::length(s.lights[0].direction), 1.0f, 1e-6f); // directions are normalized
+}
+
+} // namespace
