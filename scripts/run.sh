@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh" release
 cd "$root"
-main=09_depth # the most advanced chapter so far
+main=10_pbr # the most advanced chapter so far
 if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
   export XDG_RUNTIME_DIR="$root/build/xdg-runtime"
   mkdir -p -m 700 "$XDG_RUNTIME_DIR"

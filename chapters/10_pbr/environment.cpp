@@ -96,13 +96,13 @@ namespace {
 
 constexpr VkFormat kFloatFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
-
 // Level 0 of the environment's mip chain from `radiance`, left in GENERAL for ibl.comp.
 Image uploadRadiance(const Device& device, const HdrImage& radiance, uint32_t levels, VkCommandBuffer cmd,
                      Buffer& staging) {
-    Image image = createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,
-                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels);
+    Image image =
+        createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,
+                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                      VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, levels);
     const size_t texels = size_t(radiance.width) * radiance.height;
     staging = createBuffer(device, texels * 16, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -130,7 +130,8 @@ using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
 } // namespace
 
 //> build-ibl
-Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings, const std::string& shaderDir) {
+Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings,
+             const std::string& shaderDir) {
     const VkDevice dev = device.handle;
     Ibl ibl;
     ibl.levels = std::max(1u, settings.prefilterLevels);
@@ -161,8 +162,8 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
     }
     // Linear filtering between texels and levels, wrapping around in u (longitude), clamped in v
     // (the poles).
-    const Sampler sampler = createSampler(
-        device, {.mipLevels = envLevels, .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    const Sampler sampler =
+        createSampler(device, {.mipLevels = envLevels, .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     Buffer staging;
     std::vector<ImageViewOwner> views;
@@ -183,16 +184,23 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         const VkDescriptorSet set = sets[nextSet++];
         const VkDescriptorImageInfo in{sampler.handle, source, VK_IMAGE_LAYOUT_GENERAL};
         const VkDescriptorImageInfo out{VK_NULL_HANDLE, target, VK_IMAGE_LAYOUT_GENERAL};
-        const VkWriteDescriptorSet writes[2] = {
-            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 0, .descriptorCount = 1,
-             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &in},
-            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = 1, .descriptorCount = 1,
-             .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .pImageInfo = &out}};
+        const VkWriteDescriptorSet writes[2] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                                 .dstSet = set,
+                                                 .dstBinding = 0,
+                                                 .descriptorCount = 1,
+                                                 .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                 .pImageInfo = &in},
+                                                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                                 .dstSet = set,
+                                                 .dstBinding = 1,
+                                                 .descriptorCount = 1,
+                                                 .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                                 .pImageInfo = &out}};
         vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[mode]);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-        const shared::IblPush push{std::max(samples, 1u), roughness, extent.width, extent.height,
-                                   radiance.width, radiance.height, envLevels, 0};
+        const shared::IblPush push{std::max(samples, 1u), roughness,       extent.width, extent.height,
+                                   radiance.width,        radiance.height, envLevels,    0};
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
         vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
     };
@@ -213,12 +221,14 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
             imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
         const VkImageView whole = view(ibl.environment.handle, 0, envLevels);
-        dispatch(cmd, 0, whole, view(ibl.irradiance.handle, 0, 1), ibl.irradiance.extent, settings.irradianceSamples, 0);
+        dispatch(cmd, 0, whole, view(ibl.irradiance.handle, 0, 1), ibl.irradiance.extent, settings.irradianceSamples,
+                 0);
         dispatch(cmd, 2, whole, view(ibl.brdfLut.handle, 0, 1), ibl.brdfLut.extent, settings.lutSamples, 0);
         for (uint32_t l = 0; l < ibl.levels; ++l)
-            dispatch(cmd, 1, whole, view(ibl.prefiltered.handle, l, 1),
-                     {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
-                     settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
+            dispatch(
+                cmd, 1, whole, view(ibl.prefiltered.handle, l, 1),
+                {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
+                settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
         // Every pass wrote its own image or level; the fragment shader samples them all.
         const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};

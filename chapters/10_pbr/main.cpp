@@ -40,7 +40,8 @@ const vkt::ChapterInfo kChapter{
                    {"--exposure", "X", "override the scene's exposure"},
                    {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
                     "output one input or term of the shading instead of the colour"},
-                   {"--brdf", "ours|guide", "guide: the guide's unguarded shading functions, to see what the guards prevent"},
+                   {"--brdf", "ours|guide",
+                    "guide: the guide's unguarded shading functions, to see what the guards prevent"},
                    {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
                    {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
                    {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
@@ -81,7 +82,8 @@ uint32_t debugView(const vkt::Options& options) {
     const char* names[] = {"shaded", "base", "normal", "material", "diffuse", "specular", "D", "G", "F"};
     for (uint32_t i = 0; i < std::size(names); ++i)
         if (name == names[i]) return i;
-    throw vkt::UsageError("--show expects shaded, base, normal, material, diffuse, specular, D, G or F, got '" + name + "'");
+    throw vkt::UsageError("--show expects shaded, base, normal, material, diffuse, specular, D, G or F, got '" + name +
+                          "'");
 }
 //< debug-views
 
