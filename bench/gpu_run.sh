@@ -4,7 +4,8 @@
 #   bench/gpu_run.sh OUTDIR
 # 1. the timestamp method checked where the answer is known: bandwidth (1 GiB copies and writes);
 # 2. the clear's GPU time against its size (chapter 03 at 256x256 to 7680x4320);
-# 3. bench/chapter_timings.sh: every rendering chapter at 1080p, and the depth sweep;
+# 3. bench/chapter_timings.sh: every rendering chapter at 1080p, and the depth sweep; 3b. chapter 10's
+#    bench/pbr_gpu.sh;
 # 4. accuracy_cost.py: error against GPU time for the knobs of chapters 06-09;
 # 5. what measuring costs: chapter 06 headless with and without --timings.
 set -uo pipefail
@@ -39,6 +40,10 @@ mkdir -p "$out/timings"
 ln -sfn "$g" "$root/.gpu-build"
 bash "$root/bench/chapter_timings.sh" "$root/.gpu-build" "$out/timings" >"$out/chapter_timings.log" 2>&1
 echo "chapter_timings: $?"
+
+# 3b. chapter 10: time per pass, the reference, the furnace and the hard cases.
+bash "$root/bench/pbr_gpu.sh" "$g/bin" "$g/assets" "$out/pbr" >"$out/pbr.log" 2>&1
+echo "pbr: $?"
 
 # 4. accuracy against cost, where the machine's python3 has numpy (SSIM needs scikit-image too).
 if python3 -c "import numpy" 2>/dev/null; then

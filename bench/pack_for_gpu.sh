@@ -9,6 +9,9 @@ build=${1:-$root/build/release}
 dest=$root/.gpu
 rm -rf "$dest"; mkdir -p "$dest/lib" "$dest/layers"
 cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
+# The double-precision reference of chapter 10 (a test program), where the build has tests.
+[ -x "$build/tests/pbr_reference" ] && cp "$build/tests/pbr_reference" "$dest/bin/"
+strip --strip-debug "$dest"/bin/* # a build with -g would not fit what travels to the machine
 rm -f "$dest"/shaders/*.d
 # Every shared library the programs need, except the C library and the dynamic loader, which must
 # come from the machine itself.
