@@ -45,6 +45,10 @@ vkt_test(10_pbr_scene_and_model LABEL 10_pbr EXIT 2 CMD ${ch10} --scene a.json -
 vkt_test(10_pbr_environment LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x90
          --scene ${VKT_TEST_SCENES}/furnace.json --irradiance-samples 64 --prefilter-samples 64 --lut-samples 64
          STDOUT_HAS "environment light: 1x1, maps built")
+vkt_test(10_pbr_bad_million_lights LABEL 10_pbr EXIT 1 CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/million_lights.sh" ${ch10}
+         ${VKT_TEST_OUT}/10_million_lights.json --headless --validation strict --size 64x48 --output ${VKT_TEST_OUT}/10_million.png
+         STDERR_HAS "^10_pbr: error: scene .*10_million_lights.json: lights: 1000000 lights; at most 1024 are supported"
+         STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/10_million.png)
 vkt_test(10_pbr_bad_environment LABEL 10_pbr EXIT 1 CMD ${ch10} --headless --validation strict --size 64x48
          --scene ${VKT_TEST_SCENES}/bad_environment.json STDERR_HAS "^10_pbr: error: environment .*truncated_rle.hdr: truncated" STDERR_LINES_MAX 1)
 vkt_test(10_pbr_unknown_key_warns LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
@@ -60,7 +64,6 @@ foreach(c
     "bad_negative_roughness.json|objects\\[0\\].material.roughness: must be in \\[0, 1\\], got -0.2"
     "bad_nan.json|parse error at line 1, column 50"
     "bad_infinite.json|number overflow parsing '1e999'"
-    "bad_million_lights.json|lights: 1000000 lights; at most 1024 are supported"
     "bad_light_type.json|lights\\[0\\].type: expected point, spot or directional"
     "bad_zero_scale.json|objects\\[0\\].scale: must be in"
     "bad_camera.json|camera: position and target are the same point"
