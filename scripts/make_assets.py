@@ -147,6 +147,28 @@ def panel():
         json.dump(gltf, f, indent=1)
         f.write("\n")
 
+    # The same panel as one binary .glb: the JSON chunk, then one BIN chunk holding the vertex data
+    # and the three PNG files (images read from buffer views, not from files).
+    blob = bytearray(data)
+    glb = json.loads(json.dumps(gltf))
+    glb["asset"]["generator"] = "scripts/make_assets.py (glb)"
+    for i, name in enumerate(["panel_basecolor.png", "panel_mr.png", "panel_normal.png"]):
+        while len(blob) % 4:
+            blob.append(0)
+        with open(os.path.join(folder, name), "rb") as f:
+            png = f.read()
+        glb["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(png)})
+        glb["images"][i] = {"bufferView": len(glb["bufferViews"]) - 1, "mimeType": "image/png"}
+        blob += png
+    while len(blob) % 4:
+        blob.append(0)
+    glb["buffers"] = [{"byteLength": len(blob)}]
+    text = json.dumps(glb, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + bytes(blob)
+    with open(os.path.join(folder, "panel.glb"), "wb") as f:
+        f.write(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+
 
 def default_scene():
     """The default scene of chapter 10: a 5x5 grid of spheres, metallic (rows, bottom 0 to top 1)

@@ -234,8 +234,11 @@ Model loadGltf(const std::string& path) {
             const tinygltf::Primitive& prim = g.meshes[mi].primitives[pi];
             const std::string at = "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
             if (!prim.targets.empty()) r.fail(at, "morph targets are not supported");
-            if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1)
-                r.fail(at, "mode " + std::to_string(prim.mode) + " is not triangles (4), the only mode drawn here");
+            const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                mode != TINYGLTF_MODE_TRIANGLE_FAN)
+                r.fail(at, "mode " + std::to_string(prim.mode) +
+                               " is points or lines; triangles, strips and fans (4, 5, 6) are drawn here");
             auto attribute = [&](const char* name) {
                 const auto it = prim.attributes.find(name);
                 return it == prim.attributes.end() ? -1 : it->second;
@@ -259,6 +262,23 @@ Model loadGltf(const std::string& path) {
                 idx = r.indices(prim.indices, at + ".indices");
             else
                 for (uint32_t i = 0; i < n; ++i) idx.push_back(i);
+            //> strips-and-fans
+            // Strips and fans become lists: strip triangle i is (i, i+1, i+2), every other one
+            // reversed to keep the winding; fan triangle i is (0, i+1, i+2).
+            if (mode != TINYGLTF_MODE_TRIANGLES) {
+                if (idx.size() < 3) r.fail(at, "a strip or fan of fewer than 3 vertices");
+                std::vector<uint32_t> list;
+                for (size_t i = 0; i + 2 < idx.size(); ++i) {
+                    if (mode == TINYGLTF_MODE_TRIANGLE_FAN)
+                        list.insert(list.end(), {idx[0], idx[i + 1], idx[i + 2]});
+                    else if (i % 2 == 0)
+                        list.insert(list.end(), {idx[i], idx[i + 1], idx[i + 2]});
+                    else
+                        list.insert(list.end(), {idx[i + 1], idx[i], idx[i + 2]});
+                }
+                idx = std::move(list);
+            }
+            //< strips-and-fans
             if (idx.size() % 3 != 0)
                 r.fail(at, std::to_string(idx.size()) + " indices is not a whole number of triangles");
             for (size_t i = 0; i < idx.size(); ++i)
@@ -291,6 +311,9 @@ Model loadGltf(const std::string& path) {
             if (tangents.empty() && prim.material >= 0 && model.materials[size_t(prim.material)].textures.normal >= 0)
                 needTangents = true;
         }
+        if (mesh.indices.empty())
+            r.fail("meshes[" + std::to_string(mi) + "]",
+                   "has no triangles (no primitives, or \"primitives\" is not an array)");
         for (PbrVertex& v : mesh.vertices) // the shader normalizes; a zero normal stays zero and is guarded there
             if (glm::length(v.normal) > 0.0f) v.normal = glm::normalize(v.normal);
         if (needTangents) computeTangents(mesh);

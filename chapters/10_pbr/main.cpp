@@ -145,6 +145,12 @@ void run(const vkt::Options& options) {
     iblSettings.lutSamples = options.uintValue("--lut-samples", iblSettings.lutSamples, 1, 1u << 16);
     const std::optional<vkt::HdrImage> radiance =
         scene.environment ? std::optional(environmentRadiance(*scene.environment)) : std::nullopt;
+    // Triangles without a material (a glTF primitive may have none) use glTF's default material.
+    const int defaultMaterial = int(scene.materials.size());
+    scene.materials.push_back(vkt::PbrMaterial{.name = "default"});
+    auto materialOf = [&](const vkt::SceneObject& o, const vkt::PbrSubmesh& s) {
+        return o.material >= 0 ? o.material : s.material >= 0 ? s.material : defaultMaterial;
+    };
     const std::string dir = vkt::shaderDirectory(options);
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/pbr.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
@@ -153,7 +159,7 @@ void run(const vkt::Options& options) {
     size_t triangles = 0;
     for (const vkt::PbrMesh& m : scene.meshes) triangles += m.indices.size() / 3;
     std::printf("scene %s: %zu objects, %zu meshes (%zu triangles), %zu materials, %zu images, %zu lights, %s\n",
-                scene.file.c_str(), scene.objects.size(), scene.meshes.size(), triangles, scene.materials.size(),
+                scene.file.c_str(), scene.objects.size(), scene.meshes.size(), triangles, scene.materials.size() - 1,
                 scene.images.size(), scene.lights.size(),
                 radiance ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
                          : "ambient light");
@@ -251,7 +257,7 @@ void run(const vkt::Options& options) {
         materialBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr});
     const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
     const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
-    const uint32_t materialCount = std::max<uint32_t>(uint32_t(scene.materials.size()), 1);
+    const uint32_t materialCount = uint32_t(scene.materials.size()); // at least the default
     const vkt::DescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
     const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, materialCount);
     const std::vector<vkt::Buffer> uniforms =
@@ -321,10 +327,8 @@ void run(const vkt::Options& options) {
         return pipelines.emplace(key, vkt::createGraphicsPipeline(device, cache.handle, desc)).first->second.handle;
     };
     for (const vkt::SceneObject& o : scene.objects)
-        for (const vkt::PbrSubmesh& s : scene.meshes[size_t(o.mesh)].submeshes) {
-            const int mat = o.material >= 0 ? o.material : s.material;
-            pipelineFor(mat >= 0 ? scene.materials[size_t(mat)] : vkt::PbrMaterial{});
-        }
+        for (const vkt::PbrSubmesh& s : scene.meshes[size_t(o.mesh)].submeshes)
+            pipelineFor(scene.materials[size_t(materialOf(o, s))]);
     std::printf("%zu pipeline(s) for the scene's materials\n", pipelines.size());
 
     // The tone-map pass: a screen-filling triangle that reads the HDR image.
@@ -416,14 +420,14 @@ void run(const vkt::Options& options) {
             const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
             meshes[size_t(object.mesh)].bind(frame.cmd);
             for (const vkt::PbrSubmesh& part : mesh.submeshes) {
-                const int mat = object.material >= 0 ? object.material : part.material;
-                const vkt::PbrMaterial material = mat >= 0 ? scene.materials[size_t(mat)] : vkt::PbrMaterial{};
+                const int mat = materialOf(object, part);
+                const vkt::PbrMaterial& material = scene.materials[size_t(mat)];
                 const VkPipeline pipeline = pipelineFor(material);
                 if (pipeline != bound) vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
                 const vkt::shared::PbrPush push = materialPush(material, object.transform);
                 vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
                 vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1,
-                                        &materialSets[size_t(std::max(mat, 0))], 0, nullptr);
+                                        &materialSets[size_t(mat)], 0, nullptr);
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
             }
         }

@@ -375,6 +375,7 @@ Scene loadScene(const std::string& path) {
 
 Scene modelScene(const std::string& defaultScene, const std::string& modelPath) {
     Scene scene = loadScene(defaultScene);
+    scene.file = modelPath;
     scene.objects.clear();
     scene.meshes.clear();
     scene.materials.clear();

@@ -32,6 +32,14 @@ set_tests_properties(10_pbr_default_finite PROPERTIES DEPENDS 10_pbr_default)
 # --model: a glTF alone in the default scene's light; tone maps; an environment light.
 vkt_test(10_pbr_model_gltf LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120
          --model ${PROJECT_SOURCE_DIR}/assets/models/panel.gltf STDOUT_HAS "1 objects, 1 meshes \\(2 triangles\\), 1 materials, 3 images")
+# The same panel as one binary .glb (images in buffer views) draws the same pixels.
+foreach(m gltf glb)
+  vkt_test(10_pbr_panel_${m} LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120
+           --model ${PROJECT_SOURCE_DIR}/assets/models/panel.${m} --output ${VKT_TEST_OUT}/10_panel_${m}.png)
+endforeach()
+vkt_test(10_pbr_glb_equals_gltf LABEL 10_pbr CMD $<TARGET_FILE:imgcheck> compare ${VKT_TEST_OUT}/10_panel_gltf.png
+         ${VKT_TEST_OUT}/10_panel_glb.png 0 0)
+set_tests_properties(10_pbr_glb_equals_gltf PROPERTIES DEPENDS "10_pbr_panel_gltf;10_pbr_panel_glb")
 vkt_test(10_pbr_model_obj LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120
          --model ${PROJECT_SOURCE_DIR}/assets/models/torus.obj STDOUT_HAS "1 objects, 1 meshes")
 foreach(t none reinhard aces neutral)
@@ -125,3 +133,9 @@ foreach(v no_basecolor no_mr no_normal)
            $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/panel_${v}.json ${VKT_TEST_OUT}/10_panel_${v} --hdr-format rgba32f
            --check --expect ${VKT_TEST_SCENES}/panel.json EXIT 1 STDOUT_HAS "FAIL: [0-9]+ channel\\(s\\) outside the tolerance")
 endforeach()
+
+# Real and broken glTF files from Debian's assimp-testmodels: each renders clean or is refused in one line.
+if(EXISTS /usr/share/assimp/models/glTF2)
+  vkt_test(10_pbr_gltf_sweep LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/gltf_sweep.sh" ${ch10}
+           /usr/share/assimp/models/glTF2 ${VKT_TEST_OUT}/10_sweep STDOUT_HAS "glTF sweep: [0-9]+ rendered, [0-9]+ refused with one line, 0 bad")
+endif()
