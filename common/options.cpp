@@ -30,6 +30,7 @@ constexpr SharedFlag kSharedFlags[] = {
     {"--output-float", "FILE.pfm", kRenderFlags, "write the last frame's linear colour as float32 PFM"},
     {"--timings", "FILE.json", kRenderFlags, "write GPU pass times and CPU frame times"},
     {"--dt", "SECONDS", kRenderFlags, "fixed time step per frame (deterministic animation)"},
+    {"--warmup", "N", kRenderFlags, "leave the first N frames out of --timings (caches, clocks, first-use costs)"},
     {"--present-mode", "fifo|mailbox|immediate", kRenderFlags,
      "how a window's frames reach the screen (default fifo: every device has it, and it never tears)"},
     {"--scene", "FILE.json", kSceneFlags, "scene file to render"},
@@ -150,6 +151,8 @@ Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>&
             o.headless = true;
         else if (name == "--frames")
             o.frames = parseCount(name, value, 1, 1000000);
+        else if (name == "--warmup")
+            o.warmup = parseCount(name, value, 0, 1000000);
         else if (name == "--size")
             o.size = parseSize(value);
         else if (name == "--output")

@@ -22,7 +22,7 @@ struct Extent2D {
 // Which of the shared flags a chapter takes. Every chapter takes --help and --validation.
 enum FlagGroup : unsigned {
     kDeviceFlags = 1u << 0, // --device
-    kRenderFlags = 1u << 1, // --headless --frames --size --output --output-float --timings --dt --present-mode
+    kRenderFlags = 1u << 1, // --headless --frames --size --output --output-float --timings --dt --warmup --present-mode
     kSceneFlags = 1u << 2,  // --scene --print-plan
     kImageFlags = 1u << 3,  // --size --output only: a chapter that writes one image without a frame loop
 };
@@ -46,6 +46,7 @@ struct Options {
     std::optional<uint32_t> device;
     bool headless = false; // forced by --headless; windowed chapters also fall back without a display
     std::optional<uint32_t> frames;
+    uint32_t warmup = 0; // frames left out of --timings
     std::optional<Extent2D> size;
     std::string output;
     std::string outputFloat;

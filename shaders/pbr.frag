@@ -16,6 +16,22 @@ layout(constant_id = 0) const uint VIEW = 0u;
 // The guide's unguarded functions instead of brdf.glsl's, to show what the guards prevent.
 layout(constant_id = 1) const bool GUIDE_BRDF = false;
 
+//> features
+// Effects on demand (effects.hpp): the features of this draw, fixed per pipeline variant, so
+// that light loops have constant trip counts and an absent feature is code the compiler removes.
+// UBER (--uber): one pipeline for every draw, each feature read from the uniforms instead.
+layout(constant_id = 2) const bool UBER = true;
+layout(constant_id = 3) const uint POINT_LIGHTS = 0u;
+layout(constant_id = 4) const uint SPOT_LIGHTS = 0u;
+layout(constant_id = 5) const uint DIRECTIONAL_LIGHTS = 0u;
+layout(constant_id = 6) const bool ENVIRONMENT = false;
+layout(constant_id = 7) const bool AMBIENT = false;
+layout(constant_id = 8) const uint TEXTURES = 0u; // kTex* bits
+layout(constant_id = 9) const uint ALPHA_MODE = 0u; // 0 opaque, 1 mask, 2 blend
+layout(constant_id = 10) const bool EMISSIVE = false;
+layout(constant_id = 11) const bool DOUBLE_SIDED = false;
+//< features
+
 layout(set = 0, binding = 0) uniform Frame { PbrFrame frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Lights { GpuLight lights[]; };
 layout(set = 0, binding = 2) uniform sampler2D irradianceMap; // equirect: mean radiance around a normal
@@ -36,7 +52,18 @@ layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 tangent;
 layout(location = 0) out vec4 outColour;
 
-bool has(uint bit) { return (push.flags.x & bit) != 0u; }
+//> feature-queries
+// Lights are sorted by type: points, then spots, then directional ones.
+uint pointLights() { return UBER ? frame.counts.x : POINT_LIGHTS; }
+uint spotLights() { return UBER ? frame.counts.y : SPOT_LIGHTS; }
+uint directionalLights() { return UBER ? frame.counts.z : DIRECTIONAL_LIGHTS; }
+bool has(uint bit) { return UBER ? (push.flags.x & bit) != 0u : (TEXTURES & bit) != 0u; }
+bool environmentLight() { return UBER ? frame.environment.x > 0.0 : ENVIRONMENT; }
+bool ambientLight() { return UBER || AMBIENT; } // uber adds the ambient colour, zero or not
+bool alphaMask() { return UBER ? push.flags.y == 1u : ALPHA_MODE == 1u; }
+bool emissive() { return UBER || EMISSIVE; }
+bool doubleSided() { return UBER ? push.flags.z != 0u : DOUBLE_SIDED; }
+//< feature-queries
 //< shader
 
 //> normal
@@ -45,7 +72,7 @@ bool has(uint bit) { return (push.flags.x & bit) != 0u; }
 // vector a degenerate triangle or a collapsed UV mapping produces.
 vec3 shadingNormal() {
     vec3 n = safeNormalize(normal, vec3(0.0, 1.0, 0.0));
-    if (push.flags.z != 0u && !gl_FrontFacing) n = -n;
+    if (doubleSided() && !gl_FrontFacing) n = -n;
     if (!has(kTexNormal)) return n;
     vec3 mapped = texture(normalMap, uv).xyz * 2.0 - 1.0;
     mapped.xy *= push.material.z;
@@ -59,8 +86,7 @@ vec3 shadingNormal() {
 
 //> lights
 // Radiance arriving from light i along L (unit, towards the light).
-vec3 incoming(GpuLight light, vec3 position, out vec3 L) {
-    const uint type = uint(light.position.w);
+vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
     if (type == 2u) { // directional: parallel rays, no falloff
         L = -light.direction.xyz;
         return light.radiance.rgb;
@@ -81,7 +107,7 @@ vec3 incoming(GpuLight light, vec3 position, out vec3 L) {
 void main() {
     vec4 base = push.baseColour;
     if (has(kTexBaseColour)) base *= texture(baseColourMap, uv);
-    if (push.flags.y == 1u && base.a < push.material.y) discard; // alpha mask
+    if (alphaMask() && base.a < push.material.y) discard;
     float roughness = push.material.x, metallic = push.emissiveMetallic.w;
     if (has(kTexMetallicRoughness)) {
         const vec4 mr = texture(metallicRoughnessMap, uv);
@@ -89,13 +115,13 @@ void main() {
         metallic *= mr.b;
     }
     const float occlusion = has(kTexOcclusion) ? mix(1.0, texture(occlusionMap, uv).r, push.material.w) : 1.0;
-    vec3 emitted = push.emissiveMetallic.rgb;
+    vec3 emitted = emissive() ? push.emissiveMetallic.rgb : vec3(0.0);
     if (has(kTexEmissive)) emitted *= texture(emissiveMap, uv).rgb;
 
     if (GUIDE_BRDF) { // no guard anywhere: normalize(0), 1/0 at a light on the surface, no roughness floor
         const vec3 n = normalize(normal), v = normalize(frame.cameraPosition.xyz - worldPosition);
         vec3 c = emitted + frame.ambient.rgb * base.rgb * occlusion;
-        for (uint i = 0u; i < frame.counts.x; ++i) {
+        for (uint i = 0u; i < frame.counts.x + frame.counts.y + frame.counts.z; ++i) {
             const GpuLight light = lights[i];
             const bool directional = uint(light.position.w) == 2u;
             const vec3 toLight = directional ? -light.direction.xyz : light.position.xyz - worldPosition;
@@ -112,9 +138,10 @@ void main() {
         return;
     }
     vec3 colour = emitted;
-    for (uint i = 0u; i < frame.counts.x; ++i) {
+    const uint points = pointLights(), spots = spotLights(), lightCount = points + spots + directionalLights();
+    for (uint i = 0u; i < lightCount; ++i) {
         vec3 L;
-        const vec3 radiance = incoming(lights[i], worldPosition, L);
+        const vec3 radiance = incoming(lights[i], i < points ? 0u : i < points + spots ? 1u : 2u, worldPosition, L);
         if (VIEW == 0u) {
             colour += cookTorrance(N, V, L, base.rgb, metallic, roughness) * radiance;
             continue;
@@ -135,7 +162,7 @@ void main() {
         return;
     }
 
-    if (frame.environment.x > 0.0) {
+    if (environmentLight()) {
         // Split sum: diffuse from the irradiance map; specular from the prefiltered level of this
         // roughness, scaled and biased per F0 by the BRDF table.
         const float NdotV = clamp(dot(N, V), kMinNdotV, 1.0);
@@ -147,7 +174,7 @@ void main() {
         const vec3 prefiltered = textureLod(prefilteredMap, equirectUv(R), r * (frame.environment.y - 1.0)).rgb;
         const vec3 diffuse = texture(irradianceMap, equirectUv(N)).rgb * base.rgb * (1.0 - F) * (1.0 - metallic);
         colour += (diffuse + prefiltered * (F0 * ab.x + ab.y)) * occlusion;
-    } else {
+    } else if (ambientLight()) {
         colour += frame.ambient.rgb * base.rgb * occlusion;
     }
     // An RGBA16F target turns anything above 65504 into infinity (a sun-strength light on a white

@@ -12,6 +12,14 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent; // xyz: tangent, w: +1 or -1, the bitangent's handedness
 
+// Effects on demand (effects.hpp): each output is written only if the variant's fragment shader
+// reads it (no UVs without textures, no tangents without a normal map, nothing but the position
+// when nothing is lit); frozen per variant, the unused outputs go with the code writing them.
+layout(constant_id = 0) const bool WORLD_POSITION = true; // location 0
+layout(constant_id = 1) const bool NORMAL = true;         // location 1
+layout(constant_id = 2) const bool UVS = true;            // location 2
+layout(constant_id = 3) const bool TANGENTS = true;       // location 3
+
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 normal;
 layout(location = 2) out vec2 uv;
@@ -19,14 +27,14 @@ layout(location = 3) out vec4 tangent;
 
 void main() {
     const vec4 world = push.model * vec4(inPosition, 1.0);
-    worldPosition = world.xyz;
+    if (WORLD_POSITION) worldPosition = world.xyz;
     gl_Position = frame.projection * frame.view * world;
     // Normals transform by the inverse transpose: a non-uniform scale would tilt them otherwise.
     // Tangents lie in the surface and transform like positions.
     const mat3 linearPart = mat3(push.model);
-    normal = transpose(inverse(linearPart)) * inNormal;
+    if (NORMAL) normal = transpose(inverse(linearPart)) * inNormal;
     // A mirroring transform (negative determinant) flips the bitangent too.
-    tangent = vec4(linearPart * inTangent.xyz, determinant(linearPart) < 0.0 ? -inTangent.w : inTangent.w);
-    uv = inUv;
+    if (TANGENTS) tangent = vec4(linearPart * inTangent.xyz, determinant(linearPart) < 0.0 ? -inTangent.w : inTangent.w);
+    if (UVS) uv = inUv;
 }
 //< shader

@@ -63,7 +63,7 @@ struct PbrFrame {
     vec4 ambient;        // rgb: radiance from every direction when there is no environment
     vec4 environment;    // x: 1 when the scene has an environment light, y: its prefiltered levels,
                          // z: the largest value the HDR target stores (65504 for RGBA16F)
-    uvec4 counts;        // x: lights
+    uvec4 counts;        // lights: x point, y spot, z directional (in that order in the buffer)
 };
 
 // Set 0, binding 1 (std430): every light. position.w is the type: 0 point, 1 spot, 2 directional.

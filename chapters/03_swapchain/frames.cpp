@@ -195,7 +195,8 @@ std::optional<Frame> FrameLoop::begin() {
     collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight)); // this slot's, just waited for
 
     const auto now = std::chrono::steady_clock::now();
-    if (lastBegin_) cpuFrameMs_.add(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
+    if (lastBegin_ && frameCounter_ > config_.warmup) // the time since the previous frame began
+        cpuFrameMs_.add(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
     lastBegin_ = now;
     if (!start_) start_ = now;
 
@@ -270,6 +271,7 @@ void FrameLoop::collectTimestamps(uint32_t slotIndex) {
                                              slot.ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
     if (r == VK_NOT_READY) return; // cannot happen after the fence; never block for it
     VK_CHECK(r);
+    if (slot.frameNumber < config_.warmup) return; // read, so the queries are free again; not counted
     const std::vector<uint64_t>& ticks = slot.ticks;
     const uint32_t bits = device_.info.queueFamilies[device_.families.graphics].timestampValidBits;
     const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
@@ -377,6 +379,7 @@ std::string FrameLoop::timingsJson() {
     out << "  \"mode\": \"" << (headless() ? "headless" : "windowed") << "\",\n";
     out << "  \"size\": [" << extent().width << ", " << extent().height << "],\n";
     out << "  \"frames\": " << frameCounter_ << ",\n";
+    out << "  \"warmup_frames\": " << config_.warmup << ",\n";
     out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
     out << "  \"cpu_frame_ms\": " << stats(cpuFrameMs_) << ",\n";
     out << "  \"gpu_ms\": {";

@@ -43,6 +43,7 @@ struct FrameLoopConfig {
     std::optional<double> dt; // animation time per frame; without it, the time since the first frame
     bool readback = false;    // keep the last frame for lastImage() (--output, --output-float)
     bool timestamps = false;  // GPU timestamps around passes: only when something reads them (--timings)
+    uint64_t warmup = 0;      // the first frames, left out of timingsJson()
 };
 
 // The last `capacity` samples of a per-frame measurement: a long windowed run keeps a window of

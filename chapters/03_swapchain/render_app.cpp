@@ -51,7 +51,8 @@ FrameLoopConfig loopConfig(const Options& options, const Device& device, Window*
             .frames = options.frames.value_or(window ? 0 : 1),
             .dt = options.dt,
             .readback = !options.output.empty() || !options.outputFloat.empty(),
-            .timestamps = !options.timings.empty()};
+            .timestamps = !options.timings.empty(),
+            .warmup = options.warmup};
 }
 
 } // namespace

@@ -59,11 +59,17 @@ SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage) {
                     " bytes is shorter than the 20-byte SPIR-V header");
     if (bytes > (uint64_t(64) << 20)) throw Error("shader " + path + ": larger than 64 MiB");
 
-    SpirvShader shader{path, stage, std::vector<uint32_t>(bytes / 4), {}, {}};
-    std::vector<uint32_t>& words = shader.words;
+    std::vector<uint32_t> words(bytes / 4);
     std::ifstream in(path, std::ios::binary);
     if (!in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(bytes)))
         throw Error("shader " + path + ": read failed");
+    return checkSpirv(path, stage, std::move(words));
+}
+
+SpirvShader checkSpirv(const std::string& path, VkShaderStageFlagBits stage, std::vector<uint32_t> code) {
+    if (code.size() < 5) throw Error("shader " + path + ": shorter than the 20-byte SPIR-V header");
+    SpirvShader shader{path, stage, std::move(code), {}, {}};
+    const std::vector<uint32_t>& words = shader.words;
     constexpr uint32_t kMagic = 0x07230203;
     if (words[0] != kMagic) {
         char found[16];

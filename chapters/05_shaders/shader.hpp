@@ -28,6 +28,8 @@ struct SpirvShader {
 // SPIRV-Tools' validator accepts it for Vulkan 1.3, and it has an entry point named "main" for
 // `stage`. Each failure is a vkt::Error naming the file and the problem.
 SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage);
+// The same checks of SPIR-V already in memory (a module a program transformed), named `path`.
+SpirvShader checkSpirv(const std::string& path, VkShaderStageFlagBits stage, std::vector<uint32_t> words);
 //< spirv-shader
 
 // The flag of every chapter that loads shaders; shaderDirectory() reads it.

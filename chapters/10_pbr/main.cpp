@@ -9,6 +9,7 @@
 #include "app.hpp"
 #include "buffers.hpp"
 #include "depth.hpp"
+#include "effects.hpp"
 #include "environment.hpp"
 #include "error.hpp"
 #include "pipeline.hpp"
@@ -23,6 +24,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -42,6 +44,8 @@ const vkt::ChapterInfo kChapter{
                     "output one input or term of the shading instead of the colour"},
                    {"--brdf", "ours|guide",
                     "guide: the guide's unguarded shading functions, to see what the guards prevent"},
+                   {"--uber", "",
+                    "one general shader for every draw, each feature switched by uniforms (for comparison)"},
                    {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
                    {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
                    {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
@@ -151,11 +155,17 @@ void run(const vkt::Options& options) {
     auto materialOf = [&](const vkt::SceneObject& o, const vkt::PbrSubmesh& s) {
         return o.material >= 0 ? o.material : s.material >= 0 ? s.material : defaultMaterial;
     };
+    const bool uber = options.has("--uber");
+    const vkt::Plan plan = vkt::makePlan(scene, msaa);
     const std::string dir = vkt::shaderDirectory(options);
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/pbr.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
     const vkt::SpirvShader fullscreenCode = vkt::loadSpirv(dir + "/fullscreen.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader tonemapCode = vkt::loadSpirv(dir + "/tonemap.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    if (options.printPlan) { // the plan, and what each variant's shader keeps, without a GPU
+        std::printf("%s", vkt::planReport(plan, fragmentCode.words, shown, brdf == "guide").c_str());
+        return;
+    }
     size_t triangles = 0;
     for (const vkt::PbrMesh& m : scene.meshes) triangles += m.indices.size() / 3;
     std::printf("scene %s: %zu objects, %zu meshes (%zu triangles), %zu materials, %zu images, %zu lights, %s\n",
@@ -243,43 +253,50 @@ void run(const vkt::Options& options) {
         app.device, {.filter = VK_FILTER_NEAREST, .addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     //> descriptors
-    // Set 0 (per frame in flight): the frame's uniforms, the lights, the environment maps.
-    // Set 1 (per material): five textures, a 1x1 stand-in where the material has none.
+    // Set 0 (per frame in flight): the frame's uniforms, the lights, the environment maps; set 1
+    // (per material): its textures. A specialized variant's layouts hold only the bindings its
+    // shader reads (effects.cpp); the uber shader's hold all, with 1x1 stand-ins for what is absent.
     constexpr VkShaderStageFlags kFrag = VK_SHADER_STAGE_FRAGMENT_BIT;
-    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = {
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | kFrag, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kFrag, nullptr},
-        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr},
-        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr},
-        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
-    std::vector<VkDescriptorSetLayoutBinding> materialBindings;
-    for (uint32_t b = 0; b < 5; ++b)
-        materialBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr});
+    const std::vector<VkDescriptorSetLayoutBinding> frameBindings = vkt::frameBindings(plan.scene, uber);
     const vkt::DescriptorSetLayout frameLayout = vkt::createSetLayout(device, frameBindings);
-    const vkt::DescriptorSetLayout materialLayout = vkt::createSetLayout(device, materialBindings);
-    const uint32_t materialCount = uint32_t(scene.materials.size()); // at least the default
     const vkt::DescriptorPool framePool = vkt::createPoolFor(device, frameBindings, vkt::kFramesInFlight);
-    const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, materialBindings, materialCount);
     const std::vector<vkt::Buffer> uniforms =
         vkt::createUniformBuffers(app.device, sizeof(vkt::shared::PbrFrame), vkt::kFramesInFlight);
     std::vector<vkt::shared::GpuLight> lightData;
-    for (const vkt::Light& l : scene.lights) lightData.push_back(gpuLight(l));
-    if (lightData.empty()) lightData.push_back({}); // a buffer cannot be empty; counts.x = 0 reads none
+    for (const vkt::LightType type : {vkt::LightType::Point, vkt::LightType::Spot, vkt::LightType::Directional})
+        for (const vkt::Light& l : scene.lights) // sorted by type, as the shader's loops expect
+            if (l.type == type) lightData.push_back(gpuLight(l));
+    if (lightData.empty()) lightData.push_back({}); // a buffer cannot be empty; the counts say 0
     const vkt::Buffer lights =
         vkt::uploadBuffer(app.device, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     const std::vector<VkDescriptorSet> frameSets =
         vkt::allocateSets(device, framePool, frameLayout, vkt::kFramesInFlight);
-    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i) {
-        vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
-        vkt::writeBufferDescriptor(device, frameSets[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.handle);
-        vkt::writeSamplerDescriptor(device, frameSets[i], 2, ibl.irradiance.view, environmentSampler);
-        vkt::writeSamplerDescriptor(device, frameSets[i], 3, ibl.prefiltered.view, environmentSampler);
-        vkt::writeSamplerDescriptor(device, frameSets[i], 4, ibl.brdfLut.view, lutSampler);
-    }
-    const std::vector<VkDescriptorSet> materialSets =
-        vkt::allocateSets(device, materialPool, materialLayout, materialCount);
+    for (uint32_t i = 0; i < vkt::kFramesInFlight; ++i)
+        for (const VkDescriptorSetLayoutBinding& b : frameBindings) {
+            if (b.binding == 0) vkt::writeUniformDescriptor(device, frameSets[i], 0, uniforms[i]);
+            if (b.binding == 1)
+                vkt::writeBufferDescriptor(device, frameSets[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.handle);
+            if (b.binding == 2)
+                vkt::writeSamplerDescriptor(device, frameSets[i], 2, ibl.irradiance.view, environmentSampler);
+            if (b.binding == 3)
+                vkt::writeSamplerDescriptor(device, frameSets[i], 3, ibl.prefiltered.view, environmentSampler);
+            if (b.binding == 4) vkt::writeSamplerDescriptor(device, frameSets[i], 4, ibl.brdfLut.view, lutSampler);
+        }
+    // One set layout per combination of textures that materials have (uber: one for all).
+    const uint32_t materialCount = uint32_t(scene.materials.size()); // at least the default
+    const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, vkt::materialBindings(0, true), materialCount);
+    std::map<uint32_t, vkt::DescriptorSetLayout> materialLayouts;
+    std::vector<VkDescriptorSet> materialSets(materialCount, VK_NULL_HANDLE);
+    auto textureBits = [&](const vkt::PbrMaterial& m) { return uber ? 31u : materialPush(m, glm::mat4(1)).flags.x; };
     for (size_t i = 0; i < scene.materials.size(); ++i) {
+        const uint32_t bits = textureBits(scene.materials[i]);
+        const std::vector<VkDescriptorSetLayoutBinding> bindings = vkt::materialBindings(bits, uber);
+        auto it = materialLayouts.find(bits);
+        if (it == materialLayouts.end())
+            it = materialLayouts.emplace(bits, vkt::createSetLayout(device, bindings)).first;
+        if (bindings.empty()) continue; // nothing to bind: the variant reads no texture
+        materialSets[i] = vkt::allocateSets(device, materialPool, it->second.handle, 1)[0];
         const vkt::MaterialTextures& t = scene.materials[i].textures;
         auto view = [&](int index, bool srgb, const vkt::Texture& fallback) {
             return index >= 0 ? textureFor(index, srgb).image.view : fallback.image.view;
@@ -287,49 +304,76 @@ void run(const vkt::Options& options) {
         const VkImageView views[5] = {view(t.baseColour, true, white), view(t.metallicRoughness, false, white),
                                       view(t.normal, false, flatNormal), view(t.occlusion, false, white),
                                       view(t.emissive, true, white)};
-        for (uint32_t b = 0; b < 5; ++b)
-            vkt::writeSamplerDescriptor(device, materialSets[i], b, views[b], materialSampler);
+        for (const VkDescriptorSetLayoutBinding& b : bindings)
+            vkt::writeSamplerDescriptor(device, materialSets[i], b.binding, views[b.binding], materialSampler);
     }
     //< descriptors
 
     //> pipelines
-    // One pipeline per (blended, double-sided) pair the scene uses: blending turns off depth
-    // writes; double-sided materials turn off culling.
+    // One pipeline per variant of the plan (uber: one shader, a pipeline per blending and culling
+    // state, which no uniform can switch). Each specialized variant's fragment shader is the
+    // common one with its constants frozen and its dead code removed.
     const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT | kFrag, 0, sizeof(vkt::shared::PbrPush)};
-    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {frameLayout, materialLayout}, {pushRange});
     vkt::PipelineCache cache(app.device);
-    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    vkt::Specialization fragmentConstants;
-    fragmentConstants.set(0, shown).set(1, uint32_t(brdf == "guide"));
-    std::map<std::pair<bool, bool>, vkt::Pipeline> pipelines;
-    auto pipelineFor = [&](const vkt::PbrMaterial& m) -> VkPipeline {
-        const std::pair key(m.alphaMode == vkt::AlphaMode::Blend, m.doubleSided);
+    struct Built {
+        vkt::SpirvShader vertexCode, code;
+        vkt::ShaderModule vertexModule, module;
+        vkt::PipelineLayout layout;
+        vkt::Pipeline pipeline;
+    };
+    std::map<std::pair<uint32_t, uint32_t>, Built> pipelines; // (variant or blend/cull state, texture bits)
+    const auto buildStart = std::chrono::steady_clock::now();
+    auto pipelineFor = [&](const vkt::PbrMaterial& m, uint32_t variant) -> const Built& {
+        const vkt::DrawFeatures& f = plan.variants[variant].features;
+        const uint32_t state = uint32_t(f.alpha == vkt::AlphaMode::Blend) | uint32_t(f.doubleSided) << 1;
+        const std::pair key(uber ? state : variant, textureBits(m));
         auto it = pipelines.find(key);
-        if (it != pipelines.end()) return it->second.handle;
-        vkt::GraphicsPipelineDesc desc{.vertex = vertex.handle,
-                                       .fragment = fragment.handle,
-                                       .vertexCode = &vertexCode,
-                                       .fragmentCode = &fragmentCode,
-                                       .fragmentConstants = fragmentConstants.info(),
+        if (it != pipelines.end()) return it->second;
+        vkt::SpirvShader code =
+            vkt::checkSpirv(fragmentCode.path + (uber ? " (uber)" : " (variant " + std::to_string(variant) + ")"),
+                            VK_SHADER_STAGE_FRAGMENT_BIT,
+                            vkt::specializeSpirv(fragmentCode.words, vkt::fragmentConstants(plan, uber ? nullptr : &f,
+                                                                                            shown, brdf == "guide")));
+        vkt::SpirvShader vertexVariant =
+            vkt::checkSpirv(vertexCode.path + (uber ? " (uber)" : " (variant " + std::to_string(variant) + ")"),
+                            VK_SHADER_STAGE_VERTEX_BIT,
+                            vkt::specializeSpirv(vertexCode.words, vkt::vertexConstants(code.inputLocations)));
+        vkt::ShaderModule vertexModule = vkt::createShaderModule(device, vertexVariant);
+        vkt::ShaderModule module = vkt::createShaderModule(device, code);
+        vkt::PipelineLayout layout =
+            vkt::createPipelineLayout(device, {frameLayout, materialLayouts.at(key.second)}, {pushRange});
+        vkt::GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
+                                       .fragment = module.handle,
+                                       .vertexCode = &vertexVariant,
+                                       .fragmentCode = &code,
                                        .bindings = {vkt::PbrVertex::binding()},
-                                       .cullMode = key.second ? VkCullModeFlags(VK_CULL_MODE_NONE)
-                                                              : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
+                                       .cullMode = f.doubleSided ? VkCullModeFlags(VK_CULL_MODE_NONE)
+                                                                 : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
                                        .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                                        .samples = samples,
-                                       .blend = key.first,
+                                       .blend = f.alpha == vkt::AlphaMode::Blend,
                                        .depthStencil = vkt::depthState({}),
                                        .layout = layout,
                                        .renderPass = hdrPass};
-        const auto attributes = vkt::PbrVertex::attributes();
-        desc.attributes.assign(attributes.begin(), attributes.end());
-        if (key.first) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
-        return pipelines.emplace(key, vkt::createGraphicsPipeline(device, cache.handle, desc)).first->second.handle;
+        // The vertex attributes the variant's vertex shader still reads (no UVs without textures...).
+        for (const VkVertexInputAttributeDescription& a : vkt::PbrVertex::attributes())
+            if (std::count(desc.vertexCode->inputLocations.begin(), desc.vertexCode->inputLocations.end(), a.location))
+                desc.attributes.push_back(a);
+        if (desc.blend) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
+        vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, desc);
+        return pipelines
+            .emplace(key, Built{std::move(vertexVariant), std::move(code), std::move(vertexModule), std::move(module),
+                                std::move(layout), std::move(pipeline)})
+            .first->second;
     };
-    for (const vkt::SceneObject& o : scene.objects)
-        for (const vkt::PbrSubmesh& s : scene.meshes[size_t(o.mesh)].submeshes)
-            pipelineFor(scene.materials[size_t(materialOf(o, s))]);
-    std::printf("%zu pipeline(s) for the scene's materials\n", pipelines.size());
+    for (size_t o = 0; o < scene.objects.size(); ++o)
+        for (size_t p = 0; p < scene.meshes[size_t(scene.objects[o].mesh)].submeshes.size(); ++p)
+            pipelineFor(scene.materials[size_t(
+                            materialOf(scene.objects[o], scene.meshes[size_t(scene.objects[o].mesh)].submeshes[p]))],
+                        plan.variantOf[o][p]);
+    std::printf("%zu pipeline(s) built for %zu variant(s) of the plan%s in %.1f ms\n", pipelines.size(),
+                plan.variants.size(), uber ? " (uber shader)" : "",
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count());
 
     // The tone-map pass: a screen-filling triangle that reads the HDR image.
     const std::vector<VkDescriptorSetLayoutBinding> tonemapBindings = {
@@ -403,7 +447,7 @@ void run(const vkt::Options& options) {
             .cameraPosition = {cam.position, 1.0f},
             .ambient = {scene.ambient, 0.0f},
             .environment = {radiance ? 1.0f : 0.0f, float(ibl.levels), hdrMax, 0.0f},
-            .counts = {uint32_t(scene.lights.size()), 0u, 0u, 0u}};
+            .counts = {plan.scene.pointLights, plan.scene.spotLights, plan.scene.directionalLights, 0u}};
         std::memcpy(uniforms[frame.slot].mapped, &frameData, sizeof frameData);
 
         loop.beginPass(frame, "pbr pass");
@@ -412,22 +456,26 @@ void run(const vkt::Options& options) {
             msaa > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
                      : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0,
-                                nullptr);
         VkPipeline bound = VK_NULL_HANDLE;
         for (const size_t index : order) {
             const vkt::SceneObject& object = scene.objects[index];
             const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
             meshes[size_t(object.mesh)].bind(frame.cmd);
-            for (const vkt::PbrSubmesh& part : mesh.submeshes) {
+            for (size_t p = 0; p < mesh.submeshes.size(); ++p) {
+                const vkt::PbrSubmesh& part = mesh.submeshes[p];
                 const int mat = materialOf(object, part);
                 const vkt::PbrMaterial& material = scene.materials[size_t(mat)];
-                const VkPipeline pipeline = pipelineFor(material);
-                if (pipeline != bound) vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
+                const Built& built = pipelineFor(material, plan.variantOf[index][p]);
+                if (built.pipeline.handle != bound) {
+                    vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = built.pipeline.handle);
+                    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 0, 1,
+                                            &frameSets[frame.slot], 0, nullptr);
+                }
                 const vkt::shared::PbrPush push = materialPush(material, object.transform);
-                vkCmdPushConstants(frame.cmd, layout, pushRange.stageFlags, 0, sizeof push, &push);
-                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1,
-                                        &materialSets[size_t(mat)], 0, nullptr);
+                vkCmdPushConstants(frame.cmd, built.layout.handle, pushRange.stageFlags, 0, sizeof push, &push);
+                if (materialSets[size_t(mat)] != VK_NULL_HANDLE)
+                    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 1, 1,
+                                            &materialSets[size_t(mat)], 0, nullptr);
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
             }
         }
