@@ -360,6 +360,79 @@ def panel_test_scenes():
             f.write("\n")
 
 
+def leaf():
+    """assets/textures/leaf.png: 64x64 RGBA, a green leaf shape with alpha 255 inside and 0 outside
+    (for alpha-masked foliage)."""
+    size = 64
+    rows = []
+    for y in range(size):
+        row = []
+        for x in range(size):
+            u, v = (x + 0.5) / size * 2 - 1, (y + 0.5) / size * 2 - 1
+            inside = (u / 0.55) ** 2 + (v / 0.95) ** 2 <= 1.0  # an ellipse, pointed by the vein below
+            vein = abs(u) < 0.04 and inside
+            g = 150 + int(60 * (1 - abs(v)))
+            row += ([90, 200, 60, 255] if vein else [40, g, 30, 255]) if inside else [0, 0, 0, 0]
+        rows.append(row)
+    write_png(os.path.join(ROOT, "textures", "leaf.png"), size, size, rows)
+
+
+def effects_scenes():
+    """assets/scenes/effects: the scenes of the effects-on-demand benchmark (docs/effects-on-demand.md)
+    and tests/data/scenes/plan_*.json, the plans the unit tests check."""
+    import json
+
+    folder = os.path.join(ROOT, "scenes", "effects")
+    os.makedirs(folder, exist_ok=True)
+
+    def write(path, scene):
+        with open(path, "w") as f:
+            json.dump(scene, f, indent=1)
+            f.write("\n")
+
+    camera = {"position": [0, 1.5, 9], "target": [0, 0, 0], "fov": 45}
+    grid = [{"shape": "sphere", "position": [(i % 5 - 2) * 1.5, (i // 5 - 1) * 1.5, 0], "scale": 0.6,
+             "material": {"baseColor": [0.8, 0.5, 0.3], "metallic": (i % 5) / 4, "roughness": 0.2 + 0.2 * (i // 5)}}
+            for i in range(15)]
+    floor = {"shape": "plane", "position": [0, -2.5, 0], "scale": 8, "material": {"baseColor": [0.6, 0.6, 0.6], "roughness": 0.8}}
+    sun = {"type": "directional", "direction": [-0.4, -1, -0.6], "intensity": 3}
+    write(os.path.join(folder, "environment_only.json"),
+          {"camera": camera, "objects": grid + [floor], "environment": {"image": "../../environments/sky.hdr"}})
+    write(os.path.join(folder, "one_directional.json"), {"camera": camera, "objects": grid + [floor], "lights": [sun]})
+    points = [{"type": "point", "position": [math.cos(a) * 4, 1 + (k % 2), math.sin(a) * 4 + 1], "intensity": 15,
+               "colour": [0.5 + 0.5 * math.cos(a), 0.7, 0.5 + 0.5 * math.sin(a)]}
+              for k, a in enumerate(2 * math.pi * i / 8 for i in range(8))]
+    write(os.path.join(folder, "eight_points.json"), {"camera": camera, "objects": grid + [floor], "lights": points})
+    panels = [{"model": "../../models/panel.gltf", "position": [(i % 4 - 1.5) * 2.2, (i // 4 - 0.5) * 2.2, 0], "scale": 1.0,
+               "rotation": [0, (i % 4 - 1.5) * 15, 0]} for i in range(8)]
+    write(os.path.join(folder, "textured.json"),
+          {"camera": camera, "objects": panels + [floor], "lights": [sun, points[0], points[4]], "ambient": [0.03, 0.03, 0.03]})
+    leaves = [{"shape": "plane", "position": [((i * 7) % 11 - 5) * 0.8, ((i * 5) % 7 - 3) * 0.7, ((i * 3) % 5 - 2) * 0.6],
+               "rotation": [90 + (i * 37) % 60 - 30, (i * 53) % 90 - 45, (i * 29) % 40 - 20], "scale": 0.5,
+               "material": "leaf"} for i in range(40)]
+    write(os.path.join(folder, "foliage.json"),
+          {"camera": camera, "materials": {"leaf": {"baseColorTexture": "../../textures/leaf.png", "alphaMode": "mask",
+                                                    "alphaCutoff": 0.5, "doubleSided": True, "roughness": 0.6}},
+           "objects": leaves + [floor], "lights": [sun], "ambient": [0.05, 0.06, 0.08]})
+
+    tests = os.path.join(ROOT, "..", "tests", "data", "scenes")
+    sphere = {"shape": "sphere", "material": {"baseColor": [0.8, 0.8, 0.8]}}
+    write(os.path.join(tests, "plan_no_lights.json"), {"objects": [sphere], "ambient": [0.2, 0.2, 0.2]})
+    write(os.path.join(tests, "plan_one_directional.json"), {"objects": [sphere], "lights": [sun]})
+    write(os.path.join(tests, "plan_textures.json"),
+          {"objects": [{"shape": "cube", "material": {"baseColorTexture": "../../../assets/textures/tiles.png",
+                                                       "metallicRoughnessTexture": "../../../assets/models/panel_mr.png"}}],
+           "lights": [sun]})
+    write(os.path.join(tests, "plan_mask.json"),
+          {"materials": {"leaf": {"baseColorTexture": "../../../assets/textures/leaf.png", "alphaMode": "mask"}},
+           "objects": [{"shape": "plane", "rotation": [90, 0, 0], "material": "leaf"}], "lights": [sun]})
+    write(os.path.join(tests, "plan_double_sided.json"),
+          {"objects": [{"shape": "plane", "rotation": [60, 0, 0], "material": {"doubleSided": True}},
+                       {"shape": "plane", "position": [0, -1, 0], "material": {"doubleSided": True, "roughness": 0.9}},
+                       {"shape": "sphere", "position": [2, 0, 0]}],
+           "lights": [sun, {"type": "spot", "position": [0, 3, 3], "direction": [0, -1, -1]}]})
+
+
 if __name__ == "__main__":
     tiles()
     torus()
@@ -370,3 +443,5 @@ if __name__ == "__main__":
     environment_scene()
     hard_cases()
     panel_test_scenes()
+    leaf()
+    effects_scenes()

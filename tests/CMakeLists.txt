@@ -96,7 +96,8 @@ add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp uni
                           unit/test_model.cpp
                           unit/test_lifetimes.cpp unit/test_swapchain.cpp unit/test_pbr.cpp)
 target_link_libraries(unit_tests PRIVATE vkt::pbr GTest::gtest_main vkt_warnings)
-target_compile_definitions(unit_tests PRIVATE VKT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(unit_tests PRIVATE VKT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VKT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(unit_tests spirv)
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
 # ---- chapter 01 ----

@@ -139,3 +139,36 @@ if(EXISTS /usr/share/assimp/models/glTF2)
   vkt_test(10_pbr_gltf_sweep LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/gltf_sweep.sh" ${ch10}
            /usr/share/assimp/models/glTF2 ${VKT_TEST_OUT}/10_sweep STDOUT_HAS "glTF sweep: [0-9]+ rendered, [0-9]+ refused with one line, 0 bad")
 endif()
+
+# ---- Effects on demand (docs/effects-on-demand.md) ----
+# The printed plan of the default scene: two variants (25 spheres share one), and what is absent.
+vkt_test(10_pbr_print_plan LABEL 10_pbr CMD ${ch10} --print-plan
+         STDOUT_HAS "plan: 2 variant\\(s\\)" "every draw: 2 point light\\(s\\) \\(lights\\[1\\], lights\\[2\\]\\), 1 spot light\\(s\\) \\(lights\\[3\\]\\), 1 directional light\\(s\\) \\(lights\\[0\\]\\), ambient light"
+                    "variant 0: textures: none; opaque; fragment shader [0-9]+ instructions" "asked for by 25: objects\\[0\\]"
+                    "variant 1: textures: base colour, metallic-roughness, normal; opaque" "uber shader: [0-9]+ instructions"
+                    "absent, so they cost nothing: environment light.*alpha mask, alpha blending, emission, double-sided materials")
+# A scene that asks for the same features twice builds one pipeline for them.
+vkt_test(10_pbr_shared_variant LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
+         STDOUT_HAS "2 pipeline\\(s\\) built for 2 variant\\(s\\) of the plan")
+vkt_test(10_pbr_shared_variant_double_sided LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
+         --scene ${VKT_TEST_SCENES}/plan_double_sided.json STDOUT_HAS "2 pipeline\\(s\\) built for 2 variant\\(s\\) of the plan")
+# Specialized and uber agree on every test scene: 8-bit within 1, float within 1e-5 relative.
+set(VKT_EFFECT_SCENES ${VKT_SCENES}/default.json ${VKT_SCENES}/environment.json ${VKT_TEST_SCENES}/panel.json
+    ${VKT_TEST_SCENES}/furnace.json)
+foreach(s environment_only one_directional eight_points textured foliage)
+  list(APPEND VKT_EFFECT_SCENES ${VKT_SCENES}/effects/${s}.json)
+endforeach()
+foreach(s no_lights one_directional textures mask double_sided)
+  list(APPEND VKT_EFFECT_SCENES ${VKT_TEST_SCENES}/plan_${s}.json)
+endforeach()
+foreach(s grazing light_on_surface mirror_highlight sun_fp16 normal_away degenerate)
+  list(APPEND VKT_EFFECT_SCENES ${VKT_SCENES}/hard/${s}.json)
+endforeach()
+foreach(scene IN LISTS VKT_EFFECT_SCENES)
+  get_filename_component(name "${scene}" NAME_WE)
+  get_filename_component(dir "${scene}" DIRECTORY)
+  get_filename_component(dir "${dir}" NAME)
+  vkt_test(10_pbr_uber_equal_${dir}_${name} LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/uber_equal.sh" ${ch10}
+           $<TARGET_FILE:imgcheck> $<TARGET_FILE:pbr_reference> ${scene} ${VKT_TEST_OUT}/10_uber_${dir}_${name}
+           STDOUT_HAS "uber equal")
+endforeach()

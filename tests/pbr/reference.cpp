@@ -5,6 +5,10 @@
 //   pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]
 //   pbr_reference SCENE.json IMAGE.pfm --furnace LIMIT
 //   pbr_reference --finite IMAGE.pfm MAX_LUMINANCE
+//   pbr_reference --compare A.pfm B.pfm REL
+//
+// --compare: the two images have the same size and every channel agrees within REL relative
+// (to the larger magnitude, with 1e-6 as the floor): specialized pipelines against --uber.
 //
 // --finite: every channel of every pixel is a finite number, none negative, and the largest
 // luminance (Rec. 709 weights) is at most MAX_LUMINANCE.
@@ -205,6 +209,22 @@ int main(int argc, char** argv) try {
     if (argc < 3) {
         std::fprintf(stderr, "usage: pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]\n");
         return 2;
+    }
+    if (std::strcmp(argv[1], "--compare") == 0 && argc == 5) {
+        const Pfm a = readPfm(argv[2]), b = readPfm(argv[3]);
+        const double rel = std::stod(argv[4]);
+        if (a.width != b.width || a.height != b.height) throw vkt::Error("the images differ in size");
+        double worst = 0;
+        size_t outside = 0;
+        for (size_t i = 0; i < a.rgb.size(); ++i) {
+            const double x = a.rgb[i], y = b.rgb[i];
+            const double err = std::abs(x - y) / std::max({std::abs(x), std::abs(y), 1e-6});
+            if (!(err <= rel)) ++outside; // a NaN on either side counts
+            worst = std::max(worst, std::isfinite(err) ? err : 1e300);
+        }
+        std::printf("compare: %zu of %zu channels differ by more than %.3g relative, largest %.3g\n", outside, a.rgb.size(),
+                    rel, worst);
+        return outside ? 1 : 0;
     }
     if (std::strcmp(argv[1], "--finite") == 0 && argc == 4) { //> finite
         const Pfm image = readPfm(argv[2]);

@@ -1,12 +1,15 @@
 // Chapter 10 without a GPU: the Radiance HDR decoder against hand-made files, the built-in shapes'
 // normals, winding and tangent frames, tangents of a collapsed UV mapping, and the glTF panel.
+#include "effects.hpp"
 #include "environment.hpp"
 #include "error.hpp"
 #include "geometry.hpp"
 #include "scene.hpp"
+#include "shader.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -172,6 +175,87 @@ TEST(Scene, DefaultSceneIsTheSphereGridAndThePanel) {
     EXPECT_FALSE(s.environment);
     EXPECT_EQ(s.toneMap, vkt::ToneMap::Aces);
     EXPECT_NEAR(glm::length(s.lights[0].direction), 1.0f, 1e-6f); // directions are normalized
+}
+
+} // namespace
+
+// ---- Effects on demand: the plan of each test scene, computed without a GPU ----
+namespace {
+
+vkt::Plan planOf(const std::string& name) {
+    return vkt::makePlan(vkt::loadScene(std::string(VKT_SOURCE_DIR) + "/tests/data/scenes/" + name), 1);
+}
+
+bool absent(const vkt::Plan& p, const std::string& effect) {
+    const std::vector<std::string> a = vkt::absentEffects(p);
+    return std::find(a.begin(), a.end(), effect) != a.end();
+}
+
+TEST(Plan, NoLights) {
+    const vkt::Plan p = planOf("plan_no_lights.json");
+    EXPECT_EQ(p.scene.pointLights + p.scene.spotLights + p.scene.directionalLights, 0u);
+    EXPECT_TRUE(p.scene.ambient);
+    EXPECT_FALSE(p.scene.environment);
+    ASSERT_EQ(p.variants.size(), 1u);
+    EXPECT_EQ(p.variants[0].features, vkt::DrawFeatures{});
+    EXPECT_TRUE(absent(p, "point lights") && absent(p, "spot lights") && absent(p, "directional lights"));
+    EXPECT_FALSE(absent(p, "ambient light"));
+}
+
+TEST(Plan, OneDirectionalLight) {
+    const vkt::Plan p = planOf("plan_one_directional.json");
+    EXPECT_EQ(p.scene.directionalLights, 1u);
+    EXPECT_EQ(p.scene.pointLights + p.scene.spotLights, 0u);
+    EXPECT_EQ(p.lightUsers[2], std::vector<std::string>{"lights[0]"});
+    EXPECT_FALSE(p.scene.ambient);
+    EXPECT_TRUE(absent(p, "ambient light"));
+}
+
+TEST(Plan, TexturesWithoutANormalMap) {
+    const vkt::Plan p = planOf("plan_textures.json");
+    ASSERT_EQ(p.variants.size(), 1u);
+    EXPECT_EQ(p.variants[0].features.textures, kTexBaseColour | kTexMetallicRoughness);
+    EXPECT_TRUE(absent(p, "normal texture (normal mapping)"));
+    EXPECT_FALSE(absent(p, "base colour texture"));
+}
+
+TEST(Plan, AlphaMask) {
+    const vkt::Plan p = planOf("plan_mask.json");
+    ASSERT_EQ(p.variants.size(), 1u);
+    EXPECT_EQ(p.variants[0].features.alpha, vkt::AlphaMode::Mask);
+    EXPECT_EQ(p.variants[0].features.textures, kTexBaseColour);
+    EXPECT_FALSE(absent(p, "alpha mask"));
+    EXPECT_TRUE(absent(p, "alpha blending"));
+}
+
+TEST(Plan, DoubleSidedMaterialsShareAVariant) {
+    const vkt::Plan p = planOf("plan_double_sided.json");
+    ASSERT_EQ(p.variants.size(), 2u); // the two double-sided planes (different roughness) and the sphere
+    EXPECT_TRUE(p.variants[0].features.doubleSided);
+    EXPECT_EQ(p.variants[0].users.size(), 2u);
+    EXPECT_FALSE(p.variants[1].features.doubleSided);
+    EXPECT_EQ(p.variantOf[0][0], p.variantOf[1][0]);
+    EXPECT_NE(p.variantOf[0][0], p.variantOf[2][0]);
+    EXPECT_EQ(p.scene.spotLights, 1u);
+    EXPECT_FALSE(absent(p, "double-sided materials"));
+}
+
+TEST(Plan, SpecializationRemovesWhatIsAbsent) {
+    // The same shader, frozen for the no-light sphere and for the uber shader: the variant keeps
+    // neither the light buffer nor the environment maps, and is much shorter.
+    const vkt::Plan p = planOf("plan_no_lights.json");
+    const std::vector<uint32_t> words =
+        vkt::loadSpirv(std::string(VKT_BINARY_DIR) + "/shaders/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT).words;
+    const auto variant = vkt::specializeSpirv(words, vkt::fragmentConstants(p, &p.variants[0].features, 0, false));
+    const auto uber = vkt::specializeSpirv(words, vkt::fragmentConstants(p, nullptr, 0, false));
+    EXPECT_LT(vkt::instructionCount(variant) * 2, vkt::instructionCount(uber));
+    auto bindings = [](const std::vector<uint32_t>& w) { // OpDecorate ... Binding (33)
+        size_t n = 0;
+        for (size_t i = 5; i < w.size(); i += w[i] >> 16) n += (w[i] & 0xffff) == 71 && w[i + 2] == 33;
+        return n;
+    };
+    EXPECT_EQ(bindings(variant), 1u); // the frame's uniforms alone
+    EXPECT_EQ(bindings(uber), 10u);
 }
 
 } // namespace

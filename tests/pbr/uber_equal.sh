@@ -1,0 +1,16 @@
+#!/bin/sh
+# uber_equal.sh CHAPTER IMGCHECK REFERENCE SCENE OUT: renders SCENE with its specialized pipelines
+# and with --uber (strict validation, RGBA32F), and checks that the 8-bit images agree within 1
+# and the float read-backs within 1e-5 relative.
+set -e
+chapter=$1 imgcheck=$2 reference=$3 scene=$4 out=$5
+for mode in specialized uber; do
+    flag=""
+    [ $mode = uber ] && flag=--uber
+    # shellcheck disable=SC2086 # an empty flag is no word
+    "$chapter" --headless --validation strict --size 192x108 --hdr-format rgba32f --scene "$scene" $flag \
+        --output "$out-$mode.png" --output-float "$out-$mode.pfm" | grep "pipeline(s) built"
+done
+"$imgcheck" compare "$out-specialized.png" "$out-uber.png" 1 0
+"$reference" --compare "$out-specialized.pfm" "$out-uber.pfm" 1e-5
+echo "uber equal"
