@@ -172,3 +172,10 @@ foreach(scene IN LISTS VKT_EFFECT_SCENES)
            $<TARGET_FILE:imgcheck> $<TARGET_FILE:pbr_reference> ${scene} ${VKT_TEST_OUT}/10_uber_${dir}_${name}
            STDOUT_HAS "uber equal")
 endforeach()
+
+# Under the sanitizers too (scripts/test.sh, the asan-smoke preset): the scene parser, the glTF
+# loader on good and broken files, the HDR decoder, the plan and the specialized pipelines.
+set_property(TEST 10_pbr_default 10_pbr_environment 10_pbr_model_gltf 10_pbr_panel_glb 10_pbr_bad_syntax
+                  10_pbr_bad_unknown_material 10_pbr_bad_nan 10_pbr_bad_infinite 10_pbr_model_bad_index_range
+                  10_pbr_model_bad_accessor_count 10_pbr_model_bad_skin 10_pbr_bad_environment 10_pbr_print_plan
+                  10_pbr_gltf_sweep APPEND PROPERTY LABELS asan)

@@ -222,8 +222,8 @@ int main(int argc, char** argv) try {
             if (!(err <= rel)) ++outside; // a NaN on either side counts
             worst = std::max(worst, std::isfinite(err) ? err : 1e300);
         }
-        std::printf("compare: %zu of %zu channels differ by more than %.3g relative, largest %.3g\n", outside, a.rgb.size(),
-                    rel, worst);
+        std::printf("compare: %zu of %zu channels differ by more than %.3g relative, largest %.3g\n", outside,
+                    a.rgb.size(), rel, worst);
         return outside ? 1 : 0;
     }
     if (std::strcmp(argv[1], "--finite") == 0 && argc == 4) { //> finite
