@@ -186,10 +186,11 @@ void run(const vkt::Options& options) {
                               " samples");
 
     //> ibl
-    // The environment light's maps are computed once, here; without one, black 1x1 stand-ins fill
-    // the bindings and the shader's ambient branch runs instead.
-    const vkt::Ibl ibl =
-        radiance ? vkt::buildIbl(app.device, *radiance, iblSettings, dir) : vkt::placeholderIbl(app.device);
+    // The environment light's maps are computed once, here. A scene without one builds none of
+    // it (its variants have no such bindings); only the uber shader needs black 1x1 stand-ins.
+    const vkt::Ibl ibl = radiance ? vkt::buildIbl(app.device, *radiance, iblSettings, dir)
+                         : uber   ? vkt::placeholderIbl(app.device) // the uber shader's layout has the bindings anyway
+                                  : vkt::Ibl{};
     if (radiance)
         std::printf(
             "environment light: %ux%u, maps built in %.1f ms (samples: irradiance %u, prefilter %u, table %u)\n",
