@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""What accuracy costs in time, for the knobs of chapters 06-09.
+"""What accuracy costs in time, for the knobs of chapters 06-10.
 
 For each knob and setting: the chapter renders a fixed scene with a fixed --dt; GPU time comes from
 its --timings (median, p5 and p95 of the frames), the error from comparing its linear --output-float
 with a high-accuracy reference of the same scene: the same chapter at 4x the resolution with the
 most accurate setting, box-filtered down. Errors are RMSE and PSNR in linear colour, SSIM on
 luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor for texture
-filtering). Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
+filtering). Chapter 10's knobs: MSAA on the PBR scene, the HDR target's format, and the sample
+counts of the environment light's precomputation, whose cost is paid once at load (the GPU time
+of that pass, not per frame). Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
 and a plot per knob with the Pareto front marked.
 
   accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check]
@@ -39,12 +41,17 @@ TOLERANCE = 0.05  # a more accurate setting may be at most 5% worse (noise of 8-
 tmp = tempfile.mkdtemp()
 
 
+last_stdout = ""
+
+
 def run(chapter, size, extra, name):
-    """Renders FRAMES frames headless; returns (linear RGB image, timings dict)."""
+    """Renders FRAMES frames headless; returns (linear RGB image, timings dict); keeps its stdout."""
+    global last_stdout
     pfm, js = os.path.join(tmp, name + ".pfm"), os.path.join(tmp, name + ".json")
     cmd = [os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--size", f"{size[0]}x{size[1]}",
            "--frames", str(FRAMES), "--dt", "0", "--output-float", pfm, "--timings", js] + extra
     done = subprocess.run(cmd, capture_output=True, text=True)
+    last_stdout = done.stdout
     if done.returncode != 0:
         return None, done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"
     return read_pfm(pfm), json.load(open(js))
@@ -91,14 +98,26 @@ rows = {}
 device = driver = "?"
 
 
-def knob(name, chapter, settings, reference_extra, region_of, note):
-    """settings: [(label, extra args, accuracy rank)]; rank orders the settings by accuracy."""
+def pass_ms(which):
+    """The GPU time of one environment pass that chapter 10 printed ("GPU ms: irradiance X (N
+    samples), BRDF table X (N), prefiltered X (N)"): `which` is irradiance, BRDF table or prefiltered."""
+    for line in last_stdout.splitlines():
+        if "GPU ms:" in line:
+            return float(line.split(which + " ")[1].split(" ")[0])
+    return float("nan")
+
+
+def knob(name, chapter, settings, reference_extra, region_of, note, scale=SCALE, cost=None):
+    """settings: [(label, extra args, accuracy rank)]; rank orders the settings by accuracy.
+    scale: the reference's resolution factor (1 for knobs that do not sample the pixel: there the
+    reference is the most accurate setting at the same size). cost: a function giving the cost in
+    ms from the run instead of its GPU time per frame."""
     global device, driver
-    ref_hi, ref_t = run(chapter, (W * SCALE, H * SCALE), reference_extra, name + "_ref")
+    ref_hi, ref_t = run(chapter, (W * scale, H * scale), reference_extra, name + "_ref")
     if ref_hi is None:
         print(f"{name}: reference failed: {ref_t}")
         return
-    ref = downsample(ref_hi, SCALE)
+    ref = downsample(ref_hi, scale)
     region = region_of(ref_hi, ref)
     out = []
     for label, extra, rank in settings:
@@ -108,6 +127,8 @@ def knob(name, chapter, settings, reference_extra, region_of, note):
             continue
         rmse, psnr, ssim, local = errors(img, ref, region)
         med, p5, p95, cpu, device, driver = gpu(t)
+        if cost:
+            med = p5 = p95 = cost()
         out.append(dict(knob=name, setting=label, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
                         cpu_frame_ms=cpu, rmse=rmse, psnr=psnr, ssim=ssim, region_rmse=local))
     rows[name] = (out, note)
@@ -137,6 +158,37 @@ aniso = [("nearest, no mips", ["--filter", "nearest", "--no-mipmaps", "--anisotr
 aniso += [(f"mips, aniso {a}", ["--anisotropy", str(a)], 2 + i) for i, a in enumerate([2, 4, 8, 16], start=1)]
 knob("texture filtering", "08_textures", aniso, ["--anisotropy", "16"], far_floor,
      "chapter 08's grazing floor; region: the far floor")
+
+# Chapter 10. The region: lit pixels away from edges (the reference at 4x the resolution agrees
+# with a single sample there only to the shading's variation across a pixel).
+SCENES = os.path.join(BUILD, "assets", "scenes")
+
+
+def lit_interior(ref_hi, ref):
+    return (ref.max(axis=2) > 1e-4) & ~edges(ref_hi, ref) if ref_hi.shape != ref.shape else (ref.max(axis=2) > 1e-4)
+
+
+pbr_msaa = [("1x", ["--msaa", "1"], 0), ("4x", ["--msaa", "4"], 1), ("8x", ["--msaa", "8"], 2)]
+knob("pbr msaa", "10_pbr", pbr_msaa, ["--msaa", "4", "--hdr-format", "rgba32f"], edges,
+     "chapter 10's default scene; region: edge pixels")
+knob("hdr target", "10_pbr", [("rgba16f", ["--hdr-format", "rgba16f"], 0), ("rgba32f", ["--hdr-format", "rgba32f"], 1)],
+     ["--hdr-format", "rgba32f"], lit_interior,
+     "chapter 10's default scene, the float read-back of the HDR target; reference: RGBA32F at the same size; "
+     "region: lit pixels", scale=1)
+FULL = ["--irradiance-samples", "1024", "--prefilter-samples", "1024", "--lut-samples", "1024"]
+COUNTS = [4, 16, 64] if QUICK else [4, 16, 64, 256]
+for flag, label, which in [("--irradiance-samples", "irradiance samples", "irradiance"),
+                           ("--prefilter-samples", "prefilter samples", "prefiltered"),
+                           ("--lut-samples", "BRDF-table samples", "BRDF table")]:
+    settings = []
+    for i, n in enumerate(COUNTS):
+        extra = list(FULL)
+        extra[extra.index(flag) + 1] = str(n)
+        settings.append((str(n), ["--scene", os.path.join(SCENES, "environment.json"), "--hdr-format", "rgba32f"] + extra, i))
+    knob(label, "10_pbr", settings, ["--scene", os.path.join(SCENES, "environment.json"), "--hdr-format", "rgba32f"] + FULL,
+         lit_interior, f"chapter 10's environment scene, {label} per texel (the others at 1024); reference: 1024 at the "
+         "same size; region: lit pixels; cost: that pass's GPU time, paid once at load, not per frame",
+         scale=1, cost=lambda: pass_ms(which))
 
 # Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
 sweep = os.path.join(OUT, "depth_sweep.csv")

@@ -126,6 +126,7 @@ Image uploadRadiance(const Device& device, const HdrImage& radiance, uint32_t le
 }
 
 using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
+using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
 } // namespace
 
@@ -205,8 +206,18 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
     };
 
+    // GPU timestamps around the three passes: each sample count's cost is its pass's time.
+    const bool timed = device.info.queueFamilies[device.families.graphics].timestampValidBits > 0;
+    const VkQueryPoolCreateInfo queryInfo{
+        .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO, .queryType = VK_QUERY_TYPE_TIMESTAMP, .queryCount = 4};
+    QueryPool queries(dev);
+    if (timed) VK_CHECK(vkCreateQueryPool(dev, &queryInfo, nullptr, &queries.handle));
+    auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
+        if (timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, queries.handle, i);
+    };
     const auto start = std::chrono::steady_clock::now();
     submitAndWait(device, [&](VkCommandBuffer cmd) {
+        if (timed) vkCmdResetQueryPool(cmd, queries.handle, 0, 4);
         ibl.environment = uploadRadiance(device, radiance, envLevels, cmd, staging);
         const ImageState written{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
@@ -221,14 +232,18 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
             imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
         const VkImageView whole = view(ibl.environment.handle, 0, envLevels);
+        stamp(cmd, 0);
         dispatch(cmd, 0, whole, view(ibl.irradiance.handle, 0, 1), ibl.irradiance.extent, settings.irradianceSamples,
                  0);
+        stamp(cmd, 1);
         dispatch(cmd, 2, whole, view(ibl.brdfLut.handle, 0, 1), ibl.brdfLut.extent, settings.lutSamples, 0);
+        stamp(cmd, 2);
         for (uint32_t l = 0; l < ibl.levels; ++l)
             dispatch(
                 cmd, 1, whole, view(ibl.prefiltered.handle, l, 1),
                 {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
                 settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
+        stamp(cmd, 3);
         // Every pass wrote its own image or level; the fragment shader samples them all.
         const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
@@ -236,6 +251,15 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
             imageBarrier(cmd, out->handle, written, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
     });
     ibl.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (timed) {
+        uint64_t t[4] = {};
+        VK_CHECK(vkGetQueryPoolResults(dev, queries.handle, 0, 4, sizeof t, t, sizeof(uint64_t),
+                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        const double ms = double(device.info.limits.timestampPeriod) * 1e-6;
+        ibl.irradianceMs = double(t[1] - t[0]) * ms;
+        ibl.tableMs = double(t[2] - t[1]) * ms;
+        ibl.prefilterMs = double(t[3] - t[2]) * ms;
+    }
     return ibl;
 }
 //< build-ibl

@@ -44,7 +44,8 @@ struct Ibl {
     Image prefiltered; // RGBA32F, prefilterLevels mip levels
     Image brdfLut;     // RGBA32F, 128x128: (A, B) in red and green
     uint32_t levels = 1;
-    double buildMs = 0; // the compute passes' GPU time
+    double buildMs = 0;                                    // all of it, wall time (the upload, pipelines and passes)
+    double irradianceMs = 0, tableMs = 0, prefilterMs = 0; // each pass's GPU time (timestamps)
 };
 
 // Uploads `radiance` and runs ibl.comp's three passes; every image ends in SHADER_READ_ONLY_OPTIMAL.

@@ -192,10 +192,10 @@ void run(const vkt::Options& options) {
                          : uber   ? vkt::placeholderIbl(app.device) // the uber shader's layout has the bindings anyway
                                   : vkt::Ibl{};
     if (radiance)
-        std::printf(
-            "environment light: %ux%u, maps built in %.1f ms (samples: irradiance %u, prefilter %u, table %u)\n",
-            radiance->width, radiance->height, ibl.buildMs, iblSettings.irradianceSamples, iblSettings.prefilterSamples,
-            iblSettings.lutSamples);
+        std::printf("environment light: %ux%u, maps built in %.1f ms; GPU ms: irradiance %.3f (%u samples), "
+                    "BRDF table %.3f (%u), prefiltered %.3f (%u)\n",
+                    radiance->width, radiance->height, ibl.buildMs, ibl.irradianceMs, iblSettings.irradianceSamples,
+                    ibl.tableMs, iblSettings.lutSamples, ibl.prefilterMs, iblSettings.prefilterSamples);
     //< ibl
 
     //> hdr-pass
