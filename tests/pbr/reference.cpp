@@ -22,7 +22,8 @@
 // counted, where the GPU cannot be expected to agree to the tolerance: at an object's edge (the
 // neighbouring pixels hit something else), where a texture is not uniform around the texel, and
 // where the result is ill-conditioned (turning the normal by 1e-6 rad, more than fp32 rounding
-// does, moves it by more than a tenth of the tolerance).
+// does, moves it by more than a tenth of the tolerance, or shifting the surface by half a step of
+// the rasterizer's sub-pixel grid, 2^-9 pixel by default, moves it by more than half).
 #include "error.hpp"
 #include "scene.hpp"
 
@@ -246,10 +247,12 @@ int main(int argc, char** argv) try {
     size_t minSamples = 100;
     double tolerance = 1e-3;
     std::optional<double> furnace;
+    int subPixelBits = 8;
     for (int i = 3; i + 1 < argc; i += 2) {
         if (std::strcmp(argv[i], "--min-samples") == 0) minSamples = std::stoul(argv[i + 1]);
         if (std::strcmp(argv[i], "--tolerance") == 0) tolerance = std::stod(argv[i + 1]);
         if (std::strcmp(argv[i], "--furnace") == 0) furnace = std::stod(argv[i + 1]);
+        if (std::strcmp(argv[i], "--subpixel-bits") == 0) subPixelBits = std::stoi(argv[i + 1]);
     }
     const vkt::Scene scene = vkt::loadScene(argv[1]);
     const Pfm image = readPfm(argv[2]);
@@ -322,6 +325,25 @@ int main(int argc, char** argv) try {
 
     size_t compared = 0, texturedCompared = 0, edges = 0, textured = 0, illConditioned = 0, failures = 0;
     double worst = 0;
+    // The untextured surface a ray through (x, y) hits on `object`, for the conditioning test.
+    auto plainSurfaceAt = [&](double x, double y, size_t object) -> std::optional<Surface> {
+        const dvec3 dir = ray(x, y);
+        const auto h = tracer.trace(eye, dir);
+        if (!h || h->object != object) return std::nullopt;
+        const vkt::SceneObject& o = scene.objects[h->object];
+        const vkt::PbrMesh& m = scene.meshes[size_t(o.mesh)];
+        int matIndex = o.material;
+        if (matIndex < 0)
+            for (const vkt::PbrSubmesh& sm : m.submeshes)
+                if (h->tri >= sm.firstIndex && h->tri < sm.firstIndex + sm.indexCount) matIndex = sm.material;
+        const vkt::PbrMaterial mat = matIndex >= 0 ? scene.materials[size_t(matIndex)] : vkt::PbrMaterial{};
+        const glm::dvec3 n0(m.vertices[m.indices[h->tri]].normal), n1(m.vertices[m.indices[h->tri + 1]].normal),
+            n2(m.vertices[m.indices[h->tri + 2]].normal);
+        const glm::dmat3 nm = glm::inverseTranspose(glm::dmat3(glm::dmat4(o.transform)));
+        const dvec3 n = glm::normalize(nm * ((1 - h->b1 - h->b2) * n0 + h->b1 * n1 + h->b2 * n2));
+        return Surface{eye + dir * h->t,      n,   dvec3(mat.baseColour), double(mat.metallic),
+                       double(mat.roughness), 1.0, dvec3(mat.emissive)};
+    };
     for (const dvec2& px : pixels) {
         if (px.x < 1 || px.y < 1 || px.x >= image.width - 1 || px.y >= image.height - 1) continue;
         const auto hit = tracer.trace(eye, ray(px.x + 0.5, px.y + 0.5));
@@ -417,6 +439,24 @@ int main(int argc, char** argv) try {
             const dvec3 e = shade(scene, turned, eye);
             for (int c = 0; c < 3; ++c)
                 sensitivity = std::max(sensitivity, std::abs(e[c] - expected[c]) / std::max(expected[c], 1e-6));
+        }
+        // And the rasterizer's sub-pixel grid: vertices are snapped to 2^-subPixelPrecisionBits of a
+        // pixel (at least 4 bits, 8 on lavapipe and the H100), which moves the surface under the
+        // pixel centre by up to half that. Where the shading changes by more than half the
+        // tolerance over such a shift, no device can be asked to match.
+        if (!anyTexture) {
+            const double d = std::ldexp(0.5, -subPixelBits);
+            for (const dvec2 o : {dvec2(d, 0), dvec2(-d, 0), dvec2(0, d), dvec2(0, -d)}) {
+                const auto shifted = plainSurfaceAt(px.x + 0.5 + o.x, px.y + 0.5 + o.y, hit->object);
+                if (!shifted) {
+                    sensitivity = 1e300;
+                    continue;
+                }
+                const dvec3 e = shade(scene, *shifted, eye);
+                for (int c = 0; c < 3; ++c)
+                    sensitivity =
+                        std::max(sensitivity, 0.2 * std::abs(e[c] - expected[c]) / std::max(expected[c], 1e-6));
+            }
         }
         if (sensitivity > tolerance * 0.1) {
             ++illConditioned;
