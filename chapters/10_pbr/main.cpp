@@ -44,6 +44,8 @@ const vkt::ChapterInfo kChapter{
                     "output one input or term of the shading instead of the colour"},
                    {"--brdf", "ours|guide",
                     "guide: the guide's unguarded shading functions, to see what the guards prevent"},
+                   {"--quality", "low|medium|high|reference",
+                    "MSAA, HDR format and environment sample counts together (docs/accuracy-cost.md)"},
                    {"--uber", "",
                     "one general shader for every draw, each feature switched by uniforms (for comparison)"},
                    {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
@@ -91,8 +93,34 @@ uint32_t debugView(const vkt::Options& options) {
 }
 //< debug-views
 
-VkFormat hdrFormat(const vkt::Options& options) {
-    const std::string name = options.value("--hdr-format", "rgba16f");
+//> quality
+// --quality: each preset a point chosen from the error-against-time fronts that
+// bench/accuracy_cost.py measures (docs/accuracy-cost.md); a flag given explicitly overrides its
+// preset's value. Without --quality the chapter runs "medium".
+struct Quality {
+    const char* name;
+    uint32_t msaa; // the largest count the device offers up to this
+    VkFormat hdr;
+    uint32_t irradianceSamples, prefilterSamples, lutSamples;
+};
+constexpr Quality kQualities[] = {
+    {"low", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16, 16},
+    {"medium", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 512, 256, 512},
+    {"high", 4, VK_FORMAT_R16G16B16A16_SFLOAT, 1024, 1024, 1024},
+    {"reference", 64, VK_FORMAT_R32G32B32A32_SFLOAT, 4096, 4096, 4096},
+};
+
+const Quality& quality(const vkt::Options& options) {
+    const std::string name = options.value("--quality", "medium");
+    for (const Quality& q : kQualities)
+        if (name == q.name) return q;
+    throw vkt::UsageError("--quality expects low, medium, high or reference, got '" + name + "'");
+}
+//< quality
+
+VkFormat hdrFormat(const vkt::Options& options, VkFormat preset) {
+    if (!options.has("--hdr-format")) return preset;
+    const std::string name = options.value("--hdr-format", "");
     if (name == "rgba16f") return VK_FORMAT_R16G16B16A16_SFLOAT;
     if (name == "rgba32f") return VK_FORMAT_R32G32B32A32_SFLOAT;
     throw vkt::UsageError("--hdr-format expects rgba16f or rgba32f, got '" + name + "'");
@@ -137,16 +165,17 @@ void run(const vkt::Options& options) {
         if (!x || !(*x >= 1e-6 && *x <= 1e6)) throw vkt::UsageError("--exposure expects a number from 1e-6 to 1e6");
         scene.exposure = float(*x);
     }
-    const VkFormat hdr = hdrFormat(options);
+    const Quality& preset = quality(options);
+    const VkFormat hdr = hdrFormat(options, preset.hdr);
     const uint32_t shown = debugView(options);
     const std::string brdf = options.value("--brdf", "ours");
     if (brdf != "ours" && brdf != "guide") throw vkt::UsageError("--brdf expects ours or guide, got '" + brdf + "'");
-    const uint32_t msaa = options.uintValue("--msaa", 1, 1, 64);
+    const bool msaaGiven = options.has("--msaa");
+    const uint32_t msaaAsked = options.uintValue("--msaa", preset.msaa, 1, 64);
     vkt::IblSettings iblSettings;
-    iblSettings.irradianceSamples =
-        options.uintValue("--irradiance-samples", iblSettings.irradianceSamples, 1, 1u << 16);
-    iblSettings.prefilterSamples = options.uintValue("--prefilter-samples", iblSettings.prefilterSamples, 1, 1u << 16);
-    iblSettings.lutSamples = options.uintValue("--lut-samples", iblSettings.lutSamples, 1, 1u << 16);
+    iblSettings.irradianceSamples = options.uintValue("--irradiance-samples", preset.irradianceSamples, 1, 1u << 16);
+    iblSettings.prefilterSamples = options.uintValue("--prefilter-samples", preset.prefilterSamples, 1, 1u << 16);
+    iblSettings.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
     const std::optional<vkt::HdrImage> radiance =
         scene.environment ? std::optional(environmentRadiance(*scene.environment)) : std::nullopt;
     // Triangles without a material (a glTF primitive may have none) use glTF's default material.
@@ -156,7 +185,8 @@ void run(const vkt::Options& options) {
         return o.material >= 0 ? o.material : s.material >= 0 ? s.material : defaultMaterial;
     };
     const bool uber = options.has("--uber");
-    const vkt::Plan plan = vkt::makePlan(scene, msaa);
+    // The sample count asked for; the device may offer less (set below, once it is known).
+    vkt::Plan plan = vkt::makePlan(scene, msaaAsked);
     const std::string dir = vkt::shaderDirectory(options);
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/pbr.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
@@ -179,8 +209,19 @@ void run(const vkt::Options& options) {
         {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
+    // The preset's sample count, or the largest the device offers below it; --msaa exactly, or an error.
+    const VkSampleCountFlags offered =
+        app.device.info.limits.framebufferColorSampleCounts & app.device.info.limits.framebufferDepthSampleCounts;
+    uint32_t msaa = msaaGiven ? msaaAsked : 1;
+    if (!msaaGiven)
+        for (uint32_t n = preset.msaa; n > 1; n /= 2)
+            if (offered & n) {
+                msaa = n;
+                break;
+            }
+    plan.scene.samples = msaa;
     const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
-    if ((msaa & (msaa - 1)) != 0 || (app.device.info.limits.framebufferColorSampleCounts & samples) == 0)
+    if ((msaa & (msaa - 1)) != 0 || (offered & samples) == 0)
         throw vkt::UsageError("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
                               vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) +
                               " samples");

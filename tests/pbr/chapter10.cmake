@@ -179,3 +179,12 @@ set_property(TEST 10_pbr_default 10_pbr_environment 10_pbr_model_gltf 10_pbr_pan
                   10_pbr_bad_unknown_material 10_pbr_bad_nan 10_pbr_bad_infinite 10_pbr_model_bad_index_range
                   10_pbr_model_bad_accessor_count 10_pbr_model_bad_skin 10_pbr_bad_environment 10_pbr_print_plan
                   10_pbr_gltf_sweep APPEND PROPERTY LABELS asan)
+
+# --quality: every preset runs clean (the reference preset asks for more samples than lavapipe
+# offers and gets its largest, 4); a bad name is a usage error.
+foreach(q low medium high reference)
+  vkt_test(10_pbr_quality_${q} LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 96x54 --quality ${q}
+           --scene ${VKT_SCENES}/environment.json STDOUT_HAS "environment light: 256x128")
+endforeach()
+vkt_test(10_pbr_bad_quality LABEL 10_pbr EXIT 2 CMD ${ch10} --quality best
+         STDERR_HAS "--quality expects low, medium, high or reference, got 'best'")
