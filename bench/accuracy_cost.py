@@ -168,9 +168,18 @@ def lit_interior(ref_hi, ref):
     return (ref.max(axis=2) > 1e-4) & ~edges(ref_hi, ref) if ref_hi.shape != ref.shape else (ref.max(axis=2) > 1e-4)
 
 
+def silhouettes(ref_hi, ref):
+    # Pixels whose block in the reference holds both background (exactly 0: the default scene's
+    # clear colour) and surface: where coverage is partial. Shading that varies inside a pixel (a
+    # highlight) is not an edge: MSAA shades once per pixel and cannot change it.
+    h, w, _ = ref.shape
+    blocks = ref_hi.reshape(h, SCALE, w, SCALE, 3).max(axis=4)
+    return (blocks.min(axis=(1, 3)) == 0) & (blocks.max(axis=(1, 3)) > 0)
+
+
 pbr_msaa = [("1x", ["--msaa", "1"], 0), ("4x", ["--msaa", "4"], 1), ("8x", ["--msaa", "8"], 2)]
-knob("pbr msaa", "10_pbr", pbr_msaa, ["--msaa", "4", "--hdr-format", "rgba32f"], edges,
-     "chapter 10's default scene; region: edge pixels")
+knob("pbr msaa", "10_pbr", pbr_msaa, ["--msaa", "4", "--hdr-format", "rgba32f"], silhouettes,
+     "chapter 10's default scene; region: the silhouettes against the background")
 knob("hdr target", "10_pbr", [("rgba16f", ["--hdr-format", "rgba16f"], 0), ("rgba32f", ["--hdr-format", "rgba32f"], 1)],
      ["--hdr-format", "rgba32f"], lit_interior,
      "chapter 10's default scene, the float read-back of the HDR target; reference: RGBA32F at the same size; "
@@ -189,6 +198,14 @@ for flag, label, which in [("--irradiance-samples", "irradiance samples", "irrad
          lit_interior, f"chapter 10's environment scene, {label} per texel (the others at 1024); reference: 1024 at the "
          "same size; region: lit pixels; cost: that pass's GPU time, paid once at load, not per frame",
          scale=1, cost=lambda: pass_ms(which))
+
+# The presets of --quality, against the reference preset at 4x the resolution: what each costs a
+# frame and the error it leaves, on the environment scene (every knob above acts there).
+env_scene = ["--scene", os.path.join(SCENES, "environment.json")]
+knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q in enumerate(["low", "medium", "high"])],
+     env_scene + ["--quality", "reference"], lit_interior,
+     "chapter 10's environment scene with --quality; reference: --quality reference at 4x the resolution; "
+     "region: lit pixels away from edges")
 
 # Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
 sweep = os.path.join(OUT, "depth_sweep.csv")

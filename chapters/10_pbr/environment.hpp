@@ -28,11 +28,12 @@ HdrImage loadRadianceHdr(const std::string& path);
 HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& bytes);
 
 //> ibl-settings
-// Sample counts of the precomputation: accuracy knobs (bench/accuracy_cost.py measures them).
+// Sample counts of the precomputation: accuracy knobs (bench/accuracy_cost.py measures them;
+// chapter 10's --quality presets set them, "medium" by default).
 struct IblSettings {
-    uint32_t irradianceSamples = 512;
+    uint32_t irradianceSamples = 64;
     uint32_t prefilterSamples = 256;
-    uint32_t lutSamples = 512;
+    uint32_t lutSamples = 256;
     uint32_t prefilterWidth = 128; // level 0 is width x width/2; each level halves it
     uint32_t prefilterLevels = 5;  // roughness 0, 0.25, 0.5, 0.75, 1
 };

@@ -104,10 +104,10 @@ struct Quality {
     uint32_t irradianceSamples, prefilterSamples, lutSamples;
 };
 constexpr Quality kQualities[] = {
-    {"low", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16, 16},
-    {"medium", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 512, 256, 512},
-    {"high", 4, VK_FORMAT_R16G16B16A16_SFLOAT, 1024, 1024, 1024},
-    {"reference", 64, VK_FORMAT_R32G32B32A32_SFLOAT, 4096, 4096, 4096},
+    {"low", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 16, 64, 64},
+    {"medium", 1, VK_FORMAT_R16G16B16A16_SFLOAT, 64, 256, 256},
+    {"high", 4, VK_FORMAT_R16G16B16A16_SFLOAT, 256, 256, 256},
+    {"reference", 64, VK_FORMAT_R32G32B32A32_SFLOAT, 1024, 1024, 1024},
 };
 
 const Quality& quality(const vkt::Options& options) {
