@@ -325,6 +325,15 @@ int main(int argc, char** argv) try {
 
     size_t compared = 0, texturedCompared = 0, edges = 0, textured = 0, illConditioned = 0, failures = 0;
     double worst = 0;
+    // The material of the triangle a hit is on: the object's, else its submesh's, else glTF's default.
+    auto materialAt = [&](const Hit& h) {
+        const vkt::SceneObject& o = scene.objects[h.object];
+        int index = o.material;
+        if (index < 0)
+            for (const vkt::PbrSubmesh& sm : scene.meshes[size_t(o.mesh)].submeshes)
+                if (h.tri >= sm.firstIndex && h.tri < sm.firstIndex + sm.indexCount) index = sm.material;
+        return index >= 0 ? scene.materials[size_t(index)] : vkt::PbrMaterial{};
+    };
     // The untextured surface a ray through (x, y) hits on `object`, for the conditioning test.
     auto plainSurfaceAt = [&](double x, double y, size_t object) -> std::optional<Surface> {
         const dvec3 dir = ray(x, y);
@@ -332,11 +341,7 @@ int main(int argc, char** argv) try {
         if (!h || h->object != object) return std::nullopt;
         const vkt::SceneObject& o = scene.objects[h->object];
         const vkt::PbrMesh& m = scene.meshes[size_t(o.mesh)];
-        int matIndex = o.material;
-        if (matIndex < 0)
-            for (const vkt::PbrSubmesh& sm : m.submeshes)
-                if (h->tri >= sm.firstIndex && h->tri < sm.firstIndex + sm.indexCount) matIndex = sm.material;
-        const vkt::PbrMaterial mat = matIndex >= 0 ? scene.materials[size_t(matIndex)] : vkt::PbrMaterial{};
+        const vkt::PbrMaterial mat = materialAt(*h);
         const glm::dvec3 n0(m.vertices[m.indices[h->tri]].normal), n1(m.vertices[m.indices[h->tri + 1]].normal),
             n2(m.vertices[m.indices[h->tri + 2]].normal);
         const glm::dmat3 nm = glm::inverseTranspose(glm::dmat3(glm::dmat4(o.transform)));
@@ -359,11 +364,7 @@ int main(int argc, char** argv) try {
         }
         const vkt::SceneObject& object = scene.objects[hit->object];
         const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
-        int matIndex = object.material;
-        if (matIndex < 0)
-            for (const vkt::PbrSubmesh& s : mesh.submeshes)
-                if (hit->tri >= s.firstIndex && hit->tri < s.firstIndex + s.indexCount) matIndex = s.material;
-        const vkt::PbrMaterial material = matIndex >= 0 ? scene.materials[size_t(matIndex)] : vkt::PbrMaterial{};
+        const vkt::PbrMaterial material = materialAt(*hit);
         const vkt::PbrVertex* v[3] = {&mesh.vertices[mesh.indices[hit->tri]],
                                       &mesh.vertices[mesh.indices[hit->tri + 1]],
                                       &mesh.vertices[mesh.indices[hit->tri + 2]]};
