@@ -203,9 +203,11 @@ for flag, label, which in [("--irradiance-samples", "irradiance samples", "irrad
 # frame and the error it leaves, on the environment scene (every knob above acts there).
 env_scene = ["--scene", os.path.join(SCENES, "environment.json")]
 knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q in enumerate(["low", "medium", "high"])],
-     env_scene + ["--quality", "reference"], lambda hi, ref: (ref.max(axis=2) > 1e-4) & ~silhouettes(hi, ref),
+     env_scene + ["--quality", "reference"],
+     lambda hi, ref: (ref.max(axis=2) > 1e-4) & (ref.max(axis=2) < 10) & ~silhouettes(hi, ref),
      "chapter 10's environment scene with --quality; reference: --quality reference at 4x the resolution; "
-     "region: lit pixels except the silhouettes")
+     "region: lit pixels except the silhouettes and the sun's reflections (radiance above 10, smaller than a "
+     "pixel: only resolution resolves them, and in linear HDR they would outweigh everything else)")
 
 # Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
 sweep = os.path.join(OUT, "depth_sweep.csv")
