@@ -6,7 +6,7 @@ its --timings (median, p5 and p95 of the frames), the error from comparing its l
 with a high-accuracy reference of the same scene: the same chapter at 4x the resolution with the
 most accurate setting, box-filtered down. Errors are RMSE and PSNR in linear colour, SSIM on
 luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor for texture
-filtering). Chapter 10's knobs: MSAA on the PBR scene, the HDR target's format, and the sample
+filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format, and the sample
 counts of the environment light's precomputation, whose cost is paid once at load (the GPU time
 of that pass, not per frame). Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
 and a plot per knob with the Pareto front marked.
@@ -180,6 +180,12 @@ def silhouettes(ref_hi, ref):
 pbr_msaa = [("1x", ["--msaa", "1"], 0), ("4x", ["--msaa", "4"], 1), ("8x", ["--msaa", "8"], 2)]
 knob("pbr msaa", "10_pbr", pbr_msaa, ["--msaa", "4", "--hdr-format", "rgba32f"], silhouettes,
      "chapter 10's default scene; region: the silhouettes against the background")
+knob("pbr sample shading", "10_pbr",
+     [("4x MSAA", ["--msaa", "4"], 0), ("4x MSAA, sample shading", ["--msaa", "4", "--sample-shading"], 1)],
+     ["--msaa", "4", "--sample-shading", "--hdr-format", "rgba32f"],
+     lambda hi, ref: edges(hi, ref) & ~silhouettes(hi, ref),
+     "chapter 10's default scene; region: inside surfaces where the shading varies within a pixel (highlights), "
+     "the silhouettes left out")
 knob("hdr target", "10_pbr", [("rgba16f", ["--hdr-format", "rgba16f"], 0), ("rgba32f", ["--hdr-format", "rgba32f"], 1)],
      ["--hdr-format", "rgba32f"], lit_interior,
      "chapter 10's default scene, the float read-back of the HDR target; reference: RGBA32F at the same size; "

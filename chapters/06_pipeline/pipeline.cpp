@@ -75,8 +75,14 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
         .frontFace = d.frontFace,
         .lineWidth = 1.0f,
     };
+    // Sample shading runs the fragment shader for (at least) minSampleShading of the samples
+    // instead of once per pixel: shading that varies inside a pixel (a highlight) is then
+    // antialiased too, not only the coverage at edges. It needs the sampleRateShading feature.
     const VkPipelineMultisampleStateCreateInfo multisample{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO, .rasterizationSamples = d.samples};
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+        .rasterizationSamples = d.samples,
+        .sampleShadingEnable = d.minSampleShading > 0.0f ? VK_TRUE : VK_FALSE,
+        .minSampleShading = d.minSampleShading};
     const VkPipelineColorBlendAttachmentState blendAttachment{
         .blendEnable = d.blend ? VK_TRUE : VK_FALSE,
         .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,

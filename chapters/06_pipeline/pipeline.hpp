@@ -33,7 +33,8 @@ struct GraphicsPipelineDesc {
     VkFrontFace frontFace = VK_FRONT_FACE_CLOCKWISE; // as seen on screen, with Vulkan's Y pointing down
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    bool blend = false; // premultiplied-free "over" alpha blending when true
+    float minSampleShading = 0.0f; // > 0: sample shading (the sampleRateShading feature), 1 = every sample
+    bool blend = false;            // premultiplied-free "over" alpha blending when true
     // Chapter 09 fills this (depth.hpp: depthState); without it the pipeline has no depth test.
     std::optional<VkPipelineDepthStencilStateCreateInfo> depthStencil;
     VkPipelineLayout layout = VK_NULL_HANDLE;

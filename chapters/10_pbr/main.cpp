@@ -35,23 +35,23 @@ const vkt::ChapterInfo kChapter{
     .name = "10_pbr",
     .summary = "Physically based shading: a JSON scene of spheres and models under analytic and image-based light.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags | vkt::kSceneFlags,
-    .extraFlags = {{"--model", "FILE", "an .obj, .gltf or .glb model alone, in the default scene's light"},
-                   {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
-                   {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
-                   {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
-                   {"--exposure", "X", "override the scene's exposure"},
-                   {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
-                    "output one input or term of the shading instead of the colour"},
-                   {"--brdf", "ours|guide",
-                    "guide: the guide's unguarded shading functions, to see what the guards prevent"},
-                   {"--quality", "low|medium|high|reference",
-                    "MSAA, HDR format and environment sample counts together (docs/accuracy-cost.md)"},
-                   {"--uber", "",
-                    "one general shader for every draw, each feature switched by uniforms (for comparison)"},
-                   {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
-                   {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
-                   {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
-                   vkt::kShaderDirFlag},
+    .extraFlags =
+        {{"--model", "FILE", "an .obj, .gltf or .glb model alone, in the default scene's light"},
+         {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
+         {"--sample-shading", "", "with --msaa: shade every sample, not once per pixel (antialiases highlights)"},
+         {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
+         {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
+         {"--exposure", "X", "override the scene's exposure"},
+         {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
+          "output one input or term of the shading instead of the colour"},
+         {"--brdf", "ours|guide", "guide: the guide's unguarded shading functions, to see what the guards prevent"},
+         {"--quality", "low|medium|high|reference",
+          "MSAA, HDR format and environment sample counts together (docs/accuracy-cost.md)"},
+         {"--uber", "", "one general shader for every draw, each feature switched by uniforms (for comparison)"},
+         {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
+         {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
+         {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
+         vkt::kShaderDirFlag},
 };
 
 //> material-push
@@ -204,9 +204,9 @@ void run(const vkt::Options& options) {
                 radiance ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
                          : "ambient light");
 
-    vkt::RenderApp app(
-        kChapter, options,
-        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    vkt::RenderApp app(kChapter, options,
+                       {.requiredFeatures = {vkt::Feature::Synchronization2},
+                        .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading}});
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
     // The preset's sample count, or the largest the device offers below it; --msaa exactly, or an error.
@@ -220,6 +220,10 @@ void run(const vkt::Options& options) {
                 break;
             }
     plan.scene.samples = msaa;
+    const bool sampleShading = options.has("--sample-shading");
+    if (sampleShading && msaa == 1) throw vkt::UsageError("--sample-shading needs --msaa (or a preset) above 1");
+    if (sampleShading && !app.device.has(vkt::Feature::SampleRateShading))
+        throw vkt::Error("--sample-shading: " + app.device.info.name + " does not offer the sampleRateShading feature");
     const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
     if ((msaa & (msaa - 1)) != 0 || (offered & samples) == 0)
         throw vkt::UsageError("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
@@ -393,6 +397,7 @@ void run(const vkt::Options& options) {
                                                                  : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
                                        .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                                        .samples = samples,
+                                       .minSampleShading = sampleShading ? 1.0f : 0.0f,
                                        .blend = f.alpha == vkt::AlphaMode::Blend,
                                        .depthStencil = vkt::depthState({}),
                                        .layout = layout,

@@ -188,3 +188,9 @@ foreach(q low medium high reference)
 endforeach()
 vkt_test(10_pbr_bad_quality LABEL 10_pbr EXIT 2 CMD ${ch10} --quality best
          STDERR_HAS "--quality expects low, medium, high or reference, got 'best'")
+
+# Sample shading (chapter 06's minSampleShading) with 4x MSAA; without MSAA it is a usage error.
+vkt_test(10_pbr_sample_shading LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x90 --msaa 4
+         --sample-shading --output ${VKT_TEST_OUT}/10_sample_shading.png STDOUT_HAS "wrote .*10_sample_shading.png")
+vkt_test(10_pbr_sample_shading_without_msaa LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --sample-shading
+         STDERR_HAS "--sample-shading needs --msaa")
