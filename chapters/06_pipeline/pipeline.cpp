@@ -76,8 +76,9 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
         .lineWidth = 1.0f,
     };
     // Sample shading runs the fragment shader for (at least) minSampleShading of the samples
-    // instead of once per pixel: shading that varies inside a pixel (a highlight) is then
-    // antialiased too, not only the coverage at edges. It needs the sampleRateShading feature.
+    // instead of once per pixel (it needs the sampleRateShading feature). Only inputs decorated
+    // Sample are certain to be interpolated at each sample's position: for the others the
+    // specification lets every sample of a pixel get one value, and lavapipe does just that.
     const VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
         .rasterizationSamples = d.samples,

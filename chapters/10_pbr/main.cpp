@@ -38,7 +38,7 @@ const vkt::ChapterInfo kChapter{
     .extraFlags =
         {{"--model", "FILE", "an .obj, .gltf or .glb model alone, in the default scene's light"},
          {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
-         {"--sample-shading", "", "with --msaa: shade every sample, not once per pixel (antialiases highlights)"},
+         {"--sample-shading", "", "with --msaa: run the fragment shader for every sample, not once per pixel"},
          {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
          {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
          {"--exposure", "X", "override the scene's exposure"},
