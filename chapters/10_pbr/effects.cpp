@@ -16,18 +16,23 @@ namespace {
 constexpr VkShaderStageFlags kFrag = VK_SHADER_STAGE_FRAGMENT_BIT;
 const char* kTextureNames[5] = {"base colour", "metallic-roughness", "normal", "occlusion", "emissive"};
 
-DrawFeatures featuresOf(const PbrMaterial& m) {
-    DrawFeatures f;
-    const MaterialTextures& t = m.textures;
-    const int slots[5] = {t.baseColour, t.metallicRoughness, t.normal, t.occlusion, t.emissive};
-    for (uint32_t i = 0; i < 5; ++i)
-        if (slots[i] >= 0) f.textures |= 1u << i;
-    f.alpha = m.alphaMode;
-    f.emissive = m.emissive != glm::vec3(0.0f);
-    f.doubleSided = m.doubleSided;
-    return f;
-}
 } // namespace
+
+uint32_t textureBits(const MaterialTextures& t) {
+    // The order of kTex*: base colour, metallic-roughness, normal, occlusion, emissive.
+    const int slots[5] = {t.baseColour, t.metallicRoughness, t.normal, t.occlusion, t.emissive};
+    uint32_t bits = 0;
+    for (uint32_t i = 0; i < 5; ++i)
+        if (slots[i] >= 0) bits |= 1u << i;
+    return bits;
+}
+
+DrawFeatures featuresOf(const PbrMaterial& m) {
+    return {.textures = textureBits(m.textures),
+            .alpha = m.alphaMode,
+            .emissive = m.emissive != glm::vec3(0.0f),
+            .doubleSided = m.doubleSided};
+}
 
 //> make-plan
 Plan makePlan(const Scene& scene, uint32_t samples) {
@@ -49,7 +54,7 @@ Plan makePlan(const Scene& scene, uint32_t samples) {
         const SceneObject& object = scene.objects[o];
         std::vector<uint32_t>& variants = plan.variantOf.emplace_back();
         for (const PbrSubmesh& part : scene.meshes[size_t(object.mesh)].submeshes) {
-            const int mat = object.material >= 0 ? object.material : part.material;
+            const int mat = materialIndex(object, part);
             const PbrMaterial& material = mat >= 0 ? scene.materials[size_t(mat)] : fallback;
             const DrawFeatures f = featuresOf(material);
             auto [it, added] = index.try_emplace(f, uint32_t(plan.variants.size()));

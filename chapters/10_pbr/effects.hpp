@@ -49,6 +49,10 @@ struct Plan {
     std::vector<std::vector<uint32_t>> variantOf; // [object][submesh] -> variant
 };
 
+// A material's texture slots as kTex* bits, and what one draw of it needs.
+uint32_t textureBits(const MaterialTextures& textures);
+DrawFeatures featuresOf(const PbrMaterial& material);
+
 // Pure: no GPU. A submesh without a material has glTF's default one.
 Plan makePlan(const Scene& scene, uint32_t samples);
 // The effects no draw asked for, each of which therefore costs nothing.

@@ -57,18 +57,11 @@ const vkt::ChapterInfo kChapter{
 //> material-push
 // A material as the fragment shader reads it, per draw.
 vkt::shared::PbrPush materialPush(const vkt::PbrMaterial& m, const glm::mat4& model) {
-    uint32_t bits = 0;
-    const vkt::MaterialTextures& t = m.textures;
-    if (t.baseColour >= 0) bits |= kTexBaseColour;
-    if (t.metallicRoughness >= 0) bits |= kTexMetallicRoughness;
-    if (t.normal >= 0) bits |= kTexNormal;
-    if (t.occlusion >= 0) bits |= kTexOcclusion;
-    if (t.emissive >= 0) bits |= kTexEmissive;
     return {.model = model,
             .baseColour = m.baseColour,
             .emissiveMetallic = {m.emissive, m.metallic},
             .material = {m.roughness, m.alphaCutoff, m.normalScale, m.occlusionStrength},
-            .flags = {bits, uint32_t(m.alphaMode), m.doubleSided ? 1u : 0u, 0u}};
+            .flags = {vkt::textureBits(m.textures), uint32_t(m.alphaMode), m.doubleSided ? 1u : 0u, 0u}};
 }
 //< material-push
 
@@ -134,13 +127,13 @@ vkt::HdrImage environmentRadiance(const vkt::Environment& env) {
 }
 
 // The drawing order: opaque and masked first, then blended back to front (they do not write depth).
-std::vector<size_t> drawOrder(const vkt::Scene& scene) {
+// An object is blended when any of its draws is, as the plan says.
+std::vector<size_t> drawOrder(const vkt::Scene& scene, const vkt::Plan& plan) {
     std::vector<size_t> order(scene.objects.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto blended = [&](size_t i) {
-        const vkt::SceneObject& o = scene.objects[i];
-        const int mat = o.material >= 0 ? o.material : scene.meshes[size_t(o.mesh)].submeshes[0].material;
-        return mat >= 0 && scene.materials[size_t(mat)].alphaMode == vkt::AlphaMode::Blend;
+        return std::any_of(plan.variantOf[i].begin(), plan.variantOf[i].end(),
+                           [&](uint32_t v) { return plan.variants[v].features.alpha == vkt::AlphaMode::Blend; });
     };
     auto distance = [&](size_t i) {
         return glm::length(glm::vec3(scene.objects[i].transform[3]) - scene.camera.position);
@@ -182,7 +175,8 @@ void run(const vkt::Options& options) {
     const int defaultMaterial = int(scene.materials.size());
     scene.materials.push_back(vkt::PbrMaterial{.name = "default"});
     auto materialOf = [&](const vkt::SceneObject& o, const vkt::PbrSubmesh& s) {
-        return o.material >= 0 ? o.material : s.material >= 0 ? s.material : defaultMaterial;
+        const int index = vkt::materialIndex(o, s);
+        return index >= 0 ? index : defaultMaterial;
     };
     const bool uber = options.has("--uber");
     // The sample count asked for; the device may offer less (set below, once it is known).
@@ -334,7 +328,8 @@ void run(const vkt::Options& options) {
     const vkt::DescriptorPool materialPool = vkt::createPoolFor(device, vkt::materialBindings(0, true), materialCount);
     std::map<uint32_t, vkt::DescriptorSetLayout> materialLayouts;
     std::vector<VkDescriptorSet> materialSets(materialCount, VK_NULL_HANDLE);
-    auto textureBits = [&](const vkt::PbrMaterial& m) { return uber ? 31u : materialPush(m, glm::mat4(1)).flags.x; };
+    // The texture bindings a material's set holds: its own, or all five for the uber shader.
+    auto textureBits = [&](const vkt::PbrMaterial& m) { return uber ? 31u : vkt::textureBits(m.textures); };
     for (size_t i = 0; i < scene.materials.size(); ++i) {
         const uint32_t bits = textureBits(scene.materials[i]);
         const std::vector<VkDescriptorSetLayoutBinding> bindings = vkt::materialBindings(bits, uber);
@@ -413,11 +408,23 @@ void run(const vkt::Options& options) {
                                 std::move(layout), std::move(pipeline)})
             .first->second;
     };
-    for (size_t o = 0; o < scene.objects.size(); ++o)
-        for (size_t p = 0; p < scene.meshes[size_t(scene.objects[o].mesh)].submeshes.size(); ++p)
-            pipelineFor(scene.materials[size_t(
-                            materialOf(scene.objects[o], scene.meshes[size_t(scene.objects[o].mesh)].submeshes[p]))],
-                        plan.variantOf[o][p]);
+    // Every draw of the frame, in drawing order, with its pipeline: built (or found) once, here,
+    // not looked up again in every frame.
+    struct Draw {
+        size_t object;
+        const vkt::PbrSubmesh* part;
+        int material;
+        const Built* built;
+    };
+    std::vector<Draw> draws;
+    for (const size_t o : drawOrder(scene, plan)) {
+        const vkt::PbrMesh& mesh = scene.meshes[size_t(scene.objects[o].mesh)];
+        for (size_t p = 0; p < mesh.submeshes.size(); ++p) {
+            const int mat = materialOf(scene.objects[o], mesh.submeshes[p]);
+            draws.push_back(
+                {o, &mesh.submeshes[p], mat, &pipelineFor(scene.materials[size_t(mat)], plan.variantOf[o][p])});
+        }
+    }
     std::printf("%zu pipeline(s) built for %zu variant(s) of the plan%s in %.1f ms\n", pipelines.size(),
                 plan.variants.size(), uber ? " (uber shader)" : "",
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count());
@@ -476,7 +483,6 @@ void run(const vkt::Options& options) {
                                VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT),
              uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
     }
-    const std::vector<size_t> order = drawOrder(scene);
     const bool readFloat = !options.outputFloat.empty();
     const uint32_t texelBytes = hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
     const float hdrMax = texelBytes == 8 ? 65504.0f : 3.0e38f; // the largest finite half, or nearly float's
@@ -504,27 +510,22 @@ void run(const vkt::Options& options) {
                      : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
         VkPipeline bound = VK_NULL_HANDLE;
-        for (const size_t index : order) {
-            const vkt::SceneObject& object = scene.objects[index];
-            const vkt::PbrMesh& mesh = scene.meshes[size_t(object.mesh)];
-            meshes[size_t(object.mesh)].bind(frame.cmd);
-            for (size_t p = 0; p < mesh.submeshes.size(); ++p) {
-                const vkt::PbrSubmesh& part = mesh.submeshes[p];
-                const int mat = materialOf(object, part);
-                const vkt::PbrMaterial& material = scene.materials[size_t(mat)];
-                const Built& built = pipelineFor(material, plan.variantOf[index][p]);
-                if (built.pipeline.handle != bound) {
-                    vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = built.pipeline.handle);
-                    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 0, 1,
-                                            &frameSets[frame.slot], 0, nullptr);
-                }
-                const vkt::shared::PbrPush push = materialPush(material, object.transform);
-                vkCmdPushConstants(frame.cmd, built.layout.handle, pushRange.stageFlags, 0, sizeof push, &push);
-                if (materialSets[size_t(mat)] != VK_NULL_HANDLE)
-                    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 1, 1,
-                                            &materialSets[size_t(mat)], 0, nullptr);
-                vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
+        int boundMesh = -1;
+        for (const Draw& draw : draws) {
+            const vkt::SceneObject& object = scene.objects[draw.object];
+            if (object.mesh != boundMesh) meshes[size_t(boundMesh = object.mesh)].bind(frame.cmd);
+            const Built& built = *draw.built;
+            if (built.pipeline.handle != bound) {
+                vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = built.pipeline.handle);
+                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 0, 1,
+                                        &frameSets[frame.slot], 0, nullptr);
             }
+            const vkt::shared::PbrPush push = materialPush(scene.materials[size_t(draw.material)], object.transform);
+            vkCmdPushConstants(frame.cmd, built.layout.handle, pushRange.stageFlags, 0, sizeof push, &push);
+            if (materialSets[size_t(draw.material)] != VK_NULL_HANDLE)
+                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, built.layout.handle, 1, 1,
+                                        &materialSets[size_t(draw.material)], 0, nullptr);
+            vkCmdDrawIndexed(frame.cmd, draw.part->indexCount, 1, draw.part->firstIndex, 0, 0);
         }
         vkCmdEndRenderPass(frame.cmd);
         loop.endPass(frame);

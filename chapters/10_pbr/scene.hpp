@@ -66,6 +66,12 @@ struct Scene {
 
 inline constexpr size_t kMaxLights = 1024;
 
+// The material a submesh of an object is drawn with: the object's, else the submesh's own; -1 when
+// neither has one (glTF's default material applies).
+inline int materialIndex(const SceneObject& object, const PbrSubmesh& part) {
+    return object.material >= 0 ? object.material : part.material;
+}
+
 // Reads and checks a scene. vkt::Error "scene FILE: JSON.PATH: problem" for a bad field; a key the
 // format does not have is a warning on stdout. Paths inside are relative to the scene's folder.
 Scene loadScene(const std::string& path);

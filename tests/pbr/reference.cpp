@@ -328,10 +328,9 @@ int main(int argc, char** argv) try {
     // The material of the triangle a hit is on: the object's, else its submesh's, else glTF's default.
     auto materialAt = [&](const Hit& h) {
         const vkt::SceneObject& o = scene.objects[h.object];
-        int index = o.material;
-        if (index < 0)
-            for (const vkt::PbrSubmesh& sm : scene.meshes[size_t(o.mesh)].submeshes)
-                if (h.tri >= sm.firstIndex && h.tri < sm.firstIndex + sm.indexCount) index = sm.material;
+        int index = -1;
+        for (const vkt::PbrSubmesh& sm : scene.meshes[size_t(o.mesh)].submeshes)
+            if (h.tri >= sm.firstIndex && h.tri < sm.firstIndex + sm.indexCount) index = vkt::materialIndex(o, sm);
         return index >= 0 ? scene.materials[size_t(index)] : vkt::PbrMaterial{};
     };
     // The untextured surface a ray through (x, y) hits on `object`, for the conditioning test.
