@@ -1,4 +1,5 @@
 #include "scene.hpp"
+#include "scene_json.hpp"
 
 #include "error.hpp"
 #include "texture.hpp"
@@ -17,91 +18,8 @@ namespace vkt {
 
 namespace {
 
-using Json = nlohmann::json;
 constexpr uint64_t kMaxSceneBytes = uint64_t(64) << 20;
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
-
-//> json-fields
-// One JSON value and where it is in the file ("objects[2].material"), so that every error names
-// the field. Reading a key marks it used; keys never read are warned about by checkKeys().
-class Field {
-  public:
-    Field(const std::string& file, const Json& value, std::string path)
-        : file_(file), v_(value), path_(std::move(path)) {}
-
-    [[noreturn]] void fail(const std::string& what) const {
-        throw Error("scene " + file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
-    }
-    const std::string& path() const { return path_; }
-    const Json& json() const { return v_; }
-    bool has(const char* key) {
-        used_.insert(key);
-        return v_.is_object() && v_.contains(key);
-    }
-    Field at(const char* key) {
-        used_.insert(key);
-        return Field(file_, v_.at(key), join(key));
-    }
-    Field item(size_t i) const { return Field(file_, v_.at(i), path_ + "[" + std::to_string(i) + "]"); }
-    size_t size() const { return v_.size(); }
-
-    void expect(Json::value_t type, const char* what) const {
-        const bool ok = type == Json::value_t::number_float ? v_.is_number() : v_.type() == type;
-        if (!ok) fail(std::string("expected ") + what + ", got " + describe());
-    }
-    double number(double lo, double hi) const {
-        expect(Json::value_t::number_float, "a number");
-        const double d = v_.get<double>();
-        if (!std::isfinite(d)) fail("the number is not finite");
-        if (d < lo || d > hi) fail("must be in [" + format(lo) + ", " + format(hi) + "], got " + format(d));
-        return d;
-    }
-    glm::vec3 vec3(double lo, double hi) const {
-        if (!v_.is_array() || v_.size() != 3) fail("expected an array of 3 numbers, got " + describe());
-        return {float(item(0).number(lo, hi)), float(item(1).number(lo, hi)), float(item(2).number(lo, hi))};
-    }
-    std::string string() const {
-        expect(Json::value_t::string, "a string");
-        return v_.get<std::string>();
-    }
-    bool boolean() const {
-        expect(Json::value_t::boolean, "true or false");
-        return v_.get<bool>();
-    }
-    // Optional members with defaults.
-    double number(const char* key, double fallback, double lo, double hi) {
-        return has(key) ? at(key).number(lo, hi) : fallback;
-    }
-    glm::vec3 vec3(const char* key, glm::vec3 fallback, double lo, double hi) {
-        return has(key) ? at(key).vec3(lo, hi) : fallback;
-    }
-    std::string string(const char* key, const std::string& fallback) { return has(key) ? at(key).string() : fallback; }
-
-    void checkKeys() const {
-        if (!v_.is_object()) return;
-        for (const auto& [key, value] : v_.items())
-            if (!used_.count(key))
-                std::printf("warning: scene %s: %s: unknown key \"%s\" ignored\n", file_.c_str(),
-                            path_.empty() ? "(top level)" : path_.c_str(), key.c_str());
-    }
-
-  private:
-    std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-    std::string describe() const {
-        const std::string text = v_.dump();
-        return std::string(v_.type_name()) + " " + (text.size() > 40 ? text.substr(0, 37) + "..." : text);
-    }
-    static std::string format(double d) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%g", d);
-        return buf;
-    }
-    const std::string& file_;
-    const Json& v_;
-    std::string path_;
-    std::set<std::string, std::less<>> used_;
-};
-//< json-fields
 
 // Loads the image files that materials name, once each.
 class ImageFiles {
@@ -235,7 +153,7 @@ void addModel(Scene& scene, Field& f, const std::string& file, int material, con
         scene.objects.push_back({name, meshBase + i.mesh, material, transform * i.transform});
 }
 
-Scene parseScene(const std::string& path, const Json& root) {
+Scene parseScene(const std::string& path, const Json& root, const SceneExtension* extension) {
     Scene scene;
     scene.file = path;
     Field top(path, root, "");
@@ -350,13 +268,21 @@ Scene parseScene(const std::string& path, const Json& root) {
             ls.fail(std::to_string(ls.size()) + " lights; at most " + std::to_string(kMaxLights) + " are supported");
         for (size_t i = 0; i < ls.size(); ++i) scene.lights.push_back(parseLight(ls.item(i)));
     }
+    //> scene-extension
+    // A later chapter's part of the scene (chapter 11's particles) is read by that chapter, with
+    // the same field checks; without a reader its key is unknown like any other.
+    if (extension && top.has(extension->key.c_str())) {
+        Field part = top.at(extension->key.c_str());
+        extension->read(part);
+    }
+    //< scene-extension
     top.checkKeys();
     return scene;
 }
 
 } // namespace
 
-Scene loadScene(const std::string& path) {
+Scene loadScene(const std::string& path, const SceneExtension* extension) {
     const std::vector<uint8_t> bytes = readFileBytes(path, "scene", kMaxSceneBytes);
     Json root;
     try {
@@ -367,14 +293,14 @@ Scene loadScene(const std::string& path) {
         throw Error("scene " + path + ": " + what);
     }
     try {
-        return parseScene(path, root);
+        return parseScene(path, root, extension);
     } catch (const Json::exception& e) { // a type the checks above let through
         throw Error("scene " + path + ": " + e.what());
     }
 }
 
 Scene modelScene(const std::string& defaultScene, const std::string& modelPath) {
-    Scene scene = loadScene(defaultScene);
+    Scene scene = loadScene(defaultScene, nullptr);
     scene.file = modelPath;
     scene.objects.clear();
     scene.meshes.clear();

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,9 +73,16 @@ inline int materialIndex(const SceneObject& object, const PbrSubmesh& part) {
     return object.material >= 0 ? object.material : part.material;
 }
 
+class Field;
+// A part of the scene file that a later chapter reads itself (chapter 11: "particles").
+struct SceneExtension {
+    std::string key;
+    std::function<void(Field&)> read;
+};
+
 // Reads and checks a scene. vkt::Error "scene FILE: JSON.PATH: problem" for a bad field; a key the
 // format does not have is a warning on stdout. Paths inside are relative to the scene's folder.
-Scene loadScene(const std::string& path);
+Scene loadScene(const std::string& path, const SceneExtension* extension = nullptr);
 
 // The default scene's camera, lights and environment around `modelPath` alone, the camera framing
 // its bounds (--model).

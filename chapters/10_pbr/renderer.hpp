@@ -1,0 +1,156 @@
+// Chapter 10: the physically based renderer as one object. It owns what drawing a scene needs (the
+// environment light's maps, textures, descriptor sets, one pipeline per variant of the effects
+// plan, the HDR target and the tone-map pass) and records a frame: the HDR pass, the tone map, and
+// the HDR read-back for --output-float. Chapter 10's main.cpp drives it alone; chapter 11 adds its
+// particles inside the HDR pass through `record`'s hook.
+#pragma once
+
+#include "buffers.hpp"
+#include "depth.hpp"
+#include "effects.hpp"
+#include "environment.hpp"
+#include "pipeline.hpp"
+#include "render_app.hpp"
+#include "render_pass.hpp"
+#include "scene.hpp"
+#include "shader.hpp"
+#include "shared.h"
+#include "texture.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+// The command-line flags of the renderer, which chapter 11 offers too. (A function, not a global:
+// a chapter's own static ChapterInfo is built from it, and statics of two files have no order.)
+std::vector<ExtraFlag> pbrFlags();
+
+// What the flags ask of the renderer (defaults: the "medium" quality preset).
+struct PbrSettings {
+    std::string quality = "medium";
+    VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
+    uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
+    bool msaaExact = false; // --msaa given
+    bool sampleShading = false;
+    uint32_t shown = 0;     // --show: 0 the shaded colour, else one input or term
+    bool guideBrdf = false; // --brdf guide
+    bool uber = false;
+    IblSettings ibl;
+};
+PbrSettings pbrSettings(const Options& options); // vkt::UsageError for a bad value
+
+// The scene the command line names: --scene, --model (alone in the default scene's light) or the
+// default scene, with --tonemap and --exposure applied. `extension` reads a later chapter's part.
+Scene loadPbrScene(const Options& options, const SceneExtension* extension = nullptr);
+
+// The renderer's side of --print-plan: the plan and what each variant's shaders keep.
+std::string pbrPlanReport(const Scene& scene, const PbrSettings& settings, const std::string& shaderDir);
+
+// A one-line summary of the scene for the program's output.
+std::string sceneSummary(const Scene& scene);
+
+class PbrRenderer {
+  public:
+    // Builds everything; `scene` must outlive the renderer (its meshes and materials are drawn).
+    PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settings, const std::string& shaderDir);
+    PbrRenderer(const PbrRenderer&) = delete;
+    PbrRenderer& operator=(const PbrRenderer&) = delete;
+    ~PbrRenderer();
+
+    // Inside the HDR pass, after the scene's draws: a later chapter's draws (chapter 11's
+    // particles), with the pass, its sample count and the frame's camera.
+    struct PassContext {
+        VkCommandBuffer cmd;
+        VkRenderPass renderPass;
+        VkSampleCountFlagBits samples;
+        const shared::PbrFrame& camera;
+        VkExtent2D extent;
+    };
+    using Hook = std::function<void(const PassContext&)>;
+
+    // Records one frame into frame.cmd and returns how it leaves the frame's image.
+    ImageState record(const Frame& frame, const Hook& insideHdrPass = {});
+    // After the loop: the last frame's HDR image as linear RGB, when --output-float asked for it.
+    std::optional<FloatImage> hdrImage();
+
+    VkRenderPass hdrPass() const { return hdrPass_.handle; }
+    VkSampleCountFlagBits samples() const { return samples_; }
+    VkPipelineCache pipelineCache() const { return cache_.handle; }
+    VkFormat depthFormat() const { return depthFormat_; }
+
+  private:
+    struct Built {
+        SpirvShader vertexCode, code;
+        ShaderModule vertexModule, module;
+        PipelineLayout layout;
+        Pipeline pipeline;
+    };
+    struct Draw {
+        size_t object;
+        const PbrSubmesh* part;
+        int material;
+        const Built* built;
+    };
+    const Texture& textureFor(int image, bool srgb);
+    uint32_t materialTextureBits(const PbrMaterial& m) const;
+    const Built& pipelineFor(const PbrMaterial& m, uint32_t variant);
+    void createDescriptors();
+    void createPipelines();
+    shared::PbrFrame camera(VkExtent2D extent) const;
+    void recordHdrPass(const Frame& frame, const Hook& inside);
+    void recordTonemapPass(const Frame& frame);
+    void recordFloatReadback(const Frame& frame);
+
+    RenderApp& app_;
+    FrameLoop& loop_;
+    const VkDevice device_;
+    Scene& scene_;
+    const PbrSettings settings_;
+    const std::string shaderDir_;
+    int defaultMaterial_ = 0;
+    Plan plan_;
+    uint32_t msaa_ = 1;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    SpirvShader vertexCode_, fragmentCode_, fullscreenCode_, tonemapCode_;
+    std::optional<HdrImage> radiance_;
+    Ibl ibl_;
+    VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
+    RenderPass hdrPass_, tonemapPass_;
+    uint32_t maxLevels_ = 1;
+    std::map<std::pair<int, bool>, Texture> textures_; // (image, sRGB) -> texture
+    Texture white_, flatNormal_;
+    Sampler materialSampler_, environmentSampler_, lutSampler_, hdrSampler_;
+    std::vector<VkDescriptorSetLayoutBinding> frameBindings_;
+    DescriptorSetLayout frameLayout_;
+    DescriptorPool framePool_;
+    std::vector<Buffer> uniforms_;
+    Buffer lights_;
+    std::vector<VkDescriptorSet> frameSets_;
+    DescriptorPool materialPool_;
+    std::map<uint32_t, DescriptorSetLayout> materialLayouts_;
+    std::vector<VkDescriptorSet> materialSets_;
+    VkPushConstantRange pushRange_{};
+    PipelineCache cache_;
+    std::map<std::pair<uint32_t, uint32_t>, Built> pipelines_; // (variant or blend/cull state, texture bits)
+    std::vector<Draw> draws_;
+    DescriptorSetLayout tonemapSetLayout_;
+    DescriptorPool tonemapPool_;
+    VkDescriptorSet tonemapSet_ = VK_NULL_HANDLE;
+    PipelineLayout tonemapLayout_;
+    ShaderModule fullscreen_, tonemapFragment_;
+    Pipeline tonemapPipeline_;
+    Image hdrImage_, msaaImage_, depthImage_;
+    std::optional<FramebufferSet> hdrFramebuffers_, tonemapFramebuffers_;
+    std::vector<GpuMesh> meshes_;
+    uint32_t texelBytes_ = 8;
+    float hdrMax_ = 65504.0f;
+    std::vector<Buffer> floatReadback_;
+    std::vector<VkExtent2D> floatExtent_;
+    std::optional<uint32_t> lastFloatSlot_;
+};
+
+} // namespace vkt

@@ -1,0 +1,102 @@
+// Chapter 10: one JSON value of a scene file and where it is ("objects[2].material"), so that
+// every error names the file and the field. Chapter 11 reads its particle emitters with it.
+#pragma once
+
+#include "error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include <glm/glm.hpp>
+
+namespace vkt {
+
+using Json = nlohmann::json;
+
+//> json-fields
+// One JSON value and where it is in the file ("objects[2].material"), so that every error names
+// the field. Reading a key marks it used; keys never read are warned about by checkKeys().
+class Field {
+  public:
+    Field(const std::string& file, const Json& value, std::string path)
+        : file_(file), v_(value), path_(std::move(path)) {}
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error("scene " + file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+    }
+    const std::string& path() const { return path_; }
+    const Json& json() const { return v_; }
+    bool has(const char* key) {
+        used_.insert(key);
+        return v_.is_object() && v_.contains(key);
+    }
+    Field at(const char* key) {
+        used_.insert(key);
+        return Field(file_, v_.at(key), join(key));
+    }
+    Field item(size_t i) const { return Field(file_, v_.at(i), path_ + "[" + std::to_string(i) + "]"); }
+    size_t size() const { return v_.size(); }
+
+    void expect(Json::value_t type, const char* what) const {
+        const bool ok = type == Json::value_t::number_float ? v_.is_number() : v_.type() == type;
+        if (!ok) fail(std::string("expected ") + what + ", got " + describe());
+    }
+    double number(double lo, double hi) const {
+        expect(Json::value_t::number_float, "a number");
+        const double d = v_.get<double>();
+        if (!std::isfinite(d)) fail("the number is not finite");
+        if (d < lo || d > hi) fail("must be in [" + format(lo) + ", " + format(hi) + "], got " + format(d));
+        return d;
+    }
+    glm::vec3 vec3(double lo, double hi) const {
+        if (!v_.is_array() || v_.size() != 3) fail("expected an array of 3 numbers, got " + describe());
+        return {float(item(0).number(lo, hi)), float(item(1).number(lo, hi)), float(item(2).number(lo, hi))};
+    }
+    std::string string() const {
+        expect(Json::value_t::string, "a string");
+        return v_.get<std::string>();
+    }
+    bool boolean() const {
+        expect(Json::value_t::boolean, "true or false");
+        return v_.get<bool>();
+    }
+    // Optional members with defaults.
+    double number(const char* key, double fallback, double lo, double hi) {
+        return has(key) ? at(key).number(lo, hi) : fallback;
+    }
+    glm::vec3 vec3(const char* key, glm::vec3 fallback, double lo, double hi) {
+        return has(key) ? at(key).vec3(lo, hi) : fallback;
+    }
+    std::string string(const char* key, const std::string& fallback) { return has(key) ? at(key).string() : fallback; }
+
+    void checkKeys() const {
+        if (!v_.is_object()) return;
+        for (const auto& [key, value] : v_.items())
+            if (!used_.count(key))
+                std::printf("warning: scene %s: %s: unknown key \"%s\" ignored\n", file_.c_str(),
+                            path_.empty() ? "(top level)" : path_.c_str(), key.c_str());
+    }
+
+  private:
+    std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+    std::string describe() const {
+        const std::string text = v_.dump();
+        return std::string(v_.type_name()) + " " + (text.size() > 40 ? text.substr(0, 37) + "..." : text);
+    }
+    static std::string format(double d) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", d);
+        return buf;
+    }
+    const std::string& file_;
+    const Json& v_;
+    std::string path_;
+    std::set<std::string, std::less<>> used_;
+};
+//< json-fields
+
+} // namespace vkt
