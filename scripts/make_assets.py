@@ -433,6 +433,26 @@ def effects_scenes():
            "lights": [sun, {"type": "spot", "position": [0, 3, 3], "direction": [0, -1, -1]}]})
 
 
+def particle_scene():
+    """Chapter 11's default scene: the sphere grid of chapter 10 with two fountains, one in front
+    of the spheres and one behind them, under gravity and drag, bouncing on an unseen floor."""
+    import json
+
+    with open(os.path.join(ROOT, "scenes", "default.json")) as f:
+        scene = json.load(f)
+    scene["particles"] = {
+        "count": 65536, "integrator": "semi-implicit", "substeps": 2, "layout": "soa", "draw": "billboards",
+        "forces": {"gravity": [0, -9.81, 0], "drag": 0.25, "ground": {"height": -2.8, "restitution": 0.45}},
+        "emitters": [
+            {"position": [-1.2, -2.8, 1.6], "size": 0.05, "velocity": [0.5, 7.5, 0], "spread": 0.9,
+             "colour": [1.0, 0.55, 0.2], "intensity": 1.2, "particle_size": 0.04, "life": [1.5, 3.0], "share": 1},
+            {"position": [2.0, -2.8, -1.6], "size": 0.05, "velocity": [-0.5, 7.0, 0], "spread": 0.9,
+             "colour": [0.3, 0.6, 1.0], "intensity": 1.2, "particle_size": 0.04, "life": [1.5, 3.0], "share": 1}]}
+    with open(os.path.join(ROOT, "scenes", "particles.json"), "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+
+
 if __name__ == "__main__":
     tiles()
     torus()
@@ -445,3 +465,4 @@ if __name__ == "__main__":
     panel_test_scenes()
     leaf()
     effects_scenes()
+    particle_scene()

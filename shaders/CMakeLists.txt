@@ -1,1 +1,1 @@
-vkt_add_shaders(spirv SOURCES pattern.comp triangle.vert triangle.frag mesh.vert mesh.frag textured.frag model.vert model.frag depth_pair.vert flat_colour.frag bandwidth.comp numerics.comp pbr.vert pbr.frag fullscreen.vert tonemap.frag ibl.comp)
+vkt_add_shaders(spirv SOURCES pattern.comp triangle.vert triangle.frag mesh.vert mesh.frag textured.frag model.vert model.frag depth_pair.vert flat_colour.frag bandwidth.comp numerics.comp pbr.vert pbr.frag fullscreen.vert tonemap.frag ibl.comp particles.comp particle.vert particle.frag)

@@ -104,6 +104,59 @@ struct IblPush {
 };
 //< pbr-layouts
 
+
+//> particle-layouts
+// Chapter 11. One particle is three vec4s: where it is and how long it has left, how it moves,
+// and how it looks. The storage buffer holds them as an array of these structures (AoS), or as
+// three arrays, one per member (SoA): particles.comp indexes either (kLayout*).
+struct Particle {
+    vec4 positionLife; // xyz: world position (m), w: seconds left; <= 0 or not finite: respawn
+    vec4 velocity;     // xyz: m/s, w: the lifetime it was born with (s), for fading
+    vec4 colour;       // rgb: emitted radiance, w: billboard size (m)
+};
+#define kLayoutAos 0u
+#define kLayoutSoa 1u
+
+// Set 0, binding 1 (std430): an emitter. Particle i belongs to the emitter whose range holds i.
+struct GpuEmitter {
+    vec4 position; // xyz: centre, w: radius of the ball particles are born in (m)
+    vec4 velocity; // xyz: mean velocity at birth, w: spread: a uniform point of a ball this big is added (m/s)
+    vec4 colour;   // rgb: emitted radiance, w: billboard size (m)
+    vec4 life;     // x: shortest lifetime, y: longest (s), z: 1 to stagger the first births over y, 0: all at once
+    uvec4 range;   // x: first particle, y: how many
+};
+
+// The update's push constants. The guide's block is {float deltaTime; float time; vec3 gravity;
+// float padding;}: std430 aligns a vec3 to 16 bytes, so its gravity sits at offset 16, not 8,
+// and a C++ struct that lists the same members reads gravity from the wrong bytes. Here the
+// padding the GPU inserts is spelt out, and the checks below hold both sides to it.
+struct ParticlePush {
+    float dt;       // one substep (s)
+    float time;     // simulation time at the frame's start (s), for what a shader shows
+    float pad0;     // std430: the vec3 below starts at 16
+    float pad1;
+    vec3 gravity;   // offset 16 (m/s^2)
+    float drag;     // offset 28, in the vec3's last 4 bytes: linear drag rate k (1/s), dv/dt = -k v
+    vec3 attractor; // offset 32: a point mass's position
+    float strength; // offset 44: its G M (m^3/s^2)
+    float softening2;   // Plummer softening length squared (m^2): a = GM d / (|d|^2 + eps^2)^1.5
+    float groundHeight; // y of the ground plane (m)
+    float restitution;  // the share of normal speed a bounce keeps
+    uint substeps;      // steps of dt in this dispatch
+    uint count;         // particles
+    uint tick;          // steps taken before this dispatch (mod 2^32): the respawn hash's clock
+    uint emitters;      // how many GpuEmitter entries
+    uint flags;         // kParticleFirstUpdate
+};
+#define kParticleFirstUpdate 1u
+
+// The particles' draw: the camera of the frame (the renderer's PbrFrame view and projection).
+struct ParticleDrawPush {
+    mat4 view;
+    mat4 projection;
+};
+//< particle-layouts
+
 // bench/depth_sweep: one screen-filling triangle at view-space distance `distance`, in one colour.
 struct DepthPairPush {
     mat4 projection;
@@ -130,6 +183,12 @@ static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, cone) == 48);
 static_assert(sizeof(PbrPush) == 128 && offsetof(PbrPush, baseColour) == 64 && offsetof(PbrPush, flags) == 112);
 static_assert(sizeof(TonemapPush) == 16 && sizeof(IblPush) == 32);
 static_assert(sizeof(ModelPush) == 32 && offsetof(ModelPush, exposure) == 16 && offsetof(ModelPush, lighting) == 20);
+static_assert(sizeof(ParticleDrawPush) == 128);
+static_assert(sizeof(Particle) == 48 && offsetof(Particle, colour) == 32);
+static_assert(sizeof(GpuEmitter) == 80 && offsetof(GpuEmitter, range) == 64);
+static_assert(offsetof(ParticlePush, gravity) == 16 && offsetof(ParticlePush, drag) == 28 &&
+              offsetof(ParticlePush, attractor) == 32 && offsetof(ParticlePush, strength) == 44 &&
+              offsetof(ParticlePush, substeps) == 60 && sizeof(ParticlePush) == 80);
 //< layout-checks
 } // namespace vkt::shared
 #endif

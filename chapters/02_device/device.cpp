@@ -77,6 +77,8 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
         .maxComputeWorkGroupInvocations = l.maxComputeWorkGroupInvocations,
         .maxComputeWorkGroupSize = {l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1],
                                     l.maxComputeWorkGroupSize[2]},
+        .maxComputeWorkGroupCount = {l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1],
+                                     l.maxComputeWorkGroupCount[2]},
         .maxSamplerAnisotropy = l.maxSamplerAnisotropy,
         .timestampPeriod = l.timestampPeriod,
         .timestampComputeAndGraphics = l.timestampComputeAndGraphics == VK_TRUE,

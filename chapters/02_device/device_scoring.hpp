@@ -48,6 +48,7 @@ struct DeviceLimits {
     uint32_t maxStorageBufferRange = 0;
     uint32_t maxComputeWorkGroupInvocations = 0;
     std::array<uint32_t, 3> maxComputeWorkGroupSize{};
+    std::array<uint32_t, 3> maxComputeWorkGroupCount{};
     float maxSamplerAnisotropy = 0;
     float timestampPeriod = 0; // nanoseconds per timestamp tick
     bool timestampComputeAndGraphics = false;

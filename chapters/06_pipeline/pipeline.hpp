@@ -35,6 +35,7 @@ struct GraphicsPipelineDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     float minSampleShading = 0.0f; // > 0: sample shading (the sampleRateShading feature), 1 = every sample
     bool blend = false;            // premultiplied-free "over" alpha blending when true
+    bool additive = false;         // with blend: add the source, weighted by its alpha (chapter 11's particles)
     // Chapter 09 fills this (depth.hpp: depthState); without it the pipeline has no depth test.
     std::optional<VkPipelineDepthStencilStateCreateInfo> depthStencil;
     VkPipelineLayout layout = VK_NULL_HANDLE;

@@ -9,6 +9,25 @@
 
 namespace vkt {
 
+//> buffer-barrier
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, const BufferAccess& from, const BufferAccess& to,
+                   uint32_t fromFamily, uint32_t toFamily) {
+    const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+                                   .srcStageMask = from.stage,
+                                   .srcAccessMask = from.access,
+                                   .dstStageMask = to.stage,
+                                   .dstAccessMask = to.access,
+                                   .srcQueueFamilyIndex = fromFamily,
+                                   .dstQueueFamilyIndex = toFamily,
+                                   .buffer = buffer,
+                                   .offset = 0,
+                                   .size = VK_WHOLE_SIZE};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .bufferMemoryBarrierCount = 1, .pBufferMemoryBarriers = &b};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+//< buffer-barrier
+
 //> upload
 Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
@@ -20,29 +39,12 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
         createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 
     const VkBufferCopy region{0, 0, size};
-    auto bufferBarrier = [&](VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                             VkPipelineStageFlags2 stage, VkAccessFlags2 access, uint32_t fromFamily,
-                             uint32_t toFamily) {
-        const VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-                                       .srcStageMask = srcStage,
-                                       .srcAccessMask = srcAccess,
-                                       .dstStageMask = stage,
-                                       .dstAccessMask = access,
-                                       .srcQueueFamilyIndex = fromFamily,
-                                       .dstQueueFamilyIndex = toFamily,
-                                       .buffer = buffer.handle,
-                                       .offset = 0,
-                                       .size = VK_WHOLE_SIZE};
-        const VkDependencyInfo dep{
-            .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .bufferMemoryBarrierCount = 1, .pBufferMemoryBarriers = &b};
-        vkCmdPipelineBarrier2(cmd, &dep);
-    };
     if (!device.families.transfer) {
         // One queue does everything: copy, then make the copy visible to the first use.
         submitAndWait(device, [&](VkCommandBuffer cmd) {
             vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
-            bufferBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, dstStage, dstAccess,
-                          VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED);
+            bufferBarrier(cmd, buffer.handle, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                          {dstStage, dstAccess});
         });
         return buffer;
     }
@@ -51,11 +53,11 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
     const uint32_t from = *device.families.transfer, to = device.families.graphics;
     submitAndWait(device, from, device.transfer, [&](VkCommandBuffer cmd) {
         vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
-        bufferBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
-                      VK_ACCESS_2_NONE, from, to); // release: the destination scope is ignored here
+        bufferBarrier(cmd, buffer.handle, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, {}, from,
+                      to); // release: the destination scope is ignored here
     });
     submitAndWait(device, to, device.graphics, [&](VkCommandBuffer cmd) {
-        bufferBarrier(cmd, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, dstStage, dstAccess, from, to); // acquire
+        bufferBarrier(cmd, buffer.handle, {}, {dstStage, dstAccess}, from, to); // acquire: the source scope is ignored
     });
     return buffer;
 }

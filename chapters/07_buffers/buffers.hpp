@@ -39,6 +39,17 @@ struct Vertex {
 //< vertex
 static_assert(sizeof(Vertex) == 44, "tightly packed: the attribute offsets above assume it");
 
+// A stage and the accesses in it: one side of a buffer barrier.
+struct BufferAccess {
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+};
+// A barrier on the whole of `buffer`: what `from` did is finished and visible before `to` starts.
+// With two different families it is half of an ownership transfer (release on the first family's
+// queue, an identical acquire on the second's).
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, const BufferAccess& from, const BufferAccess& to,
+                   uint32_t fromFamily = VK_QUEUE_FAMILY_IGNORED, uint32_t toFamily = VK_QUEUE_FAMILY_IGNORED);
+
 // A device-local buffer filled with `bytes` through a host-visible staging buffer. With a dedicated
 // transfer family the copy runs there and ownership moves to the graphics family (release on the
 // transfer queue, acquire on the graphics queue); `dstStage`/`dstAccess` name the first use.

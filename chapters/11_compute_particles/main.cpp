@@ -1,0 +1,137 @@
+// Chapter 11: compute particles in the physically based scene, the full renderer.
+//
+// Adds: a scene's particle emitters and forces (emitters.*), their update by a compute shader
+// over a storage buffer with a choice of integrators and substeps, and their draw from that
+// buffer inside chapter 10's HDR pass, with the barriers between the two (particles.*).
+// Builds on chapters 01-10.
+#include "app.hpp"
+#include "emitters.hpp"
+#include "error.hpp"
+#include "image_io.hpp"
+#include "particles.hpp"
+#include "renderer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+std::vector<vkt::ExtraFlag> chapterFlags() {
+    std::vector<vkt::ExtraFlag> flags = vkt::pbrFlags();
+    for (const vkt::ExtraFlag& f : vkt::particleFlags()) flags.push_back(f);
+    return flags;
+}
+
+const vkt::ChapterInfo kChapter{
+    .name = "11_compute_particles",
+    .summary = "Particles simulated by a compute shader and drawn in the physically based scene: the full renderer.",
+    .groups = vkt::kDeviceFlags | vkt::kRenderFlags | vkt::kSceneFlags,
+    .extraFlags = chapterFlags(),
+};
+
+nlohmann::json stateJson(const std::vector<vkt::ParticleState>& particles) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const vkt::ParticleState& p : particles) {
+        nlohmann::json row = nlohmann::json::array();
+        for (const glm::vec4& v : {p.positionLife, p.velocity, p.colour})
+            for (int c = 0; c < 4; ++c) row.push_back(v[c]);
+        out.push_back(std::move(row));
+    }
+    return out;
+}
+
+// --start-tick: the step counter's first value, up to 2^53 (10^6 frames' worth and far beyond).
+uint64_t startTick(const vkt::Options& options) {
+    if (!options.has("--start-tick")) return 0;
+    const std::optional<double> t = vkt::parseDouble(options.value("--start-tick", ""));
+    if (!t || !(*t >= 0 && *t <= 9007199254740992.0) || *t != std::floor(*t))
+        throw vkt::UsageError("--start-tick expects a whole number from 0 to 2^53");
+    return uint64_t(*t);
+}
+
+//> main
+void run(const vkt::Options& options) {
+    // Files and flags first: the scene with its particles, then what the command line changes.
+    vkt::ParticleScene particles;
+    const vkt::SceneExtension extension = vkt::particleExtension(particles);
+    const std::string defaultScene = vkt::buildDirectory() + "/assets/scenes/particles.json";
+    vkt::Options sceneOptions = options;
+    if (sceneOptions.scene.empty() && !options.has("--model")) sceneOptions.scene = defaultScene;
+    vkt::Scene scene = vkt::loadPbrScene(sceneOptions, &extension);
+    vkt::applyParticleFlags(options, particles);
+    const vkt::PbrSettings settings = vkt::pbrSettings(options);
+    const vkt::ParticlePlan plan = vkt::makeParticlePlan(particles);
+    vkt::ParticleOptions particleOptions{.workgroup = options.uintValue("--workgroup", 256, 1, 1u << 16),
+                                         .workgroupGiven = options.has("--workgroup"),
+                                         .startTick = startTick(options),
+                                         .compareBandwidth = options.has("--compare-bandwidth"),
+                                         .snapshotEvery = options.uintValue("--dump-every", 0, 1, 1u << 30)};
+    const std::string dumpPath = options.value("--dump-particles", "");
+    if (particleOptions.snapshotEvery > 0 && dumpPath.empty())
+        throw vkt::UsageError("--dump-every needs --dump-particles");
+    const std::string shaderDir = vkt::shaderDirectory(options);
+    if (options.printPlan) {
+        std::printf("%s%s", vkt::pbrPlanReport(scene, settings, shaderDir).c_str(),
+                    vkt::particlePlanReport(particles, plan).c_str());
+        return;
+    }
+    std::printf("%s\n%s", vkt::sceneSummary(scene).c_str(), vkt::particlePlanReport(particles, plan).c_str());
+
+    vkt::RenderApp app(kChapter, options,
+                       {.requiredFeatures = {vkt::Feature::Synchronization2},
+                        .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading}});
+    vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
+    std::optional<vkt::ParticleSystem> system;
+    if (particles.count > 0) {
+        system.emplace(app.device, particles, plan, particleOptions, shaderDir, renderer.pipelineCache(),
+                       renderer.hdrPass(), renderer.samples());
+        std::printf("particle update: %u invocations per workgroup, %zu SPIR-V instructions, %.1f MiB of particles\n",
+                    system->workgroup(), system->updateInstructions(), double(system->bytes()) / (1 << 20));
+    }
+
+    //> frame
+    // Each frame: the update in compute, then the scene and the particles in the HDR pass. The
+    // frame's time is split into steps no longer than the scene's max_step.
+    double previous = 0.0;
+    while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
+        const double seconds = options.dt ? *options.dt : frame->number == 0 ? 1.0 / 60.0 : frame->seconds - previous;
+        previous = frame->seconds;
+        vkt::PbrRenderer::Hook drawParticles;
+        if (system) {
+            system->collect(frame->slot);
+            system->recordUpdate(app.loop, *frame, vkt::stepsFor(particles, seconds));
+            drawParticles = [&](const vkt::PbrRenderer::PassContext& pass) { system->recordDraw(pass); };
+        }
+        app.loop.end(*frame, renderer.record(*frame, drawParticles));
+    }
+    //< frame
+
+    if (!dumpPath.empty()) {
+        // The state as the GPU left it, with what the reference needs to repeat the run.
+        nlohmann::json dump{
+            {"integrator", vkt::integratorName(particles.integrator)},
+            {"count", particles.count},
+            {"steps", system ? system->steps() - particleOptions.startTick : 0},
+            {"start_tick", particleOptions.startTick},
+            {"step", particles.count ? vkt::stepsFor(particles, options.dt.value_or(1.0 / 60)).step : 0.0f}};
+        dump["particles"] = stateJson(system ? system->readBack(4096) : std::vector<vkt::ParticleState>{});
+        nlohmann::json snaps = nlohmann::json::array();
+        if (system)
+            for (const vkt::ParticleSnapshot& s : system->snapshots())
+                snaps.push_back(
+                    {{"frame", s.frame}, {"steps", s.steps}, {"step", s.step}, {"particles", stateJson(s.particles)}});
+        dump["snapshots"] = std::move(snaps);
+        vkt::writeFileAtomically(dumpPath, dump.dump(1) + "\n");
+    }
+    const std::optional<vkt::FloatImage> linear = renderer.hdrImage();
+    app.finish(linear ? &*linear : nullptr);
+}
+//< main
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return vkt::runChapter(argc, argv, kChapter, run);
+}

@@ -1,0 +1,338 @@
+#include "particles.hpp"
+
+#include "barriers.hpp"
+#include "effects.hpp"
+#include "error.hpp"
+#include "pipeline.hpp"
+#include "shared.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace vkt {
+
+namespace {
+
+std::string mib(VkDeviceSize bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+    return text;
+}
+
+// How many particles each emitter gets: its share of the count, the rest to the last one.
+std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& s) {
+    double total = 0;
+    for (const Emitter& e : s.emitters) total += double(e.share);
+    std::vector<shared::GpuEmitter> out;
+    uint32_t first = 0;
+    for (size_t i = 0; i < s.emitters.size(); ++i) {
+        const Emitter& e = s.emitters[i];
+        const uint32_t n = i + 1 == s.emitters.size()
+                               ? s.count - first
+                               : std::min(s.count - first, uint32_t(s.count * (double(e.share) / total)));
+        out.push_back({.position = {e.position, e.size},
+                       .velocity = {e.velocity, e.spread},
+                       .colour = {e.colour * e.intensity, e.particleSize},
+                       .life = {e.lifeMin, e.lifeMax, e.stagger ? 1.0f : 0.0f, 0.0f},
+                       .range = {first, n, 0u, 0u}});
+        first += n;
+    }
+    return out;
+}
+
+constexpr BufferAccess kUpdateAccess{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+// What reads the particles between two updates: the draw's vertex input, and the copies of
+// --dump-particles.
+constexpr BufferAccess kReadersAccess{VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                                      VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT};
+
+} // namespace
+
+ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
+                               const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
+                               VkRenderPass hdrPass, VkSampleCountFlagBits samples)
+    : device_(device), scene_(scene), options_(options), tick_(options.startTick) {
+    const VkDevice vk = device.handle;
+    const DeviceLimits& limits = device.info.limits;
+
+    //> workgroup
+    // The workgroup size is a specialization constant, so it must be checked here: the
+    // specification bounds it by maxComputeWorkGroupSize[0] and maxComputeWorkGroupInvocations.
+    const uint32_t largest = std::min(limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations);
+    if (options.workgroupGiven && (options.workgroup == 0 || options.workgroup > largest))
+        throw UsageError("--workgroup " + std::to_string(options.workgroup) + ": " + device.info.name +
+                         " allows 1 to " + std::to_string(largest) +
+                         " invocations (maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)");
+    workgroup_ = std::min(options.workgroup, largest);
+    // ceil(n / size) groups; beyond maxComputeWorkGroupCount[0] they continue in rows of y.
+    const uint64_t groups = (uint64_t(scene.count) + workgroup_ - 1) / workgroup_;
+    groupsX_ = uint32_t(std::min<uint64_t>(groups, limits.maxComputeWorkGroupCount[0]));
+    groupsY_ = uint32_t((groups + groupsX_ - 1) / groupsX_);
+    if (groupsY_ > limits.maxComputeWorkGroupCount[1])
+        throw Error(std::to_string(scene.count) + " particles need more workgroups than " + device.info.name +
+                    " dispatches at once");
+    //< workgroup
+
+    //> allocate
+    // One storage buffer holds every particle: the update binds it as storage, the draw as a
+    // vertex buffer. A count the device cannot hold is refused with the memory it asked for.
+    bytes_ = VkDeviceSize(scene.count) * sizeof(shared::Particle);
+    const std::string asked = "--particles " + std::to_string(scene.count) + ": the particles need " + mib(bytes_);
+    if (bytes_ > limits.maxStorageBufferRange)
+        throw Error(asked + " in one storage buffer; " + device.info.name + " allows " +
+                    mib(limits.maxStorageBufferRange) + " (maxStorageBufferRange)");
+    VkDeviceSize largestHeap = 0;
+    for (const VkMemoryHeap& h : device.info.memoryHeaps)
+        if (h.flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) largestHeap = std::max(largestHeap, h.size);
+    if (bytes_ > largestHeap)
+        throw Error(asked + "; the largest device-local heap of " + device.info.name + " has " + mib(largestHeap));
+    try {
+        particles_ = createBuffer(device, bytes_,
+                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    } catch (const Error& e) {
+        throw Error(asked + " of device memory, and allocating it failed: " + e.what());
+    }
+    // All zero; the first update sets each particle's wait for its birth.
+    submitAndWait(device, [&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, particles_.handle, 0, VK_WHOLE_SIZE, 0);
+        bufferBarrier(cmd, particles_.handle, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                      kUpdateAccess);
+    });
+    //< allocate
+    emitters_ = uploadBuffer(device, gpuEmitters(scene), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    setLayout_ = createSetLayout(vk, bindings);
+    pool_ = createPoolFor(vk, bindings, 1);
+    set_ = allocateSets(vk, pool_, setLayout_, 1)[0];
+    writeBufferDescriptor(vk, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, particles_.handle);
+    writeBufferDescriptor(vk, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
+
+    //> update-pipeline
+    // The update, specialized like chapter 10's fragment shaders: the plan's forces, the
+    // integrator, the layout and the workgroup size frozen, and the code they make dead removed.
+    const SpirvShader updateCode = loadSpirv(shaderDir + "/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
+    const SpirvShader updateVariant = checkSpirv(updateCode.path + " (specialized)", VK_SHADER_STAGE_COMPUTE_BIT,
+                                                 specializeSpirv(updateCode.words, {{0, workgroup_},
+                                                                                    {1, uint32_t(scene.integrator)},
+                                                                                    {2, plan.gravity},
+                                                                                    {3, plan.drag},
+                                                                                    {4, plan.attractor},
+                                                                                    {5, plan.ground},
+                                                                                    {6, uint32_t(scene.layout)}}));
+    updateInstructions_ = instructionCount(updateVariant.words);
+    updateModule_ = createShaderModule(vk, updateVariant);
+    updateLayout_ = createPipelineLayout(vk, {setLayout_},
+                                         {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(shared::ParticlePush))}});
+    update_ = createComputePipeline(vk, updateModule_, updateLayout_);
+    //< update-pipeline
+
+    //> draw-pipeline
+    // The draw reads the particle members as per-instance vertex attributes: one binding with a
+    // 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time).
+    const SpirvShader vertexCode = loadSpirv(shaderDir + "/particle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    const SpirvShader vertexVariant = checkSpirv(vertexCode.path + " (specialized)", VK_SHADER_STAGE_VERTEX_BIT,
+                                                 specializeSpirv(vertexCode.words, {{0, scene.billboards}}));
+    const SpirvShader fragmentCode = loadSpirv(shaderDir + "/particle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    vertexModule_ = createShaderModule(vk, vertexVariant);
+    fragmentModule_ = createShaderModule(vk, fragmentCode);
+    drawLayout_ =
+        createPipelineLayout(vk, {}, {{VK_SHADER_STAGE_VERTEX_BIT, 0, uint32_t(sizeof(shared::ParticleDrawPush))}});
+    GraphicsPipelineDesc desc{.vertex = vertexModule_.handle,
+                              .fragment = fragmentModule_.handle,
+                              .vertexCode = &vertexVariant,
+                              .fragmentCode = &fragmentCode,
+                              .topology = scene.billboards ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
+                                                           : VK_PRIMITIVE_TOPOLOGY_POINT_LIST,
+                              .cullMode = VK_CULL_MODE_NONE,
+                              .samples = samples,
+                              .blend = true,
+                              .additive = true, // light adds up in any order: no sorting needed
+                              .depthStencil = depthState({}),
+                              .layout = drawLayout_,
+                              .renderPass = hdrPass};
+    desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against the scene, never hiding each other
+    if (scene.layout == ParticleLayout::Aos) {
+        desc.bindings = {{0, sizeof(shared::Particle), VK_VERTEX_INPUT_RATE_INSTANCE}};
+        for (uint32_t m = 0; m < 3; ++m) desc.attributes.push_back({m, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16 * m});
+    } else {
+        for (uint32_t m = 0; m < 3; ++m) {
+            desc.bindings.push_back({m, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_INSTANCE});
+            desc.attributes.push_back({m, m, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
+        }
+    }
+    draw_ = createGraphicsPipeline(vk, cache, desc);
+    //< draw-pipeline
+
+    if (options.snapshotEvery > 0) {
+        pending_.resize(kFramesInFlight);
+        const uint32_t k = std::min(options.snapshotCount, scene.count);
+        for (Pending& p : pending_)
+            p.host = createBuffer(device, std::max<VkDeviceSize>(k, 1) * sizeof(shared::Particle),
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    }
+
+    if (options.compareBandwidth) {
+        // The bytes the update must move: it reads and writes position and velocity (32 bytes),
+        // so the copy copies 32 bytes per particle, and the shader 2 uvec4s.
+        const VkDeviceSize moved = VkDeviceSize(scene.count) * 32;
+        constexpr VkBufferUsageFlags usage =
+            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        scratchSource_ = createBuffer(device, moved, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        scratchTarget_ = createBuffer(device, moved, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        submitAndWait(device, [&](VkCommandBuffer cmd) {
+            vkCmdFillBuffer(cmd, scratchSource_.handle, 0, VK_WHOLE_SIZE, 0x3f800000u);
+            bufferBarrier(cmd, scratchSource_.handle, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                          {VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
+        });
+        const std::vector<VkDescriptorSetLayoutBinding> copyBindings = {
+            {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+            {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+        copyLayout_ = createSetLayout(vk, copyBindings);
+        copyPool_ = createPoolFor(vk, copyBindings, 1);
+        copySet_ = allocateSets(vk, copyPool_, copyLayout_, 1)[0];
+        writeBufferDescriptor(vk, copySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scratchTarget_.handle);
+        writeBufferDescriptor(vk, copySet_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scratchSource_.handle);
+        copyPipelineLayout_ =
+            createPipelineLayout(vk, {copyLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(uint32_t))}});
+        copyModule_ = createShaderModule(vk, loadSpirv(shaderDir + "/bandwidth.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT));
+        Specialization copyConstant;
+        copyConstant.set(0, int32_t(1)); // COPY
+        copy_ = createComputePipeline(vk, copyModule_, copyPipelineLayout_, &copyConstant);
+    }
+}
+
+//> record-update
+void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const StepPlan& steps) {
+    if (steps.steps > 0) {
+        // Write-after-read: the previous frame's draw (and copies) read the buffer, and this
+        // update overwrites it. Barriers order work across submissions on one queue, too.
+        bufferBarrier(frame.cmd, particles_.handle, kReadersAccess, kUpdateAccess);
+        const Forces& f = scene_.forces;
+        const shared::ParticlePush push{
+            .dt = steps.step,
+            .time = float(double(tick_ - options_.startTick) * double(steps.step)),
+            .gravity = f.gravity.value_or(glm::vec3(0.0f)),
+            .drag = f.drag.value_or(0.0f),
+            .attractor = f.attractor ? f.attractor->position : glm::vec3(0.0f),
+            .strength = f.attractor ? f.attractor->strength : 0.0f,
+            .softening2 = f.attractor ? f.attractor->softening * f.attractor->softening : 0.0f,
+            .groundHeight = f.ground ? f.ground->height : 0.0f,
+            .restitution = f.ground ? f.ground->restitution : 0.0f,
+            .substeps = steps.steps,
+            .count = scene_.count,
+            .tick = uint32_t(tick_), // the hash's clock wraps at 2^32 steps, which is harmless
+            .emitters = uint32_t(scene_.emitters.size()),
+            .flags = tick_ == options_.startTick ? kParticleFirstUpdate : 0u};
+        loop.beginPass(frame, "particle update");
+        vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, update_);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, updateLayout_, 0, 1, &set_, 0, nullptr);
+        vkCmdPushConstants(frame.cmd, updateLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        vkCmdDispatch(frame.cmd, groupsX_, groupsY_, 1);
+        loop.endPass(frame);
+        // Read-after-write: the draw's vertex input (and a snapshot's copy) see the new state.
+        bufferBarrier(frame.cmd, particles_.handle, kUpdateAccess, kReadersAccess);
+        tick_ += steps.steps;
+    }
+    if (options_.snapshotEvery > 0 && frame.number % options_.snapshotEvery == 0) {
+        Pending& p = pending_[frame.slot];
+        const uint32_t k = std::min(options_.snapshotCount, scene_.count);
+        recordCopyOut(frame.cmd, k, p.host.handle);
+        copyToHostBarrier(frame.cmd);
+        p.snapshot = ParticleSnapshot{frame.number, tick_ - options_.startTick, steps.step, {}};
+    }
+    if (options_.compareBandwidth) recordBandwidthPasses(loop, frame);
+}
+//< record-update
+
+void ParticleSystem::recordBandwidthPasses(FrameLoop& loop, const Frame& frame) {
+    const VkDeviceSize moved = scratchTarget_.size;
+    constexpr BufferAccess copyWrite{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    constexpr BufferAccess shaderWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    bufferBarrier(frame.cmd, scratchTarget_.handle, shaderWrite, copyWrite); // the last frame's shader wrote it
+    loop.beginPass(frame, "buffer copy");
+    const VkBufferCopy region{0, 0, moved};
+    vkCmdCopyBuffer(frame.cmd, scratchSource_.handle, scratchTarget_.handle, 1, &region);
+    loop.endPass(frame);
+    bufferBarrier(frame.cmd, scratchTarget_.handle, copyWrite, shaderWrite);
+    loop.beginPass(frame, "compute copy");
+    const uint32_t count = uint32_t(moved / 16); // uvec4s
+    vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copy_);
+    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copyPipelineLayout_, 0, 1, &copySet_, 0,
+                            nullptr);
+    vkCmdPushConstants(frame.cmd, copyPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
+    vkCmdDispatch(frame.cmd, std::min<uint32_t>((count + 255) / 256, 65535), 1, 1);
+    loop.endPass(frame);
+}
+
+//> record-draw
+void ParticleSystem::recordDraw(const PbrRenderer::PassContext& pass) const {
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_);
+    const shared::ParticleDrawPush push{pass.camera.view, pass.camera.projection};
+    vkCmdPushConstants(pass.cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+    const VkDeviceSize member = VkDeviceSize(scene_.count) * sizeof(glm::vec4);
+    const VkBuffer buffers[3] = {particles_.handle, particles_.handle, particles_.handle};
+    const VkDeviceSize offsets[3] = {0, member, 2 * member}; // SoA: where each member's array starts
+    vkCmdBindVertexBuffers(pass.cmd, 0, scene_.layout == ParticleLayout::Aos ? 1 : 3, buffers, offsets);
+    vkCmdDraw(pass.cmd, scene_.billboards ? 6 : 1, scene_.count, 0, 0);
+}
+//< record-draw
+
+// The first `count` particles into `dst`, in the GPU's layout (SoA: three runs of `count`).
+void ParticleSystem::recordCopyOut(VkCommandBuffer cmd, uint32_t count, VkBuffer dst) const {
+    if (count == 0) return;
+    std::vector<VkBufferCopy> regions;
+    if (scene_.layout == ParticleLayout::Aos)
+        regions.push_back({0, 0, VkDeviceSize(count) * sizeof(shared::Particle)});
+    else
+        for (VkDeviceSize m = 0; m < 3; ++m)
+            regions.push_back({m * scene_.count * 16, m * count * 16, VkDeviceSize(count) * 16});
+    vkCmdCopyBuffer(cmd, particles_.handle, dst, uint32_t(regions.size()), regions.data());
+}
+
+std::vector<ParticleState> ParticleSystem::unpack(const Buffer& host, uint32_t count) const {
+    host.invalidate();
+    const auto* v = static_cast<const glm::vec4*>(host.mapped);
+    std::vector<ParticleState> out(count);
+    for (uint32_t i = 0; i < count; ++i)
+        out[i] = scene_.layout == ParticleLayout::Aos ? ParticleState{v[3 * i], v[3 * i + 1], v[3 * i + 2]}
+                                                      : ParticleState{v[i], v[count + i], v[2 * count + i]};
+    return out;
+}
+
+void ParticleSystem::collect(uint32_t slot) {
+    if (pending_.empty() || !pending_[slot].snapshot) return;
+    Pending& p = pending_[slot];
+    p.snapshot->particles = unpack(p.host, std::min(options_.snapshotCount, scene_.count));
+    snapshots_.push_back(std::move(*p.snapshot));
+    p.snapshot.reset();
+}
+
+std::vector<ParticleState> ParticleSystem::readBack(uint32_t count) {
+    count = std::min(count, scene_.count);
+    for (uint32_t slot = 0; slot < pending_.size(); ++slot) collect(slot); // the GPU is idle
+    std::sort(snapshots_.begin(), snapshots_.end(),
+              [](const ParticleSnapshot& a, const ParticleSnapshot& b) { return a.frame < b.frame; });
+    if (count == 0) return {};
+    Buffer host = createBuffer(device_, VkDeviceSize(count) * sizeof(shared::Particle),
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        bufferBarrier(cmd, particles_.handle,
+                      {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                      {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        recordCopyOut(cmd, count, host.handle);
+        copyToHostBarrier(cmd);
+    });
+    return unpack(host, count);
+}
+
+} // namespace vkt

@@ -1,0 +1,105 @@
+// Chapter 11: particles simulated by a compute shader and drawn by the graphics pipeline from
+// the same storage buffer. The update runs before the frame's HDR pass; a buffer barrier makes
+// its writes visible to the vertex-input stage, and the next frame's update waits for the draw's
+// reads. Builds on chapters 01-10 (the renderer draws the scene and calls back into its pass).
+#pragma once
+
+#include "buffers.hpp"
+#include "descriptors.hpp"
+#include "emitters.hpp"
+#include "frames.hpp"
+#include "renderer.hpp"
+#include "shader.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+// A particle as the host reads it back: the three vec4 members, whatever the GPU layout.
+struct ParticleState {
+    glm::vec4 positionLife, velocity, colour;
+};
+struct ParticleSnapshot {
+    uint64_t frame = 0, steps = 0; // after this frame's update, this many steps taken in all
+    float step = 0.0f;             // the length of this frame's steps
+    std::vector<ParticleState> particles;
+};
+
+struct ParticleOptions {
+    uint32_t workgroup = 256; // 0: the default, limited by the device
+    bool workgroupGiven = false;
+    uint64_t startTick = 0;
+    bool compareBandwidth = false;
+    uint32_t snapshotEvery = 0;  // frames; 0: none
+    uint32_t snapshotCount = 64; // particles per snapshot
+};
+
+class ParticleSystem {
+  public:
+    ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
+                   const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
+                   VkRenderPass hdrPass, VkSampleCountFlagBits samples);
+    ParticleSystem(const ParticleSystem&) = delete;
+    ParticleSystem& operator=(const ParticleSystem&) = delete;
+
+    // Before the HDR pass: `steps` steps of the update (the timed pass "particle update") between
+    // its two barriers; with --compare-bandwidth the copy and the copying shader after it.
+    void recordUpdate(FrameLoop& loop, const Frame& frame, const StepPlan& steps);
+    // Inside the HDR pass, after the scene: the particles, depth-tested, added to the HDR image.
+    void recordDraw(const PbrRenderer::PassContext& pass) const;
+    // Snapshots whose frames have finished (call after FrameLoop::begin has waited for the slot).
+    void collect(uint32_t slot);
+    // After the loop: the first `count` particles now (the GPU is idle).
+    std::vector<ParticleState> readBack(uint32_t count);
+
+    const std::vector<ParticleSnapshot>& snapshots() const { return snapshots_; }
+    uint64_t steps() const { return tick_; }
+    uint32_t workgroup() const { return workgroup_; }
+    size_t updateInstructions() const { return updateInstructions_; }
+    VkDeviceSize bytes() const { return bytes_; }
+
+  private:
+    void recordCopyOut(VkCommandBuffer cmd, uint32_t count, VkBuffer dst) const;
+    std::vector<ParticleState> unpack(const Buffer& host, uint32_t count) const;
+    void recordBandwidthPasses(FrameLoop& loop, const Frame& frame);
+
+    const Device& device_;
+    const ParticleScene& scene_;
+    const ParticleOptions options_;
+    VkDeviceSize bytes_ = 0;
+    uint32_t workgroup_ = 256;
+    uint64_t tick_ = 0;
+    uint32_t groupsX_ = 1, groupsY_ = 1;
+    size_t updateInstructions_ = 0;
+    Buffer particles_;
+    Buffer emitters_;
+    DescriptorSetLayout setLayout_;
+    DescriptorPool pool_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    PipelineLayout updateLayout_;
+    ShaderModule updateModule_;
+    Pipeline update_;
+    PipelineLayout drawLayout_;
+    ShaderModule vertexModule_, fragmentModule_;
+    Pipeline draw_;
+    // --dump-every: per frame in flight, a host buffer and which frame it holds.
+    struct Pending {
+        Buffer host;
+        std::optional<ParticleSnapshot> snapshot;
+    };
+    std::vector<Pending> pending_;
+    std::vector<ParticleSnapshot> snapshots_;
+    // --compare-bandwidth: the same bytes as the update moves, copied by vkCmdCopyBuffer and by a
+    // trivial copying shader (shaders/bandwidth.comp).
+    Buffer scratchSource_, scratchTarget_;
+    DescriptorSetLayout copyLayout_;
+    DescriptorPool copyPool_;
+    VkDescriptorSet copySet_ = VK_NULL_HANDLE;
+    PipelineLayout copyPipelineLayout_;
+    ShaderModule copyModule_;
+    Pipeline copy_;
+};
+
+} // namespace vkt

@@ -1,0 +1,124 @@
+#version 450
+// Chapter 11: the particle update. One invocation per particle runs `substeps` steps of the
+// chosen integrator in registers and writes the particle back once. Which forces exist, the
+// integrator, the layout and the workgroup size are specialization constants: the plan sets
+// them from the scene, and the code of absent forces is removed before the driver sees it.
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+
+//> constants
+layout(local_size_x_id = 0) in; // checked against maxComputeWorkGroupSize/Invocations
+layout(constant_id = 1) const int INTEGRATOR = 1;
+layout(constant_id = 2) const bool HAS_GRAVITY = true;
+layout(constant_id = 3) const bool HAS_DRAG = true;
+layout(constant_id = 4) const bool HAS_ATTRACTOR = true;
+layout(constant_id = 5) const bool HAS_GROUND = true;
+layout(constant_id = 6) const uint LAYOUT = kLayoutSoa;
+//< constants
+
+layout(std430, set = 0, binding = 0) buffer Particles { vec4 data[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Emitters { GpuEmitter emitters[]; };
+layout(push_constant) uniform Push { ParticlePush push; };
+
+#include "include/integrators.glsl"
+
+//> layout
+// Member m (0 position and life, 1 velocity, 2 colour) of particle i.
+uint slot(uint i, uint m) {
+    return LAYOUT == kLayoutAos ? 3u * i + m : m * push.count + i;
+}
+//< layout
+
+//> hash
+// PCG's output permutation as a hash (Jarzynski and Olano, "Hash Functions for GPU Rendering",
+// JCGT 2020): integer arithmetic only, so the C++ reference gets the same bits.
+uint pcgHash(uint v) {
+    const uint state = v * 747796405u + 2891336453u;
+    const uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+// The k-th uniform number in [0, 1) of a particle's birth: 24 bits, exact in a float.
+float birthRandom(uint key, uint k) {
+    return float(pcgHash(key + k) >> 8) * (1.0 / 16777216.0);
+}
+//< hash
+
+//> respawn
+// A point of the unit ball: the first of eight candidates from the cube [-1, 1]^3 that falls
+// inside (each does with probability pi/6), else the last one halved. No sine or root: the
+// float arithmetic here is exact or correctly rounded, so the C++ reference gets the same point.
+vec3 unitBall(uint key, uint first) {
+    vec3 c = vec3(0.0);
+    for (uint t = 0; t < 8u; ++t) {
+        c = 2.0 * vec3(birthRandom(key, first + 3u * t), birthRandom(key, first + 3u * t + 1u),
+                       birthRandom(key, first + 3u * t + 2u)) - 1.0;
+        if (dot(c, c) <= 1.0) return c;
+    }
+    return 0.5 * c;
+}
+
+// A particle is born from its emitter at step `tick`: where and how fast come from the hash of
+// its index and that step, so every run, and the CPU reference, gives the same particles.
+void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out vec4 colour) {
+    uint e = 0;
+    for (uint k = 0; k < push.emitters; ++k)
+        if (i >= emitters[k].range.x && i - emitters[k].range.x < emitters[k].range.y) e = k;
+    const GpuEmitter em = emitters[e];
+    const uint key = pcgHash(i ^ pcgHash(tick));
+    const float life = mix(em.life.x, em.life.y, birthRandom(key, 48u));
+    positionLife = vec4(em.position.xyz + em.position.w * unitBall(key, 0u), life);
+    velocity = vec4(em.velocity.xyz + em.velocity.w * unitBall(key, 24u), life);
+    colour = em.colour;
+}
+//< respawn
+
+bool finite(vec4 a) {
+    return !any(isnan(a)) && !any(isinf(a));
+}
+
+//> update
+void main() {
+    // Groups beyond maxComputeWorkGroupCount[0] continue in y: the index counts along rows.
+    const uint i = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * gl_WorkGroupSize.x +
+                   gl_LocalInvocationID.x;
+    if (i >= push.count) return; // the last workgroup's extra invocations
+    vec4 positionLife = data[slot(i, 0u)];
+    vec4 velocity = data[slot(i, 1u)];
+    if ((push.flags & kParticleFirstUpdate) != 0u) {
+        // The first update: every particle waits for its birth, staggered over its emitter's
+        // longest life so that the emitter starts as a steady stream, not one burst.
+        for (uint k = 0; k < push.emitters; ++k)
+            if (i >= emitters[k].range.x && i - emitters[k].range.x < emitters[k].range.y)
+                positionLife.w = -emitters[k].life.z * emitters[k].life.y * float(i - emitters[k].range.x) /
+                                 float(emitters[k].range.y);
+    }
+    bool reborn = false;
+    vec4 colour;
+    for (uint s = 0; s < push.substeps; ++s) {
+        if (!(positionLife.w > 0.0) && finite(positionLife) && positionLife.w + push.dt <= 0.0) {
+            positionLife.w += push.dt; // not born yet: waiting, not moving
+            continue;
+        }
+        // Its life is over (or its wait ends in this step), or a force broke it (a particle at
+        // an unsoftened attractor): born again.
+        if (!(positionLife.w > 0.0) || !finite(positionLife) || !finite(velocity)) {
+            respawn(i, push.tick + s, positionLife, velocity, colour);
+            reborn = true;
+        }
+        vec3 x = positionLife.xyz, v = velocity.xyz;
+        integrate(push, INTEGRATOR, push.dt, x, v);
+        collideGround(push, x, v);
+        positionLife = vec4(x, positionLife.w - push.dt);
+        velocity.xyz = v;
+    }
+    // The buffer never holds a broken particle: one that the last step made non-finite is born
+    // now, at the step the next dispatch starts with (the vertex shader never sees a NaN).
+    if (!finite(positionLife) || !finite(velocity)) {
+        respawn(i, push.tick + push.substeps, positionLife, velocity, colour);
+        reborn = true;
+    }
+    data[slot(i, 0u)] = positionLife;
+    data[slot(i, 1u)] = velocity;
+    if (reborn) data[slot(i, 2u)] = colour; // the colour is read and written only at a birth
+}
+//< update
