@@ -533,3 +533,6 @@ vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validatio
 
 # ---- Chapter 10 ----
 include(pbr/chapter10.cmake)
+
+# ---- Chapter 11 ----
+include(particles/chapter11.cmake)

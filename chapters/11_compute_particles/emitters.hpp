@@ -62,6 +62,7 @@ struct ParticleScene {
 inline constexpr uint32_t kMaxEmitters = 64;
 inline constexpr uint32_t kMaxSubsteps = 256; // per frame; longer frames lose time instead
 inline constexpr uint32_t kMaxParticles = 1u << 28;
+inline constexpr double kMaxLife = 1000.0; // seconds
 
 const char* integratorName(Integrator i);
 Integrator parseIntegrator(const std::string& name); // vkt::UsageError for an unknown name

@@ -63,7 +63,7 @@ void run(const vkt::Options& options) {
     vkt::applyParticleFlags(options, particles);
     const vkt::PbrSettings settings = vkt::pbrSettings(options);
     const vkt::ParticlePlan plan = vkt::makeParticlePlan(particles);
-    vkt::ParticleOptions particleOptions{.workgroup = options.uintValue("--workgroup", 256, 1, 1u << 16),
+    vkt::ParticleOptions particleOptions{.workgroup = options.uintValue("--workgroup", 256, 1, 1u << 30),
                                          .workgroupGiven = options.has("--workgroup"),
                                          .startTick = startTick(options),
                                          .compareBandwidth = options.has("--compare-bandwidth"),
@@ -115,6 +115,7 @@ void run(const vkt::Options& options) {
             {"count", particles.count},
             {"steps", system ? system->steps() - particleOptions.startTick : 0},
             {"start_tick", particleOptions.startTick},
+            {"frame_steps", particles.count ? vkt::stepsFor(particles, options.dt.value_or(1.0 / 60)).steps : 0u},
             {"step", particles.count ? vkt::stepsFor(particles, options.dt.value_or(1.0 / 60)).step : 0.0f}};
         dump["particles"] = stateJson(system ? system->readBack(4096) : std::vector<vkt::ParticleState>{});
         nlohmann::json snaps = nlohmann::json::array();

@@ -24,6 +24,7 @@
 // where the result is ill-conditioned (turning the normal by 1e-6 rad, more than fp32 rounding
 // does, moves it by more than a tenth of the tolerance, or shifting the surface by half a step of
 // the rasterizer's sub-pixel grid, 2^-9 pixel by default, moves it by more than half).
+#include "../tools/pfm.hpp"
 #include "error.hpp"
 #include "scene.hpp"
 
@@ -57,18 +58,8 @@ struct Pfm {
 };
 
 Pfm readPfm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string magic;
-    double scale = 0;
-    Pfm p;
-    if (!(in >> magic >> p.width >> p.height >> scale) || magic != "PF" || scale >= 0)
-        throw vkt::Error(path + ": not a little-endian colour PFM");
-    in.get();
-    p.rgb.resize(size_t(p.width) * size_t(p.height) * 3);
-    for (int y = p.height - 1; y >= 0; --y) // the file's first row is the bottom one
-        in.read(reinterpret_cast<char*>(&p.rgb[size_t(y) * size_t(p.width) * 3]), std::streamsize(p.width) * 12);
-    if (!in) throw vkt::Error(path + ": truncated");
-    return p;
+    vkt::FloatImage f = vkt::test::readPfm(path);
+    return {int(f.width), int(f.height), std::move(f.rgb)};
 }
 
 //> reference-brdf

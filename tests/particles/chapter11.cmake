@@ -1,0 +1,128 @@
+# Chapter 11: the physics against double-precision and closed-form references, energy along an
+# orbit, large and awkward time steps, occlusion in the image, particle counts and bad input.
+set(ch11 $<TARGET_FILE:11_compute_particles>)
+add_executable(particle_reference particles/reference.cpp)
+target_link_libraries(particle_reference PRIVATE vkt::particles vkt_warnings)
+set(VKT_PARTICLES "${CMAKE_CURRENT_SOURCE_DIR}/data/particles")
+set(ref $<TARGET_FILE:particle_reference>)
+set(run11 ${ch11} --headless --validation strict --size 64x48)
+
+# After K = 100 steps (50 frames of 2), each integrator's GPU state equals the double reference
+# of the same integrator: gravity, drag, a softened attractor and the ground, with respawns.
+foreach(i euler semi-implicit verlet rk4)
+  vkt_test(11_particles_integrate_${i} LABEL 11_compute_particles CMD ${run11} --frames 50 --dt 0.02
+           --scene ${VKT_PARTICLES}/everything.json --integrator ${i} --dump-particles ${VKT_TEST_OUT}/11_int_${i}.json
+           STDOUT_HAS "frames rendered: 50")
+  set_property(TEST 11_particles_integrate_${i} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=${ref}|SEMI|integrate|SEMI|${VKT_PARTICLES}/everything.json|SEMI|${VKT_TEST_OUT}/11_int_${i}.json|SEMI|--tolerance|SEMI|1e-4")
+endforeach()
+# The exact update on gravity with drag: the double reference, and the closed form to rounding.
+vkt_test(11_particles_integrate_exact LABEL 11_compute_particles CMD ${run11} --frames 100 --dt 0.01
+         --scene ${VKT_PARTICLES}/drag.json --dump-particles ${VKT_TEST_OUT}/11_int_exact.json STDOUT_HAS "frames rendered: 100")
+set_property(TEST 11_particles_integrate_exact APPEND PROPERTY ENVIRONMENT
+             "VKT_THEN=${ref}|SEMI|integrate|SEMI|${VKT_PARTICLES}/drag.json|SEMI|${VKT_TEST_OUT}/11_int_exact.json|SEMI|--tolerance|SEMI|1e-5")
+foreach(s projectile drag)
+  vkt_test(11_particles_closed_form_${s} LABEL 11_compute_particles CMD ${run11} --frames 100 --dt 0.01
+           --scene ${VKT_PARTICLES}/${s}.json --dump-particles ${VKT_TEST_OUT}/11_closed_${s}.json STDOUT_HAS "frames rendered: 100")
+  set_property(TEST 11_particles_closed_form_${s} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=${ref}|SEMI|closed-form|SEMI|${VKT_PARTICLES}/${s}.json|SEMI|${VKT_TEST_OUT}/11_closed_${s}.json|SEMI|--expect-max|SEMI|2e-5")
+endforeach()
+# Explicit and semi-implicit Euler are first order: halving the step halves the error.
+foreach(i euler semi-implicit)
+  vkt_test(11_particles_order_${i}_h LABEL 11_compute_particles CMD ${run11} --frames 50 --dt 0.02 --integrator ${i}
+           --scene ${VKT_PARTICLES}/projectile.json --dump-particles ${VKT_TEST_OUT}/11_order_${i}_h.json)
+  vkt_test(11_particles_order_${i} LABEL 11_compute_particles CMD ${run11} --frames 100 --dt 0.01 --integrator ${i}
+           --scene ${VKT_PARTICLES}/projectile.json --dump-particles ${VKT_TEST_OUT}/11_order_${i}_h2.json)
+  set_tests_properties(11_particles_order_${i} PROPERTIES DEPENDS 11_particles_order_${i}_h)
+  set_property(TEST 11_particles_order_${i} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=${ref}|SEMI|order|SEMI|${VKT_PARTICLES}/projectile.json|SEMI|${VKT_TEST_OUT}/11_order_${i}_h.json|SEMI|${VKT_TEST_OUT}/11_order_${i}_h2.json|SEMI|--order|SEMI|1")
+endforeach()
+# Energy along two orbits of a point mass (circular, and eccentricity 0.21) over 10^4 steps of
+# 2.5 ms (500 frames of 20 substeps, about four turns): semi-implicit Euler and velocity Verlet
+# stay within 1e-3 with no trend; explicit Euler gains energy steadily.
+foreach(c "semi-implicit;--max-drift;1e-3" "verlet;--max-drift;1e-3" "euler;--min-growth;0.05")
+  list(GET c 0 i)
+  list(GET c 1 flag)
+  list(GET c 2 value)
+  vkt_test(11_particles_energy_${i} LABEL 11_compute_particles CMD ${run11} --size 16x16 --frames 500 --dt 0.05
+           --substeps 20 --integrator ${i} --scene ${VKT_PARTICLES}/orbit.json --dump-particles ${VKT_TEST_OUT}/11_energy_${i}.json
+           --dump-every 10 STDOUT_HAS "frames rendered: 500")
+  set_property(TEST 11_particles_energy_${i} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=${ref}|SEMI|energy|SEMI|${VKT_PARTICLES}/orbit.json|SEMI|${VKT_TEST_OUT}/11_energy_${i}.json|SEMI|${flag}|SEMI|${value}")
+endforeach()
+# Long steps: dt = 0.5 s and a 10 s frame are split into steps of at most max_step; the step
+# counter started at 10^6 frames' worth, and just before it wraps at 2^32: the state stays finite.
+foreach(c "dt_half;--dt;0.5" "hitch;--dt;10" "late;--start-tick;6000000" "wrap;--start-tick;4294967290"
+          "nonfinite;--scene;${VKT_PARTICLES}/nonfinite.json")
+  list(GET c 0 name)
+  list(REMOVE_AT c 0)
+  vkt_test(11_particles_finite_${name} LABEL 11_compute_particles CMD ${run11} --frames 6
+           --particles 4096 ${c} --dump-particles ${VKT_TEST_OUT}/11_finite_${name}.json STDOUT_HAS "frames rendered: 6")
+  set_property(TEST 11_particles_finite_${name} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=${ref}|SEMI|finite|SEMI|${VKT_TEST_OUT}/11_finite_${name}.json")
+endforeach()
+# AoS and SoA are the same simulation: bit-identical state.
+foreach(l aos soa)
+  vkt_test(11_particles_layout_${l} LABEL 11_compute_particles CMD ${run11} --frames 20 --dt 0.02 --layout ${l}
+           --scene ${VKT_PARTICLES}/everything.json --dump-particles ${VKT_TEST_OUT}/11_layout_${l}.json)
+endforeach()
+vkt_test(11_particles_layouts_equal LABEL 11_compute_particles CMD ${CMAKE_COMMAND} -E compare_files
+         ${VKT_TEST_OUT}/11_layout_aos.json ${VKT_TEST_OUT}/11_layout_soa.json)
+set_tests_properties(11_particles_layouts_equal PROPERTIES DEPENDS "11_particles_layout_aos;11_particles_layout_soa")
+# A particle in front of the sphere shows, one behind it is hidden, one beside it shows.
+vkt_test(11_particles_occlusion LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 128x128
+         --frames 4 --dt 0.05 --scene ${VKT_PARTICLES}/occlusion.json --output-float ${VKT_TEST_OUT}/11_occlusion.pfm
+         --hdr-format rgba32f --tonemap none)
+set_property(TEST 11_particles_occlusion APPEND PROPERTY ENVIRONMENT
+             "VKT_THEN=${ref}|SEMI|occlusion|SEMI|${VKT_PARTICLES}/occlusion.json|SEMI|${VKT_TEST_OUT}/11_occlusion.pfm")
+vkt_test(11_particles_occlusion_msaa LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 128x128
+         --frames 4 --dt 0.05 --scene ${VKT_PARTICLES}/occlusion.json --output-float ${VKT_TEST_OUT}/11_occlusion4.pfm
+         --hdr-format rgba32f --msaa 4)
+set_property(TEST 11_particles_occlusion_msaa APPEND PROPERTY ENVIRONMENT
+             "VKT_THEN=${ref}|SEMI|occlusion|SEMI|${VKT_PARTICLES}/occlusion.json|SEMI|${VKT_TEST_OUT}/11_occlusion4.pfm")
+# Counts: none, one, not a multiple of the workgroup, 2^20; the default scene; points.
+foreach(n 0 1 257 1048576)
+  vkt_test(11_particles_count_${n} LABEL 11_compute_particles CMD ${run11} --frames 3 --dt 0.02 --particles ${n}
+           --workgroup 64 --timings ${VKT_TEST_OUT}/11_count_${n}.json STDOUT_HAS "particles: ${n} from" "frames rendered: 3")
+endforeach()
+vkt_test(11_particles_default LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
+         --frames 30 --dt 0.033 --output ${VKT_TEST_OUT}/11_default.png --output-float ${VKT_TEST_OUT}/11_default.pfm
+         STDOUT_HAS "particles: 65536 from 2 emitter" "wrote .*11_default.pfm")
+vkt_test(11_particles_default_finite LABEL 11_compute_particles CMD $<TARGET_FILE:pbr_reference> --finite
+         ${VKT_TEST_OUT}/11_default.pfm 1e4 STDOUT_HAS "finite ok")
+set_tests_properties(11_particles_default_finite PROPERTIES DEPENDS 11_particles_default)
+vkt_test(11_particles_points LABEL 11_compute_particles CMD ${run11} --frames 10 --dt 0.03
+         --scene ${VKT_PARTICLES}/points.json STDOUT_HAS "drawn as points")
+vkt_test(11_particles_compare_bandwidth LABEL 11_compute_particles CMD ${run11} --frames 3 --particles 65536
+         --compare-bandwidth --timings ${VKT_TEST_OUT}/11_bandwidth.json STDOUT_HAS "wrote .*11_bandwidth.json")
+vkt_test(11_particles_print_plan LABEL 11_compute_particles CMD ${ch11} --print-plan --scene ${VKT_PARTICLES}/everything.json
+         STDOUT_HAS "gravity: compiled in" "attractor: compiled in" "ground: compiled in")
+vkt_test(11_particles_print_plan_absent LABEL 11_compute_particles CMD ${ch11} --print-plan --scene ${VKT_PARTICLES}/projectile.json
+         STDOUT_HAS "gravity: compiled in" "drag: left out" "attractor: left out" "ground: left out")
+vkt_windowed_test(11_particles_windowed LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
+                  ARGS --particles 4096)
+
+# Bad input: one line naming the file and the field, or the flag; nothing written.
+foreach(c IN ITEMS "bad_integrator;particles.integrator: unknown integrator \"leapfrog\""
+               "bad_exact_attractor;particles.integrator: \"exact\" has a closed form for constant gravity and drag only"
+               "bad_life;particles.emitters\\[0\\].life: the longest life is shorter than the shortest"
+               "bad_no_emitter;particles: particles need at least one emitter"
+               "bad_restitution;particles.forces.ground.restitution: must be in \\[0, 1\\], got 1.5")
+  list(GET c 0 name)
+  list(GET c 1 message)
+  vkt_test(11_particles_${name} LABEL 11_compute_particles EXIT 1 CMD ${run11} --scene ${VKT_PARTICLES}/${name}.json
+           --output ${VKT_TEST_OUT}/11_${name}.png STDERR_HAS "^11_compute_particles: error: scene .*${name}.json: ${message}"
+           STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/11_${name}.png)
+endforeach()
+vkt_test(11_particles_too_many LABEL 11_compute_particles EXIT 1 CMD ${run11} --particles 268435456
+         --output ${VKT_TEST_OUT}/11_too_many.png
+         STDERR_HAS "--particles 268435456: the particles need 12288.0 MiB" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/11_too_many.png)
+vkt_test(11_particles_bad_workgroup LABEL 11_compute_particles EXIT 2 CMD ${run11} --particles 16 --workgroup 100000
+         STDERR_HAS "--workgroup 100000: .* allows 1 to [0-9]+ invocations")
+vkt_test(11_particles_bad_layout LABEL 11_compute_particles EXIT 2 CMD ${ch11} --layout soaa STDERR_HAS "--layout expects soa or aos")
+vkt_test(11_particles_bad_integrator_flag LABEL 11_compute_particles EXIT 2 CMD ${ch11} --integrator leapfrog
+         STDERR_HAS "unknown integrator \"leapfrog\"")
+vkt_test(11_particles_exact_with_attractor LABEL 11_compute_particles EXIT 2 CMD ${ch11}
+         --scene ${VKT_PARTICLES}/everything.json --integrator exact STDERR_HAS "--integrator exact: the scene has an attractor")
+vkt_test(11_particles_dump_every_alone LABEL 11_compute_particles EXIT 2 CMD ${ch11} --dump-every 5
+         STDERR_HAS "--dump-every needs --dump-particles")

@@ -1,0 +1,444 @@
+// Chapter 11's physics checked against references that do not share its code: the same
+// integrators written again in C++ double precision from their formulas, the closed form of a
+// projectile (with and without linear drag), energy along an orbit, and where particles must
+// appear in the image. It reads a scene (for the emitters and forces) and the state that
+// `11_compute_particles --dump-particles` wrote.
+//
+//   particle_reference integrate SCENE DUMP [--tolerance T]      GPU state = double reference
+//   particle_reference closed-form SCENE DUMP [--expect-max E]   projectile against the closed form
+//   particle_reference order SCENE DUMP_H DUMP_H2 --order P      error(h) / error(h/2) = 2^P (+-10%)
+//   particle_reference energy SCENE DUMP --max-drift D | --min-growth G
+//   particle_reference finite DUMP                               every value finite
+//   particle_reference occlusion SCENE PFM                       visible and hidden particles
+#include "../tools/pfm.hpp"
+#include "emitters.hpp"
+#include "error.hpp"
+#include "image_io.hpp"
+#include "scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using glm::dvec3;
+using Json = nlohmann::json;
+
+struct State {
+    dvec3 x{0.0}, v{0.0};
+    float life = 0.0f; // float, as on the GPU, so that births and deaths fall on the same steps
+    double born = 0.0; // the lifetime it was born with
+    bool bornOnce = false;
+};
+
+Json readJson(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw vkt::Error(path + ": cannot open");
+    std::stringstream text;
+    text << in.rdbuf();
+    return Json::parse(text.str());
+}
+
+struct Setup {
+    vkt::ParticleScene particles;
+    std::vector<uint32_t> first, count; // per emitter
+};
+
+// The scene's particles, with what the run changed on the command line (the dump says).
+Setup readScene(const std::string& path, const Json& dump) {
+    Setup s;
+    const vkt::SceneExtension ext = vkt::particleExtension(s.particles);
+    vkt::loadScene(path, &ext);
+    s.particles.integrator = vkt::parseIntegrator(dump["integrator"].get<std::string>());
+    s.particles.substeps = dump["frame_steps"].get<uint32_t>();
+    return s;
+}
+
+// ---- the reference, from the formulas ----
+
+// PCG hash (Jarzynski and Olano 2020), 32-bit unsigned arithmetic.
+uint32_t pcg(uint32_t v) {
+    const uint32_t state = v * 747796405u + 2891336453u;
+    const uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+double uniform(uint32_t key, uint32_t k) {
+    return double(pcg(key + k) >> 8) / 16777216.0;
+}
+dvec3 ball(uint32_t key, uint32_t first) {
+    dvec3 c(0.0);
+    for (uint32_t t = 0; t < 8; ++t) {
+        c = 2.0 * dvec3(uniform(key, first + 3 * t), uniform(key, first + 3 * t + 1), uniform(key, first + 3 * t + 2)) -
+            1.0;
+        if (glm::dot(c, c) <= 1.0) return c;
+    }
+    return 0.5 * c;
+}
+
+struct Reference {
+    const vkt::ParticleScene& p;
+    std::vector<uint32_t> first, count;
+
+    explicit Reference(const vkt::ParticleScene& scene) : p(scene) {
+        double total = 0;
+        for (const vkt::Emitter& e : p.emitters) total += double(e.share);
+        uint32_t f = 0;
+        for (size_t i = 0; i < p.emitters.size(); ++i) {
+            const uint32_t n = i + 1 == p.emitters.size()
+                                   ? p.count - f
+                                   : std::min(p.count - f, uint32_t(p.count * (double(p.emitters[i].share) / total)));
+            first.push_back(f);
+            count.push_back(n);
+            f += n;
+        }
+    }
+    size_t emitterOf(uint32_t i) const {
+        size_t e = 0;
+        for (size_t k = 0; k < first.size(); ++k)
+            if (i >= first[k] && i - first[k] < count[k]) e = k;
+        return e;
+    }
+    void respawn(uint32_t i, uint32_t tick, State& s) const {
+        const vkt::Emitter& e = p.emitters[emitterOf(i)];
+        const uint32_t key = pcg(i ^ pcg(tick));
+        const double u = uniform(key, 48);
+        s.life = float(double(e.lifeMin) * (1.0 - u) + double(e.lifeMax) * u);
+        s.born = s.life;
+        s.x = dvec3(e.position) + double(e.size) * ball(key, 0);
+        s.v = dvec3(e.velocity) + double(e.spread) * ball(key, 24);
+        s.bornOnce = true;
+    }
+    dvec3 acceleration(const dvec3& x) const {
+        dvec3 a(0.0);
+        if (p.forces.gravity) a += dvec3(*p.forces.gravity);
+        if (p.forces.attractor && p.forces.attractor->strength != 0.0f) {
+            const dvec3 d = dvec3(p.forces.attractor->position) - x;
+            const double eps = double(p.forces.attractor->softening);
+            const double r2 = glm::dot(d, d) + eps * eps;
+            a += double(p.forces.attractor->strength) * d / (r2 * std::sqrt(r2));
+        }
+        return a;
+    }
+    void step(double h, dvec3& x, dvec3& v) const {
+        const double k = p.forces.drag ? double(*p.forces.drag) : 0.0;
+        switch (p.integrator) {
+        case vkt::Integrator::Euler: {
+            const dvec3 a = acceleration(x);
+            x += v * h;
+            v += a * h;
+            break;
+        }
+        case vkt::Integrator::SemiImplicit:
+            v += acceleration(x) * h;
+            x += v * h;
+            break;
+        case vkt::Integrator::Verlet: {
+            const dvec3 a0 = acceleration(x);
+            x += v * h + 0.5 * a0 * h * h;
+            v += 0.5 * (a0 + acceleration(x)) * h;
+            break;
+        }
+        case vkt::Integrator::Rk4: {
+            const dvec3 k1v = acceleration(x), k1x = v;
+            const dvec3 k2v = acceleration(x + 0.5 * h * k1x), k2x = v + 0.5 * h * k1v;
+            const dvec3 k3v = acceleration(x + 0.5 * h * k2x), k3x = v + 0.5 * h * k2v;
+            const dvec3 k4v = acceleration(x + h * k3x), k4x = v + h * k3v;
+            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            break;
+        }
+        case vkt::Integrator::Exact: { // gravity and drag: the closed form over h (std::expm1 for small k h)
+            const dvec3 g = p.forces.gravity ? dvec3(*p.forces.gravity) : dvec3(0.0);
+            if (k > 0.0) {
+                const double s = -std::expm1(-k * h) / k;
+                x += v * s + g * (h - s) / k;
+                v = v * std::exp(-k * h) + g * s;
+            } else {
+                x += v * h + 0.5 * g * h * h;
+                v += g * h;
+            }
+            return;
+        }
+        }
+        if (k > 0.0) v *= std::exp(-k * h);
+    }
+    void ground(dvec3& x, dvec3& v) const {
+        if (!p.forces.ground) return;
+        const double g = double(p.forces.ground->height), e = double(p.forces.ground->restitution);
+        if (x.y < g) {
+            x.y = g + (g - x.y) * e;
+            if (v.y < 0.0) v.y = -v.y * e;
+        }
+    }
+    static bool finite(const State& s) {
+        return std::isfinite(s.x.x) && std::isfinite(s.x.y) && std::isfinite(s.x.z) && std::isfinite(s.v.x) &&
+               std::isfinite(s.v.y) && std::isfinite(s.v.z) && std::isfinite(s.life);
+    }
+    // One dispatch: `steps` steps of h from `tick`, as particles.comp does it.
+    void dispatch(uint32_t i, State& s, uint32_t tick, uint32_t steps, float h, bool firstUpdate) const {
+        if (firstUpdate) {
+            const size_t e = emitterOf(i);
+            const vkt::Emitter& em = p.emitters[e];
+            s.life = -(em.stagger ? 1.0f : 0.0f) * em.lifeMax * float(i - first[e]) / float(count[e]);
+        }
+        for (uint32_t k = 0; k < steps; ++k) {
+            if (!(s.life > 0.0f) && std::isfinite(s.life) && s.life + h <= 0.0f) {
+                s.life += h;
+                continue;
+            }
+            if (!(s.life > 0.0f) || !finite(s)) respawn(i, tick + k, s);
+            step(double(h), s.x, s.v);
+            ground(s.x, s.v);
+            s.life -= h;
+        }
+        if (!finite(s)) respawn(i, tick + steps, s);
+    }
+};
+
+struct Dumped {
+    dvec3 x, v;
+    double life, born;
+};
+std::vector<Dumped> particlesOf(const Json& list) {
+    std::vector<Dumped> out;
+    for (const Json& r : list)
+        out.push_back({{r[0], r[1], r[2]}, {r[4], r[5], r[6]}, r[3].get<double>(), r[7].get<double>()});
+    return out;
+}
+
+// The dump's run: how many steps of which length (frames of equal steps, as with a fixed --dt).
+struct Run {
+    uint64_t steps;
+    float h;
+    uint64_t startTick;
+};
+Run runOf(const Json& dump) {
+    return {dump["steps"].get<uint64_t>(), dump["step"].get<float>(), dump["start_tick"].get<uint64_t>()};
+}
+
+double relative(const dvec3& a, const dvec3& b) {
+    return glm::length(a - b) / (1.0 + glm::length(b));
+}
+
+int integrateMode(const std::string& scenePath, const std::string& dumpPath, double tolerance) {
+    const Json dump = readJson(dumpPath);
+    const Setup setup = readScene(scenePath, dump);
+    const Reference ref(setup.particles);
+    const Run run = runOf(dump);
+    const std::vector<Dumped> gpu = particlesOf(dump["particles"]);
+    // Frames of `substeps` steps each (the dump's steps divide evenly with a fixed --dt).
+    const uint32_t perFrame = std::max(setup.particles.substeps, 1u);
+    if (run.steps % perFrame)
+        throw vkt::Error(dumpPath + ": steps do not divide into frames of " + std::to_string(perFrame));
+    double worst = 0, worstLife = 0;
+    size_t alive = 0, disagree = 0;
+    for (uint32_t i = 0; i < gpu.size(); ++i) {
+        State s;
+        for (uint64_t f = 0; f * perFrame < run.steps; ++f)
+            ref.dispatch(i, s, uint32_t(run.startTick + f * perFrame), perFrame, run.h, f == 0);
+        const bool refAlive = s.life > 0.0f, gpuAlive = gpu[i].life > 0.0;
+        if (refAlive != gpuAlive) {
+            ++disagree;
+            continue;
+        }
+        if (!refAlive) continue;
+        ++alive;
+        worst = std::max({worst, relative(gpu[i].x, s.x), relative(gpu[i].v, s.v)});
+        worstLife = std::max(worstLife, std::abs(gpu[i].life - double(s.life)));
+    }
+    std::printf("%s: %zu particles, %zu alive, %llu steps of %.6g s; largest relative error %.3g (tolerance %.3g), "
+                "life %.3g s; %zu disagree on being alive\n",
+                vkt::integratorName(setup.particles.integrator), gpu.size(), alive,
+                static_cast<unsigned long long>(run.steps), double(run.h), worst, tolerance, worstLife, disagree);
+    if (alive == 0) throw vkt::Error("no particle alive: nothing was compared");
+    if (disagree > 0 || !(worst <= tolerance) || !(worstLife <= 1e-4)) return 1;
+    std::printf("integrate ok\n");
+    return 0;
+}
+
+// The projectile's closed form from the particle's own birth (all born at the first step):
+// x(t) = x0 + v0 t + g t^2 / 2, or with drag k: x0 + g t / k + (v0 - g / k)(1 - e^(-k t)) / k.
+double closedFormError(const Setup& setup, const Json& dump) {
+    const Reference ref(setup.particles);
+    const Run run = runOf(dump);
+    const std::vector<Dumped> gpu = particlesOf(dump["particles"]);
+    const dvec3 g = setup.particles.forces.gravity ? dvec3(*setup.particles.forces.gravity) : dvec3(0.0);
+    const double k = setup.particles.forces.drag ? double(*setup.particles.forces.drag) : 0.0;
+    const double t = double(run.steps) * double(run.h);
+    double worst = 0;
+    for (uint32_t i = 0; i < gpu.size(); ++i) {
+        State s;
+        ref.respawn(i, uint32_t(run.startTick), s); // born at the first step
+        const dvec3 x =
+            k > 0 ? s.x + g * t / k + (s.v - g / k) * (-std::expm1(-k * t) / k) : s.x + s.v * t + 0.5 * g * t * t;
+        worst = std::max(worst, glm::length(gpu[i].x - x));
+    }
+    return worst;
+}
+
+int closedFormMode(const std::string& scenePath, const std::string& dumpPath, double expectMax) {
+    const Json dump = readJson(dumpPath);
+    const double e = closedFormError(readScene(scenePath, dump), dump);
+    std::printf("closed form: largest position error %.6g m (allowed %.3g)\n", e, expectMax);
+    if (!(e <= expectMax)) return 1;
+    std::printf("closed form ok\n");
+    return 0;
+}
+
+int orderMode(const std::string& scenePath, const std::string& coarse, const std::string& fine, double order) {
+    const Json a = readJson(coarse), b = readJson(fine);
+    const Setup setup = readScene(scenePath, a);
+    const double e1 = closedFormError(setup, a), e2 = closedFormError(readScene(scenePath, b), b);
+    const double ratio = e1 / e2, expected = std::pow(2.0, order);
+    std::printf("%s: error %.6g m at h, %.6g m at h/2: ratio %.4f (expected %.1f +- 10%%)\n",
+                vkt::integratorName(setup.particles.integrator), e1, e2, ratio, expected);
+    if (!(std::abs(ratio / expected - 1.0) <= 0.1)) return 1;
+    std::printf("order ok\n");
+    return 0;
+}
+
+// Specific energy of a particle under the scene's forces: kinetic + gravity's + the attractor's.
+double energy(const vkt::ParticleScene& p, const Dumped& d) {
+    double e = 0.5 * glm::dot(d.v, d.v);
+    if (p.forces.gravity) e -= glm::dot(dvec3(*p.forces.gravity), d.x);
+    if (p.forces.attractor) {
+        const dvec3 r = d.x - dvec3(p.forces.attractor->position);
+        const double eps = double(p.forces.attractor->softening);
+        e -= double(p.forces.attractor->strength) / std::sqrt(glm::dot(r, r) + eps * eps);
+    }
+    return e;
+}
+
+int energyMode(const std::string& scenePath, const std::string& dumpPath, double maxDrift, double minGrowth) {
+    const Json dump = readJson(dumpPath);
+    const Setup setup = readScene(scenePath, dump);
+    const Json& snaps = dump["snapshots"];
+    if (snaps.size() < 10) throw vkt::Error(dumpPath + ": fewer than 10 snapshots");
+    const size_t n = snaps[0]["particles"].size();
+    int failures = 0;
+    for (size_t i = 0; i < n; ++i) {
+        std::vector<double> t, e;
+        for (const Json& s : snaps) {
+            t.push_back(double(s["steps"].get<uint64_t>()) * s["step"].get<double>());
+            e.push_back(energy(setup.particles, particlesOf(s["particles"])[i]));
+        }
+        const double e0 = e.front();
+        double drift = 0, mt = 0, me = 0;
+        for (size_t k = 0; k < e.size(); ++k) {
+            drift = std::max(drift, std::abs(e[k] - e0) / std::abs(e0));
+            mt += t[k] / double(e.size());
+            me += e[k] / double(e.size());
+        }
+        double sxy = 0, sxx = 0; // least-squares slope: the trend
+        for (size_t k = 0; k < e.size(); ++k) {
+            sxy += (t[k] - mt) * (e[k] - me);
+            sxx += (t[k] - mt) * (t[k] - mt);
+        }
+        const double trend = sxy / sxx * (t.back() - t.front()) / std::abs(e0);
+        const double growth = (e.back() - e0) / std::abs(e0);
+        std::printf("%s particle %zu: %zu snapshots over %.1f s (%llu steps); energy %.6f, largest relative drift "
+                    "%.3g, trend %.3g over the run, change at the end %+.3g\n",
+                    vkt::integratorName(setup.particles.integrator), i, e.size(), t.back() - t.front(),
+                    static_cast<unsigned long long>(snaps.back()["steps"].get<uint64_t>()), e0, drift, trend, growth);
+        if (maxDrift > 0 && !(drift < maxDrift && std::abs(trend) < maxDrift)) ++failures;
+        if (minGrowth > 0 && !(growth > minGrowth)) ++failures;
+    }
+    if (failures) return 1;
+    std::printf("energy ok\n");
+    return 0;
+}
+
+int finiteMode(const std::string& dumpPath) {
+    const Json dump = readJson(dumpPath);
+    size_t values = 0;
+    auto check = [&](const Json& list) {
+        for (const Json& r : list)
+            for (const Json& v : r) {
+                if (!v.is_number() || !std::isfinite(v.get<double>()))
+                    throw vkt::Error(dumpPath + ": a non-finite value");
+                ++values;
+            }
+    };
+    check(dump["particles"]);
+    for (const Json& s : dump["snapshots"]) check(s["particles"]);
+    std::printf("%zu values after %llu steps, all finite\nfinite ok\n", values,
+                static_cast<unsigned long long>(dump["steps"].get<uint64_t>()));
+    return 0;
+}
+
+// Each emitter of the scene holds one particle that does not move. Its pixel is found by
+// projecting it with the scene's camera; an emitter named "hidden" must not show there (the
+// sphere in front of it wins the depth test), every other one must add its radiance.
+int occlusionMode(const std::string& scenePath, const std::string& pfmPath) {
+    vkt::ParticleScene particles;
+    const vkt::SceneExtension ext = vkt::particleExtension(particles);
+    const vkt::Scene scene = vkt::loadScene(scenePath, &ext);
+    const vkt::FloatImage image = vkt::test::readPfm(pfmPath);
+    const vkt::Camera& c = scene.camera;
+    const glm::dmat4 view = glm::lookAt(dvec3(c.position), dvec3(c.target), dvec3(c.up));
+    const double aspect = double(image.width) / double(image.height), f = 1.0 / std::tan(double(c.fovY) / 2);
+    int failures = 0;
+    for (size_t e = 0; e < particles.emitters.size(); ++e) {
+        const vkt::Emitter& em = particles.emitters[e];
+        const glm::dvec4 v = view * glm::dvec4(dvec3(em.position), 1.0);
+        const double px = (f / aspect * v.x / -v.z * 0.5 + 0.5) * image.width;
+        const double py = (0.5 - f * v.y / -v.z * 0.5) * image.height; // +Y is up on screen
+        double best = -1;
+        glm::dvec3 colour = dvec3(em.colour) * double(em.intensity);
+        const int channel = colour.r > colour.g ? (colour.r > colour.b ? 0 : 2) : (colour.g > colour.b ? 1 : 2);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = int(px) + dx, y = int(py) + dy;
+                if (x < 0 || y < 0 || x >= int(image.width) || y >= int(image.height)) continue;
+                best = std::max(best, double(image.rgb[(size_t(y) * image.width + x) * 3 + channel]));
+            }
+        const bool hidden = em.colour.r == 0 && em.colour.g == 0 && em.colour.b > 0; // the blue one is behind
+        const double expected = colour[channel];
+        const bool ok = hidden ? best < 0.05 * expected : best > 0.5 * expected;
+        std::printf("emitter %zu at pixel (%.1f, %.1f): channel %d = %.4g, %s (radiance %.4g)\n", e, px, py, channel,
+                    best, hidden ? "hidden behind the sphere" : "in view", expected);
+        if (!ok) ++failures;
+    }
+    if (failures) return 1;
+    std::printf("occlusion ok\n");
+    return 0;
+}
+
+double option(int argc, char** argv, const char* name, double fallback) {
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == name) return std::stod(argv[i + 1]);
+    return fallback;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const std::string mode = argc > 1 ? argv[1] : "";
+        if (mode == "integrate" && argc >= 4)
+            return integrateMode(argv[2], argv[3], option(argc, argv, "--tolerance", 1e-4));
+        if (mode == "closed-form" && argc >= 4)
+            return closedFormMode(argv[2], argv[3], option(argc, argv, "--expect-max", 1e-4));
+        if (mode == "order" && argc >= 5) return orderMode(argv[2], argv[3], argv[4], option(argc, argv, "--order", 1));
+        if (mode == "energy" && argc >= 4)
+            return energyMode(argv[2], argv[3], option(argc, argv, "--max-drift", 0),
+                              option(argc, argv, "--min-growth", 0));
+        if (mode == "finite" && argc >= 3) return finiteMode(argv[2]);
+        if (mode == "occlusion" && argc >= 4) return occlusionMode(argv[2], argv[3]);
+        std::fprintf(stderr, "usage: particle_reference integrate|closed-form|order|energy|finite|occlusion ...\n");
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "particle_reference: error: %s\n", e.what());
+        return 1;
+    }
+}
