@@ -451,6 +451,12 @@ def particle_scene():
     with open(os.path.join(ROOT, "scenes", "particles.json"), "w") as f:
         json.dump(scene, f, indent=1)
         f.write("\n")
+    # bench/particles.sh: the same particles drawn as points, so that drawing millions of them
+    # does not dominate the run time (the update is what it measures).
+    scene["particles"]["draw"] = "points"
+    with open(os.path.join(ROOT, "scenes", "particles_bench.json"), "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
 
 
 if __name__ == "__main__":

@@ -16,16 +16,32 @@ layout(constant_id = 5) const bool HAS_GROUND = true;
 layout(constant_id = 6) const uint LAYOUT = kLayoutSoa;
 //< constants
 
-layout(std430, set = 0, binding = 0) buffer Particles { vec4 data[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Emitters { GpuEmitter emitters[]; };
+// SoA: one buffer per member (positions and life, velocities, colours). AoS: binding 0 holds
+// whole particles, three vec4s each, and the other two bindings are not read.
+layout(std430, set = 0, binding = 0) buffer Member0 { vec4 member0[]; };
+layout(std430, set = 0, binding = 1) buffer Member1 { vec4 member1[]; };
+layout(std430, set = 0, binding = 2) buffer Member2 { vec4 member2[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Emitters { GpuEmitter emitters[]; };
 layout(push_constant) uniform Push { ParticlePush push; };
 
 #include "include/integrators.glsl"
 
 //> layout
-// Member m (0 position and life, 1 velocity, 2 colour) of particle i.
-uint slot(uint i, uint m) {
-    return LAYOUT == kLayoutAos ? 3u * i + m : m * push.count + i;
+// Member m (0 position and life, 1 velocity, 2 colour) of particle i. `m` is a constant at every
+// call, so each access compiles to one load or store from one buffer.
+vec4 load(uint i, uint m) {
+    if (LAYOUT == kLayoutAos) return member0[3u * i + m];
+    return m == 0u ? member0[i] : m == 1u ? member1[i] : member2[i];
+}
+void store(uint i, uint m, vec4 value) {
+    if (LAYOUT == kLayoutAos)
+        member0[3u * i + m] = value;
+    else if (m == 0u)
+        member0[i] = value;
+    else if (m == 1u)
+        member1[i] = value;
+    else
+        member2[i] = value;
 }
 //< layout
 
@@ -82,8 +98,8 @@ void main() {
     const uint i = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * gl_WorkGroupSize.x +
                    gl_LocalInvocationID.x;
     if (i >= push.count) return; // the last workgroup's extra invocations
-    vec4 positionLife = data[slot(i, 0u)];
-    vec4 velocity = data[slot(i, 1u)];
+    vec4 positionLife = load(i, 0u);
+    vec4 velocity = load(i, 1u);
     if ((push.flags & kParticleFirstUpdate) != 0u) {
         // The first update: every particle waits for its birth, staggered over its emitter's
         // longest life so that the emitter starts as a steady stream, not one burst.
@@ -117,8 +133,8 @@ void main() {
         respawn(i, push.tick + push.substeps, positionLife, velocity, colour);
         reborn = true;
     }
-    data[slot(i, 0u)] = positionLife;
-    data[slot(i, 1u)] = velocity;
-    if (reborn) data[slot(i, 2u)] = colour; // the colour is read and written only at a birth
+    store(i, 0u, positionLife);
+    store(i, 1u, velocity);
+    if (reborn) store(i, 2u, colour); // the colour is written only at a birth, and never read here
 }
 //< update

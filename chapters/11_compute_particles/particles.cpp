@@ -77,44 +77,49 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     //< workgroup
 
     //> allocate
-    // One storage buffer holds every particle: the update binds it as storage, the draw as a
-    // vertex buffer. A count the device cannot hold is refused with the memory it asked for.
+    // The particles live in storage buffers that the update binds as storage and the draw as
+    // vertex buffers: three, one per member (SoA), or one of whole particles (AoS). A count the
+    // device cannot hold is refused with the memory it asked for.
+    const bool soa = scene.layout == ParticleLayout::Soa;
     bytes_ = VkDeviceSize(scene.count) * sizeof(shared::Particle);
+    const VkDeviceSize each = soa ? bytes_ / 3 : bytes_;
     const std::string asked = "--particles " + std::to_string(scene.count) + ": the particles need " + mib(bytes_);
-    if (bytes_ > limits.maxStorageBufferRange)
-        throw Error(asked + " in one storage buffer; " + device.info.name + " allows " +
-                    mib(limits.maxStorageBufferRange) + " (maxStorageBufferRange)");
+    if (each > limits.maxStorageBufferRange)
+        throw Error(asked + (soa ? ", " + mib(each) + " per member array; " : " in one storage buffer; ") +
+                    device.info.name + " binds at most " + mib(limits.maxStorageBufferRange) +
+                    " (maxStorageBufferRange)");
     VkDeviceSize largestHeap = 0;
     for (const VkMemoryHeap& h : device.info.memoryHeaps)
         if (h.flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) largestHeap = std::max(largestHeap, h.size);
     if (bytes_ > largestHeap)
         throw Error(asked + "; the largest device-local heap of " + device.info.name + " has " + mib(largestHeap));
     try {
-        particles_ = createBuffer(device, bytes_,
-                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
-                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        for (int m = 0; m < (soa ? 3 : 1); ++m)
+            members_.push_back(createBuffer(device, each,
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                                VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                            VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
     } catch (const Error& e) {
         throw Error(asked + " of device memory, and allocating it failed: " + e.what());
     }
     // All zero; the first update sets each particle's wait for its birth.
     submitAndWait(device, [&](VkCommandBuffer cmd) {
-        vkCmdFillBuffer(cmd, particles_.handle, 0, VK_WHOLE_SIZE, 0);
-        bufferBarrier(cmd, particles_.handle, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                      kUpdateAccess);
+        for (const Buffer& b : members_) vkCmdFillBuffer(cmd, b.handle, 0, VK_WHOLE_SIZE, 0);
+        barrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, kUpdateAccess);
     });
     //< allocate
     emitters_ = uploadBuffer(device, gpuEmitters(scene), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 
-    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
-        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t b = 0; b < 4; ++b)
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     setLayout_ = createSetLayout(vk, bindings);
     pool_ = createPoolFor(vk, bindings, 1);
     set_ = allocateSets(vk, pool_, setLayout_, 1)[0];
-    writeBufferDescriptor(vk, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, particles_.handle);
-    writeBufferDescriptor(vk, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
+    for (uint32_t m = 0; m < 3; ++m) // AoS: the one buffer behind all three (only binding 0 is read)
+        writeBufferDescriptor(vk, set_, m, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, members_[soa ? m : 0].handle);
+    writeBufferDescriptor(vk, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
 
     //> update-pipeline
     // The update, specialized like chapter 10's fragment shaders: the plan's forces, the
@@ -214,9 +219,6 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
 //> record-update
 void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const StepPlan& steps) {
     if (steps.steps > 0) {
-        // Write-after-read: the previous frame's draw (and copies) read the buffer, and this
-        // update overwrites it. Barriers order work across submissions on one queue, too.
-        bufferBarrier(frame.cmd, particles_.handle, kReadersAccess, kUpdateAccess);
         const Forces& f = scene_.forces;
         const shared::ParticlePush push{
             .dt = steps.step,
@@ -233,14 +235,20 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
             .tick = uint32_t(tick_), // the hash's clock wraps at 2^32 steps, which is harmless
             .emitters = uint32_t(scene_.emitters.size()),
             .flags = tick_ == options_.startTick ? kParticleFirstUpdate : 0u};
+        // The barriers are inside the timed pass. lavapipe writes a timestamp's value at its next
+        // flush, which a barrier causes, and runs a dispatch when it meets it: a barrier on each
+        // side of the dispatch keeps the dispatch between the pass's two timestamps.
         loop.beginPass(frame, "particle update");
+        // Write-after-read: the previous frame's draw (and copies) read the buffer, and this
+        // update overwrites it. Barriers order work across submissions on one queue, too.
+        barrier(frame.cmd, kReadersAccess, kUpdateAccess);
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, update_);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, updateLayout_, 0, 1, &set_, 0, nullptr);
         vkCmdPushConstants(frame.cmd, updateLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
         vkCmdDispatch(frame.cmd, groupsX_, groupsY_, 1);
-        loop.endPass(frame);
         // Read-after-write: the draw's vertex input (and a snapshot's copy) see the new state.
-        bufferBarrier(frame.cmd, particles_.handle, kUpdateAccess, kReadersAccess);
+        barrier(frame.cmd, kUpdateAccess, kReadersAccess);
+        loop.endPass(frame);
         tick_ += steps.steps;
     }
     if (options_.snapshotEvery > 0 && frame.number % options_.snapshotEvery == 0) {
@@ -254,23 +262,33 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
 }
 //< record-update
 
+// Each pass is [timestamp, full barrier, the work, full barrier, timestamp], so that the passes
+// never overlap and each timestamp is taken with nothing of another pass pending (see
+// recordUpdate for why lavapipe needs the barriers on both sides).
 void ParticleSystem::recordBandwidthPasses(FrameLoop& loop, const Frame& frame) {
+    const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                               .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
+                               .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
     const VkDeviceSize moved = scratchTarget_.size;
-    constexpr BufferAccess copyWrite{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    constexpr BufferAccess shaderWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
-    bufferBarrier(frame.cmd, scratchTarget_.handle, shaderWrite, copyWrite); // the last frame's shader wrote it
     loop.beginPass(frame, "buffer copy");
+    vkCmdPipelineBarrier2(frame.cmd, &dep);
     const VkBufferCopy region{0, 0, moved};
     vkCmdCopyBuffer(frame.cmd, scratchSource_.handle, scratchTarget_.handle, 1, &region);
+    vkCmdPipelineBarrier2(frame.cmd, &dep);
     loop.endPass(frame);
-    bufferBarrier(frame.cmd, scratchTarget_.handle, copyWrite, shaderWrite);
     loop.beginPass(frame, "compute copy");
+    vkCmdPipelineBarrier2(frame.cmd, &dep);
     const uint32_t count = uint32_t(moved / 16); // uvec4s
     vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copy_);
     vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copyPipelineLayout_, 0, 1, &copySet_, 0,
                             nullptr);
     vkCmdPushConstants(frame.cmd, copyPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
     vkCmdDispatch(frame.cmd, std::min<uint32_t>((count + 255) / 256, 65535), 1, 1);
+    vkCmdPipelineBarrier2(frame.cmd, &dep);
     loop.endPass(frame);
 }
 
@@ -279,24 +297,31 @@ void ParticleSystem::recordDraw(const PbrRenderer::PassContext& pass) const {
     vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_);
     const shared::ParticleDrawPush push{pass.camera.view, pass.camera.projection};
     vkCmdPushConstants(pass.cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
-    const VkDeviceSize member = VkDeviceSize(scene_.count) * sizeof(glm::vec4);
-    const VkBuffer buffers[3] = {particles_.handle, particles_.handle, particles_.handle};
-    const VkDeviceSize offsets[3] = {0, member, 2 * member}; // SoA: where each member's array starts
-    vkCmdBindVertexBuffers(pass.cmd, 0, scene_.layout == ParticleLayout::Aos ? 1 : 3, buffers, offsets);
+    VkBuffer buffers[3] = {};
+    const VkDeviceSize offsets[3] = {0, 0, 0};
+    for (size_t m = 0; m < members_.size(); ++m) buffers[m] = members_[m].handle;
+    vkCmdBindVertexBuffers(pass.cmd, 0, uint32_t(members_.size()), buffers, offsets);
     vkCmdDraw(pass.cmd, scene_.billboards ? 6 : 1, scene_.count, 0, 0);
 }
 //< record-draw
 
+// Both sides of the update's barriers, on every buffer of the particles.
+void ParticleSystem::barrier(VkCommandBuffer cmd, const BufferAccess& from, const BufferAccess& to) const {
+    for (const Buffer& b : members_) bufferBarrier(cmd, b.handle, from, to);
+}
+
 // The first `count` particles into `dst`, in the GPU's layout (SoA: three runs of `count`).
 void ParticleSystem::recordCopyOut(VkCommandBuffer cmd, uint32_t count, VkBuffer dst) const {
     if (count == 0) return;
-    std::vector<VkBufferCopy> regions;
-    if (scene_.layout == ParticleLayout::Aos)
-        regions.push_back({0, 0, VkDeviceSize(count) * sizeof(shared::Particle)});
-    else
-        for (VkDeviceSize m = 0; m < 3; ++m)
-            regions.push_back({m * scene_.count * 16, m * count * 16, VkDeviceSize(count) * 16});
-    vkCmdCopyBuffer(cmd, particles_.handle, dst, uint32_t(regions.size()), regions.data());
+    if (scene_.layout == ParticleLayout::Aos) {
+        const VkBufferCopy region{0, 0, VkDeviceSize(count) * sizeof(shared::Particle)};
+        vkCmdCopyBuffer(cmd, members_[0].handle, dst, 1, &region);
+        return;
+    }
+    for (VkDeviceSize m = 0; m < 3; ++m) {
+        const VkBufferCopy region{0, m * count * 16, VkDeviceSize(count) * 16};
+        vkCmdCopyBuffer(cmd, members_[m].handle, dst, 1, &region);
+    }
 }
 
 std::vector<ParticleState> ParticleSystem::unpack(const Buffer& host, uint32_t count) const {
@@ -326,9 +351,8 @@ std::vector<ParticleState> ParticleSystem::readBack(uint32_t count) {
     Buffer host = createBuffer(device_, VkDeviceSize(count) * sizeof(shared::Particle),
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     submitAndWait(device_, [&](VkCommandBuffer cmd) {
-        bufferBarrier(cmd, particles_.handle,
-                      {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                      {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        barrier(cmd, {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
         recordCopyOut(cmd, count, host.handle);
         copyToHostBarrier(cmd);
     });

@@ -61,6 +61,7 @@ class ParticleSystem {
     VkDeviceSize bytes() const { return bytes_; }
 
   private:
+    void barrier(VkCommandBuffer cmd, const BufferAccess& from, const BufferAccess& to) const;
     void recordCopyOut(VkCommandBuffer cmd, uint32_t count, VkBuffer dst) const;
     std::vector<ParticleState> unpack(const Buffer& host, uint32_t count) const;
     void recordBandwidthPasses(FrameLoop& loop, const Frame& frame);
@@ -73,7 +74,7 @@ class ParticleSystem {
     uint64_t tick_ = 0;
     uint32_t groupsX_ = 1, groupsY_ = 1;
     size_t updateInstructions_ = 0;
-    Buffer particles_;
+    std::vector<Buffer> members_; // SoA: positions and life, velocities, colours; AoS: one buffer of particles
     Buffer emitters_;
     DescriptorSetLayout setLayout_;
     DescriptorPool pool_;

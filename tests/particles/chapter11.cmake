@@ -116,7 +116,7 @@ foreach(c IN ITEMS "bad_integrator;particles.integrator: unknown integrator \"le
 endforeach()
 vkt_test(11_particles_too_many LABEL 11_compute_particles EXIT 1 CMD ${run11} --particles 268435456
          --output ${VKT_TEST_OUT}/11_too_many.png
-         STDERR_HAS "--particles 268435456: the particles need 12288.0 MiB" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/11_too_many.png)
+         STDERR_HAS "--particles 268435456: the particles need 12288.0 MiB, 4096.0 MiB per member array" STDERR_LINES_MAX 1 ABSENT ${VKT_TEST_OUT}/11_too_many.png)
 vkt_test(11_particles_bad_workgroup LABEL 11_compute_particles EXIT 2 CMD ${run11} --particles 16 --workgroup 100000
          STDERR_HAS "--workgroup 100000: .* allows 1 to [0-9]+ invocations")
 vkt_test(11_particles_bad_layout LABEL 11_compute_particles EXIT 2 CMD ${ch11} --layout soaa STDERR_HAS "--layout expects soa or aos")
