@@ -11,6 +11,9 @@ rm -rf "$dest"; mkdir -p "$dest/lib" "$dest/layers"
 cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
 # The double-precision reference of chapter 10 (a test program), where the build has tests.
 [ -x "$build/tests/pbr_reference" ] && cp "$build/tests/pbr_reference" "$dest/bin/"
+# Chapter 11's physics reference and its test scenes, likewise.
+[ -x "$build/tests/particle_reference" ] && cp "$build/tests/particle_reference" "$dest/bin/"
+mkdir -p "$dest/assets/test_particles" && cp "$root"/tests/data/particles/*.json "$dest/assets/test_particles/"
 strip --strip-debug "$dest"/bin/* # a build with -g would not fit what travels to the machine
 rm -f "$dest"/shaders/*.d
 # Every shared library the programs need, except the C library and the dynamic loader, which must

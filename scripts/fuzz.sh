@@ -12,11 +12,11 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_
   -DVKT_FUZZ=ON -DVKT_BUILD_TESTS=OFF \
   "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
-cmake --build "$build" --target fuzz_spirv fuzz_image fuzz_obj fuzz_pipeline_cache fuzz_scene fuzz_gltf fuzz_hdr spirv
+cmake --build "$build" --target fuzz_spirv fuzz_image fuzz_obj fuzz_pipeline_cache fuzz_scene fuzz_gltf fuzz_hdr fuzz_particles spirv
 mkdir -p "$build/findings"
 summary=$build/fuzz_summary.csv
 echo "target,seconds,executions,corpus_inputs" >"$summary"
-for target in spirv image obj pipeline_cache scene gltf hdr; do
+for target in spirv image obj pipeline_cache scene gltf hdr particles; do
   work=$build/corpus/$target
   rm -rf "$work"; mkdir -p "$work"
   if [ "$target" = spirv ]; then cp "$build"/shaders/*.spv "$work/"; else cp "$root/tests/fuzz/corpus/$target"/* "$work/"; fi

@@ -177,6 +177,7 @@ std::string particlePlanReport(const ParticleScene& s, const ParticlePlan& plan)
     return out;
 }
 
+//> steps
 StepPlan stepsFor(const ParticleScene& s, double seconds) {
     if (!(seconds > 0.0)) return {0, 0.0f};
     const double longest = double(kMaxSubsteps) * double(s.maxStep);
@@ -185,5 +186,6 @@ StepPlan stepsFor(const ParticleScene& s, double seconds) {
     const uint32_t steps = uint32_t(std::clamp<double>(std::max<double>(s.substeps, wanted), 1.0, kMaxSubsteps));
     return {steps, float(simulated / steps)};
 }
+//< steps
 
 } // namespace vkt

@@ -126,3 +126,8 @@ vkt_test(11_particles_exact_with_attractor LABEL 11_compute_particles EXIT 2 CMD
          --scene ${VKT_PARTICLES}/everything.json --integrator exact STDERR_HAS "--integrator exact: the scene has an attractor")
 vkt_test(11_particles_dump_every_alone LABEL 11_compute_particles EXIT 2 CMD ${ch11} --dump-every 5
          STDERR_HAS "--dump-every needs --dump-particles")
+
+# Under the sanitizers too (scripts/test.sh, the asan-smoke preset): the particle parser, the
+# update and draw pipelines, the dump.
+set_property(TEST 11_particles_integrate_semi-implicit 11_particles_bad_integrator 11_particles_bad_life
+                  11_particles_print_plan 11_particles_count_257 11_particles_finite_nonfinite APPEND PROPERTY LABELS asan)

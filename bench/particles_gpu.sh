@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Chapter 11 on a GPU, in one call: the physics checks of tests/particles/chapter11.cmake under
+# strict validation with synchronization validation (each integrator against the double
+# reference, the closed form, energy along the orbits, occlusion, long steps), then
+# bench/particles.sh from 2^16 to 2^MAX particles.
+#   bench/particles_gpu.sh BIN_DIR ASSETS_DIR OUTDIR [MAX_LOG2 (default 26)] [INTEGRATOR_LOG2 (default 24)]
+# The test scenes are in ASSETS_DIR/test_particles (bench/pack_for_gpu.sh copies them there).
+set -uo pipefail
+bin=${1:?folder of 11_compute_particles and particle_reference}
+assets=${2:?assets folder}
+out=${3:?output directory}
+max=${4:-26}
+ilog=${5:-24}
+s=$assets/test_particles
+mkdir -p "$out"
+ch=("$bin/11_compute_particles" --headless --validation strict --size 64x48)
+check() { # name, reference arguments...: prints the reference's verdict
+  local name=$1
+  shift
+  "$bin/particle_reference" "$@" >"$out/$name.txt" 2>&1
+  echo "$name: $? $(tail -2 "$out/$name.txt" | head -1)"
+}
+for i in euler semi-implicit verlet rk4; do
+  "${ch[@]}" --frames 50 --dt 0.02 --scene "$s/everything.json" --integrator $i --dump-particles "$out/int_$i.json" >"$out/int_$i.log" 2>&1
+  check "integrate_$i" integrate "$s/everything.json" "$out/int_$i.json" --tolerance 1e-4
+done
+"${ch[@]}" --frames 100 --dt 0.01 --scene "$s/drag.json" --dump-particles "$out/int_exact.json" >"$out/int_exact.log" 2>&1
+check integrate_exact integrate "$s/drag.json" "$out/int_exact.json" --tolerance 1e-5
+check closed_form_drag closed-form "$s/drag.json" "$out/int_exact.json" --expect-max 2e-5
+for i in euler semi-implicit; do
+  "${ch[@]}" --frames 50 --dt 0.02 --integrator $i --scene "$s/projectile.json" --dump-particles "$out/order_${i}_h.json" >/dev/null 2>&1
+  "${ch[@]}" --frames 100 --dt 0.01 --integrator $i --scene "$s/projectile.json" --dump-particles "$out/order_${i}_h2.json" >/dev/null 2>&1
+  check "order_$i" order "$s/projectile.json" "$out/order_${i}_h.json" "$out/order_${i}_h2.json" --order 1
+done
+for c in "semi-implicit --max-drift 1e-3" "verlet --max-drift 1e-3" "euler --min-growth 0.05"; do
+  set -- $c
+  "${ch[@]}" --frames 500 --dt 0.05 --substeps 20 --integrator $1 --scene "$s/orbit.json" --dump-every 10 \
+    --dump-particles "$out/energy_$1.json" >"$out/energy_$1.log" 2>&1
+  check "energy_$1" energy "$s/orbit.json" "$out/energy_$1.json" $2 $3
+done
+"$bin/11_compute_particles" --headless --validation strict --size 128x128 --frames 4 --dt 0.05 --scene "$s/occlusion.json" \
+  --output-float "$out/occlusion.pfm" --hdr-format rgba32f --msaa 4 >"$out/occlusion.log" 2>&1
+check occlusion occlusion "$s/occlusion.json" "$out/occlusion.pfm"
+for c in "dt_half --dt 0.5" "hitch --dt 10" "late --start-tick 6000000" "wrap --start-tick 4294967290"; do
+  set -- $c
+  "${ch[@]}" --frames 6 --particles 4096 $2 $3 --dump-particles "$out/finite_$1.json" >"$out/finite_$1.log" 2>&1
+  check "finite_$1" finite "$out/finite_$1.json"
+done
+"${ch[@]}" --frames 3 --particles 16777216 --dt 0.01 >"$out/count_2e24.log" 2>&1
+echo "2^24 particles under strict validation: $? $(tail -1 "$out/count_2e24.log")"
+"$bin/11_compute_particles" --headless --validation strict --size 1920x1080 --frames 60 --warmup 20 --dt 0.016 \
+  --timings "$out/default_1080p.json" --output "$out/default_1080p.png" >"$out/default_1080p.log" 2>&1
+echo "default scene at 1080p: $?"
+bash "$(dirname "${BASH_SOURCE[0]}")/particles.sh" "$bin" "$assets" "$out/bench" "$max" "$ilog" >"$out/bench.log" 2>&1
+echo "particles bench: $? $(tail -1 "$out/bench.log")"
