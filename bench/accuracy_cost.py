@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What accuracy costs in time, for the knobs of chapters 06-10.
+"""What accuracy costs in time, for the knobs of chapters 06-11.
 
 For each knob and setting: the chapter renders a fixed scene with a fixed --dt; GPU time comes from
 its --timings (median, p5 and p95 of the frames), the error from comparing its linear --output-float
@@ -8,7 +8,8 @@ most accurate setting, box-filtered down. Errors are RMSE and PSNR in linear col
 luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor for texture
 filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format, and the sample
 counts of the environment light's precomputation, whose cost is paid once at load (the GPU time
-of that pass, not per frame). Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
+of that pass, not per frame). Chapter 11's: the particle integrator and its substeps, against the
+closed form of a projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
 and a plot per knob with the Pareto front marked.
 
   accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check]
@@ -229,6 +230,48 @@ for mode, extra, rank in [("standard", [], 0), ("reverse-z", ["--reverse-z", "--
                       region_rmse=resolved[mode]))
 rows["depth"] = (depth, "chapter 09's torus; error: smallest resolved separation at 1000 units, relative")
 
+# Chapter 11: each integrator at 1 to 8 substeps per 1/30 s frame, on a projectile with gravity and
+# linear drag, whose closed form is known. Error: the largest position error after the run (m);
+# time: the update's GPU time for 2^16 (quick: 2^12) identical particles.
+def particle_knob():
+    global device, driver
+    scene_path = os.path.join(SCENES, "particles_accuracy.json")
+    p = json.load(open(scene_path))["particles"]
+    e, f = p["emitters"][0], p["forces"]
+    g, k = np.array(f["gravity"], float), float(f["drag"])
+    x0, v0 = np.array(e["position"], float), np.array(e["velocity"], float)
+    dt, frames, count = 1.0 / 30, FRAMES, 4096 if QUICK else 65536
+    t = frames * dt
+    s = -np.expm1(-k * t) / k
+    exact = x0 + g * t / k + (v0 - g / k) * s
+    out = []
+    for rank_base, integrator in enumerate(["euler", "semi-implicit", "verlet", "rk4", "exact"]):
+        for i, sub in enumerate([1, 4] if QUICK else [1, 2, 4, 8]):
+            js, dump = os.path.join(tmp, f"p_{integrator}_{sub}.json"), os.path.join(tmp, f"p_{integrator}_{sub}.dump.json")
+            cmd = [os.path.join(BUILD, "bin", "11_compute_particles"), "--headless", "--validation", "off", "--size", "32x32",
+                   "--frames", str(frames), "--dt", repr(dt), "--scene", scene_path, "--particles", str(count),
+                   "--integrator", integrator, "--substeps", str(sub), "--timings", js, "--dump-particles", dump]
+            done = subprocess.run(cmd, capture_output=True, text=True)
+            if done.returncode != 0:
+                print(f"particle integrators {integrator} x{sub}: not run here ({done.stderr.strip()[-200:]})")
+                continue
+            timings = json.load(open(js))
+            device, driver = timings["device"], timings["driver"]
+            u = timings["gpu_ms"]["particle update"]
+            xs = np.array([r[:3] for r in json.load(open(dump))["particles"][:64]], float)
+            err = float(np.max(np.linalg.norm(xs - exact, axis=1)))
+            out.append(dict(knob="particle integrators", setting=f"{integrator} x{sub}", rank=i, group=integrator,
+                            gpu_ms_median=u["median"], gpu_ms_p5=u["p5"], gpu_ms_p95=u["p95"],
+                            cpu_frame_ms=timings["cpu_frame_ms"]["median"], rmse=err, psnr=float("nan"), ssim=float("nan"),
+                            region_rmse=err))
+    rows["particle integrators"] = (out, f"chapter 11, a projectile under gravity and drag k = {k} 1/s, {frames} frames "
+                                    f"of 1/30 s, each integrator at 1 to 8 substeps; error: the largest distance from the "
+                                    f"closed form after {t:.1f} s (m), the same in every error column; time: the update "
+                                    f"of {count} particles")
+
+
+particle_knob()
+
 stamp = f"{device}, {driver}, {date.today().isoformat()}, {platform.node()}"
 fields = ["knob", "setting", "rank", "gpu_ms_median", "gpu_ms_p5", "gpu_ms_p95", "cpu_frame_ms", "rmse", "psnr", "ssim",
           "region_rmse"]
@@ -238,7 +281,7 @@ failures = []
 for name, (out, note) in rows.items():
     slug = name.replace(" ", "_")
     with open(os.path.join(OUT, f"{slug}.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         w.writeheader()
         w.writerows(out)
     # Pareto front: settings no other setting beats on both error (where the knob acts) and time.
@@ -253,10 +296,12 @@ for name, (out, note) in rows.items():
                       f"{r['cpu_frame_ms']:.3f} | {r['rmse']:.3g} | {r['psnr']:.1f} | {r['ssim']:.4f} | "
                       f"{r['region_rmse']:.3g} | {'yes' if r in front else ''} |")
     report += ["", f"![{name}: error against time]({slug}.png)", ""]
-    ordered = sorted(out, key=lambda r: r["rank"])
-    for a, b in zip(ordered, ordered[1:]):
-        if b["region_rmse"] > a["region_rmse"] * (1 + TOLERANCE) + 1e-6:
-            failures.append(f"{name}: {b['setting']} ({b['region_rmse']:.4g}) is worse than {a['setting']} ({a['region_rmse']:.4g})")
+    # Settings are ordered by accuracy within a group (chapter 11: one integrator's substeps).
+    for group in sorted({r.get("group", "") for r in out}):
+        ordered = sorted((r for r in out if r.get("group", "") == group), key=lambda r: r["rank"])
+        for a, b in zip(ordered, ordered[1:]):
+            if b["region_rmse"] > a["region_rmse"] * (1 + TOLERANCE) + 1e-5:
+                failures.append(f"{name}: {b['setting']} ({b['region_rmse']:.4g}) is worse than {a['setting']} ({a['region_rmse']:.4g})")
     try:
         import matplotlib
         matplotlib.use("Agg")

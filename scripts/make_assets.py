@@ -451,6 +451,15 @@ def particle_scene():
     with open(os.path.join(ROOT, "scenes", "particles.json"), "w") as f:
         json.dump(scene, f, indent=1)
         f.write("\n")
+    # bench/accuracy_cost.py: a projectile under gravity and drag (its closed form is known), the
+    # frame's time split only by --substeps (max_step 1 s).
+    accuracy = {"camera": scene["camera"], "objects": [scene["objects"][0]], "particles": {
+        "count": 64, "integrator": "semi-implicit", "substeps": 1, "max_step": 1.0, "draw": "points",
+        "forces": {"gravity": [0, -9.81, 0], "drag": 0.8},
+        "emitters": [{"position": [0, 1, 0], "velocity": [2, 6, 1], "life": [100, 100], "stagger": False}]}}
+    with open(os.path.join(ROOT, "scenes", "particles_accuracy.json"), "w") as f:
+        json.dump(accuracy, f, indent=1)
+        f.write("\n")
     # bench/particles.sh: the same particles drawn as points, so that drawing millions of them
     # does not dominate the run time (the update is what it measures).
     scene["particles"]["draw"] = "points"

@@ -1,11 +1,21 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // tests/numerics: runs chapter 10's shading functions (and the guide's, for comparison) over a
-// grid of hard inputs (MODE 0), the colour functions over any float (MODE 2), or integrates the specular lobe over the hemisphere for a grid of
-// (N.V, roughness) cells (MODE 1), writing the results for the C++ double-precision reference.
+// grid of hard inputs (MODE 0), the colour functions over any float (MODE 2), one step of chapter
+// 11's particle integrators from hard states (MODE 3), or integrates the specular lobe over the
+// hemisphere for a grid of (N.V, roughness) cells (MODE 1), writing the results for the C++
+// double-precision reference.
 #include "include/brdf.glsl"
 #include "include/brdf_guide.glsl"
 #include "include/colour.glsl"
+#include "shared.h"
+
+// The particle forces, all compiled in (the update compiles in only the scene's).
+const bool HAS_GRAVITY = true;
+const bool HAS_DRAG = true;
+const bool HAS_ATTRACTOR = true;
+const bool HAS_GROUND = false;
+#include "include/integrators.glsl"
 
 //> shader
 layout(local_size_x = 64) in;
@@ -37,6 +47,21 @@ void main() {
         const vec3 guide = guideCookTorrance(s.n.xyz, s.v.xyz, s.l.xyz, kBaseColour, s.params.y, s.params.x);
         results[2 * i] = vec4(ours, ours.g * s.params.w * inverseSquare(s.params.z));
         results[2 * i + 1] = vec4(guide, guide.g * s.params.w * guideAttenuation(s.params.z, vec3(0.0, 0.0, 1.0)));
+    } else if (MODE == 3) {
+        // One step of integrator n.w from position n.xyz and velocity v.xyz over h = v.w, under
+        // gravity, drag k = l.z and a point mass G M = l.x at the origin, softened by l.y (squared);
+        // beside it the closed form's (1 - e^(-k h)) / k, guarded and as the naive formula.
+        ParticlePush p;
+        p.gravity = vec3(0.0, -9.81, 0.0);
+        p.drag = s.l.z;
+        p.attractor = vec3(0.0);
+        p.strength = s.l.x;
+        p.softening2 = s.l.y;
+        vec3 x = s.n.xyz, v = s.v.xyz;
+        integrate(p, int(s.n.w), s.v.w, x, v);
+        const float k = max(s.l.z, 1e-30), h = s.v.w;
+        results[2 * i] = vec4(x, decayIntegrals(k, h).x);
+        results[2 * i + 1] = vec4(v, (1.0 - exp(-k * h)) / k);
     } else if (MODE == 2) {
         // The colour functions of one value; the guide's decode (pow(x, 2.2)) beside them.
         const float x = s.params.x;

@@ -104,7 +104,6 @@ struct IblPush {
 };
 //< pbr-layouts
 
-
 //> particle-layouts
 // Chapter 11. One particle is three vec4s: where it is and how long it has left, how it moves,
 // and how it looks. The storage buffer holds them as an array of these structures (AoS), or as
@@ -131,14 +130,14 @@ struct GpuEmitter {
 // and a C++ struct that lists the same members reads gravity from the wrong bytes. Here the
 // padding the GPU inserts is spelt out, and the checks below hold both sides to it.
 struct ParticlePush {
-    float dt;       // one substep (s)
-    float time;     // simulation time at the frame's start (s), for what a shader shows
-    float pad0;     // std430: the vec3 below starts at 16
+    float dt;   // one substep (s)
+    float time; // simulation time at the frame's start (s), for what a shader shows
+    float pad0; // std430: the vec3 below starts at 16
     float pad1;
-    vec3 gravity;   // offset 16 (m/s^2)
-    float drag;     // offset 28, in the vec3's last 4 bytes: linear drag rate k (1/s), dv/dt = -k v
-    vec3 attractor; // offset 32: a point mass's position
-    float strength; // offset 44: its G M (m^3/s^2)
+    vec3 gravity;       // offset 16 (m/s^2)
+    float drag;         // offset 28, in the vec3's last 4 bytes: linear drag rate k (1/s), dv/dt = -k v
+    vec3 attractor;     // offset 32: a point mass's position
+    float strength;     // offset 44: its G M (m^3/s^2)
     float softening2;   // Plummer softening length squared (m^2): a = GM d / (|d|^2 + eps^2)^1.5
     float groundHeight; // y of the ground plane (m)
     float restitution;  // the share of normal speed a bounce keeps

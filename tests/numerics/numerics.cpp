@@ -8,7 +8,12 @@
 // - each GPU value is within the bound that the Vulkan precision rules allow (see boundFor);
 // - the directional albedo of the specular lobe (F = 1) is <= 1 + 1e-3 on a 32x32 grid of
 //   (N.V, roughness), and matches the double-precision integration of the same estimator.
-// It also counts the NaN and Inf outputs of the guide's unguarded functions, and where they occur.
+// - one step of each of chapter 11's particle integrators from >= 10^4 hard states is finite, or
+//   non-finite only at the unsoftened attractor's centre (where the update gives a new birth) or
+//   where the exact result overflows float, and within a bound derived like the shading's; the
+//   closed form's (1 - e^(-kh)) / k is within 1e-5 of its value for k h from 1e-12 to 1e6.
+// It also counts the NaN and Inf outputs of the guide's unguarded functions, and where they occur,
+// and the error of the naive (1 - e^(-kh)) / k that the integrators' guard replaces.
 #include "app.hpp"
 #include "barriers.hpp"
 #include "descriptors.hpp"
@@ -18,6 +23,8 @@
 #include "instance.hpp"
 #include "memory.hpp"
 #include "shader.hpp"
+
+#include "../particles/physics_reference.hpp"
 
 #include <algorithm>
 #include <array>
@@ -221,6 +228,88 @@ std::vector<Sample> hardInputs() {
     return out;
 }
 
+// Chapter 11: integrator x step x drag x position x velocity x softening x attractor strength.
+std::vector<Sample> integratorInputs() {
+    const float steps[] = {1e-40f /* a denormal */, 1e-8f, 1e-4f, 1.0f / 60.0f, 0.5f, 10.0f, 1e4f};
+    const float drags[] = {0.0f, 1e-8f, 1e-3f, 0.1f, 1.0f, 10.0f, 1e6f};
+    const float positions[][3] = {{0, 0, 0}, {1e-20f, 0, 0}, {1e-3f, 0, 0}, {1, 2, 3}, {1e6f, 0, 0}, {1e20f, 1e20f, 0}};
+    const float velocities[][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1e10f, 0}};
+    std::vector<Sample> out;
+    for (int integrator = 0; integrator < 5; ++integrator)
+        for (float h : steps)
+            for (float k : drags)
+                for (const auto& x : positions)
+                    for (const auto& v : velocities)
+                        for (float softening2 : {0.0f, 0.01f})
+                            for (float strength : {0.0f, 1.0f})
+                                out.push_back({{x[0], x[1], x[2], float(integrator)},
+                                               {v[0], v[1], v[2], h},
+                                               {strength, softening2, k, 0},
+                                               {}});
+    return out;
+}
+
+struct StepResult {
+    glm::dvec3 x, v;
+};
+vkt::test::Physics physicsOf(const Sample& s) {
+    vkt::test::Physics f;
+    f.gravityOn = f.dragOn = true;
+    f.attractorOn = s.l[0] != 0.0f; // a zero point mass is not compiled in (the plan leaves it out)
+    f.gravity = {0.0, -9.81, 0.0};
+    f.drag = s.l[2];
+    f.strength = s.l[0];
+    f.softening2 = s.l[1];
+    return f;
+}
+StepResult referenceStep(const Sample& s, double dx, double dv, double dh) {
+    const vkt::test::Physics f = physicsOf(s);
+    glm::dvec3 x{s.n[0], s.n[1], s.n[2]}, v{s.v[0], s.v[1], s.v[2]};
+    x *= 1.0 + dx;
+    v *= 1.0 + dv;
+    f.step(int(s.n[3]), double(s.v[3]) * (1.0 + dh), x, v);
+    return {x, v};
+}
+
+// The bound on one step's GPU result, from the precision rules quoted at boundFor: the reference
+// evaluated with x, v and h perturbed by 4 ULP (the rounding of the operations that feed each
+// term), so that ill-conditioned states (close to the point mass) get the slack they need, plus
+// 64 ULP of the terms' magnitudes for the step's own operations, and (3 + 2 k h) ULP of the
+// velocity for exp(-k h), as the precision appendix allows for exp, and what flushing a denormal
+// to zero may lose.
+double integratorBound(const Sample& s, const StepResult& ref, int component, bool velocity) {
+    const double ulp = std::ldexp(1.0, -24), delta = 4.0 * ulp;
+    double spread = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const StepResult r = referenceStep(s, (corner & 1) ? delta : -delta, (corner & 2) ? delta : -delta,
+                                           (corner & 4) ? delta : -delta);
+        const double a = velocity ? r.v[component] : r.x[component], b = velocity ? ref.v[component] : ref.x[component];
+        spread = std::max(spread, std::fabs(a - b));
+    }
+    const double h = s.v[3], x0 = glm::length(glm::dvec3(s.n[0], s.n[1], s.n[2]));
+    const double v0 = glm::length(glm::dvec3(s.v[0], s.v[1], s.v[2]));
+    const vkt::test::Physics f = physicsOf(s);
+    const double a =
+        std::max(glm::length(f.acceleration(glm::dvec3(s.n[0], s.n[1], s.n[2]))), glm::length(f.acceleration(ref.x)));
+    const double scale = velocity ? v0 + a * h + glm::length(ref.v) : x0 + v0 * h + a * h * h + glm::length(ref.x);
+    // Without shaderDenormPreserveFloat32 any denormal operand or result may be flushed to zero: an
+    // absolute error of up to 2^-126 in an operand, times the magnitudes it is multiplied with.
+    const double flush = std::ldexp(1.0, -126) * (1.0 + x0 + v0 + a + glm::length(ref.x) + glm::length(ref.v));
+    return spread + (64.0 + 3.0 + 2.0 * double(s.l[2]) * h) * ulp * scale + flush;
+}
+
+// Where a non-finite step is what float arithmetic must give: at the unsoftened point mass's
+// centre (0/0; the update turns it into a birth), or where the exact result leaves float's range.
+bool singularOrOverflow(const Sample& s, const StepResult& ref) {
+    const double eps2 = s.l[1];
+    const double r2 = glm::dot(glm::dvec3(s.n[0], s.n[1], s.n[2]), glm::dvec3(s.n[0], s.n[1], s.n[2])) + eps2;
+    const bool singular = r2 < 1e-36 || glm::dot(ref.x, ref.x) + eps2 < 1e-36; // float flushes or underflows
+    const double big = 3.4e38;
+    const bool overflow = !(std::fabs(ref.x.x) < big && std::fabs(ref.x.y) < big && std::fabs(ref.x.z) < big &&
+                            std::fabs(ref.v.x) < big && std::fabs(ref.v.y) < big && std::fabs(ref.v.z) < big);
+    return singular || overflow;
+}
+
 struct Run {
     std::vector<float> results; // 8 floats per sample
 };
@@ -348,6 +437,62 @@ void run(const vkt::Options& options) {
         throw vkt::Error("the colour functions failed on " + std::to_string(colourNonFinite + colourOutOfBound) +
                          " values");
 
+    // Chapter 11's integrators: one step from each hard state.
+    const std::vector<Sample> states = integratorInputs();
+    const Run steps = runHarness(device, code, 3, states);
+    size_t stepNonFinite = 0, stepExpected = 0, stepOutOfBound = 0, naiveWrong = 0;
+    double stepWorst = 0.0, decayWorst = 0.0, naiveWorst = 0.0;
+    for (size_t i = 0; i < states.size(); ++i) {
+        const Sample& s = states[i];
+        const float* x = &steps.results[8 * i];
+        const float* v = x + 4;
+        const StepResult ref = referenceStep(s, 0, 0, 0);
+        const bool finite = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]) && std::isfinite(v[0]) &&
+                            std::isfinite(v[1]) && std::isfinite(v[2]);
+        if (singularOrOverflow(s, ref)) {
+            stepExpected += finite ? 0 : 1;
+        } else if (!finite) {
+            if (stepNonFinite < 5)
+                std::printf("  integrator %d non-finite: x (%g %g %g) v (%g %g %g) h %g k %g GM %g eps2 %g\n",
+                            int(s.n[3]), double(s.n[0]), double(s.n[1]), double(s.n[2]), double(s.v[0]), double(s.v[1]),
+                            double(s.v[2]), double(s.v[3]), double(s.l[2]), double(s.l[0]), double(s.l[1]));
+            ++stepNonFinite;
+        } else {
+            for (int c = 0; c < 3; ++c)
+                for (const bool vel : {false, true}) {
+                    const double gpu = vel ? v[c] : x[c], want = vel ? ref.v[c] : ref.x[c];
+                    const double bound = integratorBound(s, ref, c, vel), error = std::fabs(gpu - want);
+                    stepWorst = std::max(stepWorst, error / bound);
+                    if (error > bound) {
+                        if (stepOutOfBound < 5)
+                            std::printf("  integrator %d out of bound (%s[%d]): GPU %.9g, reference %.9g, bound %.3g; "
+                                        "x (%g %g %g) v (%g %g %g) h %g k %g GM %g\n",
+                                        int(s.n[3]), vel ? "v" : "x", c, gpu, want, bound, double(s.n[0]),
+                                        double(s.n[1]), double(s.n[2]), double(s.v[0]), double(s.v[1]), double(s.v[2]),
+                                        double(s.v[3]), double(s.l[2]), double(s.l[0]));
+                        ++stepOutOfBound;
+                    }
+                }
+        }
+        // The closed form's (1 - e^(-u)) / k, u = k h: guarded, and naive, against double's expm1.
+        const double k = s.l[2], h = s.v[3], u = k * h;
+        if (k > 0 && u >= 1e-12 && u <= 1e6 && s.n[3] == 0.0f) {
+            const double want = -std::expm1(-u) / k;
+            decayWorst = std::max(decayWorst, std::fabs(double(x[3]) - want) / want);
+            const double naive = std::fabs(double(v[3]) - want) / want;
+            naiveWorst = std::max(naiveWorst, naive);
+            naiveWrong += naive > 1e-3 ? 1 : 0;
+        }
+    }
+    std::printf("integrators over %zu states: %zu non-finite steps where float can be finite, %zu at the point mass's "
+                "centre or overflowing (as float must), %zu outside the bound (worst: %.3g of the bound); "
+                "(1 - e^(-kh)) / k guarded within %.3g relative, naive off by up to %.3g (%zu states over 1e-3)\n",
+                states.size(), stepNonFinite, stepExpected, stepOutOfBound, stepWorst, decayWorst, naiveWorst,
+                naiveWrong);
+    if (stepNonFinite > 0 || stepOutOfBound > 0)
+        throw vkt::Error("the integrators failed on " + std::to_string(stepNonFinite + stepOutOfBound) + " states");
+    if (decayWorst > 1e-5) throw vkt::Error("the guarded (1 - e^(-kh)) / k is off by " + std::to_string(decayWorst));
+
     // The directional albedo of the specular lobe, F = 1, on a 32x32 grid of (N.V, roughness).
     std::vector<Sample> cells;
     for (int a = 0; a < 32; ++a)
@@ -382,6 +527,11 @@ void run(const vkt::Options& options) {
         md += "\n" + std::to_string(inputs.size()) + " inputs; ours: " + std::to_string(oursNonFinite) +
               " non-finite outputs, " + std::to_string(outOfBound) +
               " outside the bound; guide: " + std::to_string(guideNonFinite) + " inputs with a non-finite output.\n";
+        md += "\nIntegrators: " + std::to_string(states.size()) + " states, " + std::to_string(stepNonFinite) +
+              " non-finite where float can be finite, " + std::to_string(stepExpected) +
+              " non-finite at the point mass's centre or overflowing, " + std::to_string(stepOutOfBound) +
+              " outside the bound; (1 - e^(-kh)) / k: guarded within " + std::to_string(decayWorst) +
+              " relative, the naive formula off by more than 1e-3 in " + std::to_string(naiveWrong) + " states.\n";
         vkt::writeFileAtomically(options.value("--report", ""), md);
     }
     if (oursNonFinite > 0)

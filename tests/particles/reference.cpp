@@ -14,6 +14,7 @@
 #include "emitters.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
+#include "physics_reference.hpp"
 #include "scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,8 @@ struct Reference {
     const vkt::ParticleScene& p;
     std::vector<uint32_t> first, count;
 
+    vkt::test::Physics forces;
+
     explicit Reference(const vkt::ParticleScene& scene) : p(scene) {
         double total = 0;
         for (const vkt::Emitter& e : p.emitters) total += double(e.share);
@@ -101,6 +104,7 @@ struct Reference {
             count.push_back(n);
             f += n;
         }
+        forces = physics();
     }
     size_t emitterOf(uint32_t i) const {
         size_t e = 0;
@@ -118,67 +122,26 @@ struct Reference {
         s.v = dvec3(e.velocity) + double(e.spread) * ball(key, 24);
         s.bornOnce = true;
     }
-    dvec3 acceleration(const dvec3& x) const {
-        dvec3 a(0.0);
-        if (p.forces.gravity) a += dvec3(*p.forces.gravity);
-        if (p.forces.attractor && p.forces.attractor->strength != 0.0f) {
-            const dvec3 d = dvec3(p.forces.attractor->position) - x;
-            const double eps = double(p.forces.attractor->softening);
-            const double r2 = glm::dot(d, d) + eps * eps;
-            a += double(p.forces.attractor->strength) * d / (r2 * std::sqrt(r2));
+    // The forces the plan compiles in, in double (physics_reference.hpp).
+    vkt::test::Physics physics() const {
+        vkt::test::Physics f;
+        const vkt::Forces& given = p.forces;
+        f.gravityOn = given.gravity && *given.gravity != glm::vec3(0.0f);
+        f.gravity = given.gravity ? dvec3(*given.gravity) : dvec3(0.0);
+        f.dragOn = given.drag && *given.drag > 0.0f;
+        f.drag = given.drag ? double(*given.drag) : 0.0;
+        f.attractorOn = given.attractor && given.attractor->strength != 0.0f;
+        if (given.attractor) {
+            f.attractor = dvec3(given.attractor->position);
+            f.strength = double(given.attractor->strength);
+            f.softening2 = double(given.attractor->softening) * double(given.attractor->softening);
         }
-        return a;
-    }
-    void step(double h, dvec3& x, dvec3& v) const {
-        const double k = p.forces.drag ? double(*p.forces.drag) : 0.0;
-        switch (p.integrator) {
-        case vkt::Integrator::Euler: {
-            const dvec3 a = acceleration(x);
-            x += v * h;
-            v += a * h;
-            break;
+        f.groundOn = given.ground.has_value();
+        if (given.ground) {
+            f.groundHeight = double(given.ground->height);
+            f.restitution = double(given.ground->restitution);
         }
-        case vkt::Integrator::SemiImplicit:
-            v += acceleration(x) * h;
-            x += v * h;
-            break;
-        case vkt::Integrator::Verlet: {
-            const dvec3 a0 = acceleration(x);
-            x += v * h + 0.5 * a0 * h * h;
-            v += 0.5 * (a0 + acceleration(x)) * h;
-            break;
-        }
-        case vkt::Integrator::Rk4: {
-            const dvec3 k1v = acceleration(x), k1x = v;
-            const dvec3 k2v = acceleration(x + 0.5 * h * k1x), k2x = v + 0.5 * h * k1v;
-            const dvec3 k3v = acceleration(x + 0.5 * h * k2x), k3x = v + 0.5 * h * k2v;
-            const dvec3 k4v = acceleration(x + h * k3x), k4x = v + h * k3v;
-            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-            break;
-        }
-        case vkt::Integrator::Exact: { // gravity and drag: the closed form over h (std::expm1 for small k h)
-            const dvec3 g = p.forces.gravity ? dvec3(*p.forces.gravity) : dvec3(0.0);
-            if (k > 0.0) {
-                const double s = -std::expm1(-k * h) / k;
-                x += v * s + g * (h - s) / k;
-                v = v * std::exp(-k * h) + g * s;
-            } else {
-                x += v * h + 0.5 * g * h * h;
-                v += g * h;
-            }
-            return;
-        }
-        }
-        if (k > 0.0) v *= std::exp(-k * h);
-    }
-    void ground(dvec3& x, dvec3& v) const {
-        if (!p.forces.ground) return;
-        const double g = double(p.forces.ground->height), e = double(p.forces.ground->restitution);
-        if (x.y < g) {
-            x.y = g + (g - x.y) * e;
-            if (v.y < 0.0) v.y = -v.y * e;
-        }
+        return f;
     }
     static bool finite(const State& s) {
         return std::isfinite(s.x.x) && std::isfinite(s.x.y) && std::isfinite(s.x.z) && std::isfinite(s.v.x) &&
@@ -197,8 +160,8 @@ struct Reference {
                 continue;
             }
             if (!(s.life > 0.0f) || !finite(s)) respawn(i, tick + k, s);
-            step(double(h), s.x, s.v);
-            ground(s.x, s.v);
+            forces.step(int(p.integrator), double(h), s.x, s.v);
+            forces.ground(s.x, s.v);
             s.life -= h;
         }
         if (!finite(s)) respawn(i, tick + steps, s);
