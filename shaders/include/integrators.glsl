@@ -43,8 +43,12 @@ vec2 decayIntegrals(float k, float h) {
 
 //> integrators
 // One step of length h. Linear drag is not a force the integrators approximate: its effect over
-// a step is exactly v -> v e^(-k h), applied after the step, which no step size can destabilise.
+// a step is exactly v -> v e^(-k h), which no step size can destabilise. It is split in halves
+// around the step (Strang splitting): applied wholly after, the splitting alone would make every
+// integrator first order.
 void integrate(ParticlePush p, int integrator, float h, inout vec3 x, inout vec3 v) {
+    const float halfDecay = HAS_DRAG && integrator != kIntegratorExact ? exp(-0.5 * p.drag * h) : 1.0;
+    v *= halfDecay;
     if (integrator == kIntegratorEuler) { // the guide's: position from the old velocity
         const vec3 a = acceleration(p, x);
         x += v * h;
@@ -77,7 +81,7 @@ void integrate(ParticlePush p, int integrator, float h, inout vec3 x, inout vec3
         v += g * h;
         return;
     }
-    if (HAS_DRAG) v *= exp(-p.drag * h);
+    v *= halfDecay;
 }
 //< integrators
 

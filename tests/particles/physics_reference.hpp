@@ -30,9 +30,12 @@ struct Physics {
     }
 
     // integrator: 0 explicit Euler, 1 semi-implicit Euler, 2 velocity Verlet, 3 RK4, 4 exact
-    // (constant gravity and linear drag in closed form). Drag otherwise as the exact decay e^(-k h).
+    // (constant gravity and linear drag in closed form). Drag otherwise as the exact decay e^(-k h),
+    // half before the step and half after (Strang splitting).
     void step(int integrator, double h, glm::dvec3& x, glm::dvec3& v) const {
         const double k = dragOn ? drag : 0.0;
+        const double halfDecay = integrator == 4 ? 1.0 : std::exp(-0.5 * k * h);
+        v *= halfDecay;
         switch (integrator) {
         case 0: {
             const glm::dvec3 a = acceleration(x);
@@ -73,7 +76,7 @@ struct Physics {
             return;
         }
         }
-        if (k > 0.0) v *= std::exp(-k * h);
+        v *= halfDecay;
     }
 
     void ground(glm::dvec3& x, glm::dvec3& v) const {
