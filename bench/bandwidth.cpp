@@ -50,15 +50,8 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQ
     // queue, and a transfer-only family has neither.
     vkt::submitAndWait(device, [&](VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats); });
     vkt::submitAndWait(device, family, queue, [&](VkCommandBuffer cmd) {
-        const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
-                                   .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                                   .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
-                                   .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                                   .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-        const VkDependencyInfo dep{
-            .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
         for (uint32_t r = 0; r < repeats; ++r) {
-            vkCmdPipelineBarrier2(cmd, &dep);
+            vkt::fullBarrier(cmd);
             vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r);
             op(cmd);
             vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r + 1);

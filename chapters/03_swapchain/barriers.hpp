@@ -37,6 +37,11 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
 // Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
 void copyToHostBarrier(VkCommandBuffer cmd);
 
+// Every earlier command finished and its writes visible to every later command: for timed work
+// that must not overlap what comes before or after it (bench/bandwidth, chapter 11's
+// --compare-bandwidth). Far too coarse for ordinary synchronization.
+void fullBarrier(VkCommandBuffer cmd);
+
 // Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
 void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
 

@@ -131,7 +131,36 @@ std::vector<ExtraFlag> particleFlags() {
         {"--compare-bandwidth", "", "time a buffer copy and a copying compute shader of the same bytes each frame"}};
 }
 
+//> particle-quality
+// --quality for the particles: the longest step and the least integrator of each preset, points
+// chosen from the integrators' error-against-time front that bench/accuracy_cost.py measures
+// (docs/accuracy-cost.md). "medium", the default, keeps the scene's own; an exact integrator is
+// never replaced, and --integrator or --substeps given explicitly win.
+struct ParticleQuality {
+    const char* name;
+    float maxStep;         // 0: the scene's
+    Integrator integrator; // at least this one (the order of the enum is the order of accuracy)
+};
+constexpr ParticleQuality kParticleQualities[] = {
+    {"low", 1.0f / 30.0f, Integrator::SemiImplicit},
+    {"medium", 0.0f, Integrator::Euler},
+    {"high", 1.0f / 120.0f, Integrator::Verlet},
+    {"reference", 1.0f / 480.0f, Integrator::Rk4},
+};
+
+void applyParticleQuality(const std::string& name, ParticleScene& s) {
+    for (const ParticleQuality& q : kParticleQualities) {
+        if (name != q.name) continue;
+        if (q.maxStep > 0.0f) s.maxStep = q.maxStep;
+        if (s.integrator != Integrator::Exact && int(s.integrator) < int(q.integrator)) s.integrator = q.integrator;
+        return;
+    }
+    // An unknown name is chapter 10's to refuse (pbrSettings), with the same message.
+}
+//< particle-quality
+
 void applyParticleFlags(const Options& options, ParticleScene& s) {
+    if (options.has("--quality")) applyParticleQuality(options.value("--quality", ""), s);
     if (options.has("--particles")) {
         s.count = options.uintValue("--particles", 0, 0, kMaxParticles);
         if (s.count > 0 && s.emitters.empty()) s.emitters.push_back({}); // a plain fountain at the origin
@@ -167,11 +196,20 @@ ParticlePlan makeParticlePlan(const ParticleScene& s) {
 }
 //< make-particle-plan
 
+namespace {
+std::string seconds(float s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", double(s));
+    return text;
+}
+} // namespace
+
 std::string particlePlanReport(const ParticleScene& s, const ParticlePlan& plan) {
     std::string out = "particles: " + std::to_string(s.count) + " from " + std::to_string(s.emitters.size()) +
                       " emitter(s), integrator " + integratorName(s.integrator) + ", " + std::to_string(s.substeps) +
-                      " substep(s) per frame at least, " + (s.layout == ParticleLayout::Soa ? "SoA" : "AoS") +
-                      ", drawn as " + (s.billboards ? "billboards" : "points") + "\n";
+                      " substep(s) per frame at least, steps of at most " + seconds(s.maxStep) + " s, " +
+                      (s.layout == ParticleLayout::Soa ? "SoA" : "AoS") + ", drawn as " +
+                      (s.billboards ? "billboards" : "points") + "\n";
     if (s.count == 0) return out + "  no particles: no update, no draw\n";
     for (const std::string& r : plan.reasons) out += "  " + r + "\n";
     return out;

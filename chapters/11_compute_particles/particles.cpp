@@ -266,29 +266,22 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
 // never overlap and each timestamp is taken with nothing of another pass pending (see
 // recordUpdate for why lavapipe needs the barriers on both sides).
 void ParticleSystem::recordBandwidthPasses(FrameLoop& loop, const Frame& frame) {
-    const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
-                               .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                               .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
-                               .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                               .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-    const VkDependencyInfo dep{
-        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
     const VkDeviceSize moved = scratchTarget_.size;
     loop.beginPass(frame, "buffer copy");
-    vkCmdPipelineBarrier2(frame.cmd, &dep);
+    fullBarrier(frame.cmd);
     const VkBufferCopy region{0, 0, moved};
     vkCmdCopyBuffer(frame.cmd, scratchSource_.handle, scratchTarget_.handle, 1, &region);
-    vkCmdPipelineBarrier2(frame.cmd, &dep);
+    fullBarrier(frame.cmd);
     loop.endPass(frame);
     loop.beginPass(frame, "compute copy");
-    vkCmdPipelineBarrier2(frame.cmd, &dep);
+    fullBarrier(frame.cmd);
     const uint32_t count = uint32_t(moved / 16); // uvec4s
     vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copy_);
     vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, copyPipelineLayout_, 0, 1, &copySet_, 0,
                             nullptr);
     vkCmdPushConstants(frame.cmd, copyPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
     vkCmdDispatch(frame.cmd, std::min<uint32_t>((count + 255) / 256, 65535), 1, 1);
-    vkCmdPipelineBarrier2(frame.cmd, &dep);
+    fullBarrier(frame.cmd);
     loop.endPass(frame);
 }
 

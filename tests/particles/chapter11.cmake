@@ -99,6 +99,15 @@ vkt_test(11_particles_print_plan LABEL 11_compute_particles CMD ${ch11} --print-
          STDOUT_HAS "gravity: compiled in" "attractor: compiled in" "ground: compiled in")
 vkt_test(11_particles_print_plan_absent LABEL 11_compute_particles CMD ${ch11} --print-plan --scene ${VKT_PARTICLES}/projectile.json
          STDOUT_HAS "gravity: compiled in" "drag: left out" "attractor: left out" "ground: left out")
+# --quality: a better integrator and shorter steps as the preset rises; an exact integrator stays.
+vkt_test(11_particles_quality_high LABEL 11_compute_particles CMD ${ch11} --print-plan --quality high
+         --scene ${VKT_PARTICLES}/everything.json STDOUT_HAS "integrator verlet, 2 substep\\(s\\) per frame at least, steps of at most 0.008333 s")
+vkt_test(11_particles_quality_low LABEL 11_compute_particles CMD ${ch11} --print-plan --quality low
+         --scene ${VKT_PARTICLES}/everything.json STDOUT_HAS "integrator semi-implicit, 2 substep\\(s\\) per frame at least, steps of at most 0.03333 s")
+vkt_test(11_particles_quality_exact_kept LABEL 11_compute_particles CMD ${ch11} --print-plan --quality reference
+         --scene ${VKT_PARTICLES}/projectile.json STDOUT_HAS "integrator exact")
+vkt_test(11_particles_quality_flag_wins LABEL 11_compute_particles CMD ${ch11} --print-plan --quality reference
+         --integrator euler --scene ${VKT_PARTICLES}/everything.json STDOUT_HAS "integrator euler")
 vkt_windowed_test(11_particles_windowed LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
                   ARGS --particles 4096)
 
