@@ -24,6 +24,7 @@ layout(std430, set = 0, binding = 2) buffer Member2 { vec4 member2[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Emitters { GpuEmitter emitters[]; };
 layout(push_constant) uniform Push { ParticlePush push; };
 
+#include "include/finite.glsl"
 #include "include/integrators.glsl"
 
 //> layout
@@ -88,10 +89,6 @@ void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out ve
 }
 //< respawn
 
-bool finite(vec4 a) {
-    return !any(isnan(a)) && !any(isinf(a));
-}
-
 //> update
 void main() {
     // Groups beyond maxComputeWorkGroupCount[0] continue in y: the index counts along rows.
@@ -111,13 +108,13 @@ void main() {
     bool reborn = false;
     vec4 colour;
     for (uint s = 0; s < push.substeps; ++s) {
-        if (!(positionLife.w > 0.0) && finite(positionLife) && positionLife.w + push.dt <= 0.0) {
+        if (!(positionLife.w > 0.0) && allFinite(positionLife) && positionLife.w + push.dt <= 0.0) {
             positionLife.w += push.dt; // not born yet: waiting, not moving
             continue;
         }
         // Its life is over (or its wait ends in this step), or a force broke it (a particle at
         // an unsoftened attractor): born again.
-        if (!(positionLife.w > 0.0) || !finite(positionLife) || !finite(velocity)) {
+        if (!(positionLife.w > 0.0) || !allFinite(positionLife) || !allFinite(velocity)) {
             respawn(i, push.tick + s, positionLife, velocity, colour);
             reborn = true;
         }
@@ -129,7 +126,7 @@ void main() {
     }
     // The buffer never holds a broken particle: one that the last step made non-finite is born
     // now, at the step the next dispatch starts with (the vertex shader never sees a NaN).
-    if (!finite(positionLife) || !finite(velocity)) {
+    if (!allFinite(positionLife) || !allFinite(velocity)) {
         respawn(i, push.tick + push.substeps, positionLife, velocity, colour);
         reborn = true;
     }

@@ -5,6 +5,7 @@
 // operator into [0, 1], then sRGB-encoded (by the target's format, or here when it is UNORM).
 #include "shared.h"
 #include "include/colour.glsl"
+#include "include/finite.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D hdr;
 layout(push_constant) uniform Push { TonemapPush push; };
@@ -15,9 +16,8 @@ void main() {
     // One texel per pixel: texelFetch, no filtering.
     const vec3 linear = texelFetch(hdr, ivec2(gl_FragCoord.xy), 0).rgb * push.exposure;
     // A NaN or an infinity is painted magenta, so that it shows. The test reads the bits: a
-    // compiler may assume isnan() false unless told to preserve NaN (docs/numerics.md).
-    const uvec3 exponent = floatBitsToUint(linear) & 0x7f800000u;
-    if (any(equal(exponent, uvec3(0x7f800000u)))) {
+    // compiler may assume isnan() false unless told to preserve NaN (include/finite.glsl).
+    if (!allFinite(linear)) {
         outColour = vec4(1.0, 0.0, 1.0, 1.0);
         return;
     }

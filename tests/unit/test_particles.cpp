@@ -1,0 +1,96 @@
+// Chapter 11 without a GPU: how a frame's time is split into steps, the particle plan, the
+// quality presets, and that the update's non-finite guard survives specialization.
+#include "effects.hpp"
+#include "emitters.hpp"
+#include "options.hpp"
+#include "shader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+vkt::ParticleScene fountain() {
+    vkt::ParticleScene s;
+    s.count = 16;
+    s.emitters.push_back({});
+    return s;
+}
+
+TEST(ParticleSteps, AFrameIsSplitIntoBoundedSteps) {
+    vkt::ParticleScene s = fountain(); // max_step 1/60, 1 substep
+    const vkt::StepPlan normal = vkt::stepsFor(s, 1.0 / 60.0);
+    EXPECT_EQ(normal.steps, 1u);
+    EXPECT_FLOAT_EQ(normal.step, 1.0f / 60.0f);
+    const vkt::StepPlan half = vkt::stepsFor(s, 0.5); // dt = 0.5 s: 30 steps of 1/60 s
+    EXPECT_EQ(half.steps, 30u);
+    EXPECT_NEAR(half.step * float(half.steps), 0.5f, 1e-6f);
+    EXPECT_LE(half.step, s.maxStep * 1.000001f);
+    const vkt::StepPlan hitch = vkt::stepsFor(s, 10.0); // a 10 s hitch: at most 256 steps of at most max_step
+    EXPECT_EQ(hitch.steps, vkt::kMaxSubsteps);
+    EXPECT_LE(hitch.step, s.maxStep * 1.000001f);
+    EXPECT_EQ(vkt::stepsFor(s, 0.0).steps, 0u); // no time, no step
+    EXPECT_EQ(vkt::stepsFor(s, std::nan("")).steps, 0u);
+    s.substeps = 4; // substeps are a minimum
+    EXPECT_EQ(vkt::stepsFor(s, 1.0 / 60.0).steps, 4u);
+}
+
+TEST(ParticlePlan, OnlyTheForcesTheSceneSets) {
+    vkt::ParticleScene s = fountain();
+    s.forces.gravity = glm::vec3(0.0f); // zero gravity is absent gravity
+    s.forces.drag = 0.5f;
+    const vkt::ParticlePlan plan = vkt::makeParticlePlan(s);
+    EXPECT_FALSE(plan.gravity);
+    EXPECT_TRUE(plan.drag);
+    EXPECT_FALSE(plan.attractor);
+    EXPECT_FALSE(plan.ground);
+    EXPECT_EQ(plan.reasons.size(), 4u);
+}
+
+vkt::Options withQuality(const char* q) {
+    vkt::Options o;
+    o.extra["--quality"] = q;
+    return o;
+}
+
+TEST(ParticleQuality, PresetsRaiseTheIntegratorAndShortenSteps) {
+    vkt::ParticleScene s = fountain();
+    s.integrator = vkt::Integrator::Euler;
+    vkt::applyParticleFlags(withQuality("high"), s);
+    EXPECT_EQ(s.integrator, vkt::Integrator::Verlet);
+    EXPECT_FLOAT_EQ(s.maxStep, 1.0f / 120.0f);
+    vkt::ParticleScene exact = fountain();
+    exact.integrator = vkt::Integrator::Exact;
+    vkt::applyParticleFlags(withQuality("reference"), exact);
+    EXPECT_EQ(exact.integrator, vkt::Integrator::Exact); // never replaced
+    vkt::ParticleScene medium = fountain();
+    vkt::applyParticleFlags(withQuality("medium"), medium);
+    EXPECT_EQ(medium.integrator, vkt::Integrator::SemiImplicit); // the scene's
+    EXPECT_FLOAT_EQ(medium.maxStep, 1.0f / 60.0f);
+}
+
+// The guard that turns a non-finite particle into a birth reads the bits (include/finite.glsl):
+// after the optimizer has frozen the constants and removed dead code, the exponent mask is still
+// there, and no isnan/isinf that a driver could fold away is relied on.
+TEST(ParticleUpdate, TheNonFiniteGuardSurvivesSpecialization) {
+    const vkt::SpirvShader code =
+        vkt::loadSpirv(std::string(VKT_BINARY_DIR) + "/shaders/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
+    for (const uint32_t integrator : {0u, 3u, 4u}) {
+        const std::vector<uint32_t> words =
+            vkt::specializeSpirv(code.words, {{0, 64}, {1, integrator}, {2, 1}, {3, 1}, {4, 0}, {5, 1}, {6, 1}});
+        bool mask = false, isNanOrInf = false;
+        for (size_t i = 5; i < words.size();) {
+            const uint32_t count = words[i] >> 16, opcode = words[i] & 0xffffu;
+            if (count == 0) break;
+            if (opcode == 43 && count >= 4 && words[i + 3] == 0x7f800000u) mask = true; // OpConstant
+            if (opcode == 156 || opcode == 157) isNanOrInf = true;                      // OpIsNan, OpIsInf
+            i += count;
+        }
+        EXPECT_TRUE(mask) << "integrator " << integrator;
+        EXPECT_FALSE(isNanOrInf) << "integrator " << integrator;
+    }
+}
+
+} // namespace
