@@ -370,6 +370,15 @@ void run(const vkt::Options& options) {
         instance.handle, VK_NULL_HANDLE, {.requiredFeatures = {vkt::Feature::Synchronization2}}, options.device);
     std::printf("numerics on %s (%s %s)\n", device.info.name.c_str(), device.info.driverName.c_str(),
                 device.info.driverInfo.c_str());
+    // The float controls the device offers: whether a shader may ask for NaN and infinity to be
+    // preserved, and what happens to denormals (docs/numerics.md, "Float controls").
+    VkPhysicalDeviceVulkan12Properties v12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &v12};
+    vkGetPhysicalDeviceProperties2(device.physical, &props);
+    std::printf("float controls (fp32): SignedZeroInfNanPreserve %s, DenormPreserve %s, DenormFlushToZero %s\n",
+                v12.shaderSignedZeroInfNanPreserveFloat32 ? "offered" : "not offered",
+                v12.shaderDenormPreserveFloat32 ? "offered" : "not offered",
+                v12.shaderDenormFlushToZeroFloat32 ? "offered" : "not offered");
 
     //> checks
     const std::vector<Sample> inputs = hardInputs();
