@@ -220,15 +220,38 @@ knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q
 sweep = os.path.join(OUT, "depth_sweep.csv")
 subprocess.run([os.path.join(BUILD, "bin", "depth_sweep"), "--validation", "off", "--csv", sweep], check=True,
                capture_output=True)
-resolved = {r["mode"]: float(r["relative"]) for r in csv.DictReader(open(sweep)) if float(r["z"]) == 1000}
+resolved = {(r["mode"], r["format"]): float(r["relative"]) for r in csv.DictReader(open(sweep)) if float(r["z"]) == 1000}
 depth = []
 for mode, extra, rank in [("standard", [], 0), ("reverse-z", ["--reverse-z", "--infinite-far"], 1)]:
-    _, t = run("09_depth", (W, H), extra, "depth_" + mode)
+    _, t = run("09_depth", (W, H), extra + ["--depth-format", "d32"], "depth_" + mode)
     med, p5, p95, cpu, device, driver = gpu(t)
     depth.append(dict(knob="depth", setting=mode, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
-                      cpu_frame_ms=cpu, rmse=resolved[mode], psnr=float("nan"), ssim=float("nan"),
-                      region_rmse=resolved[mode]))
-rows["depth"] = (depth, "chapter 09's torus; error: smallest resolved separation at 1000 units, relative")
+                      cpu_frame_ms=cpu, rmse=resolved[(mode, "D32_SFLOAT")], psnr=float("nan"), ssim=float("nan"),
+                      region_rmse=resolved[(mode, "D32_SFLOAT")]))
+rows["depth"] = (depth, "chapter 09's torus in D32_SFLOAT; error: smallest resolved separation at 1000 units, relative")
+# The depth format: 16-bit and 24-bit fixed point against 32-bit float, with standard depth (near
+# 0.1, far 10^5) and reverse-Z; the error again the separation resolved at 1000 units.
+formats = []
+names = {"d16": "D16_UNORM", "d24": None, "d32": "D32_SFLOAT"}
+for fmt, mode, extra, rank, group in [("d16", "standard", [], 0, "standard"), ("d24", "standard", [], 1, "standard"),
+                                      ("d32", "standard", [], 2, "standard"),
+                                      ("d24", "reverse-z", ["--reverse-z", "--infinite-far"], 0, "reverse-z"),
+                                      ("d32", "reverse-z", ["--reverse-z", "--infinite-far"], 1, "reverse-z")]:
+    key = next((k for k in resolved if k[0] == mode and (k[1] == names[fmt] or (names[fmt] is None and "D24" in k[1]))), None)
+    if key is None:
+        print(f"depth format {fmt} {mode}: not offered here")
+        continue
+    _, t = run("09_depth", (W, H), extra + ["--depth-format", fmt], f"depthfmt_{fmt}_{mode}")
+    if _ is None:
+        print(f"depth format {fmt} {mode}: not run here ({t})")
+        continue
+    med, p5, p95, cpu, device, driver = gpu(t)
+    formats.append(dict(knob="depth format", setting=f"{key[1]} {mode}", rank=rank, group=group, gpu_ms_median=med,
+                        gpu_ms_p5=p5, gpu_ms_p95=p95, cpu_frame_ms=cpu, rmse=resolved[key], psnr=float("nan"),
+                        ssim=float("nan"), region_rmse=resolved[key]))
+rows["depth format"] = (formats, "chapter 09's torus with --depth-format; error: the smallest separation bench/depth_sweep "
+                        "resolves at 1000 units, relative; standard depth has near 0.1 and far 10^5, reverse-Z an "
+                        "infinite far plane")
 
 # Chapter 11: each integrator at 1 to 8 substeps per 1/30 s frame, on a projectile with gravity and
 # linear drag, whose closed form is known. Error: the largest position error after the run (m);

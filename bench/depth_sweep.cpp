@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -20,7 +23,7 @@ const vkt::ChapterInfo kTool{
     .name = "depth_sweep",
     .summary = "Measures the smallest depth separation that standard depth and reverse-Z resolve.",
     .groups = vkt::kDeviceFlags,
-    .extraFlags = {{"--csv", "FILE.csv", "where to write mode,z,smallest_resolved_delta,relative"},
+    .extraFlags = {{"--csv", "FILE.csv", "where to write mode,format,z,smallest_resolved_delta,relative"},
                    vkt::kShaderDirFlag},
 };
 
@@ -42,46 +45,67 @@ void run(const vkt::Options& options) {
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
-    const VkFormat depthFormat = vkt::chooseDepthFormat(app.device);
-    vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
-    vkt::addDepth(passDesc, depthFormat);
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
-    vkt::Image depthImage;
-    vkt::FramebufferSet framebuffers(
-        device, renderPass,
-        [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
-        [&](VkImageView target) {
-            return std::vector<VkImageView>{target, depthImage.view};
-        });
-
-    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DepthPairPush)};
-    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {}, {pushRange});
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    auto makePipeline = [&](vkt::DepthMode mode) {
-        return vkt::createGraphicsPipeline(device, VK_NULL_HANDLE,
-                                           {.vertex = vertex,
-                                            .fragment = fragment,
-                                            .vertexCode = &vertexCode,
-                                            .fragmentCode = &fragmentCode,
-                                            .cullMode = VK_CULL_MODE_NONE,
-                                            .depthStencil = vkt::depthState(mode),
-                                            .layout = layout,
-                                            .renderPass = renderPass});
+    const VkPushConstantRange pushRange{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(vkt::shared::DepthPairPush)};
+    const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {}, {pushRange});
+    // One render pass, depth image and pair of pipelines per depth format the device can attach.
+    struct Target {
+        std::string name;
+        VkFormat format;
+        vkt::RenderPass renderPass;
+        vkt::Image depthImage;
+        std::unique_ptr<vkt::FramebufferSet> framebuffers;
+        vkt::Pipeline pipelines[2];
     };
-    const vkt::Pipeline pipelines[2] = {makePipeline({false}), makePipeline({true})};
+    std::vector<std::unique_ptr<Target>> targets;
+    for (const char* name : {"d32", "d24", "d16"}) {
+        VkFormat format = VK_FORMAT_UNDEFINED;
+        try {
+            format = vkt::depthFormatNamed(app.device, name);
+        } catch (const vkt::Error& e) {
+            std::printf("%s\n", e.what()); // not offered here: left out of the sweep
+            continue;
+        }
+        auto t = std::make_unique<Target>();
+        t->name = vkt::depthFormatName(format);
+        t->format = format;
+        vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
+        vkt::addDepth(passDesc, format);
+        t->renderPass = vkt::createRenderPass(device, passDesc);
+        Target* raw = t.get();
+        t->framebuffers = std::make_unique<vkt::FramebufferSet>(
+            device, t->renderPass,
+            [&app, raw](VkExtent2D extent) {
+                raw->depthImage = vkt::createDepthImage(app.device, extent, raw->format);
+            },
+            [raw](VkImageView target) {
+                return std::vector<VkImageView>{target, raw->depthImage.view};
+            });
+        for (const bool reverse : {false, true})
+            t->pipelines[reverse ? 1 : 0] = vkt::createGraphicsPipeline(device, VK_NULL_HANDLE,
+                                                                        {.vertex = vertex,
+                                                                         .fragment = fragment,
+                                                                         .vertexCode = &vertexCode,
+                                                                         .fragmentCode = &fragmentCode,
+                                                                         .cullMode = VK_CULL_MODE_NONE,
+                                                                         .depthStencil = vkt::depthState({reverse}),
+                                                                         .layout = layout,
+                                                                         .renderPass = t->renderPass});
+        targets.push_back(std::move(t));
+    }
 
     // Two surfaces at `first` and `second` distance, drawn in that order; true when the far
     // (green) one shows anywhere.
-    auto farShows = [&](bool reverse, double first, double second, bool nearFirst) {
+    auto farShows = [&](const Target& t, bool reverse, double first, double second, bool nearFirst) {
         const std::optional<vkt::Frame> frame = loop.begin();
         if (!frame) throw vkt::Error("the frame loop ended early");
         const vkt::DepthMode mode{reverse};
         // Standard depth: near 0.1, far 100000. Reverse-Z: near 0.1 and no far plane.
         const glm::mat4 projection = vkt::perspectiveDepth(kFovy, 1.0f, 0.1f, reverse ? 0.0f : 1e5f, reverse);
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent,
+        vkt::beginRenderPass(frame->cmd, t.renderPass, t.framebuffers->get(loop, frame->imageIndex), frame->extent,
                              {{.color = {{0, 0, 0, 1}}}, {.depthStencil = {mode.clearValue(), 0}}});
-        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[reverse ? 1 : 0]);
+        vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipelines[reverse ? 1 : 0]);
         vkt::setViewportAndScissor(frame->cmd, frame->extent);
         for (const double distance : {first, second}) {
             const bool isNear = (distance == first) == nearFirst;
@@ -102,23 +126,24 @@ void run(const vkt::Options& options) {
     // Near surface (red) at z, far surface (green) at z + delta. Resolved: no green pixel whichever
     // is drawn first (with equal depths the first drawn would win one of the two orders). Halve
     // delta until it fails; keep the last one that passed.
-    std::string csv = "mode,z,smallest_resolved_delta,relative\n";
-    for (const bool reverse : {false, true}) {
-        for (const double z : {10.0, 100.0, 1000.0, 10000.0}) {
-            double resolved = std::nan("");
-            for (int k = 1; k <= 48; ++k) {
-                const double delta = z * std::ldexp(1.0, -k);
-                if (farShows(reverse, z, z + delta, true) || farShows(reverse, z + delta, z, false)) break;
-                resolved = delta;
+    std::string csv = "mode,format,z,smallest_resolved_delta,relative\n";
+    for (const auto& t : targets)
+        for (const bool reverse : {false, true}) {
+            for (const double z : {10.0, 100.0, 1000.0, 10000.0}) {
+                double resolved = std::nan("");
+                for (int k = 1; k <= 48; ++k) {
+                    const double delta = z * std::ldexp(1.0, -k);
+                    if (farShows(*t, reverse, z, z + delta, true) || farShows(*t, reverse, z + delta, z, false)) break;
+                    resolved = delta;
+                }
+                std::printf("%-8s %-20s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n",
+                            reverse ? "reverse" : "standard", t->name.c_str(), z, resolved, resolved / z);
+                char row[160];
+                std::snprintf(row, sizeof row, "%s,%s,%g,%g,%g\n", reverse ? "reverse-z" : "standard", t->name.c_str(),
+                              z, resolved, resolved / z);
+                csv += row;
             }
-            std::printf("%-8s z = %-6g smallest resolved separation %-12.6g (%.3g of z)\n",
-                        reverse ? "reverse" : "standard", z, resolved, resolved / z);
-            char row[128];
-            std::snprintf(row, sizeof row, "%s,%g,%g,%g\n", reverse ? "reverse-z" : "standard", z, resolved,
-                          resolved / z);
-            csv += row;
         }
-    }
     //< sweep
     loop.waitIdle();
     vkt::writeFileAtomically(csvPath, csv);

@@ -381,13 +381,19 @@ foreach(mode IN ITEMS "standard" "reverse" "reverse_infinite")
   endforeach()
 endforeach()
 vkt_test(09_depth_sweep LABEL 09_depth CMD $<TARGET_FILE:depth_sweep> --validation strict --csv ${VKT_TEST_OUT}/09_sweep.csv
-         STDOUT_HAS "standard z = 1000 " "reverse  z = 1000 " "wrote .*09_sweep.csv")
+         STDOUT_HAS "standard D32_SFLOAT +z = 1000 " "reverse  D32_SFLOAT +z = 1000 " "standard D16_UNORM +z = 1000 " "wrote .*09_sweep.csv")
 set_property(TEST 09_depth_sweep APPEND PROPERTY ENVIRONMENT "VKT_THEN=$<TARGET_FILE:imgcheck>|SEMI|sweep|SEMI|${VKT_TEST_OUT}/09_sweep.csv|SEMI|1000|SEMI|100")
 vkt_render_test(09_depth_model LABEL 09_depth CMD ${ch09} --size 320x240 --frames 3 --dt 0.4 --output ${VKT_TEST_OUT}/09_torus.png
                 CHECK coverage ${VKT_TEST_OUT}/09_torus.png 0.1 STDOUT_HAS "model: 561 vertices .* 1024 triangles, 1 group\\(s\\), 1 material")
 vkt_render_test(09_depth_model_reverse_z LABEL 09_depth CMD ${ch09} --size 320x240 --reverse-z --infinite-far --output ${VKT_TEST_OUT}/09_torus_rz.png
                 CHECK compare ${VKT_TEST_OUT}/09_torus_rz.png ${VKT_TEST_OUT}/09_torus_t0.png 2 0.002)
 vkt_test(09_depth_model_t0 LABEL 09_depth CMD ${ch09} --headless --validation strict --size 320x240 --output ${VKT_TEST_OUT}/09_torus_t0.png)
+# --depth-format: each fixed-point format runs clean and says which it got; a bad name is a usage error.
+foreach(f d16 d24 d32)
+  vkt_test(09_depth_format_${f} LABEL 09_depth CMD ${ch09} --headless --validation strict --size 160x120 --depth-format ${f}
+           STDOUT_HAS "depth format D[0-9]+_")
+endforeach()
+vkt_test(09_depth_bad_format LABEL 09_depth EXIT 2 CMD ${ch09} --depth-format d8 STDERR_HAS "--depth-format expects d32, d24 or d16, got 'd8'")
 set_tests_properties(09_depth_model_reverse_z PROPERTIES DEPENDS 09_depth_model_t0)
 vkt_render_test(09_depth_user_texture LABEL 09_depth CMD ${ch09} --size 320x240 --texture ${CMAKE_CURRENT_SOURCE_DIR}/data/odd_size.png
                 --output ${VKT_TEST_OUT}/09_torus_odd.png CHECK differ ${VKT_TEST_OUT}/09_torus_odd.png ${VKT_TEST_OUT}/09_torus_t0.png 8 0.05)

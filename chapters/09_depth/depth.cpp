@@ -13,17 +13,46 @@ VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::f
     return VK_FORMAT_UNDEFINED;
 }
 
+namespace {
+bool canAttachDepth(const Device& device, VkFormat format) {
+    VkFormatProperties props{};
+    vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
+    return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) != 0;
+}
+} // namespace
+
 VkFormat chooseDepthFormat(const Device& device) {
     const VkFormat f = chooseDepthFormat(
         {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM},
-        [&](VkFormat format) {
-            VkFormatProperties props{};
-            vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
-            return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) != 0;
-        });
+        [&](VkFormat format) { return canAttachDepth(device, format); });
     if (f == VK_FORMAT_UNDEFINED)
         throw Error(device.info.name + " supports none of the depth formats D32, D32S8, D24S8, D16 as attachments");
     return f;
+}
+
+std::vector<VkFormat> depthFormatCandidates(const std::string& name) {
+    if (name == "d32") return {VK_FORMAT_D32_SFLOAT};
+    if (name == "d24") return {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_X8_D24_UNORM_PACK32};
+    if (name == "d16") return {VK_FORMAT_D16_UNORM};
+    throw UsageError("--depth-format expects d32, d24 or d16, got '" + name + "'");
+}
+
+VkFormat depthFormatNamed(const Device& device, const std::string& name) {
+    const VkFormat f =
+        chooseDepthFormat(depthFormatCandidates(name), [&](VkFormat format) { return canAttachDepth(device, format); });
+    if (f == VK_FORMAT_UNDEFINED) throw Error("--depth-format " + name + ": " + device.info.name + " cannot attach it");
+    return f;
+}
+
+const char* depthFormatName(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_D32_SFLOAT: return "D32_SFLOAT";
+    case VK_FORMAT_D32_SFLOAT_S8_UINT: return "D32_SFLOAT_S8_UINT";
+    case VK_FORMAT_D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
+    case VK_FORMAT_X8_D24_UNORM_PACK32: return "X8_D24_UNORM_PACK32";
+    case VK_FORMAT_D16_UNORM: return "D16_UNORM";
+    default: return "another depth format";
+    }
 }
 
 Image createDepthImage(const Device& device, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {

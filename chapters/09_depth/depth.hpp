@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace vkt {
@@ -21,6 +22,12 @@ class Device;
 VkFormat chooseDepthFormat(const std::vector<VkFormat>& candidates, const std::function<bool(VkFormat)>& canAttach);
 // D32_SFLOAT first (the precision reverse-Z needs), then D32_SFLOAT_S8_UINT, D24_UNORM_S8_UINT, D16_UNORM.
 VkFormat chooseDepthFormat(const Device& device);
+// --depth-format: "d32" (D32_SFLOAT), "d24" (D24_UNORM_S8_UINT, else X8_D24_UNORM_PACK32) or "d16"
+// (D16_UNORM), in order of preference; vkt::UsageError for another name.
+std::vector<VkFormat> depthFormatCandidates(const std::string& name);
+// The first of them the device can attach; vkt::Error when it can attach none.
+VkFormat depthFormatNamed(const Device& device, const std::string& name);
+const char* depthFormatName(VkFormat format); // "D32_SFLOAT", ...
 
 //> add-depth
 // Adds a depth attachment to chapter 04's pass (same sample count as the colour), cleared every

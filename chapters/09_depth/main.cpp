@@ -38,6 +38,7 @@ const vkt::ChapterInfo kChapter{
                    {"--texture", "FILE", "use this image instead of the materials' textures"},
                    {"--reverse-z", "", "near maps to 1, far to 0; clear to 0 and keep the GREATER depth"},
                    {"--infinite-far", "", "with --reverse-z: no far plane at all"},
+                   {"--depth-format", "d32|d24|d16", "the depth buffer's format (default: the most precise offered)"},
                    {"--demo", "overlap|overlap-swapped", "two overlapping quads at known depths instead of the model"},
                    vkt::kShaderDirFlag},
 };
@@ -95,6 +96,8 @@ void run(const vkt::Options& options) {
     const bool reverseZ = options.has("--reverse-z");
     const vkt::DepthMode depthMode{reverseZ};
     if (options.has("--infinite-far") && !reverseZ) throw vkt::UsageError("--infinite-far needs --reverse-z");
+    if (options.has("--depth-format"))
+        vkt::depthFormatCandidates(options.value("--depth-format", "")); // a bad name: exit 2 now
     const std::string demo = options.value("--demo", "");
     if (!demo.empty() && demo != "overlap" && demo != "overlap-swapped")
         throw vkt::UsageError("--demo expects overlap or overlap-swapped, got '" + demo + "'");
@@ -118,9 +121,10 @@ void run(const vkt::Options& options) {
     const VkDevice device = app.device.handle;
 
     //> depth-setup
-    const VkFormat depthFormat = vkt::chooseDepthFormat(app.device);
-    std::printf("depth format %s, %s%s\n", depthFormat == VK_FORMAT_D32_SFLOAT ? "D32_SFLOAT" : "a fallback",
-                reverseZ ? "reverse-Z" : "standard depth",
+    const VkFormat depthFormat = options.has("--depth-format")
+                                     ? vkt::depthFormatNamed(app.device, options.value("--depth-format", ""))
+                                     : vkt::chooseDepthFormat(app.device);
+    std::printf("depth format %s, %s%s\n", vkt::depthFormatName(depthFormat), reverseZ ? "reverse-Z" : "standard depth",
                 options.has("--infinite-far") ? " with an infinite far plane" : "");
     vkt::Image depthImage; // one for all frames in flight: the render pass orders their use of it
     vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());

@@ -398,9 +398,10 @@ int sweep(const std::string& path, double z, double ratio) {
     char line[256];
     double standard = 0, reverse = 0;
     while (std::fgets(line, sizeof line, f)) {
-        char mode[32];
+        char mode[32], format[32];
         double lz = 0, delta = 0, rel = 0;
-        if (std::sscanf(line, "%31[^,],%lf,%lf,%lf", mode, &lz, &delta, &rel) == 4 && lz == z)
+        if (std::sscanf(line, "%31[^,],%31[^,],%lf,%lf,%lf", mode, format, &lz, &delta, &rel) == 5 && lz == z &&
+            std::string(format) == "D32_SFLOAT") // reverse-Z's gain needs a float depth buffer
             (std::string(mode) == "standard" ? standard : reverse) = delta;
     }
     std::fclose(f);
