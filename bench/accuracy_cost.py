@@ -12,7 +12,7 @@ of that pass, not per frame). Chapter 11's: the particle integrator and its subs
 closed form of a projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
 and a plot per knob with the Pareto front marked.
 
-  accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check]
+  accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check] [--only=KNOB,KNOB...]
 
 --quick: small images and few frames (the CI run). --check: exit 1 unless the error does not rise
 as accuracy rises, within a stated tolerance, for every knob.
@@ -30,7 +30,13 @@ import numpy as np
 
 QUICK = "--quick" in sys.argv
 CHECK = "--check" in sys.argv
+ONLY = [a[len("--only="):].replace("_", " ") for a in sys.argv[1:] if a.startswith("--only=")]
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
+
+
+def want(name):
+    """--only=NAME[,...]: measure these knobs alone (names with _ for spaces)."""
+    return not ONLY or any(name in o.split(",") for o in ONLY)
 if len(args) != 2:
     sys.exit(__doc__)
 BUILD, OUT = args
@@ -114,6 +120,8 @@ def knob(name, chapter, settings, reference_extra, region_of, note, scale=SCALE,
     reference is the most accurate setting at the same size). cost: a function giving the cost in
     ms from the run instead of its GPU time per frame."""
     global device, driver
+    if not want(name):
+        return
     ref_hi, ref_t = run(chapter, (W * scale, H * scale), reference_extra, name + "_ref")
     if ref_hi is None:
         print(f"{name}: reference failed: {ref_t}")
@@ -191,6 +199,28 @@ knob("hdr target", "10_pbr", [("rgba16f", ["--hdr-format", "rgba16f"], 0), ("rgb
      ["--hdr-format", "rgba32f"], lit_interior,
      "chapter 10's default scene, the float read-back of the HDR target; reference: RGBA32F at the same size; "
      "region: lit pixels", scale=1)
+# The BRDF's model variants, against the most physical one (height-correlated Smith GGX with the
+# Fresnel equations) at the same size; region: the highlights, where the specular term lives.
+def highlights(ref_hi, ref):
+    lum = luminance(ref)
+    lit = lum[lum > 0]
+    background = np.pad(ref.max(axis=2) == 0, 1, constant_values=True)
+    near_background = np.zeros_like(lum, dtype=bool)  # a pixel next to the background is a silhouette
+    for dy in (0, 1, 2):
+        for dx in (0, 1, 2):
+            near_background |= background[dy:dy + lum.shape[0], dx:dx + lum.shape[1]]
+    return (lum >= (np.percentile(lit, 95) if lit.size else 1.0)) & ~near_background
+
+
+knob("brdf variants", "10_pbr",
+     [(label, extra + ["--hdr-format", "rgba32f"], rank) for label, extra, rank in [
+         ("Schlick-GGX, Schlick", [], 0), ("Smith GGX, Schlick", ["--geometry", "smith-ggx"], 1),
+         ("height-correlated, Schlick", ["--geometry", "height-correlated"], 2),
+         ("height-correlated, Fresnel equations", ["--geometry", "height-correlated", "--fresnel", "exact"], 3)]],
+     ["--geometry", "height-correlated", "--fresnel", "exact", "--hdr-format", "rgba32f"], highlights,
+     "chapter 10's default scene; reference: height-correlated Smith GGX with the Fresnel equations at the same "
+     "size (the variants differ in the model, not in sampling); region: the brightest 5% of lit pixels (the "
+     "highlights), the silhouettes left out", scale=1)
 FULL = ["--irradiance-samples", "1024", "--prefilter-samples", "1024", "--lut-samples", "1024"]
 COUNTS = [4, 16, 64] if QUICK else [4, 16, 64, 256]
 for flag, label, which in [("--irradiance-samples", "irradiance samples", "irradiance"),
@@ -216,42 +246,44 @@ knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q
      "region: lit pixels except the silhouettes and the sun's reflections (radiance above 10, smaller than a "
      "pixel: only resolution resolves them, and in linear HDR they would outweigh everything else)")
 
-# Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
-sweep = os.path.join(OUT, "depth_sweep.csv")
-subprocess.run([os.path.join(BUILD, "bin", "depth_sweep"), "--validation", "off", "--csv", sweep], check=True,
-               capture_output=True)
-resolved = {(r["mode"], r["format"]): float(r["relative"]) for r in csv.DictReader(open(sweep)) if float(r["z"]) == 1000}
-depth = []
-for mode, extra, rank in [("standard", [], 0), ("reverse-z", ["--reverse-z", "--infinite-far"], 1)]:
-    _, t = run("09_depth", (W, H), extra + ["--depth-format", "d32"], "depth_" + mode)
-    med, p5, p95, cpu, device, driver = gpu(t)
-    depth.append(dict(knob="depth", setting=mode, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
-                      cpu_frame_ms=cpu, rmse=resolved[(mode, "D32_SFLOAT")], psnr=float("nan"), ssim=float("nan"),
-                      region_rmse=resolved[(mode, "D32_SFLOAT")]))
-rows["depth"] = (depth, "chapter 09's torus in D32_SFLOAT; error: smallest resolved separation at 1000 units, relative")
-# The depth format: 16-bit and 24-bit fixed point against 32-bit float, with standard depth (near
-# 0.1, far 10^5) and reverse-Z; the error again the separation resolved at 1000 units.
-formats = []
-names = {"d16": "D16_UNORM", "d24": None, "d32": "D32_SFLOAT"}
-for fmt, mode, extra, rank, group in [("d16", "standard", [], 0, "standard"), ("d24", "standard", [], 1, "standard"),
-                                      ("d32", "standard", [], 2, "standard"),
-                                      ("d24", "reverse-z", ["--reverse-z", "--infinite-far"], 0, "reverse-z"),
-                                      ("d32", "reverse-z", ["--reverse-z", "--infinite-far"], 1, "reverse-z")]:
-    key = next((k for k in resolved if k[0] == mode and (k[1] == names[fmt] or (names[fmt] is None and "D24" in k[1]))), None)
-    if key is None:
-        print(f"depth format {fmt} {mode}: not offered here")
-        continue
-    _, t = run("09_depth", (W, H), extra + ["--depth-format", fmt], f"depthfmt_{fmt}_{mode}")
-    if _ is None:
-        print(f"depth format {fmt} {mode}: not run here ({t})")
-        continue
-    med, p5, p95, cpu, device, driver = gpu(t)
-    formats.append(dict(knob="depth format", setting=f"{key[1]} {mode}", rank=rank, group=group, gpu_ms_median=med,
-                        gpu_ms_p5=p5, gpu_ms_p95=p95, cpu_frame_ms=cpu, rmse=resolved[key], psnr=float("nan"),
-                        ssim=float("nan"), region_rmse=resolved[key]))
-rows["depth format"] = (formats, "chapter 09's torus with --depth-format; error: the smallest separation bench/depth_sweep "
-                        "resolves at 1000 units, relative; standard depth has near 0.1 and far 10^5, reverse-Z an "
-                        "infinite far plane")
+if want("depth") or want("depth format"):
+    # Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
+    sweep = os.path.join(OUT, "depth_sweep.csv")
+    subprocess.run([os.path.join(BUILD, "bin", "depth_sweep"), "--validation", "off", "--csv", sweep], check=True,
+                   capture_output=True)
+    resolved = {(r["mode"], r["format"]): float(r["relative"]) for r in csv.DictReader(open(sweep)) if float(r["z"]) == 1000}
+    depth = []
+    for mode, extra, rank in [("standard", [], 0), ("reverse-z", ["--reverse-z", "--infinite-far"], 1)]:
+        _, t = run("09_depth", (W, H), extra + ["--depth-format", "d32"], "depth_" + mode)
+        med, p5, p95, cpu, device, driver = gpu(t)
+        depth.append(dict(knob="depth", setting=mode, rank=rank, gpu_ms_median=med, gpu_ms_p5=p5, gpu_ms_p95=p95,
+                          cpu_frame_ms=cpu, rmse=resolved[(mode, "D32_SFLOAT")], psnr=float("nan"), ssim=float("nan"),
+                          region_rmse=resolved[(mode, "D32_SFLOAT")]))
+    rows["depth"] = (depth, "chapter 09's torus in D32_SFLOAT; error: smallest resolved separation at 1000 units, relative")
+    # The depth format: 16-bit and 24-bit fixed point against 32-bit float, with standard depth (near
+    # 0.1, far 10^5) and reverse-Z; the error again the separation resolved at 1000 units.
+    formats = []
+    names = {"d16": "D16_UNORM", "d24": None, "d32": "D32_SFLOAT"}
+    for fmt, mode, extra, rank, group in [("d16", "standard", [], 0, "standard"), ("d24", "standard", [], 1, "standard"),
+                                          ("d32", "standard", [], 2, "standard"),
+                                          ("d24", "reverse-z", ["--reverse-z", "--infinite-far"], 0, "reverse-z"),
+                                          ("d32", "reverse-z", ["--reverse-z", "--infinite-far"], 1, "reverse-z")]:
+        key = next((k for k in resolved if k[0] == mode and (k[1] == names[fmt] or (names[fmt] is None and "D24" in k[1]))), None)
+        if key is None:
+            print(f"depth format {fmt} {mode}: not offered here")
+            continue
+        _, t = run("09_depth", (W, H), extra + ["--depth-format", fmt], f"depthfmt_{fmt}_{mode}")
+        if _ is None:
+            print(f"depth format {fmt} {mode}: not run here ({t})")
+            continue
+        med, p5, p95, cpu, device, driver = gpu(t)
+        formats.append(dict(knob="depth format", setting=f"{key[1]} {mode}", rank=rank, group=group, gpu_ms_median=med,
+                            gpu_ms_p5=p5, gpu_ms_p95=p95, cpu_frame_ms=cpu, rmse=resolved[key], psnr=float("nan"),
+                            ssim=float("nan"), region_rmse=resolved[key]))
+    rows["depth format"] = (formats, "chapter 09's torus with --depth-format; error: the smallest separation bench/depth_sweep "
+                            "resolves at 1000 units, relative; standard depth has near 0.1 and far 10^5, reverse-Z an "
+                            "infinite far plane")
+
 
 # Chapter 11: each integrator at 1 to 8 substeps per 1/30 s frame, on a projectile with gravity and
 # linear drag, whose closed form is known. Error: the largest position error after the run (m);
@@ -293,7 +325,8 @@ def particle_knob():
                                     f"of {count} particles")
 
 
-particle_knob()
+if want("particle integrators"):
+    particle_knob()
 
 stamp = f"{device}, {driver}, {date.today().isoformat()}, {platform.node()}"
 fields = ["knob", "setting", "rank", "gpu_ms_median", "gpu_ms_p5", "gpu_ms_p95", "cpu_frame_ms", "rmse", "psnr", "ssim",

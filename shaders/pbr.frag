@@ -5,6 +5,11 @@
 // term or an environment light (split-sum image-based lighting), and emission. The shading
 // functions are brdf.glsl's, the ones the numerics harness tests.
 #include "shared.h"
+// The model's variants (--geometry, --fresnel), read by include/brdf.glsl.
+layout(constant_id = 12) const uint GEOMETRY = 0u;
+layout(constant_id = 13) const uint FRESNEL = 0u;
+#define BRDF_GEOMETRY GEOMETRY
+#define BRDF_FRESNEL FRESNEL
 #include "include/brdf.glsl"
 #include "include/brdf_guide.glsl"
 #include "include/environment.glsl"

@@ -26,6 +26,10 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
          "output one input or term of the shading instead of the colour"},
         {"--brdf", "ours|guide", "guide: the guide's unguarded shading functions, to see what the guards prevent"},
+        {"--geometry", "schlick-ggx|smith-ggx|height-correlated",
+         "the masking-shadowing term: Schlick's approximation (default) or Smith's GGX, separable or "
+         "height-correlated"},
+        {"--fresnel", "schlick|exact", "Schlick's approximation (default) or the Fresnel equations"},
         {"--quality", "low|medium|high|reference",
          "MSAA, HDR format and environment sample counts together (docs/accuracy-cost.md)"},
         {"--uber", "", "one general shader for every draw, each feature switched by uniforms (for comparison)"},
@@ -139,6 +143,15 @@ PbrSettings pbrSettings(const Options& options) {
     const std::string brdf = options.value("--brdf", "ours");
     if (brdf != "ours" && brdf != "guide") throw UsageError("--brdf expects ours or guide, got '" + brdf + "'");
     s.guideBrdf = brdf == "guide";
+    const std::string geometry = options.value("--geometry", "schlick-ggx");
+    const char* geometries[] = {"schlick-ggx", "smith-ggx", "height-correlated"};
+    s.geometry = uint32_t(std::find(std::begin(geometries), std::end(geometries), geometry) - std::begin(geometries));
+    if (s.geometry == 3)
+        throw UsageError("--geometry expects schlick-ggx, smith-ggx or height-correlated, got '" + geometry + "'");
+    const std::string fresnel = options.value("--fresnel", "schlick");
+    if (fresnel != "schlick" && fresnel != "exact")
+        throw UsageError("--fresnel expects schlick or exact, got '" + fresnel + "'");
+    s.fresnel = fresnel == "exact" ? 1u : 0u;
     s.msaaExact = options.has("--msaa");
     s.msaa = options.uintValue("--msaa", preset.msaa, 1, 64);
     s.sampleShading = options.has("--sample-shading");
@@ -388,10 +401,11 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
     auto it = pipelines_.find(key);
     if (it != pipelines_.end()) return it->second;
     const std::string label = uber ? " (uber)" : " (variant " + std::to_string(variant) + ")";
-    SpirvShader code =
-        checkSpirv(fragmentCode_.path + label, VK_SHADER_STAGE_FRAGMENT_BIT,
-                   specializeSpirv(fragmentCode_.words, fragmentConstants(plan_, uber ? nullptr : &f, settings_.shown,
-                                                                          settings_.guideBrdf)));
+    std::vector<std::pair<uint32_t, uint32_t>> constants =
+        fragmentConstants(plan_, uber ? nullptr : &f, settings_.shown, settings_.guideBrdf);
+    constants.insert(constants.end(), {{12, settings_.geometry}, {13, settings_.fresnel}}); // pbr.frag's model variants
+    SpirvShader code = checkSpirv(fragmentCode_.path + label, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                  specializeSpirv(fragmentCode_.words, constants));
     SpirvShader vertexVariant = checkSpirv(vertexCode_.path + label, VK_SHADER_STAGE_VERTEX_BIT,
                                            specializeSpirv(vertexCode_.words, vertexConstants(code.inputLocations)));
     ShaderModule vertexModule = createShaderModule(device_, vertexVariant);

@@ -38,6 +38,8 @@ struct PbrSettings {
     bool sampleShading = false;
     uint32_t shown = 0;     // --show: 0 the shaded colour, else one input or term
     bool guideBrdf = false; // --brdf guide
+    uint32_t geometry = 0;  // --geometry: 0 schlick-ggx, 1 smith-ggx, 2 height-correlated (include/brdf.glsl)
+    uint32_t fresnel = 0;   // --fresnel: 0 schlick, 1 exact
     bool uber = false;
     IblSettings ibl;
 };

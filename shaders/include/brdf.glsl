@@ -5,6 +5,15 @@
 #ifndef VKT_BRDF_GLSL
 #define VKT_BRDF_GLSL
 
+// The model's variants (chapter 10's --geometry and --fresnel, measured in docs/accuracy-cost.md):
+// an includer may define these as specialization constants before including this file.
+#ifndef BRDF_GEOMETRY
+#define BRDF_GEOMETRY 0u // 0 Smith-Schlick-GGX, 1 Smith GGX separable, 2 Smith GGX height-correlated
+#endif
+#ifndef BRDF_FRESNEL
+#define BRDF_FRESNEL 0u // 0 Schlick, 1 the exact Fresnel equations of a dielectric with that F0
+#endif
+
 //> brdf
 const float kPi = 3.14159265358979;
 // Perceptual roughness below this makes the GGX peak (1 / (pi alpha^2)) overflow fp16 and turns
@@ -49,6 +58,41 @@ vec3 fresnelSchlick(vec3 F0, float VdotH) {
     return F0 + (1.0 - F0) * (b2 * b2 * base);
 }
 
+//> brdf-variants
+// Smith's masking-shadowing for GGX without Schlick's approximation (Walter et al. 2007): the
+// separable form G1(v) G1(l), and the height-correlated form 1 / (1 + Lambda(v) + Lambda(l))
+// (Heitz 2014), which accounts for a facet hidden from the light being likelier hidden from the
+// viewer too. N.V and N.L arrive clamped to [1e-4, 1].
+float geometryVariant(float NdotV, float NdotL, float roughness) {
+    const float a2 = roughness * roughness * roughness * roughness; // alpha^2
+    if (BRDF_GEOMETRY == 1u) {
+        const float gv = 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
+        const float gl = 2.0 * NdotL / (NdotL + sqrt(a2 + (1.0 - a2) * NdotL * NdotL));
+        return gv * gl;
+    }
+    if (BRDF_GEOMETRY == 2u) {
+        const float lv = 0.5 * (sqrt(1.0 + a2 * (1.0 / (NdotV * NdotV) - 1.0)) - 1.0);
+        const float ll = 0.5 * (sqrt(1.0 + a2 * (1.0 / (NdotL * NdotL) - 1.0)) - 1.0);
+        return 1.0 / (1.0 + lv + ll);
+    }
+    return geometrySmith(NdotV, NdotL, roughness);
+}
+
+// Fresnel reflectance without Schlick's approximation: the unpolarized Fresnel equations of a
+// dielectric whose refractive index gives reflectance F0 at normal incidence,
+// eta = (1 + sqrt(F0)) / (1 - sqrt(F0)) per channel (F0 is held below 1 so that eta is finite).
+vec3 fresnelVariant(vec3 F0, float VdotH) {
+    if (BRDF_FRESNEL == 0u) return fresnelSchlick(F0, VdotH);
+    const float c = clamp(VdotH, 0.0, 1.0);
+    const vec3 root = sqrt(clamp(F0, vec3(0.0), vec3(0.9999)));
+    const vec3 eta = (1.0 + root) / (1.0 - root);
+    const vec3 g = sqrt(eta * eta - 1.0 + c * c); // eta >= 1: never negative under the root
+    const vec3 a = (g - c) / (g + c);
+    const vec3 b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+    return 0.5 * a * a * (1.0 + b * b);
+}
+//< brdf-variants
+
 // Inverse-square falloff with a distance floor.
 float inverseSquare(float distance) {
     const float d = max(distance, kMinLightDistance);
@@ -60,7 +104,7 @@ float specularGgx(float NdotV, float NdotL, float NdotH, float perceptualRoughne
     const float roughness = clamp(perceptualRoughness, kMinPerceptualRoughness, 1.0);
     const float nv = clamp(NdotV, kMinNdotV, 1.0);
     const float nl = clamp(NdotL, kMinNdotV, 1.0);
-    return distributionGgx(clamp(NdotH, 0.0, 1.0), roughness * roughness) * geometrySmith(nv, nl, roughness) /
+    return distributionGgx(clamp(NdotH, 0.0, 1.0), roughness * roughness) * geometryVariant(nv, nl, roughness) /
            (4.0 * nv * nl);
 }
 
@@ -75,7 +119,7 @@ vec3 cookTorrance(vec3 N, vec3 V, vec3 L, vec3 baseColour, float metallic, float
     if (NdotL == 0.0) return vec3(0.0); // light below the surface
     const float VdotH = clamp(dot(v, h), 0.0, 1.0);
     const vec3 F0 = mix(vec3(0.04), baseColour, metallic);
-    const vec3 F = fresnelSchlick(F0, VdotH);
+    const vec3 F = fresnelVariant(F0, VdotH);
     const vec3 specular = F * specularGgx(dot(n, v), NdotL, dot(n, h), perceptualRoughness);
     const vec3 diffuse = (1.0 - F) * (1.0 - metallic) * baseColour / kPi;
     return (diffuse + specular) * NdotL;

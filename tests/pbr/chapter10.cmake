@@ -194,3 +194,16 @@ vkt_test(10_pbr_sample_shading LABEL 10_pbr CMD ${ch10} --headless --validation 
          --sample-shading --output ${VKT_TEST_OUT}/10_sample_shading.png STDOUT_HAS "wrote .*10_sample_shading.png")
 vkt_test(10_pbr_sample_shading_without_msaa LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --sample-shading
          STDERR_HAS "--sample-shading needs --msaa")
+
+# The model's variants (--geometry, --fresnel) run clean, keep the mirror highlight finite, and a
+# bad name is a usage error.
+foreach(c "smith-ggx;schlick" "height-correlated;schlick" "height-correlated;exact" "schlick-ggx;exact")
+  list(GET c 0 g)
+  list(GET c 1 f)
+  vkt_test(10_pbr_variant_${g}_${f} LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_finite.sh" ${ch10}
+           $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/hard/mirror_highlight.json ${VKT_TEST_OUT}/10_variant_${g}_${f} 1e5
+           --hdr-format rgba32f --geometry ${g} --fresnel ${f} STDOUT_HAS "finite ok")
+endforeach()
+vkt_test(10_pbr_bad_geometry LABEL 10_pbr EXIT 2 CMD ${ch10} --geometry beckmann
+         STDERR_HAS "--geometry expects schlick-ggx, smith-ggx or height-correlated, got 'beckmann'")
+vkt_test(10_pbr_bad_fresnel LABEL 10_pbr EXIT 2 CMD ${ch10} --fresnel cook STDERR_HAS "--fresnel expects schlick or exact")
