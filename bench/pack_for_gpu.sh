@@ -14,7 +14,7 @@ cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
 # Chapter 11's physics reference and its test scenes, likewise.
 [ -x "$build/tests/particle_reference" ] && cp "$build/tests/particle_reference" "$dest/bin/"
 mkdir -p "$dest/assets/test_particles" && cp "$root"/tests/data/particles/*.json "$dest/assets/test_particles/"
-strip --strip-debug "$dest"/bin/* # a build with -g would not fit what travels to the machine
+strip --strip-unneeded "$dest"/bin/* # with -g, or even with symbols, it would not fit what travels to the machine
 rm -f "$dest"/shaders/*.d
 # Every shared library the programs need, except the C library and the dynamic loader, which must
 # come from the machine itself.
