@@ -76,11 +76,16 @@ vec3 unitBall(uint key, uint first) {
 
 // A particle is born from its emitter at step `tick`: where and how fast come from the hash of
 // its index and that step, so every run, and the CPU reference, gives the same particles.
-void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out vec4 colour) {
+// The emitter that owns particle i (a scene has a few: a loop is cheaper than a lookup table).
+uint emitterOf(uint i) {
     uint e = 0;
     for (uint k = 0; k < push.emitters; ++k)
         if (i >= emitters[k].range.x && i - emitters[k].range.x < emitters[k].range.y) e = k;
-    const GpuEmitter em = emitters[e];
+    return e;
+}
+
+void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out vec4 colour) {
+    const GpuEmitter em = emitters[emitterOf(i)];
     const uint key = pcgHash(i ^ pcgHash(tick));
     const float life = mix(em.life.x, em.life.y, birthRandom(key, 48u));
     positionLife = vec4(em.position.xyz + em.position.w * unitBall(key, 0u), life);
@@ -100,10 +105,8 @@ void main() {
     if ((push.flags & kParticleFirstUpdate) != 0u) {
         // The first update: every particle waits for its birth, staggered over its emitter's
         // longest life so that the emitter starts as a steady stream, not one burst.
-        for (uint k = 0; k < push.emitters; ++k)
-            if (i >= emitters[k].range.x && i - emitters[k].range.x < emitters[k].range.y)
-                positionLife.w = -emitters[k].life.z * emitters[k].life.y * float(i - emitters[k].range.x) /
-                                 float(emitters[k].range.y);
+        const GpuEmitter em = emitters[emitterOf(i)];
+        positionLife.w = -em.life.z * em.life.y * float(i - em.range.x) / float(em.range.y);
     }
     bool reborn = false;
     vec4 colour;

@@ -162,11 +162,14 @@ PbrSettings pbrSettings(const Options& options) {
     return s;
 }
 
-Scene loadPbrScene(const Options& options, const SceneExtension* extension) {
-    const std::string defaultScene = buildDirectory() + "/assets/scenes/default.json";
+Scene loadPbrScene(const Options& options, const SceneExtension* extension, const std::string& defaultScene) {
+    const std::string pbrDefault = buildDirectory() + "/assets/scenes/default.json";
     if (!options.scene.empty() && options.has("--model")) throw UsageError("--scene and --model exclude each other");
-    Scene scene = options.has("--model") ? modelScene(defaultScene, options.value("--model", ""))
-                                         : loadScene(options.scene.empty() ? defaultScene : options.scene, extension);
+    Scene scene = options.has("--model") ? modelScene(pbrDefault, options.value("--model", ""))
+                                         : loadScene(!options.scene.empty() ? options.scene
+                                                     : defaultScene.empty() ? pbrDefault
+                                                                            : defaultScene,
+                                                     extension);
     if (options.has("--tonemap")) scene.toneMap = parseToneMap(options.value("--tonemap", ""));
     if (options.has("--exposure")) {
         const std::optional<double> x = parseDouble(options.value("--exposure", ""));

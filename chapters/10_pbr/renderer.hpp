@@ -45,9 +45,11 @@ struct PbrSettings {
 };
 PbrSettings pbrSettings(const Options& options); // vkt::UsageError for a bad value
 
-// The scene the command line names: --scene, --model (alone in the default scene's light) or the
-// default scene, with --tonemap and --exposure applied. `extension` reads a later chapter's part.
-Scene loadPbrScene(const Options& options, const SceneExtension* extension = nullptr);
+// The scene the command line names: --scene, --model (alone in chapter 10's default scene's
+// light) or `defaultScene` (empty: chapter 10's), with --tonemap and --exposure applied.
+// `extension` reads a later chapter's part.
+Scene loadPbrScene(const Options& options, const SceneExtension* extension = nullptr,
+                   const std::string& defaultScene = "");
 
 // The renderer's side of --print-plan: the plan and what each variant's shaders keep.
 std::string pbrPlanReport(const Scene& scene, const PbrSettings& settings, const std::string& shaderDir);

@@ -114,6 +114,21 @@ Integrator parseIntegrator(const std::string& name) {
     throw UsageError("unknown integrator \"" + name + "\" (euler, semi-implicit, verlet, rk4 or exact)");
 }
 
+std::vector<EmitterRange> emitterRanges(const ParticleScene& s) {
+    double total = 0;
+    for (const Emitter& e : s.emitters) total += double(e.share);
+    std::vector<EmitterRange> ranges;
+    uint32_t first = 0;
+    for (size_t i = 0; i < s.emitters.size(); ++i) {
+        const uint32_t n = i + 1 == s.emitters.size()
+                               ? s.count - first
+                               : std::min(s.count - first, uint32_t(s.count * (double(s.emitters[i].share) / total)));
+        ranges.push_back({first, n});
+        first += n;
+    }
+    return ranges;
+}
+
 SceneExtension particleExtension(ParticleScene& into) {
     return {"particles", [&into](Field& f) { parseParticles(f, into); }};
 }

@@ -67,6 +67,12 @@ inline constexpr double kMaxLife = 1000.0; // seconds
 const char* integratorName(Integrator i);
 Integrator parseIntegrator(const std::string& name); // vkt::UsageError for an unknown name
 
+// Which particles each emitter owns: its share of the count, the rest to the last one.
+struct EmitterRange {
+    uint32_t first = 0, count = 0;
+};
+std::vector<EmitterRange> emitterRanges(const ParticleScene& particles);
+
 // The "particles" part of a scene file; `into` receives it. Errors name the file and the field.
 SceneExtension particleExtension(ParticleScene& into);
 

@@ -56,10 +56,7 @@ void run(const vkt::Options& options) {
     // Files and flags first: the scene with its particles, then what the command line changes.
     vkt::ParticleScene particles;
     const vkt::SceneExtension extension = vkt::particleExtension(particles);
-    const std::string defaultScene = vkt::buildDirectory() + "/assets/scenes/particles.json";
-    vkt::Options sceneOptions = options;
-    if (sceneOptions.scene.empty() && !options.has("--model")) sceneOptions.scene = defaultScene;
-    vkt::Scene scene = vkt::loadPbrScene(sceneOptions, &extension);
+    vkt::Scene scene = vkt::loadPbrScene(options, &extension, vkt::buildDirectory() + "/assets/scenes/particles.json");
     vkt::applyParticleFlags(options, particles);
     const vkt::PbrSettings settings = vkt::pbrSettings(options);
     const vkt::ParticlePlan plan = vkt::makeParticlePlan(particles);
@@ -109,18 +106,19 @@ void run(const vkt::Options& options) {
     //< frame
 
     if (!dumpPath.empty()) {
-        // The state as the GPU left it, with what the reference needs to repeat the run.
-        nlohmann::json dump{
-            {"integrator", vkt::integratorName(particles.integrator)},
-            {"count", particles.count},
-            {"steps", system ? system->steps() - particleOptions.startTick : 0},
-            {"start_tick", particleOptions.startTick},
-            {"frame_steps", particles.count ? vkt::stepsFor(particles, options.dt.value_or(1.0 / 60)).steps : 0u},
-            {"step", particles.count ? vkt::stepsFor(particles, options.dt.value_or(1.0 / 60)).step : 0.0f}};
+        // The state as the GPU left it, with what the reference needs to repeat the run (its
+        // frames all have --dt's steps).
+        const vkt::StepPlan frameSteps = vkt::stepsFor(particles, options.dt.value_or(1.0 / 60));
+        nlohmann::json dump{{"integrator", vkt::integratorName(particles.integrator)},
+                            {"count", particles.count},
+                            {"steps", system ? system->steps() - particleOptions.startTick : 0},
+                            {"start_tick", particleOptions.startTick},
+                            {"frame_steps", particles.count ? frameSteps.steps : 0u},
+                            {"step", particles.count ? frameSteps.step : 0.0f}};
         dump["particles"] = stateJson(system ? system->readBack(4096) : std::vector<vkt::ParticleState>{});
         nlohmann::json snaps = nlohmann::json::array();
         if (system)
-            for (const vkt::ParticleSnapshot& s : system->snapshots())
+            for (const vkt::ParticleSnapshot& s : system->takeSnapshots())
                 snaps.push_back(
                     {{"frame", s.frame}, {"steps", s.steps}, {"step", s.step}, {"particles", stateJson(s.particles)}});
         dump["snapshots"] = std::move(snaps);

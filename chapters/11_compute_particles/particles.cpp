@@ -21,23 +21,17 @@ std::string mib(VkDeviceSize bytes) {
     return text;
 }
 
-// How many particles each emitter gets: its share of the count, the rest to the last one.
+// The emitters as the update reads them, each with the particles it owns.
 std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& s) {
-    double total = 0;
-    for (const Emitter& e : s.emitters) total += double(e.share);
+    const std::vector<EmitterRange> ranges = emitterRanges(s);
     std::vector<shared::GpuEmitter> out;
-    uint32_t first = 0;
     for (size_t i = 0; i < s.emitters.size(); ++i) {
         const Emitter& e = s.emitters[i];
-        const uint32_t n = i + 1 == s.emitters.size()
-                               ? s.count - first
-                               : std::min(s.count - first, uint32_t(s.count * (double(e.share) / total)));
         out.push_back({.position = {e.position, e.size},
                        .velocity = {e.velocity, e.spread},
                        .colour = {e.colour * e.intensity, e.particleSize},
                        .life = {e.lifeMin, e.lifeMax, e.stagger ? 1.0f : 0.0f, 0.0f},
-                       .range = {first, n, 0u, 0u}});
-        first += n;
+                       .range = {ranges[i].first, ranges[i].count, 0u, 0u}});
     }
     return out;
 }
@@ -222,7 +216,7 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
         const Forces& f = scene_.forces;
         const shared::ParticlePush push{
             .dt = steps.step,
-            .time = float(double(tick_ - options_.startTick) * double(steps.step)),
+            .time = float(simulated_),
             .gravity = f.gravity.value_or(glm::vec3(0.0f)),
             .drag = f.drag.value_or(0.0f),
             .attractor = f.attractor ? f.attractor->position : glm::vec3(0.0f),
@@ -250,6 +244,7 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
         barrier(frame.cmd, kUpdateAccess, kReadersAccess);
         loop.endPass(frame);
         tick_ += steps.steps;
+        simulated_ += double(steps.steps) * double(steps.step);
     }
     if (options_.snapshotEvery > 0 && frame.number % options_.snapshotEvery == 0) {
         Pending& p = pending_[frame.slot];
@@ -335,11 +330,15 @@ void ParticleSystem::collect(uint32_t slot) {
     p.snapshot.reset();
 }
 
+std::vector<ParticleSnapshot> ParticleSystem::takeSnapshots() {
+    for (uint32_t slot = 0; slot < pending_.size(); ++slot) collect(slot); // the GPU is idle
+    std::sort(snapshots_.begin(), snapshots_.end(), // the last frames in flight finish in any order
+              [](const ParticleSnapshot& a, const ParticleSnapshot& b) { return a.frame < b.frame; });
+    return std::move(snapshots_);
+}
+
 std::vector<ParticleState> ParticleSystem::readBack(uint32_t count) {
     count = std::min(count, scene_.count);
-    for (uint32_t slot = 0; slot < pending_.size(); ++slot) collect(slot); // the GPU is idle
-    std::sort(snapshots_.begin(), snapshots_.end(),
-              [](const ParticleSnapshot& a, const ParticleSnapshot& b) { return a.frame < b.frame; });
     if (count == 0) return {};
     Buffer host = createBuffer(device_, VkDeviceSize(count) * sizeof(shared::Particle),
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);

@@ -51,10 +51,11 @@ class ParticleSystem {
     void recordDraw(const PbrRenderer::PassContext& pass) const;
     // Snapshots whose frames have finished (call after FrameLoop::begin has waited for the slot).
     void collect(uint32_t slot);
-    // After the loop: the first `count` particles now (the GPU is idle).
+    // After the loop (the GPU is idle): the first `count` particles now, and every snapshot in
+    // frame order.
     std::vector<ParticleState> readBack(uint32_t count);
+    std::vector<ParticleSnapshot> takeSnapshots();
 
-    const std::vector<ParticleSnapshot>& snapshots() const { return snapshots_; }
     uint64_t steps() const { return tick_; }
     uint32_t workgroup() const { return workgroup_; }
     size_t updateInstructions() const { return updateInstructions_; }
@@ -71,7 +72,8 @@ class ParticleSystem {
     const ParticleOptions options_;
     VkDeviceSize bytes_ = 0;
     uint32_t workgroup_ = 256;
-    uint64_t tick_ = 0;
+    uint64_t tick_ = 0;      // steps taken, from --start-tick
+    double simulated_ = 0.0; // seconds simulated
     uint32_t groupsX_ = 1, groupsY_ = 1;
     size_t updateInstructions_ = 0;
     std::vector<Buffer> members_; // SoA: positions and life, velocities, colours; AoS: one buffer of particles

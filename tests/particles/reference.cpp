@@ -52,7 +52,6 @@ Json readJson(const std::string& path) {
 
 struct Setup {
     vkt::ParticleScene particles;
-    std::vector<uint32_t> first, count; // per emitter
 };
 
 // The scene's particles, with what the run changed on the command line (the dump says).
@@ -88,28 +87,15 @@ dvec3 ball(uint32_t key, uint32_t first) {
 
 struct Reference {
     const vkt::ParticleScene& p;
-    std::vector<uint32_t> first, count;
+    const std::vector<vkt::EmitterRange> ranges; // which particles each emitter owns (the chapter's split)
+    const vkt::test::Physics forces;
 
-    vkt::test::Physics forces;
-
-    explicit Reference(const vkt::ParticleScene& scene) : p(scene) {
-        double total = 0;
-        for (const vkt::Emitter& e : p.emitters) total += double(e.share);
-        uint32_t f = 0;
-        for (size_t i = 0; i < p.emitters.size(); ++i) {
-            const uint32_t n = i + 1 == p.emitters.size()
-                                   ? p.count - f
-                                   : std::min(p.count - f, uint32_t(p.count * (double(p.emitters[i].share) / total)));
-            first.push_back(f);
-            count.push_back(n);
-            f += n;
-        }
-        forces = physics();
-    }
+    explicit Reference(const vkt::ParticleScene& scene)
+        : p(scene), ranges(vkt::emitterRanges(scene)), forces(physics(scene)) {}
     size_t emitterOf(uint32_t i) const {
         size_t e = 0;
-        for (size_t k = 0; k < first.size(); ++k)
-            if (i >= first[k] && i - first[k] < count[k]) e = k;
+        for (size_t k = 0; k < ranges.size(); ++k)
+            if (i >= ranges[k].first && i - ranges[k].first < ranges[k].count) e = k;
         return e;
     }
     void respawn(uint32_t i, uint32_t tick, State& s) const {
@@ -122,21 +108,22 @@ struct Reference {
         s.v = dvec3(e.velocity) + double(e.spread) * ball(key, 24);
         s.bornOnce = true;
     }
-    // The forces the plan compiles in, in double (physics_reference.hpp).
-    vkt::test::Physics physics() const {
+    // The forces the plan compiles in (the chapter's makeParticlePlan decides which), in double.
+    static vkt::test::Physics physics(const vkt::ParticleScene& scene) {
+        const vkt::ParticlePlan plan = vkt::makeParticlePlan(scene);
+        const vkt::Forces& given = scene.forces;
         vkt::test::Physics f;
-        const vkt::Forces& given = p.forces;
-        f.gravityOn = given.gravity && *given.gravity != glm::vec3(0.0f);
+        f.gravityOn = plan.gravity;
+        f.dragOn = plan.drag;
+        f.attractorOn = plan.attractor;
+        f.groundOn = plan.ground;
         f.gravity = given.gravity ? dvec3(*given.gravity) : dvec3(0.0);
-        f.dragOn = given.drag && *given.drag > 0.0f;
         f.drag = given.drag ? double(*given.drag) : 0.0;
-        f.attractorOn = given.attractor && given.attractor->strength != 0.0f;
         if (given.attractor) {
             f.attractor = dvec3(given.attractor->position);
             f.strength = double(given.attractor->strength);
             f.softening2 = double(given.attractor->softening) * double(given.attractor->softening);
         }
-        f.groundOn = given.ground.has_value();
         if (given.ground) {
             f.groundHeight = double(given.ground->height);
             f.restitution = double(given.ground->restitution);
@@ -152,7 +139,7 @@ struct Reference {
         if (firstUpdate) {
             const size_t e = emitterOf(i);
             const vkt::Emitter& em = p.emitters[e];
-            s.life = -(em.stagger ? 1.0f : 0.0f) * em.lifeMax * float(i - first[e]) / float(count[e]);
+            s.life = -(em.stagger ? 1.0f : 0.0f) * em.lifeMax * float(i - ranges[e].first) / float(ranges[e].count);
         }
         for (uint32_t k = 0; k < steps; ++k) {
             if (!(s.life > 0.0f) && std::isfinite(s.life) && s.life + h <= 0.0f) {
