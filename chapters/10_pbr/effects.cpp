@@ -110,9 +110,10 @@ std::string describe(const DrawFeatures& f) {
 }
 
 //> constants
-std::vector<std::pair<uint32_t, uint32_t>> fragmentConstants(const Plan& plan, const DrawFeatures* v, uint32_t view,
-                                                             bool guideBrdf) {
-    std::vector<std::pair<uint32_t, uint32_t>> c = {{0, view}, {1, guideBrdf ? 1u : 0u}, {2, v ? 0u : 1u}};
+std::vector<std::pair<uint32_t, uint32_t>> fragmentConstants(const Plan& plan, const DrawFeatures* v,
+                                                             const ShadingModel& model) {
+    std::vector<std::pair<uint32_t, uint32_t>> c = {
+        {0, model.view}, {1, model.guideBrdf ? 1u : 0u}, {2, v ? 0u : 1u}, {12, model.geometry}, {13, model.fresnel}};
     if (!v) return c; // uber: the feature constants keep their defaults and are never read
     const SceneFeatures& s = plan.scene;
     c.insert(c.end(), {{3, s.pointLights},
@@ -170,7 +171,7 @@ size_t instructionCount(const std::vector<uint32_t>& words) {
 }
 
 //> plan-report
-std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, uint32_t view, bool guideBrdf) {
+std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, const ShadingModel& model) {
     std::ostringstream out;
     const SceneFeatures& s = plan.scene;
     auto list = [](const std::vector<std::string>& items) {
@@ -185,12 +186,10 @@ std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, 
         << " directional light(s)" << (s.directionalLights ? " (" + list(plan.lightUsers[2]) + ")" : "")
         << (s.environment ? ", environment light (environment)" : "") << (s.ambient ? ", ambient light (ambient)" : "")
         << "; tone map " << toneMapName(s.toneMap) << "; " << s.samples << " sample(s) per pixel\n";
-    const size_t uberCount =
-        instructionCount(specializeSpirv(fragment, fragmentConstants(plan, nullptr, view, guideBrdf)));
+    const size_t uberCount = instructionCount(specializeSpirv(fragment, fragmentConstants(plan, nullptr, model)));
     for (size_t i = 0; i < plan.variants.size(); ++i) {
         const Variant& v = plan.variants[i];
-        const size_t n =
-            instructionCount(specializeSpirv(fragment, fragmentConstants(plan, &v.features, view, guideBrdf)));
+        const size_t n = instructionCount(specializeSpirv(fragment, fragmentConstants(plan, &v.features, model)));
         out << "  variant " << i << ": " << describe(v.features) << "; fragment shader " << n << " instructions\n";
         out << "    asked for by " << v.users.size() << ": " << list(v.users) << "\n";
     }

@@ -61,10 +61,17 @@ std::string describe(const DrawFeatures& f);
 //< plan
 
 //> specialize
+// How the shading is computed, the same for every variant: --show, --brdf, --geometry, --fresnel.
+struct ShadingModel {
+    uint32_t view = 0;      // 0 the shaded colour, else one input or term
+    bool guideBrdf = false; // the guide's unguarded functions
+    uint32_t geometry = 0;  // 0 Smith-Schlick-GGX, 1 Smith GGX, 2 height-correlated (include/brdf.glsl)
+    uint32_t fresnel = 0;   // 0 Schlick, 1 the Fresnel equations
+};
 // The fragment shader's specialization constants (pbr.frag's constant_id values) for a variant,
 // or for the uber shader (variant == nullptr: every feature read from uniforms).
 std::vector<std::pair<uint32_t, uint32_t>> fragmentConstants(const Plan& plan, const DrawFeatures* variant,
-                                                             uint32_t view, bool guideBrdf);
+                                                             const ShadingModel& model);
 // pbr.vert's: each of its outputs (locations 0 to 3) written only if the fragment shader, as
 // specialized, has that input.
 std::vector<std::pair<uint32_t, uint32_t>> vertexConstants(const std::vector<uint32_t>& fragmentInputs);
@@ -77,7 +84,7 @@ size_t instructionCount(const std::vector<uint32_t>& words); // instructions aft
 
 // --print-plan: every variant, its features, who asked for it and its shader's size after
 // specialization, the uber shader's, and the effects that are absent.
-std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, uint32_t view, bool guideBrdf);
+std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, const ShadingModel& model);
 
 // The bindings that a specialized shader reads (uber: all of them): set 0 per frame, set 1 per material.
 std::vector<VkDescriptorSetLayoutBinding> frameBindings(const SceneFeatures& scene, bool uber);

@@ -137,21 +137,21 @@ std::vector<size_t> drawOrder(const Scene& scene, const Plan& plan) {
 PbrSettings pbrSettings(const Options& options) {
     PbrSettings s;
     const Quality& preset = quality(options);
-    s.quality = preset.name;
     s.hdr = hdrFormat(options, preset.hdr);
-    s.shown = debugView(options);
+    s.shading.view = debugView(options);
     const std::string brdf = options.value("--brdf", "ours");
     if (brdf != "ours" && brdf != "guide") throw UsageError("--brdf expects ours or guide, got '" + brdf + "'");
-    s.guideBrdf = brdf == "guide";
+    s.shading.guideBrdf = brdf == "guide";
     const std::string geometry = options.value("--geometry", "schlick-ggx");
     const char* geometries[] = {"schlick-ggx", "smith-ggx", "height-correlated"};
-    s.geometry = uint32_t(std::find(std::begin(geometries), std::end(geometries), geometry) - std::begin(geometries));
-    if (s.geometry == 3)
+    s.shading.geometry =
+        uint32_t(std::find(std::begin(geometries), std::end(geometries), geometry) - std::begin(geometries));
+    if (s.shading.geometry == 3)
         throw UsageError("--geometry expects schlick-ggx, smith-ggx or height-correlated, got '" + geometry + "'");
     const std::string fresnel = options.value("--fresnel", "schlick");
     if (fresnel != "schlick" && fresnel != "exact")
         throw UsageError("--fresnel expects schlick or exact, got '" + fresnel + "'");
-    s.fresnel = fresnel == "exact" ? 1u : 0u;
+    s.shading.fresnel = fresnel == "exact" ? 1u : 0u;
     s.msaaExact = options.has("--msaa");
     s.msaa = options.uintValue("--msaa", preset.msaa, 1, 64);
     s.sampleShading = options.has("--sample-shading");
@@ -181,22 +181,18 @@ Scene loadPbrScene(const Options& options, const SceneExtension* extension, cons
 
 std::string pbrPlanReport(const Scene& scene, const PbrSettings& settings, const std::string& shaderDir) {
     const SpirvShader fragment = loadSpirv(shaderDir + "/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
-    return planReport(makePlan(scene, settings.msaa), fragment.words, settings.shown, settings.guideBrdf);
+    return planReport(makePlan(scene, settings.msaa), fragment.words, settings.shading);
 }
 
 std::string sceneSummary(const Scene& scene) {
     size_t triangles = 0;
     for (const PbrMesh& m : scene.meshes) triangles += m.indices.size() / 3;
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "scene %s: %zu objects, %zu meshes (%zu triangles), %zu materials, %zu images, "
-                  "%zu lights, %s",
-                  scene.file.c_str(), scene.objects.size(), scene.meshes.size(), triangles, scene.materials.size(),
-                  scene.images.size(), scene.lights.size(),
-                  scene.environment
-                      ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
-                      : "ambient light");
-    return line;
+    return "scene " + scene.file + ": " + std::to_string(scene.objects.size()) + " objects, " +
+           std::to_string(scene.meshes.size()) + " meshes (" + std::to_string(triangles) + " triangles), " +
+           std::to_string(scene.materials.size()) + " materials, " + std::to_string(scene.images.size()) + " images, " +
+           std::to_string(scene.lights.size()) + " lights, " +
+           (scene.environment ? (scene.environment->image.empty() ? "a constant environment" : "an environment image")
+                              : "ambient light");
 }
 
 PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settings, const std::string& shaderDir)
@@ -404,11 +400,9 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
     auto it = pipelines_.find(key);
     if (it != pipelines_.end()) return it->second;
     const std::string label = uber ? " (uber)" : " (variant " + std::to_string(variant) + ")";
-    std::vector<std::pair<uint32_t, uint32_t>> constants =
-        fragmentConstants(plan_, uber ? nullptr : &f, settings_.shown, settings_.guideBrdf);
-    constants.insert(constants.end(), {{12, settings_.geometry}, {13, settings_.fresnel}}); // pbr.frag's model variants
-    SpirvShader code = checkSpirv(fragmentCode_.path + label, VK_SHADER_STAGE_FRAGMENT_BIT,
-                                  specializeSpirv(fragmentCode_.words, constants));
+    SpirvShader code = checkSpirv(
+        fragmentCode_.path + label, VK_SHADER_STAGE_FRAGMENT_BIT,
+        specializeSpirv(fragmentCode_.words, fragmentConstants(plan_, uber ? nullptr : &f, settings_.shading)));
     SpirvShader vertexVariant = checkSpirv(vertexCode_.path + label, VK_SHADER_STAGE_VERTEX_BIT,
                                            specializeSpirv(vertexCode_.words, vertexConstants(code.inputLocations)));
     ShaderModule vertexModule = createShaderModule(device_, vertexVariant);

@@ -31,15 +31,11 @@ std::vector<ExtraFlag> pbrFlags();
 
 // What the flags ask of the renderer (defaults: the "medium" quality preset).
 struct PbrSettings {
-    std::string quality = "medium";
     VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
     uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
     bool msaaExact = false; // --msaa given
     bool sampleShading = false;
-    uint32_t shown = 0;     // --show: 0 the shaded colour, else one input or term
-    bool guideBrdf = false; // --brdf guide
-    uint32_t geometry = 0;  // --geometry: 0 schlick-ggx, 1 smith-ggx, 2 height-correlated (include/brdf.glsl)
-    uint32_t fresnel = 0;   // --fresnel: 0 schlick, 1 exact
+    ShadingModel shading; // --show, --brdf, --geometry, --fresnel
     bool uber = false;
     IblSettings ibl;
 };

@@ -246,8 +246,8 @@ TEST(Plan, SpecializationRemovesWhatIsAbsent) {
     const vkt::Plan p = planOf("plan_no_lights.json");
     const std::vector<uint32_t> words =
         vkt::loadSpirv(std::string(VKT_BINARY_DIR) + "/shaders/pbr.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT).words;
-    const auto variant = vkt::specializeSpirv(words, vkt::fragmentConstants(p, &p.variants[0].features, 0, false));
-    const auto uber = vkt::specializeSpirv(words, vkt::fragmentConstants(p, nullptr, 0, false));
+    const auto variant = vkt::specializeSpirv(words, vkt::fragmentConstants(p, &p.variants[0].features, {}));
+    const auto uber = vkt::specializeSpirv(words, vkt::fragmentConstants(p, nullptr, {}));
     EXPECT_LT(vkt::instructionCount(variant) * 2, vkt::instructionCount(uber));
     auto bindings = [](const std::vector<uint32_t>& w) { // OpDecorate ... Binding (33)
         size_t n = 0;
