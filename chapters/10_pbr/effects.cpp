@@ -37,10 +37,8 @@ DrawFeatures featuresOf(const PbrMaterial& m) {
 //> make-plan
 Plan makePlan(const Scene& scene, uint32_t samples) {
     Plan plan;
-    for (size_t i = 0; i < scene.lights.size(); ++i) {
-        const int type = int(scene.lights[i].type);
-        plan.lightUsers[type].push_back("lights[" + std::to_string(i) + "]");
-    }
+    for (const Light& light : scene.lights)
+        plan.lightUsers[int(light.type)].push_back("lights[" + std::to_string(light.index) + "]");
     plan.scene = {uint32_t(plan.lightUsers[0].size()),
                   uint32_t(plan.lightUsers[1].size()),
                   uint32_t(plan.lightUsers[2].size()),

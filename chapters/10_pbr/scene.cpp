@@ -266,7 +266,10 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
         ls.expect(Json::value_t::array, "an array");
         if (ls.size() > kMaxLights)
             ls.fail(std::to_string(ls.size()) + " lights; at most " + std::to_string(kMaxLights) + " are supported");
-        for (size_t i = 0; i < ls.size(); ++i) scene.lights.push_back(parseLight(ls.item(i)));
+        for (size_t i = 0; i < ls.size(); ++i) {
+            scene.lights.push_back(parseLight(ls.item(i)));
+            scene.lights.back().index = uint32_t(i);
+        }
     }
     //> scene-extension
     // A later chapter's part of the scene (chapter 11's particles) is read by that chapter, with

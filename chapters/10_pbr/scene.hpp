@@ -25,6 +25,7 @@ struct Light {
     float intensity = 1.0f;    // point, spot: radiant intensity (W/sr); directional: irradiance (W/m^2)
     float innerAngle = 0.0f;   // spot: radians from the axis, full strength inside
     float outerAngle = 0.785f; // spot: nothing outside
+    uint32_t index = 0;        // its place in the scene file's "lights", kept when --max-lights drops others
 };
 
 struct Camera {

@@ -217,8 +217,10 @@ vkt_test(10_pbr_precise LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render
 vkt_test(10_pbr_sample_inputs LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_finite.sh" ${ch10}
          $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_sample_inputs 1e5 --msaa 4
          --sample-inputs STDOUT_HAS "finite ok")
+# The three strongest at the objects' centre (0, -0.156, 0), by luminance x intensity / distance^2 worked out
+# from the scene file: lights 6 (0.881), 7 (0.650) and 0 (0.613), named by their place in the file.
 vkt_test(10_pbr_max_lights LABEL 10_pbr CMD ${ch10} --print-plan --scene ${VKT_SCENES}/effects/eight_points.json
-         --max-lights 3 STDOUT_HAS "3 point light")
+         --max-lights 3 STDOUT_HAS "3 point light\\(s\\) \\(lights\\[0\\], lights\\[6\\], lights\\[7\\]\\)")
 vkt_test(10_pbr_bad_precision LABEL 10_pbr EXIT 2 CMD ${ch10} --shading-precision fp8
          STDERR_HAS "--shading-precision expects fp32 or fp16, got 'fp8'")
 vkt_test(10_pbr_sample_inputs_without_msaa LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --sample-inputs
