@@ -9,7 +9,7 @@ luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor
 filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format, the BRDF's
 variants, the shading precision (fp16 or fp32), `precise`, the number of lights, and the sample
 counts of the environment light's precomputation, whose cost is paid once at load (the GPU time
-of that pass, not per frame). Chapter 11's: the particle integrator and its substeps, against the
+of that pass, not per frame), and the tone map's fits of ACES against its reference transforms. Chapter 11's: the particle integrator and its substeps, against the
 closed form of a projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
 and a plot per knob with the Pareto front marked.
 
@@ -94,6 +94,20 @@ def errors(img, ref, region):
         ssim = float("nan")
     local = float(np.sqrt(np.mean(d[region] ** 2))) if region.any() else 0.0
     return rmse, psnr, ssim, local
+
+
+def run_timed(chapter, args, js, label):
+    """Runs a chapter headless without validation with `args` and --timings js; returns the timings,
+    setting the device and driver they name, or None (printed) when the chapter cannot run here."""
+    global device, driver
+    done = subprocess.run([os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--timings", js]
+                          + args, capture_output=True, text=True)
+    if done.returncode != 0:
+        print(f"{label}: not run here ({done.stderr.strip()[-200:]})")
+        return None
+    timings = json.load(open(js))
+    device, driver = timings["device"], timings["driver"]
+    return timings
 
 
 def gpu(timings):
@@ -281,6 +295,50 @@ knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q
      "region: lit pixels except the silhouettes and the sun's reflections (radiance above 10, smaller than a "
      "pixel: only resolution resolves them, and in linear HDR they would outweigh everything else)")
 
+
+
+# The tone map: the two fits of the ACES look, Narkowicz's curve (aces) and Hill's fit with its colour
+# matrices (aces-fitted), against the ACES reference transforms (RRT and the sRGB output transform) in
+# double, applied by tests/pbr/tonemap_reference to the same render's float read-back; the error in sRGB
+# code values of the 8-bit image. Cost: the tone-map pass. Reinhard, PBR Neutral and a plain clamp are
+# other looks, not approximations of ACES: their cost alone goes in the note.
+def tone_map_knob():
+    tool = next((os.path.join(BUILD, d, "tonemap_reference") for d in ("tests", "bin")
+                 if os.path.exists(os.path.join(BUILD, d, "tonemap_reference"))), None)
+    if tool is None:
+        print("tone map: tonemap_reference is not built here")
+        return
+    scene = os.path.join(SCENES, "environment.json")
+    exposure = float(json.load(open(scene)).get("exposure", 1.0))
+    out, other = [], []
+    for rank, op in enumerate(["aces", "aces-fitted", "reinhard", "neutral", "none"]):
+        png, pfm, js = (os.path.join(tmp, f"tone_{op}.{e}") for e in ("png", "pfm", "json"))
+        t = run_timed("10_pbr", ["--size", f"{W}x{H}", "--frames", str(FRAMES), "--dt", "0", "--scene", scene,
+                                 "--tonemap", op, "--output", png, "--output-float", pfm], js, f"tone map {op}")
+        if t is None:
+            continue
+        p = t["gpu_ms"]["tone-map pass"]
+        if rank >= 2:
+            other.append(f"{op} {p['median']:.3f} ms")
+            continue
+        ref_pfm, img_pfm = os.path.join(tmp, f"tone_{op}_ref.pfm"), os.path.join(tmp, f"tone_{op}_img.pfm")
+        subprocess.run([tool, pfm, png, repr(exposure), "--against", "aces", "--write", ref_pfm, "--write-image", img_pfm],
+                       check=True, capture_output=True)
+        ref, img = read_pfm(ref_pfm), read_pfm(img_pfm)
+        rmse, psnr, ssim, local = errors(img, ref, ref.max(axis=2) > 0.5)
+        out.append(dict(knob="tone map", setting=op, rank=rank, gpu_ms_median=p["median"], gpu_ms_p5=p["p5"],
+                        gpu_ms_p95=p["p95"], cpu_frame_ms=t["cpu_frame_ms"]["median"], rmse=rmse, psnr=psnr, ssim=ssim,
+                        region_rmse=local))
+    rows["tone map"] = (out, "chapter 10's environment scene; reference: the ACES 1.0 reference rendering and sRGB output "
+                        "transforms in double on the same render's float image, at the exposure / 0.6 that both fits "
+                        "assume; error in sRGB code values of the 8-bit image; region: pixels whose reference is above "
+                        "0.5 in some channel (the shoulder); time: the tone-map pass. The other operators are other "
+                        "looks, with no ACES error to measure; their tone-map pass: " + ", ".join(other))
+
+
+if want("tone map"):
+    tone_map_knob()
+
 if want("depth") or want("depth format"):
     # Depth: the error is the smallest separation resolved at 1000 units, relative to the distance.
     sweep = os.path.join(OUT, "depth_sweep.csv")
@@ -324,7 +382,6 @@ if want("depth") or want("depth format"):
 # linear drag, whose closed form is known. Error: the largest position error after the run (m);
 # time: the update's GPU time for 2^16 (quick: 2^12) identical particles.
 def particle_knob():
-    global device, driver
     scene_path = os.path.join(SCENES, "particles_accuracy.json")
     p = json.load(open(scene_path))["particles"]
     e, f = p["emitters"][0], p["forces"]
@@ -338,15 +395,12 @@ def particle_knob():
     for rank_base, integrator in enumerate(["euler", "semi-implicit", "verlet", "rk4", "exact"]):
         for i, sub in enumerate([1, 4] if QUICK else [1, 2, 4, 8]):
             js, dump = os.path.join(tmp, f"p_{integrator}_{sub}.json"), os.path.join(tmp, f"p_{integrator}_{sub}.dump.json")
-            cmd = [os.path.join(BUILD, "bin", "11_compute_particles"), "--headless", "--validation", "off", "--size", "32x32",
-                   "--frames", str(frames), "--dt", repr(dt), "--scene", scene_path, "--particles", str(count),
-                   "--integrator", integrator, "--substeps", str(sub), "--timings", js, "--dump-particles", dump]
-            done = subprocess.run(cmd, capture_output=True, text=True)
-            if done.returncode != 0:
-                print(f"particle integrators {integrator} x{sub}: not run here ({done.stderr.strip()[-200:]})")
+            timings = run_timed("11_compute_particles", ["--size", "32x32", "--frames", str(frames), "--dt", repr(dt),
+                                                         "--scene", scene_path, "--particles", str(count), "--integrator",
+                                                         integrator, "--substeps", str(sub), "--dump-particles", dump],
+                                js, f"particle integrators {integrator} x{sub}")
+            if timings is None:
                 continue
-            timings = json.load(open(js))
-            device, driver = timings["device"], timings["driver"]
             u = timings["gpu_ms"]["particle update"]
             xs = np.array([r[:3] for r in json.load(open(dump))["particles"][:64]], float)
             err = float(np.max(np.linalg.norm(xs - exact, axis=1)))

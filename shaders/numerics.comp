@@ -81,10 +81,11 @@ void main() {
         results[2 * i] = vec4(x, decayIntegrals(k, h).x);
         results[2 * i + 1] = vec4(v, (1.0 - exp(-k * h)) / k);
     } else if (MODE == 2) {
-        // The colour functions of one value; the guide's decode (pow(x, 2.2)) beside them.
+        // The colour functions of one value; the guide's decode (pow(x, 2.2)) beside them, then
+        // Hill's fit of a grey and of a saturated red of that value.
         const float x = s.params.x;
         results[2 * i] = vec4(srgbEncode(x), srgbDecode(x), reinhard(x), acesFilmic(x));
-        results[2 * i + 1] = vec4(pow(x, 2.2), 0.0, 0.0, 0.0);
+        results[2 * i + 1] = vec4(pow(x, 2.2), acesFitted(vec3(x)).g, acesFitted(vec3(x, 0.0, 0.0)).rg);
     } else {
         // Directional albedo of the specular lobe with F = 1: the integral of specular * N.L over the
         // hemisphere, estimated with half vectors drawn from the GGX distribution (pdf of L:

@@ -25,6 +25,7 @@ void main() {
     if (push.tonemap == 1u) mapped = vec3(reinhard(linear.r), reinhard(linear.g), reinhard(linear.b));
     else if (push.tonemap == 2u) mapped = vec3(acesFilmic(linear.r), acesFilmic(linear.g), acesFilmic(linear.b));
     else if (push.tonemap == 3u) mapped = pbrNeutral(linear);
+    else if (push.tonemap == 4u) mapped = acesFitted(linear);
     else mapped = clamp(linear, vec3(0.0), vec3(1.0));
     if (push.encodeSrgb == 1u) mapped = vec3(srgbEncode(mapped.r), srgbEncode(mapped.g), srgbEncode(mapped.b));
     outColour = vec4(mapped, 1.0);

@@ -21,7 +21,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
         {"--sample-shading", "", "with --msaa: run the fragment shader for every sample, not once per pixel"},
         {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
-        {"--tonemap", "none|reinhard|aces|neutral", "override the scene's tone map"},
+        {"--tonemap", "none|reinhard|aces|aces-fitted|neutral", "override the scene's tone map"},
         {"--exposure", "X", "override the scene's exposure"},
         {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
          "output one input or term of the shading instead of the colour"},

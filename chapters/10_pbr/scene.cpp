@@ -346,7 +346,8 @@ ToneMap parseToneMap(const std::string& name) {
     if (name == "reinhard") return ToneMap::Reinhard;
     if (name == "aces") return ToneMap::Aces;
     if (name == "neutral") return ToneMap::Neutral;
-    throw UsageError("unknown tone map \"" + name + "\" (none, reinhard, aces or neutral)");
+    if (name == "aces-fitted") return ToneMap::AcesFitted;
+    throw UsageError("unknown tone map \"" + name + "\" (none, reinhard, aces, aces-fitted or neutral)");
 }
 
 const char* toneMapName(ToneMap t) {
@@ -355,6 +356,7 @@ const char* toneMapName(ToneMap t) {
     case ToneMap::Reinhard: return "reinhard";
     case ToneMap::Aces: return "aces";
     case ToneMap::Neutral: return "neutral";
+    case ToneMap::AcesFitted: return "aces-fitted";
     }
     return "?";
 }

@@ -35,6 +35,22 @@ float acesFilmic(float x) {
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
 
+// Hill's fit of the ACES reference rendering transform and sRGB output transform (RRT + ODT, ACES
+// 1.0), colour included: a matrix into the ACES rendering primaries (AP1) with the RRT's
+// desaturation, one rational curve per channel for both tone scales, and a matrix back to linear
+// sRGB with the ODT's desaturation. Unlike acesFilmic, which maps each sRGB channel alone, a bright
+// saturated colour goes toward white as it does in the reference. The input is divided by 0.6, the
+// exposure acesFilmic has built in, so that the two agree in brightness. It is capped at 6000
+// (rendering-space values up to 10^4, where the curve is within 4e-5 of its limit, a hundredth of
+// an 8-bit step): at 1e30 the squares overflow and inf / inf is NaN.
+vec3 acesFitted(vec3 colour) {
+    const mat3 toRendering = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
+    const mat3 toDisplay = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
+    const vec3 v = toRendering * (clamp(colour, vec3(0.0), vec3(6000.0)) / 0.6);
+    const vec3 curve = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
+    return clamp(toDisplay * curve, vec3(0.0), vec3(1.0));
+}
+
 // Khronos PBR Neutral: colours below 0.76 pass unchanged (after a small black offset); above, the
 // peak channel is compressed toward 1 and the colour desaturated toward white as it approaches.
 // The input is capped at 1e30 like Reinhard's; the compression's denominator is at least 0.24.

@@ -217,6 +217,25 @@ double refAces(double x) {
     const double c = std::clamp(x, 0.0, 64.0);
     return std::clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
+// Hill's fit of the ACES transforms (colour.glsl's acesFitted), for red and green out of an input
+// (r, g, g): a grey when r = g.
+std::array<double, 2> refAcesFitted(double r, double g) {
+    const double in[3] = {std::clamp(r, 0.0, 6000.0) / 0.6, std::clamp(g, 0.0, 6000.0) / 0.6,
+                          std::clamp(g, 0.0, 6000.0) / 0.6};
+    const double toRendering[3][3] = {
+        {0.59719, 0.35458, 0.04823}, {0.07600, 0.90834, 0.01566}, {0.02840, 0.13383, 0.83777}};
+    const double toDisplay[2][3] = {{1.60475, -0.53108, -0.07367}, {-0.10208, 1.10813, -0.00605}};
+    double curve[3];
+    for (int i = 0; i < 3; ++i) {
+        const double v = toRendering[i][0] * in[0] + toRendering[i][1] * in[1] + toRendering[i][2] * in[2];
+        curve[i] = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
+    }
+    std::array<double, 2> out{};
+    for (int i = 0; i < 2; ++i)
+        out[size_t(i)] =
+            std::clamp(toDisplay[i][0] * curve[0] + toDisplay[i][1] * curve[1] + toDisplay[i][2] * curve[2], 0.0, 1.0);
+    return out;
+}
 
 // Their bounds, from the same precision rules: pow(x, y) is inherited from exp2(y log2 x), with
 // exp2 within 3 + 2|x| ULP and log2 within 3 ULP outside [0.5, 2] and 2^-21 absolute inside. For
@@ -224,14 +243,22 @@ double refAces(double x) {
 // 2e-6 absolute with a factor 2 of margin. For the decode, y log2 x lies in [-10, 0]: 23 ULP and
 // 2.4 * 2^-21 relative, so 5e-6 relative. The tone curves are a few correctly rounded operations
 // and one division (2.5 ULP): 16 ULP relative. Values within 2 ULP of a branch threshold may take
-// the other branch; both branches agree there to the same bounds.
+// the other branch; both branches agree there to the same bounds. Hill's fit (functions 5 to 7):
+// the input matrix has positive entries (3 ULP relative, and 2.5 for the division by 0.6), the
+// curve's division 2.5 ULP more, about 8 ULP on each curve value below 1.02; the output matrix
+// cancels (coefficients of magnitude up to 2.2 in a row): 2.2 x 1.02 x (8 + 3) ULP, so 32 ULP
+// absolute with margin. (Its numerator v (v + a) - b cancels near its root, but only to an
+// absolute error of 2 ULP of b = 9e-5.)
 bool colourWithinBound(int function, double x, double gpu) {
     const double ulp = std::ldexp(1.0, -24);
     switch (function) {
     case 0: return std::fabs(gpu - refEncode(x)) <= 2e-6;
     case 1: return std::fabs(gpu - refDecode(x)) <= 5e-6 * refDecode(x) + 1e-9;
     case 2: return std::fabs(gpu - refReinhard(x)) <= 16 * ulp * refReinhard(x) + 1e-38;
-    default: return std::fabs(gpu - refAces(x)) <= 16 * ulp * refAces(x) + 1e-38;
+    case 3: return std::fabs(gpu - refAces(x)) <= 16 * ulp * refAces(x) + 1e-38;
+    case 5: return std::fabs(gpu - refAcesFitted(x, x)[1]) <= 32 * ulp;
+    case 6: return std::fabs(gpu - refAcesFitted(x, 0.0)[0]) <= 32 * ulp;
+    default: return std::fabs(gpu - refAcesFitted(x, 0.0)[1]) <= 32 * ulp;
     }
 }
 
@@ -561,8 +588,8 @@ void run(const vkt::Options& options) {
     double guideDecodeWorst = 0.0;
     for (size_t i = 0; i < values.size(); ++i) {
         const double x = values[i].params[0];
-        for (int f = 0; f < 4; ++f) {
-            const float y = colour.results[8 * i + f];
+        for (int f : {0, 1, 2, 3, 5, 6, 7}) { // 4 is the guide's decode
+            const float y = colour.results[8 * i + size_t(f)];
             if (!std::isfinite(y) || y < 0.0f || y > 1.0f)
                 ++colourNonFinite;
             else if (!colourWithinBound(f, x, y)) {

@@ -179,6 +179,13 @@ TEST(Scene, DefaultSceneIsTheSphereGridAndThePanel) {
     EXPECT_NEAR(glm::length(s.lights[0].direction), 1.0f, 1e-6f); // directions are normalized
 }
 
+TEST(Scene, ToneMapNamesRoundTrip) {
+    for (vkt::ToneMap t : {vkt::ToneMap::None, vkt::ToneMap::Reinhard, vkt::ToneMap::Aces, vkt::ToneMap::Neutral,
+                           vkt::ToneMap::AcesFitted})
+        EXPECT_EQ(vkt::parseToneMap(vkt::toneMapName(t)), t);
+    EXPECT_THROW(vkt::parseToneMap("aces-fit"), vkt::UsageError);
+}
+
 } // namespace
 
 // ---- Effects on demand: the plan of each test scene, computed without a GPU ----
