@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Parts of bench/gpu_run.sh, each under its own time limit, packing what is done after each so
+# that a run cut short still returns every stage it finished (run from the repository root, after
+# bench/pack_for_gpu.sh has filled .gpu/ and it was copied along):
+#   bench/gpu_stages.sh OUTDIR TARBALL STAGE:SECONDS...
+# Stages: device (the device report and the bandwidth check of the timestamp method), numerics
+# (bench/numerics_gpu.sh), particles (bench/particles_gpu.sh to 2^26), accuracy10 and accuracy11
+# (accuracy_cost.py on chapter 10's knobs and on chapter 11's and the depth format's).
+set -uo pipefail
+out=${1:?output directory}
+tarball=${2:?tarball to pack into}
+shift 2
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+g=$root/.gpu
+mkdir -p "$out"
+export LD_LIBRARY_PATH=$g/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} VK_LAYER_PATH=$g/layers
+[ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ] && export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+XDG_CACHE_HOME=$(mktemp -d) XDG_RUNTIME_DIR=$(mktemp -d)
+export XDG_CACHE_HOME XDG_RUNTIME_DIR PYTHONUNBUFFERED=1
+ln -sfn "$g" "$root/.gpu-build"
+ten="pbr_msaa,pbr_sample_shading,hdr_target,brdf_variants,shading_precision,precise,number_of_lights,tone_map"
+ten="$ten,irradiance_samples,prefilter_samples,BRDF-table_samples,quality_presets"
+stage() {
+  case $1 in
+  device)
+    nvidia-smi --query-gpu=name,driver_version,clocks.max.sm,clocks.max.mem,memory.total --format=csv >"$out/nvidia_smi.csv" 2>&1
+    "$g/bin/02_device" --validation strict >"$out/device.txt" 2>&1
+    "$g/bin/bandwidth" --validation strict --mib 1024 --repeats 20 --csv "$out/bandwidth.csv" >"$out/bandwidth.txt" 2>&1 ;;
+  numerics) bash "$root/bench/numerics_gpu.sh" "$g/bin" "$g/assets" "$out/numerics" ;;
+  particles) bash "$root/bench/particles_gpu.sh" "$g/bin" "$g/assets" "$out/particles" 26 24 ;;
+  accuracy10) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy10" --only=$ten ;;
+  accuracy11) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy11" --only=particle_integrators,depth ;;
+  *) echo "unknown stage $1" ;;
+  esac
+}
+for s in "$@"; do
+  name=${s%%:*} limit=${s##*:}
+  start=$(date +%s)
+  timeout "$limit" bash -c "$(declare -f stage); $(declare -p out g root ten); stage $name" >"$out/$name.log" 2>&1
+  echo "$name: exit $? after $(($(date +%s) - start)) s"
+  tail -n 40 "$out/$name.log"
+  tar czf "$tarball" --exclude="*.pfm" -C "$(dirname "$out")" "$(basename "$out")"
+done
