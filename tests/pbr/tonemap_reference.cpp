@@ -300,11 +300,11 @@ int compare(int argc, char** argv) {
         else
             throw vkt::Error(std::string("unknown argument ") + argv[i]);
     }
-    V3 (*reference)
-    (const V3&) = against == "aces"     ? aces
-                  : against == "filmic" ? filmic
-                  : against == "fitted" ? fitted
-                                        : nullptr;
+    using ToneMapFunction = V3 (*)(const V3&);
+    const ToneMapFunction reference = against == "aces"     ? aces
+                                      : against == "filmic" ? filmic
+                                      : against == "fitted" ? fitted
+                                                            : nullptr;
     if (!reference || !(exposure > 0))
         throw vkt::Error("expected --against aces|filmic|fitted and a positive exposure");
     const vkt::FloatImage hdr = vkt::test::readPfm(hdrPath);
