@@ -329,6 +329,33 @@ def tone_map_knob():
         out.append(dict(knob="tone map", setting=op, rank=rank, gpu_ms_median=p["median"], gpu_ms_p5=p["p5"],
                         gpu_ms_p95=p["p95"], cpu_frame_ms=t["cpu_frame_ms"]["median"], rmse=rmse, psnr=psnr, ssim=ssim,
                         region_rmse=local))
+    # The curves themselves, computed in double by the tool (no device): a grey ramp, and how much a
+    # pure red's green channel rises as it brightens (ACES takes bright saturated colours to white).
+    curves = os.path.join(OUT, "tone_map_curves.csv")
+    subprocess.run([tool, "--curves", curves], check=True, capture_output=True)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        c = list(csv.DictReader(open(curves)))
+        x = [float(r["x"]) for r in c]
+        fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+        for ax, prefix, title in [(axes[0], "grey", "a grey: sRGB code value"),
+                                  (axes[1], "red_g", "a pure red: its green channel's code value")]:
+            for key, label, colour, dashes in [("aces", "ACES RRT + sRGB ODT (reference)", "black", "-"),
+                                               ("filmic", "aces: Narkowicz", "tab:orange", "--"),
+                                               ("fitted", "aces-fitted: Hill", "tab:blue", "--")]:
+                ax.plot(x, [float(r[f"{prefix}_{key}"]) for r in c], dashes, color=colour, label=label, linewidth=1.3)
+            ax.set_xscale("log")
+            ax.set_xlabel("scene-linear value times the exposure")
+            ax.set_title(title, fontsize=9)
+        axes[0].legend(fontsize=8)
+        fig.suptitle("chapter 10's ACES fits against the reference transforms, computed in double", fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(OUT, "tone_map_curves.png"), dpi=100)
+        plt.close(fig)
+    except ImportError:
+        pass
     rows["tone map"] = (out, "chapter 10's environment scene; reference: the ACES 1.0 reference rendering and sRGB output "
                         "transforms in double on the same render's float image, at the exposure / 0.6 that both fits "
                         "assume; error in sRGB code values of the 8-bit image; region: pixels whose reference is above "

@@ -5,6 +5,7 @@
 // Bradford adaptation); and, beside it, the two fits the renderer uses, also in double.
 //
 //   tonemap_reference --self-check
+//   tonemap_reference --curves OUT.csv
 //   tonemap_reference HDR.pfm IMAGE.png EXPOSURE --against aces|filmic|fitted [--max-step N]
 //                     [--write REF.pfm] [--write-image IMAGE.pfm]
 //
@@ -16,6 +17,10 @@
 // largest difference in 8-bit steps; --max-step fails (exit 1) when the largest is above N.
 // --write stores the reference's code values as a PFM, and --write-image the image's (its 8-bit
 // values / 255), for the accuracy benchmark.
+//
+// --curves: a grey and a pure red from 10^-3 to 10^2 (log-spaced, before the exposure of 1 / 0.6)
+// through the three, as sRGB code values: columns x, then reference, filmic and fitted for the
+// grey, then the same three for the red's red and green channels.
 //
 // --self-check: the points the transforms are designed to pass through, worked out by hand from
 // their definitions (18% grey to 4.8 nits in the RRT and 4.8 nits in the ODT, hence sRGB code
@@ -283,6 +288,22 @@ int selfCheck() {
     return failures ? 1 : 0;
 }
 
+int curves(const std::string& path) {
+    std::string csv = "x,grey_aces,grey_filmic,grey_fitted,red_r_aces,red_r_filmic,red_r_fitted,red_g_aces,"
+                      "red_g_filmic,red_g_fitted\n";
+    for (int i = 0; i <= 250; ++i) {
+        const double x = std::pow(10.0, -3.0 + 5.0 * i / 250.0);
+        const V3 grey{x, x, x}, red{x, 0.0, 0.0};
+        const V3 g[3] = {aces(grey), filmic(grey), fitted(grey)}, r[3] = {aces(red), filmic(red), fitted(red)};
+        char line[256];
+        std::snprintf(line, sizeof line, "%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", x, g[0][1], g[1][1],
+                      g[2][1], r[0][0], r[1][0], r[2][0], r[0][1], r[1][1], r[2][1]);
+        csv += line;
+    }
+    vkt::writeFileAtomically(path, csv);
+    return 0;
+}
+
 int compare(int argc, char** argv) {
     const std::string hdrPath = argv[1], pngPath = argv[2];
     const double exposure = std::atof(argv[3]);
@@ -349,9 +370,11 @@ int compare(int argc, char** argv) {
 int main(int argc, char** argv) {
     try {
         if (argc == 2 && !std::strcmp(argv[1], "--self-check")) return selfCheck();
+        if (argc == 3 && !std::strcmp(argv[1], "--curves")) return curves(argv[2]);
         if (argc >= 6) return compare(argc, argv);
-        std::fprintf(stderr, "usage: tonemap_reference --self-check | HDR.pfm IMAGE.png EXPOSURE --against "
-                             "aces|filmic|fitted [--max-step N] [--write REF.pfm] [--write-image IMAGE.pfm]\n");
+        std::fprintf(stderr,
+                     "usage: tonemap_reference --self-check | --curves OUT.csv | HDR.pfm IMAGE.png EXPOSURE --against "
+                     "aces|filmic|fitted [--max-step N] [--write REF.pfm] [--write-image IMAGE.pfm]\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "tonemap_reference: %s\n", e.what());
