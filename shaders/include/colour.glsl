@@ -40,7 +40,8 @@ float acesFilmic(float x) {
 // desaturation, one rational curve per channel for both tone scales, and a matrix back to linear
 // sRGB with the ODT's desaturation. Unlike acesFilmic, which maps each sRGB channel alone, a bright
 // saturated colour goes toward white as it does in the reference. The input is divided by 0.6, the
-// exposure acesFilmic has built in, so that the two agree in brightness. It is capped at 6000
+// exposure acesFilmic states it has built in, so that a scene's exposure means about the same with
+// either (acesFilmic runs a little brighter). It is capped at 6000
 // (rendering-space values up to 10^4, where the curve is within 4e-5 of its limit, a hundredth of
 // an 8-bit step): at 1e30 the squares overflow and inf / inf is NaN.
 vec3 acesFitted(vec3 colour) {

@@ -309,6 +309,7 @@ int compare(int argc, char** argv) {
     const double exposure = std::atof(argv[3]);
     std::string against, writePath, writeImagePath;
     double maxStep = std::numeric_limits<double>::infinity();
+    if ((argc - 4) % 2 != 0) throw vkt::Error(std::string("a value is missing after ") + argv[argc - 1]);
     for (int i = 4; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--against"))
             against = argv[i + 1];
