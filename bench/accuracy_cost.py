@@ -6,12 +6,13 @@ its --timings (median, p5 and p95 of the frames), the error from comparing its l
 with a high-accuracy reference of the same scene: the same chapter at 4x the resolution with the
 most accurate setting, box-filtered down. Errors are RMSE and PSNR in linear colour, SSIM on
 luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor for texture
-filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format, the BRDF's
-variants, the shading precision (fp16 or fp32), `precise`, the number of lights, and the sample
-counts of the environment light's precomputation, whose cost is paid once at load (the GPU time
-of that pass, not per frame), and the tone map's fits of ACES against its reference transforms. Chapter 11's: the particle integrator and its substeps, against the
-closed form of a projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a Markdown report
-and a plot per knob with the Pareto front marked.
+filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format,
+the BRDF's variants, the shading precision (fp16 or fp32), `precise`, the number of lights, the
+sample counts of the environment light's precomputation, whose cost is paid once at load (the
+GPU time of that pass, not per frame), and the tone map's two fits of ACES against the ACES
+transforms. Chapter 11's: the particle integrator and its substeps, against the closed form of a
+projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a
+Markdown report and a plot per knob with the Pareto front marked.
 
   accuracy_cost.py BUILD_DIR OUTDIR [--quick] [--check] [--only=KNOB,KNOB...]
 
@@ -294,7 +295,6 @@ knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q
      "chapter 10's environment scene with --quality; reference: --quality reference at 4x the resolution; "
      "region: lit pixels except the silhouettes and the sun's reflections (radiance above 10, smaller than a "
      "pixel: only resolution resolves them, and in linear HDR they would outweigh everything else)")
-
 
 
 # The tone map: the two fits of the ACES look, Narkowicz's curve (aces) and Hill's fit with its colour
