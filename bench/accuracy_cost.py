@@ -9,8 +9,8 @@ luminance, and the RMSE where the knob acts (edge pixels for MSAA, the far floor
 filtering). Chapter 10's knobs: MSAA and sample shading on the PBR scene, the HDR target's format,
 the BRDF's variants, the shading precision (fp16 or fp32), `precise`, the number of lights, the
 sample counts of the environment light's precomputation, whose cost is paid once at load (the
-GPU time of that pass, not per frame), and the tone map's two fits of ACES against the ACES
-transforms. Chapter 11's: the particle integrator and its substeps, against the closed form of a
+GPU time of that pass, not per frame), and the tone map's two fits of ACES and the ACES
+transforms in float, against those transforms in double. Chapter 11's: the particle integrator and its substeps, against the closed form of a
 projectile with drag. Depth precision comes from bench/depth_sweep. Writes a CSV per knob, a
 Markdown report and a plot per knob with the Pareto front marked.
 
@@ -298,9 +298,10 @@ knob("quality presets", "10_pbr", [(q, env_scene + ["--quality", q], i) for i, q
 
 
 # The tone map: the two fits of the ACES look, Narkowicz's curve (aces) and Hill's fit with its colour
-# matrices (aces-fitted), against the ACES reference transforms (RRT and the sRGB output transform) in
-# double, applied by tests/pbr/tonemap_reference to the same render's float read-back; the error in sRGB
-# code values of the 8-bit image. Cost: the tone-map pass. Reinhard, PBR Neutral and a plain clamp are
+# matrices (aces-fitted), and the ACES transforms themselves in float (aces-reference), against the
+# same transforms (RRT and the sRGB output transform) in double, applied by tests/pbr/tonemap_reference
+# to the same render's float read-back; the error in sRGB code values of the 8-bit image. Cost: the
+# tone-map pass. Reinhard, PBR Neutral and a plain clamp are
 # other looks, not approximations of ACES: their cost alone goes in the note.
 def tone_map_knob():
     tool = next((os.path.join(BUILD, d, "tonemap_reference") for d in ("tests", "bin")
@@ -311,14 +312,14 @@ def tone_map_knob():
     scene = os.path.join(SCENES, "environment.json")
     exposure = float(json.load(open(scene)).get("exposure", 1.0))
     out, other = [], []
-    for rank, op in enumerate(["aces", "aces-fitted", "reinhard", "neutral", "none"]):
+    for rank, op in enumerate(["aces", "aces-fitted", "aces-reference", "reinhard", "neutral", "none"]):
         png, pfm, js = (os.path.join(tmp, f"tone_{op}.{e}") for e in ("png", "pfm", "json"))
         t = run_timed("10_pbr", ["--size", f"{W}x{H}", "--frames", str(FRAMES), "--dt", "0", "--scene", scene,
                                  "--tonemap", op, "--output", png, "--output-float", pfm], js, f"tone map {op}")
         if t is None:
             continue
         p = t["gpu_ms"]["tone-map pass"]
-        if rank >= 2:
+        if rank >= 3:
             other.append(f"{op} {p['median']:.3f} ms")
             continue
         ref_pfm, img_pfm = os.path.join(tmp, f"tone_{op}_ref.pfm"), os.path.join(tmp, f"tone_{op}_img.pfm")

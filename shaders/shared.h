@@ -84,11 +84,12 @@ struct PbrPush {
 };
 
 // The tone-map pass: the HDR image in, the display image out.
+// The operator is not in it: it is tonemap.frag's specialization constant, so that the pipeline
+// holds only the operator the scene asks for.
 struct TonemapPush {
     float exposure;
-    uint tonemap;    // 0 none (clamp), 1 Reinhard, 2 ACES, 3 Khronos PBR Neutral
     uint encodeSrgb; // 1: the target is UNORM, so the shader encodes sRGB itself
-    float pad;
+    float pad0, pad1;
 };
 
 // The environment compute passes (ibl.comp): which texel range and how many samples.

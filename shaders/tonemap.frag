@@ -9,6 +9,10 @@
 
 layout(set = 0, binding = 0) uniform sampler2D hdr;
 layout(push_constant) uniform Push { TonemapPush push; };
+// The operator (the scene's ToneMap): 0 none (a clamp), 1 Reinhard, 2 Narkowicz's ACES curve,
+// 3 Khronos PBR Neutral, 4 Hill's ACES fit, 5 the ACES transforms. The renderer sets it when it
+// creates the pipeline, so the driver compiles one operator, not a branch over six.
+layout(constant_id = 0) const uint kToneMap = 2u;
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColour;
 
@@ -22,10 +26,11 @@ void main() {
         return;
     }
     vec3 mapped;
-    if (push.tonemap == 1u) mapped = vec3(reinhard(linear.r), reinhard(linear.g), reinhard(linear.b));
-    else if (push.tonemap == 2u) mapped = vec3(acesFilmic(linear.r), acesFilmic(linear.g), acesFilmic(linear.b));
-    else if (push.tonemap == 3u) mapped = pbrNeutral(linear);
-    else if (push.tonemap == 4u) mapped = acesFitted(linear);
+    if (kToneMap == 1u) mapped = vec3(reinhard(linear.r), reinhard(linear.g), reinhard(linear.b));
+    else if (kToneMap == 2u) mapped = vec3(acesFilmic(linear.r), acesFilmic(linear.g), acesFilmic(linear.b));
+    else if (kToneMap == 3u) mapped = pbrNeutral(linear);
+    else if (kToneMap == 4u) mapped = acesFitted(linear);
+    else if (kToneMap == 5u) mapped = acesReference(linear);
     else mapped = clamp(linear, vec3(0.0), vec3(1.0));
     if (push.encodeSrgb == 1u) mapped = vec3(srgbEncode(mapped.r), srgbEncode(mapped.g), srgbEncode(mapped.b));
     outColour = vec4(mapped, 1.0);

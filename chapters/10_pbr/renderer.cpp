@@ -21,7 +21,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
         {"--sample-shading", "", "with --msaa: run the fragment shader for every sample, not once per pixel"},
         {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
-        {"--tonemap", "none|reinhard|aces|aces-fitted|neutral", "override the scene's tone map"},
+        {"--tonemap", "none|reinhard|aces|aces-fitted|aces-reference|neutral", "override the scene's tone map"},
         {"--exposure", "X", "override the scene's exposure"},
         {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
          "output one input or term of the shading instead of the colour"},
@@ -504,12 +504,18 @@ void PbrRenderer::createPipelines() {
     const VkPushConstantRange tonemapRange{kFrag, 0, sizeof(shared::TonemapPush)};
     tonemapLayout_ = createPipelineLayout(device_, {tonemapSetLayout_}, {tonemapRange});
     fullscreen_ = createShaderModule(device_, fullscreenCode_);
+    // The scene's operator as the shader's specialization constant: the driver compiles that
+    // operator alone, not a branch over all of them.
+    const uint32_t toneMap = uint32_t(scene_.toneMap);
+    const VkSpecializationMapEntry toneMapEntry{0, 0, sizeof toneMap};
+    const VkSpecializationInfo toneMapConstant{1, &toneMapEntry, sizeof toneMap, &toneMap};
     tonemapFragment_ = createShaderModule(device_, tonemapCode_);
     tonemapPipeline_ = createGraphicsPipeline(device_, cache_.handle,
                                               {.vertex = fullscreen_.handle,
                                                .fragment = tonemapFragment_.handle,
                                                .vertexCode = &fullscreenCode_,
                                                .fragmentCode = &tonemapCode_,
+                                               .fragmentConstants = &toneMapConstant,
                                                .cullMode = VK_CULL_MODE_NONE,
                                                .layout = tonemapLayout_,
                                                .renderPass = tonemapPass_});
@@ -575,7 +581,7 @@ void PbrRenderer::recordTonemapPass(const Frame& frame) {
     setViewportAndScissor(frame.cmd, frame.extent);
     vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapLayout_, 0, 1, &tonemapSet_, 0, nullptr);
     const bool unorm = loop_.format() == VK_FORMAT_B8G8R8A8_UNORM || loop_.format() == VK_FORMAT_R8G8B8A8_UNORM;
-    const shared::TonemapPush tonePush{scene_.exposure, uint32_t(scene_.toneMap), unorm ? 1u : 0u, 0.0f};
+    const shared::TonemapPush tonePush{scene_.exposure, unorm ? 1u : 0u, 0.0f, 0.0f};
     vkCmdPushConstants(frame.cmd, tonemapLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof tonePush, &tonePush);
     vkCmdDraw(frame.cmd, 3, 1, 0, 0);
     vkCmdEndRenderPass(frame.cmd);

@@ -347,7 +347,9 @@ ToneMap parseToneMap(const std::string& name) {
     if (name == "aces") return ToneMap::Aces;
     if (name == "neutral") return ToneMap::Neutral;
     if (name == "aces-fitted") return ToneMap::AcesFitted;
-    throw UsageError("unknown tone map \"" + name + "\" (none, reinhard, aces, aces-fitted or neutral)");
+    if (name == "aces-reference") return ToneMap::AcesReference;
+    throw UsageError("unknown tone map \"" + name +
+                     "\" (none, reinhard, aces, aces-fitted, aces-reference or neutral)");
 }
 
 const char* toneMapName(ToneMap t) {
@@ -357,6 +359,7 @@ const char* toneMapName(ToneMap t) {
     case ToneMap::Aces: return "aces";
     case ToneMap::Neutral: return "neutral";
     case ToneMap::AcesFitted: return "aces-fitted";
+    case ToneMap::AcesReference: return "aces-reference";
     }
     return "?";
 }

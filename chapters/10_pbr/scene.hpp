@@ -42,7 +42,7 @@ struct Environment {
     float intensity = 1.0f; // multiplies either
 };
 
-enum class ToneMap { None = 0, Reinhard = 1, Aces = 2, Neutral = 3, AcesFitted = 4 };
+enum class ToneMap { None = 0, Reinhard = 1, Aces = 2, Neutral = 3, AcesFitted = 4, AcesReference = 5 };
 
 struct SceneObject {
     std::string name;
@@ -89,7 +89,7 @@ Scene loadScene(const std::string& path, const SceneExtension* extension = nullp
 // its bounds (--model).
 Scene modelScene(const std::string& defaultScene, const std::string& modelPath);
 
-ToneMap parseToneMap(const std::string& name); // none, reinhard, aces, aces-fitted, neutral; UsageError otherwise
+ToneMap parseToneMap(const std::string& name); // none, reinhard, aces, aces-fitted, aces-reference, neutral
 const char* toneMapName(ToneMap t);
 
 } // namespace vkt

@@ -22,10 +22,11 @@ vkt_test(10_pbr_furnace LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render
 vkt_test(10_pbr_reference_fp16 LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
          $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_reference16 --check --tolerance 2e-3
          STDOUT_HAS "reference ok")
-# The tone maps against their definitions in double (tests/pbr/tonemap_reference.cpp): each fit's
-# 8-bit image within one step of the same formula applied to the float read-back (rounding and
-# the sRGB encoding's float error, no more), and Hill's fit within 14 steps of the ACES reference
-# transforms on a bright scene (11.4 measured: what the fit leaves out).
+# The tone maps against their definitions in double (tests/pbr/tonemap_reference.cpp): each ACES
+# operator's 8-bit image (the two fits and the transforms themselves in float) within one step of
+# the same computation in double on the float read-back (rounding and the sRGB encoding's float
+# error, no more), and Hill's fit within 14 steps of the ACES transforms on a bright scene (11.4
+# measured: what the fit leaves out).
 set(tonemap ${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_tonemap.sh ${ch10} $<TARGET_FILE:tonemap_reference>)
 vkt_test(10_tonemap_reference_self_check LABEL 10_pbr CMD $<TARGET_FILE:tonemap_reference> --self-check
          STDOUT_HAS "self-check ok")
@@ -33,6 +34,10 @@ vkt_test(10_pbr_tonemap_filmic LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/default
          1.5 aces --against filmic --max-step 1 STDOUT_HAS "against filmic in double")
 vkt_test(10_pbr_tonemap_fitted LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_tonemap_fitted
          1.5 aces-fitted --against fitted --max-step 1 STDOUT_HAS "against fitted in double")
+vkt_test(10_pbr_tonemap_aces_reference LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/environment.json
+         ${VKT_TEST_OUT}/10_tonemap_reference 1.5 aces-reference --against aces --max-step 1 STDOUT_HAS "against aces in double")
+vkt_test(10_pbr_tonemap_aces_reference_sun LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/hard/sun_fp16.json
+         ${VKT_TEST_OUT}/10_tonemap_sun 1.0 aces-reference --against aces --max-step 1 STDOUT_HAS "against aces in double")
 vkt_test(10_pbr_tonemap_fitted_near_aces LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/environment.json
          ${VKT_TEST_OUT}/10_tonemap_aces 1.5 aces-fitted --against aces --max-step 14 STDOUT_HAS "against aces in double")
 vkt_test(10_pbr_msaa LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180 --msaa 4

@@ -181,7 +181,7 @@ TEST(Scene, DefaultSceneIsTheSphereGridAndThePanel) {
 
 TEST(Scene, ToneMapNamesRoundTrip) {
     for (vkt::ToneMap t : {vkt::ToneMap::None, vkt::ToneMap::Reinhard, vkt::ToneMap::Aces, vkt::ToneMap::Neutral,
-                           vkt::ToneMap::AcesFitted})
+                           vkt::ToneMap::AcesFitted, vkt::ToneMap::AcesReference})
         EXPECT_EQ(vkt::parseToneMap(vkt::toneMapName(t)), t);
     EXPECT_THROW(vkt::parseToneMap("aces-fit"), vkt::UsageError);
 }
