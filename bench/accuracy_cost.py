@@ -53,17 +53,26 @@ tmp = tempfile.mkdtemp()
 last_stdout = ""
 
 
-def run(chapter, size, extra, name):
-    """Renders FRAMES frames headless; returns (linear RGB image, timings dict); keeps its stdout."""
-    global last_stdout
-    pfm, js = os.path.join(tmp, name + ".pfm"), os.path.join(tmp, name + ".json")
-    cmd = [os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--size", f"{size[0]}x{size[1]}",
-           "--frames", str(FRAMES), "--dt", "0", "--output-float", pfm, "--timings", js] + extra
-    done = subprocess.run(cmd, capture_output=True, text=True)
+def run_timed(chapter, args, js):
+    """Runs a chapter headless without validation with `args` and --timings js, keeping its stdout;
+    returns (its timings, None), setting the device and driver they name, or (None, its error)."""
+    global last_stdout, device, driver
+    done = subprocess.run([os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--timings", js]
+                          + args, capture_output=True, text=True)
     last_stdout = done.stdout
     if done.returncode != 0:
         return None, done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"
-    return read_pfm(pfm), json.load(open(js))
+    timings = json.load(open(js))
+    device, driver = timings["device"], timings["driver"]
+    return timings, None
+
+
+def run(chapter, size, extra, name):
+    """Renders FRAMES frames headless; returns (linear RGB image, timings dict), or (None, the error)."""
+    pfm, js = os.path.join(tmp, name + ".pfm"), os.path.join(tmp, name + ".json")
+    t, error = run_timed(chapter, ["--size", f"{size[0]}x{size[1]}", "--frames", str(FRAMES), "--dt", "0",
+                                   "--output-float", pfm] + extra, js)
+    return (None, error) if t is None else (read_pfm(pfm), t)
 
 
 def read_pfm(path):
@@ -95,20 +104,6 @@ def errors(img, ref, region):
         ssim = float("nan")
     local = float(np.sqrt(np.mean(d[region] ** 2))) if region.any() else 0.0
     return rmse, psnr, ssim, local
-
-
-def run_timed(chapter, args, js, label):
-    """Runs a chapter headless without validation with `args` and --timings js; returns the timings,
-    setting the device and driver they name, or None (printed) when the chapter cannot run here."""
-    global device, driver
-    done = subprocess.run([os.path.join(BUILD, "bin", chapter), "--headless", "--validation", "off", "--timings", js]
-                          + args, capture_output=True, text=True)
-    if done.returncode != 0:
-        print(f"{label}: not run here ({done.stderr.strip()[-200:]})")
-        return None
-    timings = json.load(open(js))
-    device, driver = timings["device"], timings["driver"]
-    return timings
 
 
 def gpu(timings):
@@ -313,10 +308,10 @@ def tone_map_knob():
     exposure = float(json.load(open(scene)).get("exposure", 1.0))
     out, other = [], []
     for rank, op in enumerate(["aces", "aces-fitted", "aces-reference", "reinhard", "neutral", "none"]):
-        png, pfm, js = (os.path.join(tmp, f"tone_{op}.{e}") for e in ("png", "pfm", "json"))
-        t = run_timed("10_pbr", ["--size", f"{W}x{H}", "--frames", str(FRAMES), "--dt", "0", "--scene", scene,
-                                 "--tonemap", op, "--output", png, "--output-float", pfm], js, f"tone map {op}")
-        if t is None:
+        png, pfm = os.path.join(tmp, f"tone_{op}.png"), os.path.join(tmp, f"tone_{op}.pfm")  # run's float image
+        _, t = run("10_pbr", (W, H), ["--scene", scene, "--tonemap", op, "--output", png], f"tone_{op}")
+        if _ is None:
+            print(f"tone map {op}: not run here ({t})")
             continue
         p = t["gpu_ms"]["tone-map pass"]
         if rank >= 3:
@@ -423,11 +418,12 @@ def particle_knob():
     for rank_base, integrator in enumerate(["euler", "semi-implicit", "verlet", "rk4", "exact"]):
         for i, sub in enumerate([1, 4] if QUICK else [1, 2, 4, 8]):
             js, dump = os.path.join(tmp, f"p_{integrator}_{sub}.json"), os.path.join(tmp, f"p_{integrator}_{sub}.dump.json")
-            timings = run_timed("11_compute_particles", ["--size", "32x32", "--frames", str(frames), "--dt", repr(dt),
-                                                         "--scene", scene_path, "--particles", str(count), "--integrator",
-                                                         integrator, "--substeps", str(sub), "--dump-particles", dump],
-                                js, f"particle integrators {integrator} x{sub}")
+            timings, error = run_timed("11_compute_particles",
+                                       ["--size", "32x32", "--frames", str(frames), "--dt", repr(dt), "--scene", scene_path,
+                                        "--particles", str(count), "--integrator", integrator, "--substeps", str(sub),
+                                        "--dump-particles", dump], js)
             if timings is None:
+                print(f"particle integrators {integrator} x{sub}: not run here ({error})")
                 continue
             u = timings["gpu_ms"]["particle update"]
             xs = np.array([r[:3] for r in json.load(open(dump))["particles"][:64]], float)

@@ -35,19 +35,24 @@ float acesFilmic(float x) {
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
 
+// The input of both ACES operators below: divided by 0.6, the exposure acesFilmic states it has
+// built in, so that a scene's exposure means about the same with each (acesFilmic runs a little
+// brighter), and capped at 6000: at 1e30 their squares overflow and inf / inf is NaN.
+vec3 acesExposed(vec3 colour) {
+    return clamp(colour, vec3(0.0), vec3(6000.0)) / 0.6;
+}
+
 // Hill's fit of the ACES reference rendering transform and sRGB output transform (RRT + ODT, ACES
 // 1.0), colour included: a matrix into the ACES rendering primaries (AP1) with the RRT's
 // desaturation, one rational curve per channel for both tone scales, and a matrix back to linear
 // sRGB with the ODT's desaturation. Unlike acesFilmic, which maps each sRGB channel alone, a bright
-// saturated colour goes toward white as it does in the reference. The input is divided by 0.6, the
-// exposure acesFilmic states it has built in, so that a scene's exposure means about the same with
-// either (acesFilmic runs a little brighter). It is capped at 6000
-// (rendering-space values up to 10^4, where the curve is within 4e-5 of its limit, a hundredth of
-// an 8-bit step): at 1e30 the squares overflow and inf / inf is NaN.
+// saturated colour goes toward white as it does in the reference. The cap of acesExposed keeps
+// rendering-space values below 10^4, where the curve is within 4e-5 of its limit, a hundredth of
+// an 8-bit step.
 vec3 acesFitted(vec3 colour) {
     const mat3 toRendering = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
     const mat3 toDisplay = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
-    const vec3 v = toRendering * (clamp(colour, vec3(0.0), vec3(6000.0)) / 0.6);
+    const vec3 v = toRendering * acesExposed(colour);
     const vec3 curve = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
     return clamp(toDisplay * curve, vec3(0.0), vec3(1.0));
 }
@@ -57,8 +62,8 @@ vec3 acesFitted(vec3 colour) {
 // matrices were computed from the primaries (Rec. 709, ACES AP0 and AP1) with a Bradford
 // adaptation between D65 and ACES's D60; tests/pbr/tonemap_reference.cpp computes them again in
 // double and holds this function's image to within one 8-bit step of its own. The input is
-// divided by 0.6 like acesFitted's, and capped at 6000 likewise (the RRT's tone scale is flat
-// from 47000 on). The output is linear, for the same sRGB encoding as the others (the ODT's own
+// acesExposed's, like acesFitted's (the double transforms have no cap, and the test under a sun
+// finds no step of difference from it). The output is linear, for the same sRGB encoding as the others (the ODT's own
 // monitor curve differs from it by less than 10^-4 below code value 0.04).
 float acesToneScale(float x, const float coefs[20], const int knots, const vec3 logX, const vec2 logY,
                     const vec2 slope) {
@@ -101,7 +106,7 @@ vec3 acesReference(vec3 colour) {
     const float odtCoefs[20] = float[20](-1.6989700043, -1.6989700043, -1.4779, -1.2291, -0.8648, -0.448, 0.00518,
                                          0.4511080334, 0.9113744414, 0.9113744414, 0.5154386965, 0.8470437783, 1.1358,
                                          1.3802, 1.5197, 1.5985, 1.6467, 1.6746091357, 1.6878733390, 1.6878733390);
-    vec3 aces = rec709ToAces * (clamp(colour, vec3(0.0), vec3(6000.0)) / 0.6);
+    vec3 aces = rec709ToAces * acesExposed(colour);
 
     // RRT. Glow: dark saturated colours lifted, by 5% at most below a luminance proxy of 0.08.
     const float hi = max(aces.r, max(aces.g, aces.b)), lo = min(aces.r, min(aces.g, aces.b));

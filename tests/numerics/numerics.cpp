@@ -25,6 +25,7 @@
 #include "shader.hpp"
 
 #include "../particles/physics_reference.hpp"
+#include "../tools/tone_curves.hpp"
 
 #include <algorithm>
 #include <array>
@@ -201,42 +202,7 @@ double referenceFurnace(double nv, double perceptual, uint32_t samples) {
     return sum / samples;
 }
 
-// The colour functions, from their definitions.
-double refEncode(double x) {
-    const double c = std::clamp(x, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-double refDecode(double x) {
-    const double c = std::clamp(x, 0.0, 1.0);
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-double refReinhard(double x) {
-    return std::max(x, 0.0) / (1.0 + std::max(x, 0.0));
-}
-double refAces(double x) {
-    const double c = std::clamp(x, 0.0, 64.0);
-    return std::clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-}
-// Hill's fit of the ACES transforms (colour.glsl's acesFitted), for red and green out of an input
-// (r, g, g): a grey when r = g.
-std::array<double, 2> refAcesFitted(double r, double g) {
-    const double in[3] = {std::clamp(r, 0.0, 6000.0) / 0.6, std::clamp(g, 0.0, 6000.0) / 0.6,
-                          std::clamp(g, 0.0, 6000.0) / 0.6};
-    const double toRendering[3][3] = {
-        {0.59719, 0.35458, 0.04823}, {0.07600, 0.90834, 0.01566}, {0.02840, 0.13383, 0.83777}};
-    const double toDisplay[2][3] = {{1.60475, -0.53108, -0.07367}, {-0.10208, 1.10813, -0.00605}};
-    double curve[3];
-    for (int i = 0; i < 3; ++i) {
-        const double v = toRendering[i][0] * in[0] + toRendering[i][1] * in[1] + toRendering[i][2] * in[2];
-        curve[i] = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
-    }
-    std::array<double, 2> out{};
-    for (int i = 0; i < 2; ++i)
-        out[size_t(i)] =
-            std::clamp(toDisplay[i][0] * curve[0] + toDisplay[i][1] * curve[1] + toDisplay[i][2] * curve[2], 0.0, 1.0);
-    return out;
-}
-
+// The colour functions in double are tests/tools/tone_curves.hpp's.
 // Their bounds, from the same precision rules: pow(x, y) is inherited from exp2(y log2 x), with
 // exp2 within 3 + 2|x| ULP and log2 within 3 ULP outside [0.5, 2] and 2^-21 absolute inside. For
 // the encode, y log2 x lies in [-3.5, 0]: 10 ULP from exp2 and 1.055 * 2^-21 / 2.4 from log2, so
@@ -252,13 +218,13 @@ std::array<double, 2> refAcesFitted(double r, double g) {
 bool colourWithinBound(int function, double x, double gpu) {
     const double ulp = std::ldexp(1.0, -24);
     switch (function) {
-    case 0: return std::fabs(gpu - refEncode(x)) <= 2e-6;
-    case 1: return std::fabs(gpu - refDecode(x)) <= 5e-6 * refDecode(x) + 1e-9;
-    case 2: return std::fabs(gpu - refReinhard(x)) <= 16 * ulp * refReinhard(x) + 1e-38;
-    case 3: return std::fabs(gpu - refAces(x)) <= 16 * ulp * refAces(x) + 1e-38;
-    case 5: return std::fabs(gpu - refAcesFitted(x, x)[1]) <= 32 * ulp;
-    case 6: return std::fabs(gpu - refAcesFitted(x, 0.0)[0]) <= 32 * ulp;
-    default: return std::fabs(gpu - refAcesFitted(x, 0.0)[1]) <= 32 * ulp;
+    case 0: return std::fabs(gpu - vkt::test::srgbEncode(x)) <= 2e-6;
+    case 1: return std::fabs(gpu - vkt::test::srgbDecode(x)) <= 5e-6 * vkt::test::srgbDecode(x) + 1e-9;
+    case 2: return std::fabs(gpu - vkt::test::reinhard(x)) <= 16 * ulp * vkt::test::reinhard(x) + 1e-38;
+    case 3: return std::fabs(gpu - vkt::test::acesFilmic(x)) <= 16 * ulp * vkt::test::acesFilmic(x) + 1e-38;
+    case 5: return std::fabs(gpu - vkt::test::acesFitted({x, x, x})[1]) <= 32 * ulp;
+    case 6: return std::fabs(gpu - vkt::test::acesFitted({x, 0.0, 0.0})[0]) <= 32 * ulp;
+    default: return std::fabs(gpu - vkt::test::acesFitted({x, 0.0, 0.0})[1]) <= 32 * ulp;
     }
 }
 
@@ -599,7 +565,8 @@ void run(const vkt::Options& options) {
             }
         }
         if (x >= 0.0 && x <= 1.0)
-            guideDecodeWorst = std::max(guideDecodeWorst, std::fabs(double(colour.results[8 * i + 4]) - refDecode(x)));
+            guideDecodeWorst =
+                std::max(guideDecodeWorst, std::fabs(double(colour.results[8 * i + 4]) - vkt::test::srgbDecode(x)));
     }
     std::printf("colour functions over %zu values: %zu outputs non-finite or outside [0, 1], %zu outside the bound; "
                 "decoding with pow(x, 2.2) is off by up to %.4f\n",

@@ -26,6 +26,7 @@
 // their definitions (18% grey to 4.8 nits in the RRT and 4.8 nits in the ODT, hence sRGB code
 // value 0.355954), and greys staying grey through every matrix.
 #include "../tools/pfm.hpp"
+#include "../tools/tone_curves.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
 
@@ -236,30 +237,14 @@ V3 fromRec709(const V3& rgb) {
     return m.xyzToAp0 * (m.d65ToD60 * (m.rec709ToXyz * rgb));
 }
 
-double encodeSrgb(double linear) { // the renderer's encoding (IEC 61966-2-1)
-    const double c = std::clamp(linear, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-
 V3 filmic(const V3& rgb) { // Narkowicz's curve, per channel
-    V3 out{};
-    for (int i = 0; i < 3; ++i) {
-        const double c = std::clamp(rgb[i], 0.0, 64.0);
-        out[i] = encodeSrgb(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14));
-    }
-    return out;
+    return {vkt::test::srgbEncode(vkt::test::acesFilmic(rgb[0])), vkt::test::srgbEncode(vkt::test::acesFilmic(rgb[1])),
+            vkt::test::srgbEncode(vkt::test::acesFilmic(rgb[2]))};
 }
 
-V3 fitted(const V3& rgb) { // Hill's fit, with the renderer's 1 / 0.6 and cap
-    const M3 toRendering{{{0.59719, 0.35458, 0.04823}, {0.07600, 0.90834, 0.01566}, {0.02840, 0.13383, 0.83777}}};
-    const M3 toDisplay{{{1.60475, -0.53108, -0.07367}, {-0.10208, 1.10813, -0.00605}, {-0.00327, -0.07276, 1.07602}}};
-    V3 c{};
-    for (int i = 0; i < 3; ++i) c[i] = std::clamp(rgb[i], 0.0, 6000.0) / 0.6;
-    V3 v = toRendering * c;
-    for (double& x : v) x = (x * (x + 0.0245786) - 0.000090537) / (x * (0.983729 * x + 0.4329510) + 0.238081);
-    V3 out = toDisplay * v;
-    for (double& x : out) x = encodeSrgb(x);
-    return out;
+V3 fitted(const V3& rgb) { // Hill's fit
+    const V3 linear = vkt::test::acesFitted(rgb);
+    return {vkt::test::srgbEncode(linear[0]), vkt::test::srgbEncode(linear[1]), vkt::test::srgbEncode(linear[2])};
 }
 
 V3 aces(const V3& rgb) { // the reference, at the exposure the fits assume
