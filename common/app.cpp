@@ -1,12 +1,16 @@
 #include "app.hpp"
 
 #include "error.hpp"
+#include "untrusted.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vkt {
@@ -29,11 +33,35 @@ void installStopHandlers() {
     action.sa_handler = onStopSignal;
     sigemptyset(&action.sa_mask);
     for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
+    // Past a file-size limit (ulimit -f) a write fails with EFBIG instead of killing the process,
+    // so the output's usual error path runs and removes its temporary.
+    signal(SIGXFSZ, SIG_IGN);
+}
+
+// An error message as one printable block: control characters other than the line break are
+// escaped (a name from a file cannot reach the terminal as an escape sequence), and a message
+// longer than a screen is cut.
+std::string printableMessage(const char* text) {
+    std::string out;
+    const std::string_view all(text);
+    size_t start = 0;
+    while (start <= all.size()) {
+        const size_t nl = std::min(all.find('\n', start), all.size());
+        out += printable(all.substr(start, nl - start), 2000);
+        if (nl == all.size() || out.size() > 4000) break;
+        out += '\n';
+        start = nl + 1;
+    }
+    return out;
 }
 } // namespace
 
 bool stopRequested() {
     return stopSignal != 0;
+}
+
+void throwIfStopRequested() {
+    if (stopSignal != 0) throw StopRequested();
 }
 
 ValidationCounters& validationCounters() {
@@ -58,11 +86,21 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
     try {
         body(options);
     } catch (const UsageError& e) { // a chapter flag whose value the chapter itself rejected
-        std::fprintf(stderr, "%s: error: %s\n\n%s", chapter.name.c_str(), e.what(), usage(chapter).c_str());
+        std::fprintf(stderr, "%s: error: %s\n\n%s", chapter.name.c_str(), printableMessage(e.what()).c_str(),
+                     usage(chapter).c_str());
         return 2;
+    } catch (const StopRequested&) { // a signal during loading: the owners have released everything
+        std::fflush(stdout);
+        std::fprintf(stderr, "%s: stopped by signal %d before the first frame, after a clean teardown\n",
+                     chapter.name.c_str(), int(stopSignal));
+        return 128 + int(stopSignal);
+    } catch (const std::bad_alloc&) { // the loaders name their file; this is the last resort
+        std::fflush(stdout);
+        std::fprintf(stderr, "%s: error: out of memory\n", chapter.name.c_str());
+        return 1;
     } catch (const std::exception& e) {
         std::fflush(stdout);
-        std::fprintf(stderr, "%s: error: %s\n", chapter.name.c_str(), e.what());
+        std::fprintf(stderr, "%s: error: %s\n", chapter.name.c_str(), printableMessage(e.what()).c_str());
         return 1;
     }
     const ValidationCounters& counts = validationCounters();

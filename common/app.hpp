@@ -30,6 +30,16 @@ std::string buildDirectory();
 // runChapter exits with 128 + the signal's number (130 for SIGINT, 143 for SIGTERM).
 bool stopRequested();
 
+// Thrown by throwIfStopRequested() from long loops outside the frame loop (loading files,
+// precomputing the environment light), so that a signal is honoured within a fraction of a
+// second there too: runChapter lets every owner release its objects on the way out, then exits
+// with 128 + the signal's number, as after the frame loop.
+class StopRequested : public std::exception {
+  public:
+    const char* what() const noexcept override { return "stopped by a signal"; }
+};
+void throwIfStopRequested();
+
 int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::function<void(const Options&)>& body);
 
 } // namespace vkt

@@ -1,6 +1,7 @@
 #include "image_io.hpp"
 
 #include "error.hpp"
+#include "untrusted.hpp"
 
 #include <stb_image_write.h>
 
@@ -93,19 +94,35 @@ std::vector<uint8_t> encodePfm(uint32_t width, uint32_t height, const std::vecto
 }
 
 std::vector<uint8_t> readFileBytes(const std::string& path, const std::string& what, uint64_t maxBytes) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(what + " " + path +
-                    (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file"));
-    const uint64_t bytes = std::filesystem::file_size(path, ec);
-    if (ec) throw Error(what + " " + path + ": cannot read its size: " + ec.message());
-    if (bytes == 0) throw Error(what + " " + path + ": the file is empty");
+    const std::string name = what + " " + printable(path, 300);
+    if (const std::string problem = fileProblem(path); !problem.empty()) throw Error(name + ": " + problem);
+    // O_NONBLOCK: should the path become a FIFO after the check, opening it does not wait for a writer.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw Error(name + ": cannot open it: " + reason(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (fstat(fd, &st) != 0) throw Error(name + ": cannot read its size: " + reason(errno));
+    if (!S_ISREG(st.st_mode)) throw Error(name + ": it is not a regular file");
+    const uint64_t bytes = uint64_t(st.st_size);
+    if (bytes == 0)
+        throw Error(name + ": the file is empty (or a virtual file, such as those in /proc, that states no size)");
     if (bytes > maxBytes)
-        throw Error(what + " " + path + ": the file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
+        throw Error(name + ": the file is " + std::to_string(bytes) + " bytes, more than the " +
+                    std::to_string(maxBytes >> 20) + " MiB read here");
     std::vector<uint8_t> data(bytes);
-    std::ifstream in(path, std::ios::binary);
-    if (!in || !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(bytes)))
-        throw Error(what + " " + path + ": cannot read it");
+    size_t done = 0;
+    while (done < data.size()) {
+        const ssize_t n = ::read(fd, data.data() + done, data.size() - done);
+        if (n > 0)
+            done += size_t(n);
+        else if (n == 0)
+            throw Error(name + ": the file shrank while it was read");
+        else if (errno != EINTR)
+            throw Error(name + ": cannot read it: " + reason(errno));
+    }
     return data;
 }
 

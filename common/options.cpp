@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace vkt {
@@ -105,6 +106,30 @@ uint32_t Options::uintValue(const std::string& flag, uint32_t fallback, uint32_t
     return it == extra.end() ? fallback : parseCount(flag, it->second, minValue, maxValue);
 }
 
+namespace {
+// Two outputs naming one file would leave only the one written last, so it is a usage error.
+void checkDistinctOutputs(const ChapterInfo& chapter, const Options& o) {
+    std::vector<std::pair<std::string, std::string>> outputs; // flag, path
+    for (const auto& [flag, path] : {std::pair<const char*, const std::string&>{"--output", o.output},
+                                     {"--output-float", o.outputFloat},
+                                     {"--timings", o.timings}})
+        if (!path.empty()) outputs.emplace_back(flag, path);
+    for (const ExtraFlag& f : chapter.extraFlags)
+        if (f.writesFile && o.has(f.name)) outputs.emplace_back(f.name, o.extra.at(f.name));
+    auto same = [](const std::string& a, const std::string& b) {
+        std::error_code ec;
+        if (std::filesystem::absolute(a, ec).lexically_normal() == std::filesystem::absolute(b, ec).lexically_normal())
+            return true;
+        return std::filesystem::equivalent(a, b, ec); // false, with ec set, when either does not exist
+    };
+    for (size_t i = 0; i < outputs.size(); ++i)
+        for (size_t j = i + 1; j < outputs.size(); ++j)
+            if (same(outputs[i].second, outputs[j].second))
+                throw UsageError(outputs[i].first + " and " + outputs[j].first + " both name '" + outputs[i].second +
+                                 "': each output needs a file of its own");
+}
+} // namespace
+
 //> parse-options
 Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>& args) {
     Options o;
@@ -176,6 +201,7 @@ Options parseOptions(const ChapterInfo& chapter, const std::vector<std::string>&
             o.printPlan = true;
         if (takesValue && value.empty()) throw UsageError(name + " needs a non-empty value");
     }
+    checkDistinctOutputs(chapter, o);
     return o;
 }
 //< parse-options

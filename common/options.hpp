@@ -32,6 +32,7 @@ struct ExtraFlag {
     std::string name;      // with the leading "--"
     std::string valueName; // empty for a switch that takes no value
     std::string help;
+    bool writesFile = false; // its value is a file the chapter writes: no two outputs may name one file
 };
 
 struct ChapterInfo {

@@ -101,7 +101,7 @@ struct IblPush {
     uint environmentWidth; // level 0 of the environment (its mip chain is sampled by solid angle)
     uint environmentHeight;
     uint environmentLevels;
-    uint pad;
+    uint firstRow; // a long pass is dispatched in bands of rows: this band's first
 };
 //< pbr-layouts
 

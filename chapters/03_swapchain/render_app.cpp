@@ -74,10 +74,10 @@ VkClearColorValue animatedClearColour(double seconds) {
 }
 
 //> finish
-void RenderApp::finish(const FloatImage* linear) {
+void RenderApp::finish(const FloatImage* linear, std::vector<OutputFile> more) {
     // The loop waited for the GPU when it ended; lastImage() and timingsJson() wait again anyway.
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
-    std::vector<OutputFile> files;
+    std::vector<OutputFile> files = std::move(more);
     if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {
         const Image8 image = loop.lastImage();
         if (!options.output.empty()) files.push_back({options.output, encodePng(image)});

@@ -16,8 +16,22 @@ namespace vkt {
 //> load-image
 namespace {
 // stb_image's reasons are terse, and may be missing: say what they mean.
-std::string explainFailure(const char* stbReason) {
-    const std::string reason = stbReason ? stbReason : "no reason given";
+// What the first bytes say the file is, for a failure stb_image gives no reason for.
+std::string whatItLooksLike(std::span<const uint8_t> b) {
+    auto starts = [&](std::initializer_list<uint8_t> magic) {
+        return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+    };
+    const char* kind = starts({0x89, 'P', 'N', 'G'}) ? "PNG"
+                       : starts({0xff, 0xd8, 0xff})  ? "JPEG"
+                       : starts({'B', 'M'})          ? "BMP"
+                       : starts({'G', 'I', 'F'})     ? "GIF"
+                                                     : nullptr;
+    return std::to_string(b.size()) + " bytes" + (kind ? std::string(" that start as a ") + kind + " file does" : "");
+}
+
+std::string explainFailure(const char* stbReason, std::span<const uint8_t> bytes) {
+    if (!stbReason || !*stbReason) return "the decoder rejected it without saying why (" + whatItLooksLike(bytes) + ")";
+    const std::string reason = stbReason;
     if (reason == "unknown image type") return "not an image in a format stb_image reads here (PNG, JPEG, BMP, TGA)";
     if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
         return "the file is truncated or corrupt (" + reason + ")";
@@ -29,7 +43,9 @@ constexpr uint64_t kMaxPixels = uint64_t(1) << 26;    // 64 Mpixel: 256 MiB of R
 constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30; // no image format here needs more for 64 Mpixel
 } // namespace
 
-Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size) {
+Image8 decodeImage(const std::string& name, std::span<const uint8_t> span) {
+    const uint8_t* bytes = span.data();
+    const size_t size = span.size();
     if (size == 0) throw Error("image " + name + ": the file is empty");
     if (size > size_t(INT32_MAX)) throw Error("image " + name + ": larger than 2 GiB");
     const int length = static_cast<int>(size);
@@ -41,7 +57,7 @@ Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size) {
         // decoder's own attempt (bounded by STBI_MAX_DIMENSIONS) gives the precise reason.
         stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha);
         stbi_image_free(data);
-        throw Error("image " + name + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason()));
+        throw Error("image " + name + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason(), span));
     }
     if (w <= 0 || h <= 0)
         throw Error("image " + name + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
@@ -49,7 +65,9 @@ Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size) {
         throw Error("image " + name + ": " + std::to_string(w) + "x" + std::to_string(h) +
                     " pixels is more than the chapters load (at most 16384 on a side and 64 Mpixel)");
     stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
-    if (!data) throw Error("image " + name + ": " + explainFailure(stbi_failure_reason()));
+    if (!data)
+        throw Error("image " + name + ": " + explainFailure(stbi_failure_reason(), span) + "; its header declares " +
+                    std::to_string(w) + "x" + std::to_string(h) + " pixels");
     Image8 image{static_cast<uint32_t>(w), static_cast<uint32_t>(h), {}};
     image.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
     stbi_image_free(data);

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,7 @@ class Device;
 Image8 loadImageFile(const std::string& path);
 // The same for a file's bytes already in memory (an image inside a glTF buffer); `name` is what
 // the error names.
-Image8 decodeImage(const std::string& name, const uint8_t* bytes, size_t size);
-inline Image8 decodeImage(const std::string& name, const std::vector<uint8_t>& bytes) {
-    return decodeImage(name, bytes.data(), bytes.size());
-}
+Image8 decodeImage(const std::string& name, std::span<const uint8_t> bytes);
 
 struct TextureOptions {
     bool srgb = true;    // colour data: the sampler decodes sRGB to linear exactly, per texel

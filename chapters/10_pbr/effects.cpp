@@ -1,4 +1,5 @@
 #include "effects.hpp"
+#include "untrusted.hpp"
 
 #include "error.hpp"
 
@@ -47,6 +48,7 @@ Plan makePlan(const Scene& scene, uint32_t samples) {
                   scene.toneMap,
                   samples};
     std::map<DrawFeatures, uint32_t> index;
+    std::set<std::pair<size_t, int>> named; // (object, material) pairs already listed
     const PbrMaterial fallback{.name = "default"};
     for (size_t o = 0; o < scene.objects.size(); ++o) {
         const SceneObject& object = scene.objects[o];
@@ -57,10 +59,12 @@ Plan makePlan(const Scene& scene, uint32_t samples) {
             const DrawFeatures f = featuresOf(material);
             auto [it, added] = index.try_emplace(f, uint32_t(plan.variants.size()));
             if (added) plan.variants.push_back({f, {}});
-            const std::string user =
-                "objects[" + std::to_string(o) + "] " + object.name + " (material " + material.name + ")";
-            std::vector<std::string>& users = plan.variants[it->second].users;
-            if (std::find(users.begin(), users.end(), user) == users.end()) users.push_back(user);
+            // Each object is named once per material, however many of its parts use it; the set
+            // keeps the plan n log n in the number of objects (a search of the list was quadratic).
+            if (named.insert({o, mat}).second)
+                plan.variants[it->second].users.push_back("objects[" + std::to_string(o) + "] " +
+                                                          printable(object.name, 60) + " (material " +
+                                                          printable(material.name, 60) + ")");
             variants.push_back(it->second);
         }
     }

@@ -1,15 +1,20 @@
 #include "environment.hpp"
 
+#include "app.hpp"
 #include "barriers.hpp"
 #include "descriptors.hpp"
 #include "device.hpp"
 #include "error.hpp"
 #include "shader.hpp"
 #include "shared.h"
+#include "untrusted.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 namespace vkt {
@@ -18,6 +23,8 @@ namespace vkt {
 namespace {
 constexpr uint64_t kMaxHdrBytes = uint64_t(512) << 20;
 constexpr uint32_t kMaxHdrSide = 16384;
+// 8192x4096: the upload needs 16 bytes a texel (512 MiB of staging) and the mip chain a third more.
+constexpr uint64_t kMaxHdrPixels = uint64_t(1) << 25;
 
 // One RGBE pixel: a shared exponent scales three 8-bit mantissas (Ward's format).
 void rgbeToFloat(const uint8_t* p, float* out) {
@@ -33,11 +40,15 @@ void rgbeToFloat(const uint8_t* p, float* out) {
 HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& bytes) {
     auto fail = [&](const std::string& what) -> void { throw Error("environment " + name + ": " + what); };
     size_t pos = 0;
+    uint32_t lines = 0;
     auto line = [&]() {
         std::string s;
         while (pos < bytes.size() && bytes[pos] != '\n' && s.size() < 4096) s += char(bytes[pos++]);
         if (pos >= bytes.size()) fail("the header never ends (no resolution line)");
         ++pos;
+        ++lines;
+        if (s.find('\0') != std::string::npos)
+            fail("header line " + std::to_string(lines) + " contains a NUL byte: " + quote(s, 60));
         return s;
     };
     const std::string magic = line();
@@ -45,7 +56,7 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
     bool rgbe = false;
     for (std::string l = line(); !l.empty(); l = line())
         if (l.rfind("FORMAT=", 0) == 0) {
-            if (l != "FORMAT=32-bit_rle_rgbe") fail("unsupported " + l + " (only 32-bit_rle_rgbe)");
+            if (l != "FORMAT=32-bit_rle_rgbe") fail("unsupported " + quote(l, 60) + " (only 32-bit_rle_rgbe)");
             rgbe = true;
         }
     if (!rgbe) fail("the header has no FORMAT=32-bit_rle_rgbe line");
@@ -56,9 +67,20 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
         fail("the resolution line is not \"-Y <height> +X <width>\" (other orientations are not read)");
     if (w <= 0 || h <= 0 || w > long(kMaxHdrSide) || h > long(kMaxHdrSide))
         fail(std::to_string(w) + "x" + std::to_string(h) + " is not a size from 1 to 16384 on a side");
+    if (uint64_t(w) * uint64_t(h) > kMaxHdrPixels)
+        fail(std::to_string(w) + "x" + std::to_string(h) + " is more than the " + std::to_string(kMaxHdrPixels >> 20) +
+             " Mpixel read here");
+    // Before allocating what the header asks for: even run-length encoded, a scanline takes at
+    // least its 4-byte start and 2 bytes per 128 pixels in each of 4 channels.
+    const uint64_t leastScanline = std::min<uint64_t>(4 * uint64_t(w), 4 + 8 * ((uint64_t(w) + 127) / 128));
+    if (uint64_t(h) * leastScanline > bytes.size() - pos)
+        fail("truncated: the header declares " + std::to_string(w) + "x" + std::to_string(h) +
+             ", which needs at least " + std::to_string(uint64_t(h) * leastScanline) +
+             " bytes of pixels, and the file has " + std::to_string(bytes.size() - pos));
     HdrImage image{uint32_t(w), uint32_t(h), std::vector<float>(size_t(w) * size_t(h) * 3)};
     std::vector<uint8_t> scan(size_t(w) * 4);
     for (uint32_t y = 0; y < image.height; ++y) {
+        if (y % 64 == 0) throwIfStopRequested();
         if (pos + 4 > bytes.size()) fail("truncated at scanline " + std::to_string(y));
         const uint8_t* p = &bytes[pos];
         const bool rle = w >= 8 && w < 32768 && p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0;
@@ -88,7 +110,11 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
 }
 
 HdrImage loadRadianceHdr(const std::string& path) {
-    return decodeRadianceHdr(path, readFileBytes(path, "environment", kMaxHdrBytes));
+    try {
+        return decodeRadianceHdr(printable(path, 300), readFileBytes(path, "environment", kMaxHdrBytes));
+    } catch (const std::bad_alloc&) {
+        throw Error("environment " + printable(path, 300) + ": not enough memory to decode it");
+    }
 }
 //< radiance-hdr
 
@@ -179,9 +205,8 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         return views.back().handle;
     };
     uint32_t nextSet = 0;
-    // One dispatch of ibl.comp: `mode` reads `source` (GENERAL) and writes `target`.
-    auto dispatch = [&](VkCommandBuffer cmd, int mode, VkImageView source, VkImageView target, VkExtent2D extent,
-                        uint32_t samples, float roughness) {
+    // A set for one use of ibl.comp: `source` (GENERAL) is read, `target` written.
+    auto setFor = [&](VkImageView source, VkImageView target) {
         const VkDescriptorSet set = sets[nextSet++];
         const VkDescriptorImageInfo in{sampler.handle, source, VK_IMAGE_LAYOUT_GENERAL};
         const VkDescriptorImageInfo out{VK_NULL_HANDLE, target, VK_IMAGE_LAYOUT_GENERAL};
@@ -198,67 +223,113 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
                                                  .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                                  .pImageInfo = &out}};
         vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+        return set;
+    };
+    // One dispatch of ibl.comp's `mode` with `set`, over the rows [firstRow, firstRow + rows) of
+    // an `extent` output.
+    auto dispatch = [&](VkCommandBuffer cmd, int mode, VkDescriptorSet set, VkExtent2D extent, uint32_t samples,
+                        float roughness, uint32_t firstRow, uint32_t rows) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[mode]);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         const shared::IblPush push{std::max(samples, 1u), roughness,       extent.width, extent.height,
-                                   radiance.width,        radiance.height, envLevels,    0};
+                                   radiance.width,        radiance.height, envLevels,    firstRow};
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+        vkCmdDispatch(cmd, (extent.width + 7) / 8, (rows + 7) / 8, 1);
     };
 
-    // GPU timestamps around the three passes: each sample count's cost is its pass's time.
+    const ImageState written{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                             VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    const ImageState read{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    // The work as a list of submissions, each waited for, with a look for a signal before each:
+    // with a large environment or high sample counts the passes take seconds, and a stop should
+    // not wait for all of them. A pass of many samples is cut into bands of rows, each band at
+    // most kSamplesPerSubmission evaluations (about 0.1 s on lavapipe). Barriers order the
+    // submissions as they would order commands within one.
+    constexpr uint64_t kSamplesPerSubmission = uint64_t(1) << 26;
+    struct Submission {
+        std::function<void(VkCommandBuffer)> record;
+        int timedPass; // 0 irradiance, 1 BRDF table, 2 prefiltered; -1 untimed
+    };
+    std::vector<Submission> work;
+    work.push_back(
+        {[&](VkCommandBuffer cmd) {
+             ibl.environment = uploadRadiance(device, radiance, envLevels, cmd, staging);
+             // The environment's mip chain, each level from the one above once that one is written.
+             for (uint32_t l = 1; l < envLevels; ++l) {
+                 const VkDescriptorSet set =
+                     setFor(view(ibl.environment.handle, l - 1, 1), view(ibl.environment.handle, l, 1));
+                 const VkExtent2D extent{std::max(radiance.width >> l, 1u), std::max(radiance.height >> l, 1u)};
+                 dispatch(cmd, 3, set, extent, 1, 0.0f, 0, extent.height);
+                 imageBarrier(cmd, ibl.environment.handle, written, read, {VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, 1});
+             }
+             for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+                 imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+         },
+         -1});
+    // The three passes read the whole chain, so its view is made once the chain exists.
+    VkImageView whole = VK_NULL_HANDLE;
+    auto banded = [&](int mode, int timedPass, const Image* target, uint32_t level, uint32_t samples, float roughness) {
+        const VkExtent2D extent{std::max(target->extent.width >> level, 1u),
+                                std::max(target->extent.height >> level, 1u)};
+        const uint64_t perRow = uint64_t(extent.width) * std::max(samples, 1u);
+        const uint32_t rows = uint32_t(std::clamp<uint64_t>(kSamplesPerSubmission / perRow / 8 * 8, 8, extent.height));
+        auto set = std::make_shared<VkDescriptorSet>(VK_NULL_HANDLE);
+        for (uint32_t y = 0; y < extent.height; y += rows)
+            work.push_back({[&, mode, target, level, samples, roughness, extent, y, rows, set](VkCommandBuffer cmd) {
+                                if (whole == VK_NULL_HANDLE) whole = view(ibl.environment.handle, 0, envLevels);
+                                if (*set == VK_NULL_HANDLE) *set = setFor(whole, view(target->handle, level, 1));
+                                dispatch(cmd, mode, *set, extent, samples, roughness, y,
+                                         std::min(rows, extent.height - y));
+                            },
+                            timedPass});
+    };
+    banded(0, 0, &ibl.irradiance, 0, settings.irradianceSamples, 0.0f);
+    banded(2, 1, &ibl.brdfLut, 0, settings.lutSamples, 0.0f);
+    for (uint32_t l = 0; l < ibl.levels; ++l)
+        banded(1, 2, &ibl.prefiltered, l, settings.prefilterSamples,
+               ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
+    work.push_back(
+        {[&](VkCommandBuffer cmd) {
+             // Every pass wrote its own image or level; the fragment shader samples them all.
+             const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+             for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+                 imageBarrier(cmd, out->handle, written, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+         },
+         -1});
+
+    // GPU timestamps around each submission's work: a pass's cost is the sum over its bands, so
+    // the host's waits between submissions are not counted.
+    const uint32_t queryCount = uint32_t(work.size() * 2);
     const bool timed = device.info.queueFamilies[device.families.graphics].timestampValidBits > 0;
-    const VkQueryPoolCreateInfo queryInfo{
-        .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO, .queryType = VK_QUERY_TYPE_TIMESTAMP, .queryCount = 4};
+    const VkQueryPoolCreateInfo queryInfo{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                          .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                                          .queryCount = queryCount};
     QueryPool queries(dev);
     if (timed) VK_CHECK(vkCreateQueryPool(dev, &queryInfo, nullptr, &queries.handle));
-    auto stamp = [&](VkCommandBuffer cmd, uint32_t i) {
-        if (timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, queries.handle, i);
-    };
     const auto start = std::chrono::steady_clock::now();
-    submitAndWait(device, [&](VkCommandBuffer cmd) {
-        if (timed) vkCmdResetQueryPool(cmd, queries.handle, 0, 4);
-        ibl.environment = uploadRadiance(device, radiance, envLevels, cmd, staging);
-        const ImageState written{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
-        const ImageState read{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
-        // The environment's mip chain, each level from the one above once that one is written.
-        for (uint32_t l = 1; l < envLevels; ++l) {
-            dispatch(cmd, 3, view(ibl.environment.handle, l - 1, 1), view(ibl.environment.handle, l, 1),
-                     {std::max(radiance.width >> l, 1u), std::max(radiance.height >> l, 1u)}, 1, 0.0f);
-            imageBarrier(cmd, ibl.environment.handle, written, read, {VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, 1});
-        }
-        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
-            imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
-        const VkImageView whole = view(ibl.environment.handle, 0, envLevels);
-        stamp(cmd, 0);
-        dispatch(cmd, 0, whole, view(ibl.irradiance.handle, 0, 1), ibl.irradiance.extent, settings.irradianceSamples,
-                 0);
-        stamp(cmd, 1);
-        dispatch(cmd, 2, whole, view(ibl.brdfLut.handle, 0, 1), ibl.brdfLut.extent, settings.lutSamples, 0);
-        stamp(cmd, 2);
-        for (uint32_t l = 0; l < ibl.levels; ++l)
-            dispatch(
-                cmd, 1, whole, view(ibl.prefiltered.handle, l, 1),
-                {std::max(ibl.prefiltered.extent.width >> l, 1u), std::max(ibl.prefiltered.extent.height >> l, 1u)},
-                settings.prefilterSamples, ibl.levels == 1 ? 0.0f : float(l) / float(ibl.levels - 1));
-        stamp(cmd, 3);
-        // Every pass wrote its own image or level; the fragment shader samples them all.
-        const ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
-        for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
-            imageBarrier(cmd, out->handle, written, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
-    });
+    for (uint32_t i = 0; i < work.size(); ++i) {
+        throwIfStopRequested();
+        submitAndWait(device, [&](VkCommandBuffer cmd) {
+            if (timed) vkCmdResetQueryPool(cmd, queries.handle, 2 * i, 2);
+            if (timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, queries.handle, 2 * i);
+            work[i].record(cmd);
+            if (timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, queries.handle, 2 * i + 1);
+        });
+    }
     ibl.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (timed) {
-        uint64_t t[4] = {};
-        VK_CHECK(vkGetQueryPoolResults(dev, queries.handle, 0, 4, sizeof t, t, sizeof(uint64_t),
-                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        std::vector<uint64_t> t(queryCount);
+        VK_CHECK(vkGetQueryPoolResults(dev, queries.handle, 0, queryCount, t.size() * sizeof(uint64_t), t.data(),
+                                       sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
         const double ms = double(device.info.limits.timestampPeriod) * 1e-6;
-        ibl.irradianceMs = double(t[1] - t[0]) * ms;
-        ibl.tableMs = double(t[2] - t[1]) * ms;
-        ibl.prefilterMs = double(t[3] - t[2]) * ms;
+        double passMs[3] = {};
+        for (size_t i = 0; i < work.size(); ++i)
+            if (work[i].timedPass >= 0) passMs[work[i].timedPass] += double(t[2 * i + 1] - t[2 * i]) * ms;
+        ibl.irradianceMs = passMs[0];
+        ibl.tableMs = passMs[1];
+        ibl.prefilterMs = passMs[2];
     }
     return ibl;
 }

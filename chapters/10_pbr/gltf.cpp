@@ -1,6 +1,10 @@
+#include "app.hpp"
 #include "error.hpp"
 #include "geometry.hpp"
+#include "scene.hpp"
+#include "scene_json.hpp"
 #include "texture.hpp"
+#include "untrusted.hpp"
 
 #include <tiny_gltf.h>
 
@@ -8,15 +12,24 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <sys/stat.h>
+
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <span>
 
 namespace vkt {
 
 namespace {
 
-constexpr uint64_t kMaxGltfBytes = uint64_t(512) << 20;
+constexpr uint64_t kMaxGltfBytes = uint64_t(512) << 20; // a .gltf, a .glb or a file one names
+// The JSON of a glTF is parsed twice (the checks below, then tinygltf) and holds no bulk data
+// except data: URIs; 64 MiB of it is seconds of parsing.
+constexpr uint64_t kMaxGltfJsonBytes = uint64_t(64) << 20;
+// Elements one accessor may hold: 2^26 vertices is 1 GiB once unpacked to 4 floats each, and a
+// model's memory is held twice (here and in the upload).
+constexpr size_t kMaxElements = size_t(1) << 26;
 
 //> gltf-images
 // tinygltf hands every image's bytes (from a file, a data URI or a buffer view) to this callback;
@@ -25,7 +38,8 @@ bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, 
                      const unsigned char* bytes, int size, void* userData) {
     const std::string& file = *static_cast<const std::string*>(userData);
     try {
-        const Image8 pixels = decodeImage(file + ": images[" + std::to_string(index) + "]", bytes, size_t(size));
+        const Image8 pixels = decodeImage(file + ": images[" + std::to_string(index) + "]",
+                                          std::span<const uint8_t>(bytes, size_t(size)));
         image->width = int(pixels.width);
         image->height = int(pixels.height);
         image->component = 4;
@@ -46,12 +60,15 @@ class Reader {
     Reader(const std::string& file, const tinygltf::Model& model) : file_(file), m_(model) {}
 
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw Error("model " + file_ + ": " + where + ": " + what);
+        throw Error("model " + printable(file_, 300) + ": " + where + ": " + what);
     }
 
     // Element i of accessor `index` as up to 4 floats (normalized integers are scaled to [0, 1]).
-    std::vector<glm::vec4> floats(int index, const std::string& where, int minComponents, int maxComponents) const {
+    std::vector<glm::vec4> floats(int index, const std::string& where, int minComponents, int maxComponents,
+                                  size_t expected = 0) const {
         const auto [acc, data, stride, components, componentSize] = locate(index, where);
+        if (expected != 0 && acc->count != expected) // before the allocation a wrong count would cost
+            fail(where, std::to_string(acc->count) + " elements for " + std::to_string(expected) + " positions");
         if (components < minComponents || components > maxComponents)
             fail(where, "has " + std::to_string(components) + " components per element, expected " +
                             std::to_string(minComponents) +
@@ -106,14 +123,19 @@ class Reader {
         const size_t stride = view.byteStride ? view.byteStride : element;
         if (stride < element) fail(at, "its byte stride is smaller than an element");
         // Everything the accessor reads must lie inside the view, and the view inside the buffer.
-        const uint64_t viewEnd = uint64_t(view.byteOffset) + view.byteLength;
-        if (viewEnd > buffer.data.size())
-            fail(at, "its buffer view ends at byte " + std::to_string(viewEnd) + " of a " +
-                         std::to_string(buffer.data.size()) + "-byte buffer");
+        // Each test subtracts from a size already known to be larger, so no sum can wrap.
+        const uint64_t size = buffer.data.size();
+        if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+            fail(at, "its buffer view (offset " + std::to_string(view.byteOffset) + ", length " +
+                         std::to_string(view.byteLength) + ") does not fit in a " + std::to_string(size) +
+                         "-byte buffer");
         if (acc.count == 0) fail(at, "has no elements");
-        const uint64_t last = uint64_t(acc.byteOffset) + uint64_t(stride) * (acc.count - 1) + element;
-        if (last > view.byteLength)
-            fail(at, std::to_string(acc.count) + " elements run past the end of its buffer view");
+        if (acc.count > kMaxElements)
+            fail(at, std::to_string(acc.count) + " elements; at most " + std::to_string(kMaxElements) + " are read");
+        if (acc.byteOffset > view.byteLength || element > view.byteLength - acc.byteOffset ||
+            (acc.count - 1) > (view.byteLength - acc.byteOffset - element) / stride)
+            fail(at, std::to_string(acc.count) + " elements from offset " + std::to_string(acc.byteOffset) +
+                         " run past the end of its buffer view");
         return {&acc, buffer.data.data() + view.byteOffset + acc.byteOffset, stride, components, size_t(componentSize)};
     }
 
@@ -148,6 +170,97 @@ glm::mat4 nodeTransform(const tinygltf::Node& node) {
     return m;
 }
 
+//> gltf-checks
+// A GLB is a 12-byte header and chunks of (length, type, bytes): the JSON, then the binary buffer.
+// Every length is checked against what is left of the file before it is used.
+struct GlbChunks {
+    std::span<const uint8_t> json, bin;
+};
+GlbChunks splitGlb(const Reader& r, std::span<const uint8_t> bytes) {
+    auto u32 = [&](size_t at) {
+        uint32_t v;
+        std::memcpy(&v, bytes.data() + at, 4);
+        return v;
+    };
+    if (bytes.size() < 20) r.fail("GLB header", "the file is shorter than a GLB header and its first chunk");
+    if (u32(4) != 2)
+        r.fail("GLB header", "version " + std::to_string(u32(4)) + "; only glTF 2.0's GLB version 2 is read");
+    const uint64_t length = u32(8);
+    if (length > bytes.size() || length < 20)
+        r.fail("GLB header",
+               "it states " + std::to_string(length) + " bytes and the file has " + std::to_string(bytes.size()));
+    const uint64_t jsonLength = u32(12);
+    if (u32(16) != 0x4E4F534Au) r.fail("GLB header", "the first chunk is not JSON");
+    if (jsonLength > length - 20)
+        r.fail("GLB JSON chunk", "its " + std::to_string(jsonLength) + " bytes run past the file");
+    GlbChunks chunks{bytes.subspan(20, jsonLength), {}};
+    const uint64_t next = 20 + jsonLength;
+    if (length - next >= 8) {
+        const uint64_t binLength = u32(next);
+        if (u32(next + 4) == 0x004E4942u) { // "BIN\0"
+            if (binLength > length - next - 8)
+                r.fail("GLB BIN chunk", "its " + std::to_string(binLength) + " bytes run past the file");
+            chunks.bin = bytes.subspan(next + 8, binLength);
+        }
+    }
+    return chunks;
+}
+
+// tinygltf forms a pointer into a buffer for each image stored in a buffer view before anything
+// checks the view: every view is checked here first, against its buffer's stated byteLength
+// (tinygltf then makes each buffer exactly that long, or fails).
+void checkBufferViews(const Reader& r, const Json& doc) {
+    auto unsignedAt = [&](const Json& o, const char* key, const std::string& at, bool required) -> uint64_t {
+        if (!o.is_object() || !o.contains(key)) {
+            if (required) r.fail(at, std::string("has no \"") + key + "\"");
+            return 0;
+        }
+        const Json& v = o[key];
+        if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
+            r.fail(at + "." + key, "must be a whole number of 0 or more");
+        return v.get<uint64_t>();
+    };
+    const Json none = Json::array();
+    const Json& buffers =
+        doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"] : none;
+    const Json& views =
+        doc.is_object() && doc.contains("bufferViews") && doc["bufferViews"].is_array() ? doc["bufferViews"] : none;
+    for (size_t i = 0; i < views.size(); ++i) {
+        const std::string at = "bufferViews[" + std::to_string(i) + "]";
+        const uint64_t buffer = unsignedAt(views[i], "buffer", at, true);
+        if (buffer >= buffers.size()) r.fail(at, "buffer " + std::to_string(buffer) + " does not exist");
+        const uint64_t size =
+            unsignedAt(buffers[buffer], "byteLength", "buffers[" + std::to_string(buffer) + "]", true);
+        const uint64_t offset = unsignedAt(views[i], "byteOffset", at, false);
+        const uint64_t length = unsignedAt(views[i], "byteLength", at, true);
+        if (offset > size || length > size - offset)
+            r.fail(at, "offset " + std::to_string(offset) + " and length " + std::to_string(length) +
+                           " do not fit in buffer " + std::to_string(buffer) + "'s " + std::to_string(size) + " bytes");
+    }
+}
+
+// tinygltf opens the files a model names through these: the same checks as the model itself (a
+// FIFO or a folder is refused with its reason, never opened), the same size limit, no expansion
+// of ~ or $VARIABLES in a name.
+bool fileExists(const std::string& path, void*) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0; // whatever it is; readWholeFile says what is wrong with it
+}
+std::string expandFilePath(const std::string& path, void*) {
+    return path;
+}
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    try {
+        throwIfStopRequested();
+        *out = readFileBytes(path, "file", kMaxGltfBytes);
+        return true;
+    } catch (const Error& e) {
+        if (err) *err = e.what();
+        return false;
+    }
+}
+//< gltf-checks
+
 bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
@@ -157,22 +270,32 @@ bool finite(const glm::vec4& v) {
 //> load-gltf
 Model loadGltf(const std::string& path) {
     const std::vector<uint8_t> bytes = readFileBytes(path, "model", kMaxGltfBytes);
+    tinygltf::Model g;
+    const Reader r(path, g);
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const std::span<const uint8_t> json = binary ? splitGlb(r, bytes).json : std::span<const uint8_t>(bytes);
+    if (json.size() > kMaxGltfJsonBytes)
+        r.fail("JSON", std::to_string(json.size()) + " bytes of JSON, more than the " +
+                           std::to_string(kMaxGltfJsonBytes >> 20) + " MiB read here");
+    checkBufferViews(r, parseJson("model", path, std::vector<uint8_t>(json.begin(), json.end())));
+    throwIfStopRequested();
+
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(decodeGltfImage, const_cast<std::string*>(&path));
-    tinygltf::Model g;
+    loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, nullptr, nullptr});
     std::string err, warn;
     const std::string base = std::filesystem::path(path).parent_path().string();
-    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), base)
                            : loader.LoadASCIIFromString(&g, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                                         unsigned(bytes.size()), base);
     auto firstLine = [](std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         const size_t nl = s.find('\n');
-        return nl == std::string::npos ? s : s.substr(0, nl);
+        s = nl == std::string::npos ? s : s.substr(0, nl);
+        if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) s = s.substr(s.find("] ") + 2);
+        return s;
     };
-    if (!ok) throw Error("model " + path + ": " + (err.empty() ? "cannot parse it" : firstLine(err)));
-    const Reader r(path, g);
+    if (!ok) throw Error("model " + printable(path, 300) + ": " + (err.empty() ? "cannot parse it" : firstLine(err)));
     Model model;
     if (!warn.empty()) model.notes.push_back(firstLine(warn));
 
@@ -184,6 +307,10 @@ Model loadGltf(const std::string& path) {
     for (const std::string& ext : g.extensionsUsed) model.notes.push_back("extension " + ext + " is used and ignored");
     if (!g.animations.empty()) model.notes.push_back(std::to_string(g.animations.size()) + " animation(s) not played");
 
+    for (size_t i = 0; i < g.images.size(); ++i) // tinygltf only warns about an image it could not read
+        if (g.images[i].image.empty() || g.images[i].width <= 0 || g.images[i].height <= 0)
+            r.fail("images[" + std::to_string(i) + "]" + (g.images[i].uri.empty() ? "" : " " + quote(g.images[i].uri)),
+                   "cannot be loaded" + (warn.empty() ? std::string() : ": " + firstLine(warn)));
     for (const tinygltf::Image& image : g.images)
         model.images.push_back({path + ": " + (image.uri.empty() ? image.name : image.uri),
                                 Image8{uint32_t(image.width), uint32_t(image.height), image.image}});
@@ -231,6 +358,7 @@ Model loadGltf(const std::string& path) {
         mesh.name = g.meshes[mi].name.empty() ? "meshes[" + std::to_string(mi) + "]" : g.meshes[mi].name;
         bool needTangents = false;
         for (size_t pi = 0; pi < g.meshes[mi].primitives.size(); ++pi) {
+            throwIfStopRequested();
             const tinygltf::Primitive& prim = g.meshes[mi].primitives[pi];
             const std::string at = "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
             if (!prim.targets.empty()) r.fail(at, "morph targets are not supported");
@@ -249,11 +377,7 @@ Model loadGltf(const std::string& path) {
             auto optional = [&](const char* name, int minC, int maxC) {
                 const int index = attribute(name);
                 if (index < 0) return std::vector<glm::vec4>{};
-                auto values = r.floats(index, at + ".attributes." + name, minC, maxC);
-                if (values.size() != n)
-                    r.fail(at + ".attributes." + name,
-                           std::to_string(values.size()) + " elements for " + std::to_string(n) + " positions");
-                return values;
+                return r.floats(index, at + ".attributes." + name, minC, maxC, n);
             };
             const auto normals = optional("NORMAL", 3, 3), uvs = optional("TEXCOORD_0", 2, 2),
                        tangents = optional("TANGENT", 4, 4);
@@ -329,10 +453,15 @@ Model loadGltf(const std::string& path) {
     } else {
         for (size_t i = 0; i < g.nodes.size(); ++i) roots.push_back(int(i));
     }
+    size_t visits = 0;
     std::function<void(int, const glm::mat4&, int)> visit = [&](int index, const glm::mat4& parent, int depth) {
         if (index < 0 || size_t(index) >= g.nodes.size())
             r.fail("nodes", "node " + std::to_string(index) + " does not exist");
         if (depth > 64) r.fail("nodes", "the hierarchy is deeper than 64 levels (a cycle?)");
+        if (++visits > kMaxObjects) // nodes that name a child twice double the count at each level
+            r.fail("nodes", "the scene's hierarchy places more than " + std::to_string(kMaxObjects) +
+                                " node instances (a node that names its children more than once?)");
+        if (visits % 1024 == 0) throwIfStopRequested();
         const tinygltf::Node& node = g.nodes[size_t(index)];
         const glm::mat4 world = parent * nodeTransform(node);
         if (node.mesh >= 0) {

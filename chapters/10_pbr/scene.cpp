@@ -1,8 +1,10 @@
 #include "scene.hpp"
 #include "scene_json.hpp"
 
+#include "app.hpp"
 #include "error.hpp"
 #include "texture.hpp"
+#include "untrusted.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -62,7 +64,7 @@ PbrMaterial parseMaterial(Field f, const std::string& name, ImageFiles& images) 
     else if (mode == "blend")
         m.alphaMode = AlphaMode::Blend;
     else
-        f.at("alphaMode").fail("expected opaque, mask or blend, got \"" + mode + "\"");
+        f.at("alphaMode").fail("expected opaque, mask or blend, got " + quote(mode));
     m.alphaCutoff = float(f.number("alphaCutoff", 0.5, 0.0, 1.0));
     m.doubleSided = f.has("doubleSided") && f.at("doubleSided").boolean();
     if (f.has("baseColorTexture")) m.textures.baseColour = images.get(f.at("baseColorTexture"));
@@ -107,7 +109,7 @@ Light parseLight(Field f) {
     else if (type == "directional")
         l.type = LightType::Directional;
     else if (f.has("type"))
-        f.at("type").fail("expected point, spot or directional, got \"" + type + "\"");
+        f.at("type").fail("expected point, spot or directional, got " + quote(type));
     else
         f.fail("a light needs a \"type\": point, spot or directional");
     if (l.type != LightType::Directional) l.position = f.vec3("position", l.position, -1e6, 1e6);
@@ -134,7 +136,7 @@ void addModel(Scene& scene, Field& f, const std::string& file, int material, con
     } catch (const Error& e) {
         f.at("model").fail(e.what());
     }
-    for (const std::string& note : model.notes) std::printf("note: %s\n", note.c_str());
+    for (const std::string& note : model.notes) std::printf("note: %s\n", printable(note, 300).c_str());
     const int meshBase = int(scene.meshes.size()), materialBase = int(scene.materials.size());
     const int imageBase = int(scene.images.size());
     for (ModelImage& image : model.images) scene.images.push_back(std::move(image));
@@ -194,8 +196,8 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
         env.colour = e.vec3("colour", env.colour, 0.0, 1e6);
         if (e.has("image")) {
             env.image = (std::filesystem::path(folder) / e.at("image").string()).lexically_normal().string();
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(env.image, ec)) e.at("image").fail(env.image + ": no such file");
+            if (const std::string problem = fileProblem(env.image); !problem.empty())
+                e.at("image").fail(printable(env.image, 300) + ": " + problem);
         }
         env.intensity = float(e.number("intensity", 1.0, 0.0, 1e6));
         e.checkKeys();
@@ -216,7 +218,11 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
     Field objects = top.at("objects");
     objects.expect(Json::value_t::array, "an array");
     std::map<std::string, int> shapes;
+    if (objects.size() > kMaxObjects)
+        objects.fail(std::to_string(objects.size()) + " objects; at most " + std::to_string(kMaxObjects) +
+                     " are drawn");
     for (size_t i = 0; i < objects.size(); ++i) {
+        if (i % 256 == 0) throwIfStopRequested();
         Field o = objects.item(i);
         o.expect(Json::value_t::object, "an object");
         const std::string name = o.string("name", o.path());
@@ -225,7 +231,7 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
             Field m = o.at("material");
             if (m.json().is_string()) {
                 const auto it = named.find(m.string());
-                if (it == named.end()) m.fail("unknown material \"" + m.string() + "\"");
+                if (it == named.end()) m.fail("unknown material " + quote(m.string()));
                 material = it->second;
             } else {
                 material = int(scene.materials.size());
@@ -245,7 +251,7 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
                 else if (kind == "cube")
                     scene.meshes.push_back(makeCube());
                 else
-                    o.at("shape").fail("unknown shape \"" + kind + "\" (sphere, plane or cube)");
+                    o.at("shape").fail("unknown shape " + quote(kind) + " (sphere, plane or cube)");
                 shapes[kind] = int(scene.meshes.size() - 1);
             }
             if (material < 0) { // a shape without a material gets the default one
@@ -257,6 +263,10 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
             const std::string file =
                 (std::filesystem::path(folder) / o.at("model").string()).lexically_normal().string();
             addModel(scene, o, file, material, transform, name);
+            if (scene.objects.size() > kMaxObjects)
+                o.at("model").fail("the scene now has " + std::to_string(scene.objects.size()) +
+                                   " objects, counting the model's mesh instances; at most " +
+                                   std::to_string(kMaxObjects) + " are drawn");
         }
         o.checkKeys();
     }
@@ -285,16 +295,86 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
 
 } // namespace
 
-Scene loadScene(const std::string& path, const SceneExtension* extension) {
-    const std::vector<uint8_t> bytes = readFileBytes(path, "scene", kMaxSceneBytes);
-    Json root;
-    try {
-        root = Json::parse(bytes.begin(), bytes.end());
-    } catch (const Json::exception& e) { // a syntax error, or a number too large for a double
-        std::string what = e.what();     // "[json.exception.parse_error.101] parse error at line 3, column 9: ..."
-        if (const size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-        throw Error("scene " + path + ": " + what);
+namespace {
+// nlohmann's DOM builder, told where each value is: a stack of the objects and arrays that are
+// open, with the key or the number of elements read so far in each.
+class PathParser : public nlohmann::detail::json_sax_dom_parser<Json> {
+  public:
+    using Base = nlohmann::detail::json_sax_dom_parser<Json>;
+    explicit PathParser(Json& result) : Base(result, true) {}
+
+    bool null() { return value(), Base::null(); }
+    bool boolean(bool v) { return value(), Base::boolean(v); }
+    bool number_integer(Json::number_integer_t v) { return value(), Base::number_integer(v); }
+    bool number_unsigned(Json::number_unsigned_t v) { return value(), Base::number_unsigned(v); }
+    bool number_float(Json::number_float_t v, const std::string& s) { return value(), Base::number_float(v, s); }
+    bool string(std::string& v) { return value(), Base::string(v); }
+    bool binary(Json::binary_t& v) { return value(), Base::binary(v); }
+    bool start_object(size_t n) { return value(), open_.push_back({false}), Base::start_object(n); }
+    bool start_array(size_t n) { return value(), open_.push_back({true}), Base::start_array(n); }
+    bool key(std::string& k) { return open_.back().key = k, Base::key(k); }
+    bool end_object() { return open_.pop_back(), Base::end_object(); }
+    bool end_array() { return open_.pop_back(), Base::end_array(); }
+    template <class Exception> bool parse_error(size_t position, const std::string&, const Exception& e) {
+        position_ = position;
+        message_ = e.what();
+        return false;
     }
+
+    // "objects[2].material": where the value that failed to parse was going.
+    std::string path() const {
+        std::string p;
+        for (size_t i = 0; i < open_.size(); ++i) {
+            const Open& o = open_[i];
+            const bool last = i + 1 == open_.size();
+            if (o.array)
+                p += "[" + std::to_string(last ? o.count : o.count - 1) + "]";
+            else if (!o.key.empty())
+                p += (p.empty() ? "" : ".") + o.key;
+        }
+        return p;
+    }
+    size_t position() const { return position_; }
+    const std::string& message() const { return message_; }
+
+  private:
+    struct Open {
+        bool array;
+        size_t count = 0; // elements started, in an array
+        std::string key;  // the key being read, in an object
+    };
+    void value() {
+        if (!open_.empty() && open_.back().array) ++open_.back().count;
+    }
+    std::vector<Open> open_;
+    size_t position_ = 0;
+    std::string message_;
+};
+} // namespace
+
+Json parseJson(const std::string& what, const std::string& file, const std::vector<uint8_t>& bytes) {
+    const std::string name = what + " " + printable(file, 300);
+    if (const uint32_t depth = jsonDepth(bytes); depth > kMaxJsonDepth)
+        throw Error(name + ": its JSON nests more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+    Json root;
+    PathParser parser(root);
+    if (Json::sax_parse(bytes.begin(), bytes.end(), &parser)) return root;
+    // "[json.exception.parse_error.101] parse error at line 3, column 9: ..." without its prefix;
+    // a number too large for a double ("out_of_range.406") says no line, so the position is added.
+    std::string message = parser.message();
+    if (const size_t p = message.find("] "); p != std::string::npos) message = message.substr(p + 2);
+    if (message.find(" line ") == std::string::npos) {
+        size_t line = 1, column = 1;
+        for (size_t i = 0; i + 1 < parser.position() && i < bytes.size(); ++i)
+            bytes[i] == '\n' ? (++line, column = 1) : ++column;
+        message += " (line " + std::to_string(line) + ", column " + std::to_string(column) + ")";
+    }
+    const std::string path = parser.path();
+    throw Error(name + ": " + (path.empty() ? "" : printable(path, 200) + ": ") + message);
+}
+
+Scene loadScene(const std::string& path, const SceneExtension* extension) {
+    const Json root = parseJson("scene", path, readFileBytes(path, "scene", kMaxSceneBytes));
     try {
         return parseScene(path, root, extension);
     } catch (const Json::exception& e) { // a type the checks above let through
@@ -310,7 +390,7 @@ Scene modelScene(const std::string& defaultScene, const std::string& modelPath) 
     scene.materials.clear();
     scene.images.clear();
     Model model = loadModel(modelPath);
-    for (const std::string& note : model.notes) std::printf("note: %s\n", note.c_str());
+    for (const std::string& note : model.notes) std::printf("note: %s\n", printable(note, 300).c_str());
     scene.meshes = std::move(model.meshes);
     scene.materials = std::move(model.materials);
     scene.images = std::move(model.images);

@@ -67,6 +67,11 @@ struct Scene {
 //< scene
 
 inline constexpr size_t kMaxLights = 1024;
+// Objects in a scene, counting every mesh instance a glTF's nodes place: each is drawn every frame,
+// one draw per part, and past about 10^5 draws a frame is spent recording them (and on lavapipe,
+// seconds). The same bound limits how many nodes a glTF's hierarchy may visit, since nodes that
+// name their children twice expand exponentially.
+inline constexpr size_t kMaxObjects = size_t(1) << 17;
 
 // The material a submesh of an object is drawn with: the object's, else the submesh's own; -1 when
 // neither has one (glTF's default material applies).

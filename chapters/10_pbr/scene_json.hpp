@@ -3,13 +3,16 @@
 #pragma once
 
 #include "error.hpp"
+#include "untrusted.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -26,9 +29,11 @@ class Field {
         : file_(file), v_(value), path_(std::move(path)) {}
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw Error("scene " + file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+        throw Error("scene " + printable(file_, 300) + ": " + (path_.empty() ? "" : printable(path_, 200) + ": ") +
+                    what);
     }
     const std::string& path() const { return path_; }
+    const std::string& file() const { return file_; }
     const Json& json() const { return v_; }
     bool has(const char* key) {
         used_.insert(key);
@@ -58,7 +63,10 @@ class Field {
     }
     std::string string() const {
         expect(Json::value_t::string, "a string");
-        return v_.get<std::string>();
+        const std::string& s = v_.get_ref<const std::string&>();
+        // A name with a NUL in it would end early when it reaches the file system: another file.
+        if (s.find('\0') != std::string::npos) fail("the string " + quote(s, 60) + " contains a NUL character");
+        return s;
     }
     bool boolean() const {
         expect(Json::value_t::boolean, "true or false");
@@ -77,26 +85,44 @@ class Field {
         if (!v_.is_object()) return;
         for (const auto& [key, value] : v_.items())
             if (!used_.count(key))
-                std::printf("warning: scene %s: %s: unknown key \"%s\" ignored\n", file_.c_str(),
-                            path_.empty() ? "(top level)" : path_.c_str(), key.c_str());
+                std::printf("warning: scene %s: %s: unknown key %s ignored\n", printable(file_, 300).c_str(),
+                            path_.empty() ? "(top level)" : printable(path_, 200).c_str(), quote(key, 60).c_str());
     }
 
   private:
     std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+    // The value that was found, briefly: a container by its size (dumping it whole could print
+    // megabytes), a string quoted with its control characters escaped.
     std::string describe() const {
-        const std::string text = v_.dump();
-        return std::string(v_.type_name()) + " " + (text.size() > 40 ? text.substr(0, 37) + "..." : text);
+        if (v_.is_array()) return "an array of " + std::to_string(v_.size()) + " element(s)";
+        if (v_.is_object()) return "an object of " + std::to_string(v_.size()) + " key(s)";
+        if (v_.is_string()) return "the string " + quote(v_.get_ref<const std::string&>(), 40);
+        return std::string(v_.type_name()) + " " + v_.dump();
     }
+
+  public:
+    // The shortest text that reads back as the same double: 268435457 stays 268435457.
     static std::string format(double d) {
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%g", d);
+        for (int digits = 6; digits <= 17; ++digits) {
+            std::snprintf(buf, sizeof buf, "%.*g", digits, d);
+            if (std::strtod(buf, nullptr) == d) break;
+        }
         return buf;
     }
+
+  private:
     const std::string& file_;
     const Json& v_;
     std::string path_;
     std::set<std::string, std::less<>> used_;
 };
 //< json-fields
+
+// JSON text parsed into a value, or vkt::Error "<what> <file>: <field>: <reason> (line L, column C)".
+// Nesting deeper than kMaxJsonDepth is refused before parsing; while parsing, the path to the
+// value being read is kept, so that even an error inside the text (a number too large for a
+// double) names its field.
+Json parseJson(const std::string& what, const std::string& file, const std::vector<uint8_t>& bytes);
 
 } // namespace vkt

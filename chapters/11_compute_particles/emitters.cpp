@@ -1,4 +1,5 @@
 #include "emitters.hpp"
+#include "untrusted.hpp"
 
 #include "error.hpp"
 #include "scene_json.hpp"
@@ -76,6 +77,10 @@ Forces parseForces(Field f) {
 void parseParticles(Field p, ParticleScene& s) {
     p.expect(Json::value_t::object, "an object");
     s.count = uint32_t(p.number("count", 0, 0, kMaxParticles));
+    if (p.has("count")) {
+        if (double(s.count) != p.at("count").number(0, kMaxParticles)) p.at("count").fail("must be a whole number");
+        s.countFrom = "scene " + printable(p.file(), 300) + ": " + p.path() + ".count";
+    }
     if (p.has("integrator")) {
         Field i = p.at("integrator");
         try {
@@ -150,7 +155,7 @@ std::vector<ExtraFlag> particleFlags() {
         {"--workgroup", "N", "invocations per workgroup of the update (default 256)"},
         {"--update-queue", "graphics|compute", "run the update in the frame's submission, or on the compute queue"},
         {"--start-tick", "N", "the step counter's first value (the respawn hash's clock)"},
-        {"--dump-particles", "FILE.json", "write the particles' state after the last frame"},
+        {"--dump-particles", "FILE.json", "write the particles' state after the last frame", true},
         {"--dump-every", "N", "with --dump-particles: also the first 64 particles every N frames"},
         {"--compare-bandwidth", "", "time a buffer copy and a copying compute shader of the same bytes each frame"}};
 }
@@ -187,6 +192,7 @@ void applyParticleFlags(const Options& options, ParticleScene& s) {
     if (options.has("--quality")) applyParticleQuality(options.value("--quality", ""), s);
     if (options.has("--particles")) {
         s.count = options.uintValue("--particles", 0, 0, kMaxParticles);
+        s.countFrom = "--particles";
         if (s.count > 0 && s.emitters.empty()) s.emitters.push_back({}); // a plain fountain at the origin
     }
     if (options.has("--integrator")) s.integrator = parseIntegrator(options.value("--integrator", ""));

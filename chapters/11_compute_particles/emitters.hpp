@@ -49,6 +49,7 @@ struct Forces {
 
 struct ParticleScene {
     uint32_t count = 0;
+    std::string countFrom = "particles.count"; // what set the count, for messages: the scene or --particles
     Integrator integrator = Integrator::SemiImplicit;
     uint32_t substeps = 1;
     float maxStep = 1.0f / 60.0f; // a frame is split into steps no longer than this

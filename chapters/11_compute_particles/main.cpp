@@ -119,6 +119,7 @@ void run(const vkt::Options& options) {
     //< frame
     if (system) system->collectAll(app.loop); // the last frames' snapshots and compute-queue timings
 
+    std::vector<vkt::OutputFile> outputs; // written with --output and the others, all or nothing
     if (!dumpPath.empty()) {
         // The state as the GPU left it, with what the reference needs to repeat the run (its
         // frames all have --dt's steps).
@@ -136,10 +137,11 @@ void run(const vkt::Options& options) {
                 snaps.push_back(
                     {{"frame", s.frame}, {"steps", s.steps}, {"step", s.step}, {"particles", stateJson(s.particles)}});
         dump["snapshots"] = std::move(snaps);
-        vkt::writeFileAtomically(dumpPath, dump.dump(1) + "\n");
+        const std::string text = dump.dump(1) + "\n";
+        outputs.push_back({dumpPath, {text.begin(), text.end()}});
     }
     const std::optional<vkt::FloatImage> linear = renderer.hdrImage();
-    app.finish(linear ? &*linear : nullptr);
+    app.finish(linear ? &*linear : nullptr, std::move(outputs));
 }
 //< main
 

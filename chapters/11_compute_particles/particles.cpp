@@ -87,7 +87,8 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     const bool soa = scene.layout == ParticleLayout::Soa;
     bytes_ = VkDeviceSize(scene.count) * sizeof(shared::Particle);
     const VkDeviceSize each = soa ? bytes_ / 3 : bytes_;
-    const std::string asked = "--particles " + std::to_string(scene.count) + ": the particles need " + mib(bytes_);
+    const std::string asked =
+        scene.countFrom + " " + std::to_string(scene.count) + ": the particles need " + mib(bytes_);
     if (each > limits.maxStorageBufferRange)
         throw Error(asked + (soa ? ", " + mib(each) + " per member array; " : " in one storage buffer; ") +
                     device.info.name + " binds at most " + mib(limits.maxStorageBufferRange) +

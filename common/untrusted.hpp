@@ -1,0 +1,36 @@
+// What every file a user hands a chapter is checked against before it is trusted: what kind of
+// path it is, how deeply its JSON nests, and how a value from it is echoed in a message.
+//
+// These are support, not a Vulkan lesson: each chapter that reads a file calls them in one line.
+// docs/reliability.md lists every limit with its reason.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace vkt {
+
+// JSON nested deeper than this is refused before it is parsed. The chapters' scenes nest 5
+// levels and glTF files rarely more than 10; JSON libraries (and tinygltf's conversion of
+// "extras") recurse once per level, so without a bound a small file can overflow the stack.
+inline constexpr uint32_t kMaxJsonDepth = 128;
+
+// Why `path` cannot be read as a regular file ("no such file", "it is a FIFO", "a loop of
+// symbolic links", ...), or "" when it is a regular file. Never opens the file, so a FIFO or a
+// device cannot block it.
+std::string fileProblem(const std::string& path);
+
+// The deepest nesting of arrays and objects in JSON text (strings and their escapes skipped),
+// stopping as soon as it passes `limit`.
+uint32_t jsonDepth(std::span<const uint8_t> text, uint32_t limit = kMaxJsonDepth);
+
+// `text` made safe to print on one line: control characters and bytes that are not printable
+// ASCII are written as \n, \t, \xHH; anything past `maxChars` is cut and the cut is said.
+std::string printable(std::string_view text, size_t maxChars = 120);
+
+// printable(text) in double quotes: how a name or a path from a file appears in a message.
+std::string quote(std::string_view text, size_t maxChars = 120);
+
+} // namespace vkt
