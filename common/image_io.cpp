@@ -1,5 +1,6 @@
 #include "image_io.hpp"
 
+#include "app.hpp"
 #include "error.hpp"
 #include "untrusted.hpp"
 
@@ -9,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -112,9 +114,13 @@ std::vector<uint8_t> readFileBytes(const std::string& path, const std::string& w
     if (bytes > maxBytes)
         throw Error(name + ": the file is " + std::to_string(bytes) + " bytes, more than the " +
                     std::to_string(maxBytes >> 20) + " MiB read here");
-    std::vector<uint8_t> data(bytes);
+    std::vector<uint8_t> data;
+    data.reserve(bytes);
     size_t done = 0;
-    while (done < data.size()) {
+    while (done < bytes) {
+        // In pieces of 16 MiB, with a look for a signal between them: a large file takes a while.
+        throwIfStopRequested();
+        data.resize(std::min<size_t>(bytes, done + (size_t(16) << 20)));
         const ssize_t n = ::read(fd, data.data() + done, data.size() - done);
         if (n > 0)
             done += size_t(n);

@@ -547,3 +547,6 @@ include(pbr/chapter10.cmake)
 
 # ---- Chapter 11 ----
 include(particles/chapter11.cmake)
+
+# ---- Hostile files for chapters 10 and 11 ----
+include(hostile/hostile.cmake)

@@ -77,7 +77,8 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
         fail("truncated: the header declares " + std::to_string(w) + "x" + std::to_string(h) +
              ", which needs at least " + std::to_string(uint64_t(h) * leastScanline) +
              " bytes of pixels, and the file has " + std::to_string(bytes.size() - pos));
-    HdrImage image{uint32_t(w), uint32_t(h), std::vector<float>(size_t(w) * size_t(h) * 3)};
+    HdrImage image{uint32_t(w), uint32_t(h), {}};
+    image.rgb.reserve(size_t(w) * size_t(h) * 3); // filled row by row: touching it all at once takes a while
     std::vector<uint8_t> scan(size_t(w) * 4);
     for (uint32_t y = 0; y < image.height; ++y) {
         if (y % 64 == 0) throwIfStopRequested();
@@ -104,6 +105,7 @@ HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& 
             std::memcpy(scan.data(), &bytes[pos], scan.size());
             pos += scan.size();
         }
+        image.rgb.resize((size_t(y) + 1) * size_t(w) * 3);
         for (size_t x = 0; x < size_t(w); ++x) rgbeToFloat(&scan[x * 4], &image.rgb[(size_t(y) * size_t(w) + x) * 3]);
     }
     return image;
@@ -122,9 +124,10 @@ namespace {
 
 constexpr VkFormat kFloatFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
-// Level 0 of the environment's mip chain from `radiance`, left in GENERAL for ibl.comp.
-Image uploadRadiance(const Device& device, const HdrImage& radiance, uint32_t levels, VkCommandBuffer cmd,
-                     Buffer& staging) {
+// The environment image with its mip chain, and level 0's texels from `radiance` in a staging
+// buffer (RGBA float, as the image stores them). A large map takes a while to convert, so the
+// rows go in bands with a look for a signal between them.
+Image createEnvironment(const Device& device, const HdrImage& radiance, uint32_t levels, Buffer& staging) {
     Image image =
         createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,
                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -134,20 +137,10 @@ Image uploadRadiance(const Device& device, const HdrImage& radiance, uint32_t le
                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     auto* dst = static_cast<float*>(staging.mapped);
     for (size_t i = 0; i < texels; ++i) {
+        if (i % (size_t(1) << 20) == 0) throwIfStopRequested();
         for (size_t c = 0; c < 3; ++c) dst[i * 4 + c] = radiance.rgb[i * 3 + c];
         dst[i * 4 + 3] = 1.0f;
     }
-    const ImageState copyDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                             VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-    imageBarrier(cmd, image.handle, {}, copyDst, all);
-    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                   .imageExtent = {radiance.width, radiance.height, 1}};
-    vkCmdCopyBufferToImage(cmd, staging.handle, image.handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    imageBarrier(cmd, image.handle, copyDst,
-                 {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                 all);
     return image;
 }
 
@@ -252,21 +245,43 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         int timedPass; // 0 irradiance, 1 BRDF table, 2 prefiltered; -1 untimed
     };
     std::vector<Submission> work;
-    work.push_back(
-        {[&](VkCommandBuffer cmd) {
-             ibl.environment = uploadRadiance(device, radiance, envLevels, cmd, staging);
-             // The environment's mip chain, each level from the one above once that one is written.
-             for (uint32_t l = 1; l < envLevels; ++l) {
+    // Level 0 copied in bands of rows of at most 32 MiB each, then left in GENERAL for ibl.comp.
+    ibl.environment = createEnvironment(device, radiance, envLevels, staging);
+    const ImageState copyDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                             VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const VkImageSubresourceRange chain{VK_IMAGE_ASPECT_COLOR_BIT, 0, envLevels, 0, 1};
+    const uint32_t copyRows = std::max(1u, uint32_t((uint64_t(32) << 20) / (uint64_t(radiance.width) * 16)));
+    for (uint32_t y = 0; y < radiance.height; y += copyRows)
+        work.push_back(
+            {[&, y](VkCommandBuffer cmd) {
+                 if (y == 0) imageBarrier(cmd, ibl.environment.handle, {}, copyDst, chain);
+                 const uint32_t rows = std::min(copyRows, radiance.height - y);
+                 const VkBufferImageCopy region{.bufferOffset = VkDeviceSize(y) * radiance.width * 16,
+                                                .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                                .imageOffset = {0, int32_t(y), 0},
+                                                .imageExtent = {radiance.width, rows, 1}};
+                 vkCmdCopyBufferToImage(cmd, staging.handle, ibl.environment.handle,
+                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                 if (y + rows < radiance.height) return;
+                 imageBarrier(cmd, ibl.environment.handle, copyDst,
+                              {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                              chain);
+                 for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
+                     imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+             },
+             -1});
+    // The environment's mip chain, each level from the one above once that one is written.
+    for (uint32_t l = 1; l < envLevels; ++l)
+        work.push_back(
+            {[&, l](VkCommandBuffer cmd) {
                  const VkDescriptorSet set =
                      setFor(view(ibl.environment.handle, l - 1, 1), view(ibl.environment.handle, l, 1));
                  const VkExtent2D extent{std::max(radiance.width >> l, 1u), std::max(radiance.height >> l, 1u)};
                  dispatch(cmd, 3, set, extent, 1, 0.0f, 0, extent.height);
                  imageBarrier(cmd, ibl.environment.handle, written, read, {VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, 1});
-             }
-             for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
-                 imageBarrier(cmd, out->handle, {}, written, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
-         },
-         -1});
+             },
+             -1});
     // The three passes read the whole chain, so its view is made once the chain exists.
     VkImageView whole = VK_NULL_HANDLE;
     auto banded = [&](int mode, int timedPass, const Image* target, uint32_t level, uint32_t samples, float roughness) {

@@ -315,8 +315,8 @@ class PathParser : public nlohmann::detail::json_sax_dom_parser<Json> {
     bool key(std::string& k) { return open_.back().key = k, Base::key(k); }
     bool end_object() { return open_.pop_back(), Base::end_object(); }
     bool end_array() { return open_.pop_back(), Base::end_array(); }
-    template <class Exception> bool parse_error(size_t position, const std::string&, const Exception& e) {
-        position_ = position;
+    template <class Exception> bool parse_error(size_t position, const std::string& token, const Exception& e) {
+        position_ = position > token.size() ? position - token.size() : 0; // where the bad token starts
         message_ = e.what();
         return false;
     }
@@ -345,7 +345,9 @@ class PathParser : public nlohmann::detail::json_sax_dom_parser<Json> {
     };
     void value() {
         if (!open_.empty() && open_.back().array) ++open_.back().count;
+        if (++values_ % 65536 == 0) throwIfStopRequested(); // 64 MiB of JSON takes a while
     }
+    size_t values_ = 0;
     std::vector<Open> open_;
     size_t position_ = 0;
     std::string message_;
@@ -365,7 +367,7 @@ Json parseJson(const std::string& what, const std::string& file, const std::vect
     if (const size_t p = message.find("] "); p != std::string::npos) message = message.substr(p + 2);
     if (message.find(" line ") == std::string::npos) {
         size_t line = 1, column = 1;
-        for (size_t i = 0; i + 1 < parser.position() && i < bytes.size(); ++i)
+        for (size_t i = 0; i < parser.position() && i < bytes.size(); ++i)
             bytes[i] == '\n' ? (++line, column = 1) : ++column;
         message += " (line " + std::to_string(line) + ", column " + std::to_string(column) + ")";
     }

@@ -1,0 +1,351 @@
+#!/usr/bin/env python3
+"""Hostile inputs for chapters 10 and 11: each case builds its files, runs a chapter on them and
+checks what it must do: the exit code, one clear line naming the file and the reason, no crash,
+no hang, nothing half-written, and (for the signal cases) how soon a stop is honoured.
+
+  hostile.py --ch10 BIN --ch11 BIN --work DIR CASE     run one case (CTest runs each as a test)
+  hostile.py --list                                    the cases
+  hostile.py --emit DIR                                write the small inputs (the fuzz seeds)
+"""
+import argparse
+import base64
+import json
+import os
+import re
+import shutil
+import signal
+import stat
+import struct
+import subprocess
+import sys
+import time
+
+SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "scenes")
+U64 = 2**64
+
+
+def triangle_bytes():
+    positions = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    indices = struct.pack("<3H", 0, 1, 2) + b"\0\0"
+    return positions + indices
+
+
+def gltf(buffer_uri=None, views=None, accessors=None, images=None, nodes=None, extras=None, byte_length=None):
+    """A one-triangle glTF whose parts a case replaces."""
+    data = triangle_bytes()
+    uri = buffer_uri if buffer_uri is not None else \
+        "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": nodes or [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "buffers": [{"uri": uri, "byteLength": len(data) if byte_length is None else byte_length}],
+        "bufferViews": views or [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                                 {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+        "accessors": accessors or [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                                   {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+    }
+    if images is not None:
+        doc["images"] = images
+        doc["textures"] = [{"source": 0}]
+        doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        doc["meshes"][0]["primitives"][0]["material"] = 0
+    if extras is not None:
+        doc["extras"] = extras
+    return json.dumps(doc)
+
+
+def glb(doc, bin_bytes, version=2):
+    j = doc.encode()
+    j += b" " * (-len(j) % 4)
+    b = bin_bytes + b"\0" * (-len(bin_bytes) % 4)
+    body = struct.pack("<I4s", len(j), b"JSON") + j + struct.pack("<I4s", len(b), b"BIN\0") + b
+    return struct.pack("<4sII", b"glTF", version, 12 + len(body)) + body
+
+
+def glb_image_past_bin(offset):
+    data = triangle_bytes()
+    doc = json.loads(gltf())
+    doc["buffers"] = [{"byteLength": len(data) + 8}]
+    doc["bufferViews"].append({"buffer": 0, "byteOffset": offset, "byteLength": 8})
+    doc["images"] = [{"bufferView": 2, "mimeType": "image/png"}]
+    doc["textures"] = [{"source": 0}]
+    doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    doc["meshes"][0]["primitives"][0]["material"] = 0
+    return glb(json.dumps(doc), data + b"\x89PNG\r\n\x1a\n")
+
+
+def scene_with(model=None, extra=None, objects=None):
+    doc = {"camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+           "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+           "objects": objects if objects is not None else [{"model": model} if model else {"shape": "sphere"}]}
+    doc.update(extra or {})
+    return json.dumps(doc)
+
+
+def hdr_header(w, h, extra_line=b""):
+    return b"#?RADIANCE\n" + extra_line + b"FORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (h, w)
+
+
+class Case:
+    def __init__(self, name, item, chapter, files, args, exit, stderr, lines_max=1, absent=(), setup=None,
+                 limit_s=60, check=None, preexec=None, signal_after=None):
+        self.__dict__.update(locals())
+        del self.__dict__["self"]
+
+
+def cases():
+    c = []
+    deep = "[" * 100000 + "]" * 100000
+    c.append(Case("deep_scene", 1, 10, {"s.json": scene_with(extra={"exposure": "@DEEP@"}).replace('"@DEEP@"', deep)},
+                  ["--scene", "{s.json}"], 1, r"scene .*s\.json: its JSON nests more than 128 levels deep"))
+    c.append(Case("deep_scene_top", 1, 10, {"s.json": deep}, ["--scene", "{s.json}"], 1, r"nests more than 128 levels"))
+    c.append(Case("deep_gltf_extras", 2, 10, {"m.gltf": gltf().replace('"asset"', '"extras": ' + "[" * 10000 +
+                                                                         "]" * 10000 + ', "asset"', 1)},
+                  ["--model", "{m.gltf}"], 1, r"model .*m\.gltf: its JSON nests more than 128 levels deep"))
+    wrap = [{"buffer": 0, "byteOffset": U64 - 2**40, "byteLength": 2**40},
+            {"buffer": 0, "byteOffset": 36, "byteLength": 6}]
+    c.append(Case("view_offset_wrap", 3, 10, {"m.gltf": gltf(views=wrap)}, ["--model", "{m.gltf}"], 1,
+                  r"bufferViews\[0\]: offset 18446742974197923840 and length 1099511627776 do not fit in buffer 0's 44 bytes"))
+    wrap_index = [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": U64 - 2**40, "byteLength": 2**40}]
+    c.append(Case("index_view_offset_wrap", 3, 10, {"m.gltf": gltf(views=wrap_index)}, ["--model", "{m.gltf}"], 1,
+                  r"bufferViews\[1\]: offset .* do not fit in buffer 0's 44 bytes"))
+    negative = [{"bufferView": 0, "byteOffset": U64 - 48, "componentType": 5126, "count": 3, "type": "VEC3"},
+                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]
+    c.append(Case("accessor_offset_minus_48", 3, 10, {"m.gltf": gltf(accessors=negative)}, ["--model", "{m.gltf}"], 1,
+                  r"accessors\[0\]: 3 elements from offset 18446744073709551568 run past the end of its buffer view"))
+    for count, tag in ((2**62, "2_62"), (U64 // 6, "u64_6"), (U64 // 12, "u64_12")):
+        huge = [{"bufferView": 0, "componentType": 5126, "count": count, "type": "VEC3"},
+                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]
+        c.append(Case("accessor_count_" + tag, 3, 10, {"m.gltf": gltf(accessors=huge)}, ["--model", "{m.gltf}"], 1,
+                      r"accessors\[0\]: %d elements; at most 67108864 are read" % count))
+    for offset in (10**6, 2**31, 2**32 + 204, 2**63):
+        c.append(Case("glb_image_past_bin_%d" % offset, 4, 10, {"m.glb": glb_image_past_bin(offset)},
+                      ["--model", "{m.glb}"], 1, r"bufferViews\[2\]: offset %d and length 8 do not fit" % offset))
+    c.append(Case("glb_version_1", 18, 10, {"m.glb": glb(gltf(), b"", version=1)}, ["--model", "{m.glb}"], 1,
+                  r"GLB header: version 1; only glTF 2.0's GLB version 2 is read"))
+    c.append(Case("fifo_buffer", 5, 10, {"m.gltf": gltf(buffer_uri="pipe.bin"), "pipe.bin": "FIFO"},
+                  ["--model", "{m.gltf}"], 1, r"model .*m\.gltf: .*pipe\.bin: it is a FIFO, not a regular file",
+                  limit_s=20))
+    c.append(Case("fifo_image", 5, 10, {"m.gltf": gltf(images=[{"uri": "pipe.png"}]), "pipe.png": "FIFO"},
+                  ["--model", "{m.gltf}"], 1, r"images\[0\] \"pipe\.png\": cannot be loaded: .*it is a FIFO", limit_s=20))
+    nodes = [{"children": [i + 1, i + 1]} for i in range(40)] + [{"mesh": 0}]
+    c.append(Case("node_fanout_2_40", 6, 10, {"m.gltf": gltf(nodes=nodes)}, ["--model", "{m.gltf}"], 1,
+                  r"nodes: the scene's hierarchy places more than 131072 node instances", limit_s=20))
+    def many(n):
+        return lambda: scene_with(objects=[{"shape": "sphere", "position": [i % 100, i // 100 % 100, -(i // 10000)]}
+                                           for i in range(n)])
+    c.append(Case("objects_over_limit", 7, 10, {"s.json": many(140000)}, ["--scene", "{s.json}"], 1,
+                  r"objects: 140000 objects; at most 131072 are drawn", limit_s=30))
+    c.append(Case("print_plan_100000_objects", 7, 10, {"s.json": many(100000)},
+                  ["--scene", "{s.json}", "--print-plan"], 0, None, limit_s=60,
+                  check=lambda out, err: "asked for by 100000" in out or "stdout lacks 'asked for by 100000'"))
+    c.append(Case("sparse_8gib_buffer", 8, 10, {"m.gltf": gltf(buffer_uri="big.bin", byte_length=8 << 30),
+                                                "big.bin": ("SPARSE", 8 << 30)},
+                  ["--model", "{m.gltf}"], 1, r"big\.bin: the file is 8589934592 bytes, more than the 512 MiB read here",
+                  limit_s=10))
+    c.append(Case("hdr_declares_16384_squared", 8, 10,
+                  {"s.json": scene_with(extra={"environment": {"image": "e.hdr"}}),
+                   "e.hdr": hdr_header(16384, 16384)[:70]},
+                  ["--scene", "{s.json}"], 1, r"environment .*e\.hdr: 16384x16384 is more than the 32 Mpixel read here"))
+    c.append(Case("hdr_declares_8192x4096", 8, 10,
+                  {"s.json": scene_with(extra={"environment": {"image": "e.hdr"}}), "e.hdr": hdr_header(8192, 4096)},
+                  ["--scene", "{s.json}"], 1,
+                  r"e\.hdr: truncated: the header declares 8192x4096, which needs at least 2113536 bytes",
+                  preexec=lambda: __import__("resource").setrlimit(__import__("resource").RLIMIT_AS, (3 << 30, 3 << 30))))
+    for flag, ext in (("--output", "png"), ("--output-float", "pfm")):
+        c.append(Case("ulimit_f" + flag.replace("-", "_"), 9, 10, {}, [flag, "{out}/o." + ext, "--size", "256x256"], 1,
+                      r"cannot write .*o\.%s: File too large" % ext, absent=["o." + ext],
+                      preexec=lambda: __import__("resource").setrlimit(__import__("resource").RLIMIT_FSIZE,
+                                                                        (4096, 4096))))
+    c.append(Case("ulimit_f_dump_particles", 9, 11, {}, ["--dump-particles", "{out}/d.json", "--particles", "4096"], 1,
+                  r"cannot write .*d\.json: File too large", absent=["d.json"],
+                  preexec=lambda: __import__("resource").setrlimit(__import__("resource").RLIMIT_FSIZE, (4096, 4096))))
+    c.append(Case("dump_kept_when_output_fails", 10, 11, {}, ["--dump-particles", "{out}/d.json", "--particles", "64",
+                                                            "--output", "{out}/missing/o.png"], 1,
+                  r"cannot write .*missing/o\.png", absent=["d.json"]))
+    c.append(Case("same_file_twice", 11, 11, {}, ["--dump-particles", "{out}/x.json", "--timings", "{out}/x.json"], 2,
+                  r"--timings and --dump-particles both name .*x\.json.*: each output needs a file of its own",
+                  lines_max=None, absent=["x.json"]))
+    c.append(Case("gltf_image_unloadable", 12, 10, {"m.gltf": gltf(images=[{"uri": "missing.png"}])},
+                  ["--model", "{m.gltf}"], 1, r"images\[0\] \"missing\.png\": cannot be loaded: File not found"))
+    c.append(Case("folder_as_buffer", 12, 10, {"m.gltf": gltf(buffer_uri="dir"), "dir": "DIR"}, ["--model", "{m.gltf}"],
+                  1, r"dir: it is a folder, not a file"))
+    c.append(Case("folder_as_image", 12, 10, {"m.gltf": gltf(images=[{"uri": "dir"}]), "dir": "DIR"},
+                  ["--model", "{m.gltf}"], 1, r"images\[0\] \"dir\": cannot be loaded: .*it is a folder"))
+    c.append(Case("nul_in_model", 13, 10, {"s.json": scene_with(model="panel.gltf\u0000.obj")}, ["--scene", "{s.json}"],
+                  1, r"objects\[0\]\.model: the string \"panel\.gltf\\x00\.obj\" contains a NUL character"))
+    c.append(Case("nul_in_texture", 13, 10, {"s.json": scene_with(extra={"materials": {"m": {"baseColorTexture":
+                                                                                      "a.png\u0000b.png"}}})},
+                  ["--scene", "{s.json}"], 1, r"materials\.m\.baseColorTexture: the string .* contains a NUL character"))
+    c.append(Case("nul_in_hdr_header", 13, 10, {"s.json": scene_with(extra={"environment": {"image": "e.hdr"}}),
+                                                "e.hdr": hdr_header(8, 8, b"EXPOSURE=1\0\x1b[31mred\n")},
+                  ["--scene", "{s.json}"], 1, r"header line 2 contains a NUL byte: \"EXPOSURE=1\\x00\\x1b\[31mred\""))
+    for tag, target, message in (("fifo", "FIFO", "it is a FIFO"), ("device", "/dev/null", "it is a device"),
+                                 ("folder", "DIR", "it is a folder"), ("loop", "LOOP", "a loop of symbolic links"),
+                                 ("proc", "/proc/self/status", "or a virtual file")):
+        c.append(Case("environment_" + tag, 14, 10, {"s.json": scene_with(extra={"environment": {"image": "e.hdr"}}),
+                                                      "e.hdr": target},
+                      ["--scene", "{s.json}"], 1, r"e\.hdr: .*" + message, limit_s=20))
+    long_name = "x" * 300 + ".hdr"
+    c.append(Case("environment_long_name", 14, 10, {"s.json": scene_with(extra={"environment": {"image": long_name}})},
+                  ["--scene", "{s.json}"], 1, r"environment\.image: .*the name is too long"))
+    c.append(Case("particle_count_from_scene", 15, 11, {"s.json": scene_with(extra={"particles": {
+        "count": 10000000, "emitters": [{}]}})}, ["--scene", "{s.json}", "--frames", "1"], 1,
+        r"scene .*s\.json: particles\.count 10000000: the particles need"))
+    c.append(Case("particle_count_limit", 15, 11, {"s.json": scene_with(extra={"particles": {
+        "count": 2**28 + 1, "emitters": [{}]}})}, ["--scene", "{s.json}"], 1,
+        r"particles\.count: must be in \[0, 268435456\], got 268435457"))
+    c.append(Case("newline_in_material_name", 16, 10, {"s.json": scene_with(
+        objects=[{"shape": "sphere", "material": "gold\n\u001b[2Jred"}])}, ["--scene", "{s.json}"], 1,
+        r"unknown material \"gold\\n\\x1b\[2Jred\""))
+    c.append(Case("huge_data_uri", 16, 10, {"m.gltf": lambda: gltf(buffer_uri="data:application/octet-stream;base64,"
+                                                                     + "A" * (150 << 20))},
+                  ["--model", "{m.gltf}"], 1, r"JSON: 157286[0-9]* bytes of JSON, more than the 64 MiB read here",
+                  check=lambda out, err: len(err) < 2000 or "stderr is %d bytes" % len(err)))
+    c.append(Case("long_unknown_name", 16, 10, {"s.json": scene_with(objects=[{"shape": "sphere",
+                                                                               "material": "m" * 1000000}])},
+                  ["--scene", "{s.json}"], 1, r"unknown material \"m+\.\.\. \(999880 more bytes\)\"",
+                  check=lambda out, err: len(err) < 2000 or "stderr is %d bytes" % len(err)))
+    c.append(Case("png_without_reason", 17, 10, {"s.json": scene_with(extra={"materials": {"m": {"baseColorTexture":
+                                                                                           "t.png"}}}),
+                                                 "t.png": b"\x89PNG\r\n\x1a\n" + b"\0" * 8},
+                  ["--scene", "{s.json}"], 1, r"image .*t\.png: (?!.*\(\)).+"))
+    c.append(Case("gltf_parse_error", 18, 10, {"m.gltf": '{"asset": {"version": "2.0"}, "nodes": [}'},
+                  ["--model", "{m.gltf}"], 1, r"model .*m\.gltf: nodes\[0\]: parse error at line 1, column 41",
+                  check=lambda out, err: "[json.exception" not in err or "the library's prefix is kept"))
+    c.append(Case("number_overflow_names_field", 18, 10, {"s.json": '{"camera": {"fov": 1e309}, "objects": []}'},
+                  ["--scene", "{s.json}"], 1, r"scene .*s\.json: camera\.fov: number overflow parsing '1e309' \(line 1, column 20\)"))
+    c.append(Case("number_overflow_in_array", 18, 10, {"s.json": '{"objects": [{"shape": "sphere", "position": [0, 1e400, 0]}]}'},
+                  ["--scene", "{s.json}"], 1, r"objects\[0\]\.position\[1\]: number overflow parsing '1e400'"))
+    # Signals while loading and precomputing: honoured within 0.5 s (the test allows 1 s on a
+    # loaded machine), with the usual clean teardown and exit code 128 + 15.
+    env = os.path.join(SCENES, "..", "..", "..", "assets", "scenes", "environment.json")
+    c.append(Case("signal_during_precompute", 7, 10, {}, ["--scene", os.path.abspath(env)] + sum(
+        [["--%s-samples" % k, "65536"] for k in ("irradiance", "prefilter", "lut")], []), 143,
+        r"stopped by signal 15 before the first frame", lines_max=None, signal_after=2.5))
+    flat = lambda: hdr_header(8192, 4096) + b"\x80\x80\x80\x81" * (8192 * 4096)
+    c.append(Case("signal_during_hdr_decode", 7, 10, {"s.json": scene_with(extra={"environment": {"image": "e.hdr"}}),
+                                                      "e.hdr": flat},
+                  ["--scene", "{s.json}"], 143, r"stopped by signal 15 before the first frame", lines_max=None,
+                  signal_after=0.4))
+    return {x.name: x for x in c}
+
+
+def make_files(case, work):
+    for name, content in case.files.items():
+        path = os.path.join(work, name)
+        if callable(content):  # a large input, made only for its own case
+            content = content()
+        if content == "FIFO":
+            os.mkfifo(path)
+        elif content == "DIR":
+            os.mkdir(path)
+        elif content == "LOOP":
+            os.symlink(name + ".b", path)
+            os.symlink(name, path + ".b")
+        elif isinstance(content, tuple) and content[0] == "SPARSE":
+            with open(path, "wb") as f:
+                f.truncate(content[1])
+        elif isinstance(content, str) and content.startswith("/"):
+            os.symlink(content, path)
+        else:
+            with open(path, "wb") as f:
+                f.write(content.encode() if isinstance(content, str) else content)
+
+
+def run(case, args):
+    work = os.path.join(args.work, case.name)
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    make_files(case, work)
+    out = os.path.join(work, "out")
+    os.makedirs(out)
+    chapter = args.ch10 if case.chapter == 10 else args.ch11
+    argv = [chapter, "--headless", "--validation", "strict", "--size", "64x48"]
+    def expand(a):
+        for name in list(case.files) + ["out"]:
+            a = a.replace("{" + name + "}", out if name == "out" else os.path.join(work, name))
+        return a
+    argv += [expand(a) for a in case.args]
+    start = time.monotonic()
+    problems = []
+    try:
+        p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=case.preexec)
+        if case.signal_after:
+            try:
+                p.wait(timeout=case.signal_after)
+                problems.append("the run ended before the signal was sent")
+            except subprocess.TimeoutExpired:
+                p.send_signal(signal.SIGTERM)
+                sent = time.monotonic()
+                p.wait(timeout=case.limit_s)
+                latency = time.monotonic() - sent
+                print("the signal was honoured %.3f s after it was sent" % latency)
+                if latency > 1.0:
+                    problems.append("the signal took %.2f s to be honoured" % latency)
+        raw_out, raw_err = p.communicate(timeout=case.limit_s)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        return ["no exit within %d s (a hang)" % case.limit_s]
+    seconds = time.monotonic() - start
+    stdout, stderr = raw_out.decode(errors="replace"), raw_err.decode(errors="replace")
+    print("$ " + " ".join(argv)[:400])
+    print("exit %d after %.2f s\n--- stdout (end)\n%s\n--- stderr (start)\n%s" % (p.returncode, seconds, stdout[-1500:],
+                                                                                 stderr[:1500]))
+    if p.returncode != case.exit:
+        problems.append("exit code %d, expected %d" % (p.returncode, case.exit))
+    if case.stderr and not re.search(case.stderr, stderr):
+        problems.append("stderr lacks /%s/" % case.stderr)
+    lines = [l for l in stderr.splitlines() if l.strip()]
+    if case.lines_max and len(lines) > case.lines_max:
+        problems.append("stderr has %d lines, expected at most %d" % (len(lines), case.lines_max))
+    if re.search(r"Segmentation|Aborted|terminate called|AddressSanitizer|\[validation", stderr):
+        problems.append("a crash or a validation message")
+    left = [f for f in os.listdir(out) if f in case.absent or re.search(r"\.[A-Za-z0-9]{6}$", f)]
+    if left:
+        problems.append("left behind: " + ", ".join(left))
+    if case.check:
+        verdict = case.check(stdout, stderr)
+        if verdict is not True:
+            problems.append(verdict)
+    return problems
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--ch10")
+    parser.add_argument("--ch11")
+    parser.add_argument("--work", default="/tmp/vkt_hostile")
+    parser.add_argument("--list", action="store_true")
+    parser.add_argument("--emit")
+    parser.add_argument("case", nargs="?")
+    args = parser.parse_args()
+    all_cases = cases()
+    if args.list:
+        print("\n".join(all_cases))
+        return 0
+    if args.emit:  # the small inputs, as files: fuzz seeds and reproducers
+        os.makedirs(args.emit, exist_ok=True)
+        for case in all_cases.values():
+            for name, content in case.files.items():
+                if isinstance(content, (str, bytes)) and content not in ("FIFO", "DIR", "LOOP") \
+                        and not (isinstance(content, str) and content.startswith("/")) and len(content) < 300000:
+                    ext = os.path.splitext(name)[1]
+                    with open(os.path.join(args.emit, case.name + ext), "wb") as f:
+                        f.write(content.encode() if isinstance(content, str) else content)
+        return 0
+    problems = run(all_cases[args.case], args)
+    for p in problems:
+        print("FAIL: " + p)
+    if not problems:
+        print("PASS: " + args.case)
+        shutil.rmtree(os.path.join(args.work, args.case), ignore_errors=True)  # some inputs are large
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
