@@ -8,6 +8,9 @@
 //   @new <dir>              a generated list of what a chapter folder adds: its files (with the
 //                           first line of each one's opening comment) and the types and functions
 //                           its headers declare
+//   @table <path.csv>       the measured data in <path.csv> (relative to the source root) as a
+//                           Markdown table, with a link to the file: a page's figures are written
+//                           from committed data, so they change only when the data does
 // Images named in a page must exist relative to the rendered page's folder.
 //
 //   docsnip --root <src> --out <dir> page.md...       render into <dir>
@@ -169,6 +172,7 @@ struct Rendered {
 Rendered render(const fs::path& root, const fs::path& page, const fs::path& outDir) {
     static const std::regex snippet(R"(^@snippet\s+(\S+)\s+(\S+)\s*$)");
     static const std::regex newList(R"(^@new\s+(\S+)\s*$)");
+    static const std::regex table(R"(^@table\s+(\S+)\s*$)");
     static const std::regex image(R"(!\[[^\]]*\]\(([^)\s]+)\))");
     Rendered r;
     std::ifstream in(page);
@@ -193,6 +197,30 @@ Rendered render(const fs::path& root, const fs::path& page, const fs::path& outD
                 std::cerr << page.string() << ":" << number << ": image " << target << " does not exist\n";
                 ++r.errors;
             }
+        }
+        if (std::regex_match(line, m, table)) {
+            const fs::path csv = root / m[1].str();
+            std::ifstream data(csv);
+            std::string row;
+            int rows = 0;
+            while (data && std::getline(data, row)) {
+                if (row.empty()) continue;
+                std::string cells;
+                for (char c : row) cells += c == ',' ? std::string(" | ") : std::string(1, c);
+                out << "| " << cells << " |\n";
+                if (rows++ == 0) {
+                    out << "|";
+                    for (size_t i = 0; i <= size_t(std::count(row.begin(), row.end(), ',')); ++i) out << " --- |";
+                    out << "\n";
+                }
+            }
+            if (rows < 2) {
+                std::cerr << page.string() << ":" << number << ": @table " << m[1] << ": no such file, or no rows\n";
+                ++r.errors;
+                continue;
+            }
+            out << "\n<sub>data: [" << m[1] << "](" << (rootFromPage / m[1].str()).generic_string() << ")</sub>\n";
+            continue;
         }
         if (std::regex_match(line, m, newList)) {
             if (!fs::is_directory(root / m[1].str())) {

@@ -2,6 +2,7 @@
 
 #include "device.hpp"
 #include "error.hpp"
+#include "untrusted.hpp"
 
 #include <stb_image.h>
 
@@ -15,8 +16,7 @@ namespace vkt {
 
 //> load-image
 namespace {
-// stb_image's reasons are terse, and may be missing: say what they mean.
-// What the first bytes say the file is, for a failure stb_image gives no reason for.
+// What the first bytes say the file is, for a failure stb_image gives no usable reason for.
 std::string whatItLooksLike(std::span<const uint8_t> b) {
     auto starts = [&](std::initializer_list<uint8_t> magic) {
         return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
@@ -24,14 +24,19 @@ std::string whatItLooksLike(std::span<const uint8_t> b) {
     const char* kind = starts({0x89, 'P', 'N', 'G'}) ? "PNG"
                        : starts({0xff, 0xd8, 0xff})  ? "JPEG"
                        : starts({'B', 'M'})          ? "BMP"
-                       : starts({'G', 'I', 'F'})     ? "GIF"
                                                      : nullptr;
     return std::to_string(b.size()) + " bytes" + (kind ? std::string(" that start as a ") + kind + " file does" : "");
 }
 
+// stb_image's reasons are terse, and may be missing: say what they mean. For a PNG chunk it does
+// not know, the reason is the chunk's type; in a truncated or damaged file that type is whatever
+// bytes were there, which may be nothing at all or control characters.
 std::string explainFailure(const char* stbReason, std::span<const uint8_t> bytes) {
-    if (!stbReason || !*stbReason) return "the decoder rejected it without saying why (" + whatItLooksLike(bytes) + ")";
-    const std::string reason = stbReason;
+    const std::string reason = stbReason ? stbReason : "";
+    if (reason.size() < 4 || reason.find("PNG chunk not known") != std::string::npos)
+        return "the file is truncated or corrupt: the decoder stopped at a chunk it cannot read" +
+               (reason.size() < 4 ? std::string() : " (type " + quote(reason.substr(0, 4)) + ")") + "; it is " +
+               whatItLooksLike(bytes);
     if (reason == "unknown image type") return "not an image in a format stb_image reads here (PNG, JPEG, BMP, TGA)";
     if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
         return "the file is truncated or corrupt (" + reason + ")";

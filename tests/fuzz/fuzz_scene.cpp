@@ -8,7 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const vkt::Scene scene = vkt::loadScene(vkt::fuzz::writeInput(data, size, ".json"));
         for (const vkt::SceneObject& o : scene.objects)
             if (o.mesh < 0 || size_t(o.mesh) >= scene.meshes.size()) __builtin_trap();
-        if (scene.lights.size() > vkt::kMaxLights) __builtin_trap();
+        if (scene.lights.size() > vkt::kMaxLights || scene.objects.size() > vkt::kMaxObjects) __builtin_trap();
     } catch (const vkt::Error&) {
     }
     return 0;

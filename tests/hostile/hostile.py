@@ -22,6 +22,8 @@ import time
 
 SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "scenes")
 U64 = 2**64
+# A PNG cut after its header's CRC: stb_image names no reason for it (the old message ended "()").
+PNG_28 = open(os.path.join(SCENES, "..", "..", "..", "assets", "models", "panel_basecolor.png"), "rb").read()[:28]
 
 
 def triangle_bytes():
@@ -140,9 +142,11 @@ def cases():
                                            for i in range(n)])
     c.append(Case("objects_over_limit", 7, 10, {"s.json": many(140000)}, ["--scene", "{s.json}"], 1,
                   r"objects: 140000 objects; at most 131072 are drawn", limit_s=30))
-    c.append(Case("print_plan_100000_objects", 7, 10, {"s.json": many(100000)},
-                  ["--scene", "{s.json}", "--print-plan"], 0, None, limit_s=60,
-                  check=lambda out, err: "asked for by 100000" in out or "stdout lacks 'asked for by 100000'"))
+    # The most objects a scene may have: --print-plan takes about 0.7 s here; the quadratic search
+    # it replaced took 17 s. The limit guards against that returning (bench/plan_scaling.cpp measures).
+    c.append(Case("print_plan_131072_objects", 7, 10, {"s.json": many(131072)},
+                  ["--scene", "{s.json}", "--print-plan"], 0, None, limit_s=8,
+                  check=lambda out, err: "asked for by 131072" in out or "stdout lacks 'asked for by 131072'"))
     c.append(Case("sparse_8gib_buffer", 8, 10, {"m.gltf": gltf(buffer_uri="big.bin", byte_length=8 << 30),
                                                 "big.bin": ("SPARSE", 8 << 30)},
                   ["--model", "{m.gltf}"], 1, r"big\.bin: the file is 8589934592 bytes, more than the 512 MiB read here",
@@ -212,8 +216,10 @@ def cases():
                   check=lambda out, err: len(err) < 2000 or "stderr is %d bytes" % len(err)))
     c.append(Case("png_without_reason", 17, 10, {"s.json": scene_with(extra={"materials": {"m": {"baseColorTexture":
                                                                                            "t.png"}}}),
-                                                 "t.png": b"\x89PNG\r\n\x1a\n" + b"\0" * 8},
-                  ["--scene", "{s.json}"], 1, r"image .*t\.png: (?!.*\(\)).+"))
+                                                 "t.png": PNG_28},
+                  ["--scene", "{s.json}"], 1, r"image .*t\.png: the file is truncated or corrupt: the decoder "
+                  r"stopped at a chunk it cannot read; it is 28 bytes that start as a PNG file does",
+                  check=lambda out, err: "()" not in err or "an empty reason in ()"))
     c.append(Case("gltf_parse_error", 18, 10, {"m.gltf": '{"asset": {"version": "2.0"}, "nodes": [}'},
                   ["--model", "{m.gltf}"], 1, r"model .*m\.gltf: nodes\[0\]: parse error at line 1, column 41",
                   check=lambda out, err: "[json.exception" not in err or "the library's prefix is kept"))
@@ -333,7 +339,7 @@ def main():
         for case in all_cases.values():
             for name, content in case.files.items():
                 if isinstance(content, (str, bytes)) and content not in ("FIFO", "DIR", "LOOP") \
-                        and not (isinstance(content, str) and content.startswith("/")) and len(content) < 300000:
+                        and not (isinstance(content, str) and content.startswith("/")) and len(content) < 65536:
                     ext = os.path.splitext(name)[1]
                     with open(os.path.join(args.emit, case.name + ext), "wb") as f:
                         f.write(content.encode() if isinstance(content, str) else content)
