@@ -3,9 +3,13 @@
 # each for SECONDS (default 20) from its seed corpus in tests/fuzz/corpus/ (SPIR-V seeds are the
 # project's compiled shaders). A crash, a sanitizer report, a leak of a foreign exception or a
 # hang fails the script and leaves the input in build/fuzz/findings/.
-#   scripts/fuzz.sh [SECONDS]
+#   scripts/fuzz.sh [SECONDS [TARGET...]]     e.g. scripts/fuzz.sh 600 scene gltf (default: every target)
+# FUZZ_SUMMARY names the CSV the executions go to (default build/fuzz/fuzz_summary.csv).
 set -euo pipefail
 seconds=${1:-20}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(spirv image obj pipeline_cache scene gltf hdr particles)
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build/fuzz
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
@@ -14,9 +18,9 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" --target fuzz_spirv fuzz_image fuzz_obj fuzz_pipeline_cache fuzz_scene fuzz_gltf fuzz_hdr fuzz_particles spirv
 mkdir -p "$build/findings"
-summary=$build/fuzz_summary.csv
+summary=${FUZZ_SUMMARY:-$build/fuzz_summary.csv}
 echo "target,seconds,executions,corpus_inputs" >"$summary"
-for target in spirv image obj pipeline_cache scene gltf hdr particles; do
+for target in "${targets[@]}"; do
   work=$build/corpus/$target
   rm -rf "$work"; mkdir -p "$work"
   if [ "$target" = spirv ]; then cp "$build"/shaders/*.spv "$work/"; else cp "$root/tests/fuzz/corpus/$target"/* "$work/"; fi

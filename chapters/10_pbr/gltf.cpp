@@ -250,14 +250,15 @@ std::string expandFilePath(const std::string& path, void*) {
     return path;
 }
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-    try {
-        throwIfStopRequested();
+    try { // no exception may leave a callback through tinygltf: a failure or a stop is returned
         *out = readFileBytes(path, "file", kMaxGltfBytes);
         return true;
     } catch (const Error& e) {
         if (err) *err = e.what();
-        return false;
+    } catch (const StopRequested&) {
+        if (err) *err = "stopped by a signal";
     }
+    return false;
 }
 //< gltf-checks
 
@@ -295,6 +296,7 @@ Model loadGltf(const std::string& path) {
         if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) s = s.substr(s.find("] ") + 2);
         return s;
     };
+    throwIfStopRequested(); // a stop while tinygltf read a file it names
     if (!ok) throw Error("model " + printable(path, 300) + ": " + (err.empty() ? "cannot parse it" : firstLine(err)));
     Model model;
     if (!warn.empty()) model.notes.push_back(firstLine(warn));

@@ -28,12 +28,12 @@ class Field {
     Field(const std::string& file, const Json& value, std::string path)
         : file_(file), v_(value), path_(std::move(path)) {}
 
-    [[noreturn]] void fail(const std::string& what) const {
-        throw Error("scene " + printable(file_, 300) + ": " + (path_.empty() ? "" : printable(path_, 200) + ": ") +
-                    what);
+    [[noreturn]] void fail(const std::string& what) const { throw Error(where() + ": " + what); }
+    // "scene FILE: objects[2].material": how a message names this value.
+    std::string where() const {
+        return "scene " + printable(file_, 300) + (path_.empty() ? "" : ": " + printable(path_, 200));
     }
     const std::string& path() const { return path_; }
-    const std::string& file() const { return file_; }
     const Json& json() const { return v_; }
     bool has(const char* key) {
         used_.insert(key);
@@ -99,8 +99,6 @@ class Field {
         if (v_.is_string()) return "the string " + quote(v_.get_ref<const std::string&>(), 40);
         return std::string(v_.type_name()) + " " + v_.dump();
     }
-
-  public:
     // The shortest text that reads back as the same double: 268435457 stays 268435457.
     static std::string format(double d) {
         char buf[32];
@@ -110,8 +108,6 @@ class Field {
         }
         return buf;
     }
-
-  private:
     const std::string& file_;
     const Json& v_;
     std::string path_;

@@ -1,5 +1,4 @@
 #include "emitters.hpp"
-#include "untrusted.hpp"
 
 #include "error.hpp"
 #include "scene_json.hpp"
@@ -79,7 +78,7 @@ void parseParticles(Field p, ParticleScene& s) {
     s.count = uint32_t(p.number("count", 0, 0, kMaxParticles));
     if (p.has("count")) {
         if (double(s.count) != p.at("count").number(0, kMaxParticles)) p.at("count").fail("must be a whole number");
-        s.countFrom = "scene " + printable(p.file(), 300) + ": " + p.path() + ".count";
+        s.countFrom = p.at("count").where();
     }
     if (p.has("integrator")) {
         Field i = p.at("integrator");

@@ -227,8 +227,8 @@ def cases():
                   ["--scene", "{s.json}"], 1, r"scene .*s\.json: camera\.fov: number overflow parsing '1e309' \(line 1, column 20\)"))
     c.append(Case("number_overflow_in_array", 18, 10, {"s.json": '{"objects": [{"shape": "sphere", "position": [0, 1e400, 0]}]}'},
                   ["--scene", "{s.json}"], 1, r"objects\[0\]\.position\[1\]: number overflow parsing '1e400'"))
-    # Signals while loading and precomputing: honoured within 0.5 s (the test allows 1 s on a
-    # loaded machine), with the usual clean teardown and exit code 128 + 15.
+    # Signals while loading and precomputing: honoured within 0.5 s, with the usual clean
+    # teardown and exit code 128 + 15.
     env = os.path.join(SCENES, "..", "..", "..", "assets", "scenes", "environment.json")
     c.append(Case("signal_during_precompute", 7, 10, {}, ["--scene", os.path.abspath(env)] + sum(
         [["--%s-samples" % k, "65536"] for k in ("irradiance", "prefilter", "lut")], []), 143,
@@ -291,7 +291,7 @@ def run(case, args):
                 p.wait(timeout=case.limit_s)
                 latency = time.monotonic() - sent
                 print("the signal was honoured %.3f s after it was sent" % latency)
-                if latency > 1.0:
+                if latency > 0.5:
                     problems.append("the signal took %.2f s to be honoured" % latency)
         raw_out, raw_err = p.communicate(timeout=case.limit_s)
     except subprocess.TimeoutExpired:

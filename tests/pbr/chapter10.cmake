@@ -110,7 +110,7 @@ foreach(c
     "bad_skin.gltf|skins: skinned meshes are not supported"
     "bad_morph.gltf|meshes\\[0\\].primitives\\[0\\]: morph targets are not supported"
     "bad_required_extension.gltf|extensionsRequired: the extension KHR_draco_mesh_compression is required"
-    "bad_accessor_count.gltf|accessors\\[0\\]: 300 elements run past the end of its buffer view"
+    "bad_accessor_count.gltf|accessors\\[0\\]: 300 elements from offset 0 run past the end of its buffer view"
     "bad_index_range.gltf|index 7 at position 2 is out of range")
   string(REPLACE "|" ";" c "${c}")
   list(GET c 0 file)
