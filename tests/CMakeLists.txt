@@ -94,7 +94,8 @@ endif()
 # ---- unit tests: no GPU needed ----
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
                           unit/test_model.cpp
-                          unit/test_lifetimes.cpp unit/test_swapchain.cpp unit/test_pbr.cpp unit/test_particles.cpp)
+                          unit/test_lifetimes.cpp unit/test_swapchain.cpp unit/test_pbr.cpp unit/test_particles.cpp
+                          unit/test_untrusted.cpp)
 target_link_libraries(unit_tests PRIVATE vkt::particles GTest::gtest_main vkt_warnings)
 target_compile_definitions(unit_tests PRIVATE VKT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VKT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(unit_tests spirv)

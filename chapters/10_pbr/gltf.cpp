@@ -239,6 +239,9 @@ void checkBufferViews(const Reader& r, const Json& doc) {
     }
 }
 
+//< gltf-checks
+
+//> gltf-files
 // tinygltf opens the files a model names through these: the same checks as the model itself (a
 // FIFO or a folder is refused with its reason, never opened), the same size limit, no expansion
 // of ~ or $VARIABLES in a name.
@@ -260,7 +263,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     }
     return false;
 }
-//< gltf-checks
+//< gltf-files
 
 bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);

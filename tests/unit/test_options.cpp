@@ -112,3 +112,18 @@ TEST(Options, StrictNumbers) {
 }
 
 } // namespace
+
+namespace {
+// Two outputs naming one file: only the one written last would survive, so the command line is
+// refused, however the two names are spelled.
+TEST(Options, TwoOutputsCannotNameOneFile) {
+    const vkt::ChapterInfo c{.name = "t",
+                             .summary = "t",
+                             .groups = vkt::kRenderFlags,
+                             .extraFlags = {{"--dump", "FILE.json", "a chapter's own output", true}}};
+    EXPECT_THROW(parse(c, {"--dump", "x.json", "--timings", "x.json"}), vkt::UsageError);
+    EXPECT_THROW(parse(c, {"--dump", "a/../x.json", "--timings", "./x.json"}), vkt::UsageError);
+    EXPECT_NO_THROW(parse(c, {"--dump", "x.json", "--timings", "y.json"}));
+    EXPECT_NO_THROW(parse(c, {"--output", "x.png", "--output-float", "x.pfm"}));
+}
+} // namespace
