@@ -69,14 +69,21 @@ void expectError(const std::string& text, const std::string& what) {
 
 TEST(RadianceHdr, BadFilesAreNamedErrors) {
     expectError("P6\n", "not a Radiance HDR file");
-    expectError("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n", "unsupported FORMAT=32-bit_rle_xyze");
+    expectError("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n", "unsupported \"FORMAT=32-bit_rle_xyze\"");
     expectError(kHeader + "+Y 1 +X 1\n", "the resolution line");
     expectError(kHeader + "-Y 0 +X 1\n", "is not a size from 1 to 16384");
     expectError(kHeader + "-Y 100000 +X 100000\n", "is not a size from 1 to 16384");
-    expectError(kHeader + "-Y 2 +X 1\n\x80\x80\x80\x80", "truncated at scanline 1");
-    // A run longer than the scanline must not write past it.
+    // Fewer bytes than the header's size needs, even run-length encoded: refused before allocating.
+    expectError(kHeader + "-Y 2 +X 1\n\x80\x80\x80\x80", "truncated: the header declares 1x2, which needs at least 8");
+    // Enough bytes for that check, but the second scanline is cut short: a run-length first row
+    // (4 + 2 + 9 + 2 + 2 bytes) and 5 bytes of a flat second one, which needs 32.
+    std::string cut = kHeader + "-Y 2 +X 8\n" + std::string("\x02\x02\x00\x08", 4);
+    cut += std::string("\x88\x64") + "\x08\x01\x02\x03\x04\x05\x06\x07\x08" + "\x88\x32" + "\x88\x82";
+    cut += std::string(5, '\0');
+    expectError(cut, "truncated at scanline 1");
+    // A run longer than the scanline must not write past it (padded past the size check).
     std::string overflow = kHeader + "-Y 1 +X 8\n";
-    overflow += std::string("\x02\x02\x00\x08", 4) + "\xff\x01";
+    overflow += std::string("\x02\x02\x00\x08", 4) + "\xff\x01" + std::string(8, '\x01');
     expectError(overflow, "a run overflows scanline 0");
     expectError(kHeader, "the header never ends");
 }
