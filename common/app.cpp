@@ -47,7 +47,7 @@ std::string printableMessage(const char* text) {
     size_t start = 0;
     while (start <= all.size()) {
         const size_t nl = std::min(all.find('\n', start), all.size());
-        out += printable(all.substr(start, nl - start), 2000);
+        out += printable(all.substr(start, nl - start), 2000, false); // names in it are quoted already
         if (nl == all.size() || out.size() > 4000) break;
         out += '\n';
         start = nl + 1;

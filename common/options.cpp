@@ -116,11 +116,14 @@ void checkDistinctOutputs(const ChapterInfo& chapter, const Options& o) {
         if (!path.empty()) outputs.emplace_back(flag, path);
     for (const ExtraFlag& f : chapter.extraFlags)
         if (f.writesFile && o.has(f.name)) outputs.emplace_back(f.name, o.extra.at(f.name));
+    // The same name after "." and ".." are resolved, or one file reached by two paths: two names
+    // in the same folder (a folder named through a link is the same folder), or one existing file.
     auto same = [](const std::string& a, const std::string& b) {
+        namespace fs = std::filesystem;
         std::error_code ec;
-        if (std::filesystem::absolute(a, ec).lexically_normal() == std::filesystem::absolute(b, ec).lexically_normal())
-            return true;
-        return std::filesystem::equivalent(a, b, ec); // false, with ec set, when either does not exist
+        const fs::path pa = fs::absolute(a, ec).lexically_normal(), pb = fs::absolute(b, ec).lexically_normal();
+        if (pa == pb || fs::equivalent(pa, pb, ec)) return true;
+        return pa.filename() == pb.filename() && fs::equivalent(pa.parent_path(), pb.parent_path(), ec);
     };
     for (size_t i = 0; i < outputs.size(); ++i)
         for (size_t j = i + 1; j < outputs.size(); ++j)

@@ -66,11 +66,13 @@ size_t utf8Length(std::string_view s) {
     }
     const uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
     if (code < least[n] || code > 0x10ffff || (code >= 0xd800 && code < 0xe000) || code < 0xa0) return 0;
+    // The bidirectional controls reorder what a terminal shows: a name could hide what follows it.
+    if ((code >= 0x202a && code <= 0x202e) || (code >= 0x2066 && code <= 0x2069)) return 0;
     return n;
 }
 } // namespace
 
-std::string printable(std::string_view text, size_t maxChars) {
+std::string printable(std::string_view text, size_t maxChars, bool escapeBackslashes) {
     std::string out;
     for (size_t i = 0; i < text.size(); ++i) {
         if (out.size() >= maxChars) {
@@ -78,7 +80,9 @@ std::string printable(std::string_view text, size_t maxChars) {
             break;
         }
         const unsigned char c = static_cast<unsigned char>(text[i]);
-        if (c == '\n')
+        if (c == '\\' && escapeBackslashes) // so that every escape in the output stands for one byte
+            out += "\\\\";
+        else if (c == '\n')
             out += "\\n";
         else if (c == '\t')
             out += "\\t";
@@ -99,7 +103,9 @@ std::string printable(std::string_view text, size_t maxChars) {
 }
 
 std::string quote(std::string_view text, size_t maxChars) {
-    return "\"" + printable(text, maxChars) + "\"";
+    std::string out = "\"";
+    for (char c : printable(text, maxChars)) out += c == '"' ? std::string("\\\"") : std::string(1, c);
+    return out + "\"";
 }
 
 } // namespace vkt

@@ -26,11 +26,14 @@ std::string fileProblem(const std::string& path);
 // stopping as soon as it passes `limit`.
 uint32_t jsonDepth(std::span<const uint8_t> text, uint32_t limit = kMaxJsonDepth);
 
-// `text` made safe to print on one line: control characters and bytes that are not printable
-// ASCII are written as \n, \t, \xHH; anything past `maxChars` is cut and the cut is said.
-std::string printable(std::string_view text, size_t maxChars = 120);
+// `text` made safe to print on one line: control characters, bytes that are neither printable
+// ASCII nor whole UTF-8 characters, and the bidirectional controls are written as \n, \t, \xHH,
+// and a backslash as \\ (unless `escapeBackslashes` is false: text that holds escapes already);
+// anything past `maxChars` is cut and the cut is said.
+std::string printable(std::string_view text, size_t maxChars = 120, bool escapeBackslashes = true);
 
-// printable(text) in double quotes: how a name or a path from a file appears in a message.
+// printable(text) in double quotes, a quote inside it escaped: how a name or a path from a file
+// appears in a message.
 std::string quote(std::string_view text, size_t maxChars = 120);
 
 } // namespace vkt

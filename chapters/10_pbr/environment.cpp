@@ -288,7 +288,8 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
         const VkExtent2D extent{std::max(target->extent.width >> level, 1u),
                                 std::max(target->extent.height >> level, 1u)};
         const uint64_t perRow = uint64_t(extent.width) * std::max(samples, 1u);
-        const uint32_t rows = uint32_t(std::clamp<uint64_t>(kSamplesPerSubmission / perRow / 8 * 8, 8, extent.height));
+        const uint32_t rows =
+            uint32_t(std::min<uint64_t>(std::max<uint64_t>(kSamplesPerSubmission / perRow / 8 * 8, 8), extent.height));
         auto set = std::make_shared<VkDescriptorSet>(VK_NULL_HANDLE);
         for (uint32_t y = 0; y < extent.height; y += rows)
             work.push_back({[&, mode, target, level, samples, roughness, extent, y, rows, set](VkCommandBuffer cmd) {

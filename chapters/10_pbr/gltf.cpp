@@ -27,19 +27,31 @@ constexpr uint64_t kMaxGltfBytes = uint64_t(512) << 20; // a .gltf, a .glb or a 
 // The JSON of a glTF is parsed twice (the checks below, then tinygltf) and holds no bulk data
 // except data: URIs; 64 MiB of it is seconds of parsing.
 constexpr uint64_t kMaxGltfJsonBytes = uint64_t(64) << 20;
-// Elements one accessor may hold: 2^26 vertices is 1 GiB once unpacked to 4 floats each, and a
-// model's memory is held twice (here and in the upload).
-constexpr size_t kMaxElements = size_t(1) << 26;
+// Elements a model's accessors may hold, in all and so also in one (primitives may read one
+// accessor many times, so a bound per accessor alone would not bound the model): 2^24 vertices
+// are 800 MiB as the chapter's vertices, and a model is held twice during upload. The pixels of
+// all its images have a bound too: 1 GiB of RGBA8.
+constexpr size_t kMaxElements = size_t(1) << 24;
+constexpr uint64_t kMaxModelPixels = uint64_t(1) << 28;
 
 //> gltf-images
 // tinygltf hands every image's bytes (from a file, a data URI or a buffer view) to this callback;
 // chapter 08's decoder checks and decodes them. The RGBA8 result goes into tinygltf's image.
+struct ImageLoading {
+    const std::string& file;
+    uint64_t pixels = 0; // decoded so far: many images may name one small, well-compressed buffer
+};
 bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                      const unsigned char* bytes, int size, void* userData) {
-    const std::string& file = *static_cast<const std::string*>(userData);
-    try {
-        const Image8 pixels = decodeImage(file + ": images[" + std::to_string(index) + "]",
+    ImageLoading& loading = *static_cast<ImageLoading*>(userData);
+    try { // no exception may leave a callback through tinygltf: a failure or a stop is returned
+        throwIfStopRequested();
+        const Image8 pixels = decodeImage(loading.file + ": images[" + std::to_string(index) + "]",
                                           std::span<const uint8_t>(bytes, size_t(size)));
+        loading.pixels += uint64_t(pixels.width) * pixels.height;
+        if (loading.pixels > kMaxModelPixels)
+            throw Error("images[" + std::to_string(index) + "]: the model's images hold more than " +
+                        std::to_string(kMaxModelPixels >> 20) + " Mpixel in all");
         image->width = int(pixels.width);
         image->height = int(pixels.height);
         image->component = 4;
@@ -49,8 +61,12 @@ bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, 
         return true;
     } catch (const Error& e) {
         if (err) *err += e.what();
-        return false;
+    } catch (const StopRequested&) {
+        if (err) *err += "stopped by a signal";
+    } catch (const std::bad_alloc&) {
+        if (err) *err += "images[" + std::to_string(index) + "]: not enough memory to decode it";
     }
+    return false;
 }
 //< gltf-images
 
@@ -132,6 +148,10 @@ class Reader {
         if (acc.count == 0) fail(at, "has no elements");
         if (acc.count > kMaxElements)
             fail(at, std::to_string(acc.count) + " elements; at most " + std::to_string(kMaxElements) + " are read");
+        if (acc.count > kMaxElements - read_) // read_ <= kMaxElements always
+            fail(at, "the model's accessors hold more than " + std::to_string(kMaxElements) +
+                         " elements in all (primitives that read one accessor many times?)");
+        read_ += acc.count;
         if (acc.byteOffset > view.byteLength || element > view.byteLength - acc.byteOffset ||
             (acc.count - 1) > (view.byteLength - acc.byteOffset - element) / stride)
             fail(at, std::to_string(acc.count) + " elements from offset " + std::to_string(acc.byteOffset) +
@@ -157,6 +177,7 @@ class Reader {
 
     const std::string& file_;
     const tinygltf::Model& m_;
+    mutable size_t read_ = 0; // elements read so far, from all accessors
 };
 
 glm::mat4 nodeTransform(const tinygltf::Node& node) {
@@ -225,6 +246,9 @@ void checkBufferViews(const Reader& r, const Json& doc) {
         doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"] : none;
     const Json& views =
         doc.is_object() && doc.contains("bufferViews") && doc["bufferViews"].is_array() ? doc["bufferViews"] : none;
+    for (size_t i = 0; i < buffers.size(); ++i) // glTF's minimum; tinygltf indexes an empty GLB buffer
+        if (unsignedAt(buffers[i], "byteLength", "buffers[" + std::to_string(i) + "]", true) == 0)
+            r.fail("buffers[" + std::to_string(i) + "].byteLength", "must be at least 1");
     for (size_t i = 0; i < views.size(); ++i) {
         const std::string at = "bufferViews[" + std::to_string(i) + "]";
         const uint64_t buffer = unsignedAt(views[i], "buffer", at, true);
@@ -285,13 +309,21 @@ Model loadGltf(const std::string& path) {
     throwIfStopRequested();
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(decodeGltfImage, const_cast<std::string*>(&path));
+    ImageLoading loading{path};
+    loader.SetImageLoader(decodeGltfImage, &loading);
     loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, nullptr, nullptr});
     std::string err, warn;
     const std::string base = std::filesystem::path(path).parent_path().string();
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), base)
-                           : loader.LoadASCIIFromString(&g, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                        unsigned(bytes.size()), base);
+    bool ok = false;
+    try { // tinygltf reports through err, but a few of its paths throw (std::vector::at, allocation)
+        ok = binary ? loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), base)
+                    : loader.LoadASCIIFromString(&g, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                 unsigned(bytes.size()), base);
+    } catch (const std::bad_alloc&) {
+        r.fail("tinygltf", "not enough memory to load it");
+    } catch (const std::exception& e) {
+        r.fail("tinygltf", std::string("the loader failed: ") + e.what());
+    }
     auto firstLine = [](std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         const size_t nl = s.find('\n');

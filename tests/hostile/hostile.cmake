@@ -21,5 +21,7 @@ foreach(case IN LISTS hostile_cases)
     ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 endforeach()
-# The signal cases time how soon a stop is honoured: alone, not beside another test's load.
-set_tests_properties(hostile_signal_during_precompute hostile_signal_during_hdr_decode PROPERTIES RUN_SERIAL TRUE)
+# The signal cases time how soon a stop is honoured, and the plan case has a time limit that the
+# quadratic plan it replaced exceeded: each alone, not beside another test's load.
+set_tests_properties(hostile_signal_during_precompute hostile_signal_during_hdr_decode hostile_print_plan_131072_objects
+                     PROPERTIES RUN_SERIAL TRUE)

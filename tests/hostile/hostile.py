@@ -123,10 +123,45 @@ def cases():
         huge = [{"bufferView": 0, "componentType": 5126, "count": count, "type": "VEC3"},
                 {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]
         c.append(Case("accessor_count_" + tag, 3, 10, {"m.gltf": gltf(accessors=huge)}, ["--model", "{m.gltf}"], 1,
-                      r"accessors\[0\]: %d elements; at most 67108864 are read" % count))
+                      r"accessors\[0\]: %d elements; at most 16777216 are read" % count))
     for offset in (10**6, 2**31, 2**32 + 204, 2**63):
         c.append(Case("glb_image_past_bin_%d" % offset, 4, 10, {"m.glb": glb_image_past_bin(offset)},
                       ["--model", "{m.glb}"], 1, r"bufferViews\[2\]: offset %d and length 8 do not fit" % offset))
+    empty = json.loads(gltf())
+    empty["buffers"] = [{"byteLength": 0}]
+    c.append(Case("glb_empty_buffer", 3, 10, {"m.glb": glb(json.dumps(empty), b"\0\0\0\0")}, ["--model", "{m.glb}"], 1,
+                  r"buffers\[0\]\.byteLength: must be at least 1"))
+    def shared_accessor():
+        n = 1 << 14
+        data = struct.pack("<%df" % (3 * n), *([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] * (n // 3 + 1))[:3 * n])
+        doc = json.loads(gltf())
+        doc["buffers"] = [{"uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode(),
+                           "byteLength": len(data)}]
+        doc["bufferViews"] = [{"buffer": 0, "byteLength": len(data)}]
+        doc["accessors"] = [{"bufferView": 0, "componentType": 5126, "count": n - n % 3, "type": "VEC3"}]
+        doc["meshes"] = [{"primitives": [{"attributes": {"POSITION": 0}}] * 1100}]
+        return json.dumps(doc)
+    c.append(Case("one_accessor_many_primitives", 8, 10, {"m.gltf": shared_accessor}, ["--model", "{m.gltf}"], 1,
+                  r"the model's accessors hold more than 16777216 elements in all", limit_s=60))
+    def big_png(w, h):
+        import zlib
+        raw = (b"\0" + b"\0" * (4 * w)) * h
+        chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+        return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)) + \
+            chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
+    def many_images():
+        png = big_png(16384, 4096)
+        data = triangle_bytes()
+        doc = json.loads(gltf())
+        doc["buffers"] = [{"byteLength": len(data) + len(png)}]
+        doc["bufferViews"].append({"buffer": 0, "byteOffset": len(data), "byteLength": len(png)})
+        doc["images"] = [{"bufferView": 2, "mimeType": "image/png"}] * 5
+        doc["textures"] = [{"source": 0}]
+        doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        doc["meshes"][0]["primitives"][0]["material"] = 0
+        return glb(json.dumps(doc), data + png)
+    c.append(Case("five_images_of_64_mpixel", 8, 10, {"m.glb": many_images}, ["--model", "{m.glb}"], 1,
+                  r"images\[4\]: the model's images hold more than 256 Mpixel in all", limit_s=120))
     c.append(Case("glb_version_1", 18, 10, {"m.glb": glb(gltf(), b"", version=1)}, ["--model", "{m.glb}"], 1,
                   r"GLB header: version 1; only glTF 2.0's GLB version 2 is read"))
     c.append(Case("fifo_buffer", 5, 10, {"m.gltf": gltf(buffer_uri="pipe.bin"), "pipe.bin": "FIFO"},

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 namespace {
 
 const vkt::ChapterInfo kRender{
@@ -125,5 +127,13 @@ TEST(Options, TwoOutputsCannotNameOneFile) {
     EXPECT_THROW(parse(c, {"--dump", "a/../x.json", "--timings", "./x.json"}), vkt::UsageError);
     EXPECT_NO_THROW(parse(c, {"--dump", "x.json", "--timings", "y.json"}));
     EXPECT_NO_THROW(parse(c, {"--output", "x.png", "--output-float", "x.pfm"}));
+    // A folder named through a symbolic link is the same folder, though neither file exists yet.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vkt_options_link";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "out");
+    std::filesystem::create_directory_symlink(dir / "out", dir / "link");
+    EXPECT_THROW(parse(c, {"--dump", (dir / "out/x.json").string(), "--timings", (dir / "link/x.json").string()}),
+                 vkt::UsageError);
+    std::filesystem::remove_all(dir);
 }
 } // namespace

@@ -42,6 +42,8 @@ TEST(Printable, EscapesControlsAndCuts) {
     EXPECT_EQ(vkt::printable("\x7f"), "\\x7f");
     EXPECT_EQ(vkt::printable("abcdef", 3), "abc... (3 more bytes)");
     EXPECT_EQ(vkt::quote("gold"), "\"gold\"");
+    EXPECT_EQ(vkt::quote("a\"b\\x1b"), "\"a\\\"b\\\\x1b\""); // a forged quote or escape stays visible
+    EXPECT_EQ(vkt::printable("a\\b", 120, false), "a\\b");   // text that holds escapes already
 }
 
 TEST(Printable, KeepsUtf8ButNotC1OrBrokenSequences) {
@@ -50,6 +52,9 @@ TEST(Printable, KeepsUtf8ButNotC1OrBrokenSequences) {
     EXPECT_EQ(vkt::printable("\xc3"), "\\xc3");                                    // a sequence cut short
     EXPECT_EQ(vkt::printable("\xc0\xaf"), "\\xc0\\xaf");                           // an overlong '/'
     EXPECT_EQ(vkt::printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");                  // a UTF-16 surrogate
+    EXPECT_EQ(vkt::printable("a\xe2\x80\xae"
+                             "b"),
+              "a\\xe2\\x80\\xaeb"); // U+202E, a right-to-left override
 }
 
 TEST(FileProblem, NamesWhatThePathIs) {
