@@ -1,5 +1,5 @@
 // Times chapter 10's effects plan (makePlan) on scenes of 10^3, 10^4 and 10^5 objects, to show
-// that it grows as n log n: each object is named once per material through an ordered set. The
+// that it grows linearly: each object is named once per material, through a set of its own. The
 // sizes are interleaved and repeated, and each size's median is written with the range of its
 // repeats.
 //   plan_scaling OUT.csv [REPEATS]

@@ -57,8 +57,8 @@ namespace {
 size_t utf8Length(std::string_view s) {
     const auto b = [&](size_t i) { return static_cast<unsigned char>(s[i]); };
     const unsigned char c = b(0);
-    const size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-    if (n == 0 || s.size() < n || (c >= 0xf0 && n != 4)) return 0;
+    const size_t n = c >= 0xf5 ? 0 : c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
+    if (n == 0 || s.size() < n) return 0;
     uint32_t code = c & (0x7f >> n);
     for (size_t i = 1; i < n; ++i) {
         if ((b(i) & 0xc0) != 0x80) return 0;

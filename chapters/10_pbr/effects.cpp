@@ -48,20 +48,21 @@ Plan makePlan(const Scene& scene, uint32_t samples) {
                   scene.toneMap,
                   samples};
     std::map<DrawFeatures, uint32_t> index;
-    std::set<std::pair<size_t, int>> named; // (object, material) pairs already listed
     const PbrMaterial fallback{.name = "default"};
     for (size_t o = 0; o < scene.objects.size(); ++o) {
         const SceneObject& object = scene.objects[o];
         std::vector<uint32_t>& variants = plan.variantOf.emplace_back();
+        std::set<int> named; // the object's materials already listed
         for (const PbrSubmesh& part : scene.meshes[size_t(object.mesh)].submeshes) {
             const int mat = materialIndex(object, part);
             const PbrMaterial& material = mat >= 0 ? scene.materials[size_t(mat)] : fallback;
             const DrawFeatures f = featuresOf(material);
             auto [it, added] = index.try_emplace(f, uint32_t(plan.variants.size()));
             if (added) plan.variants.push_back({f, {}});
-            // Each object is named once per material, however many of its parts use it; the set
-            // keeps the plan n log n in the number of objects (a search of the list was quadratic).
-            if (named.insert({o, mat}).second)
+            // Each object is named once per material, however many of its parts use it: a set of
+            // the object's own materials, so the plan is linear in the number of objects (a search
+            // of the variant's whole list of users was quadratic).
+            if (named.insert(mat).second)
                 plan.variants[it->second].users.push_back("objects[" + std::to_string(o) + "] " +
                                                           printable(object.name, 60) + " (material " +
                                                           printable(material.name, 60) + ")");

@@ -125,8 +125,8 @@ namespace {
 constexpr VkFormat kFloatFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 // The environment image with its mip chain, and level 0's texels from `radiance` in a staging
-// buffer (RGBA float, as the image stores them). A large map takes a while to convert, so the
-// rows go in bands with a look for a signal between them.
+// buffer (RGBA float, as the image stores them). A large map takes a while to convert, so a
+// signal is looked for every 2^20 texels.
 Image createEnvironment(const Device& device, const HdrImage& radiance, uint32_t levels, Buffer& staging) {
     Image image =
         createImage2D(device, {radiance.width, radiance.height}, kFloatFormat,

@@ -305,7 +305,7 @@ Model loadGltf(const std::string& path) {
     if (json.size() > kMaxGltfJsonBytes)
         r.fail("JSON", std::to_string(json.size()) + " bytes of JSON, more than the " +
                            std::to_string(kMaxGltfJsonBytes >> 20) + " MiB read here");
-    checkBufferViews(r, parseJson("model", path, std::vector<uint8_t>(json.begin(), json.end())));
+    checkBufferViews(r, parseJson("model", path, json));
     throwIfStopRequested();
 
     tinygltf::TinyGLTF loader;
@@ -327,9 +327,7 @@ Model loadGltf(const std::string& path) {
     auto firstLine = [](std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         const size_t nl = s.find('\n');
-        s = nl == std::string::npos ? s : s.substr(0, nl);
-        if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) s = s.substr(s.find("] ") + 2);
-        return s;
+        return nl == std::string::npos ? s : s.substr(0, nl); // the JSON was parsed above: no syntax error here
     };
     throwIfStopRequested(); // a stop while tinygltf read a file it names
     if (!ok) throw Error("model " + printable(path, 300) + ": " + (err.empty() ? "cannot parse it" : firstLine(err)));

@@ -354,7 +354,7 @@ class PathParser : public nlohmann::detail::json_sax_dom_parser<Json> {
 };
 } // namespace
 
-Json parseJson(const std::string& what, const std::string& file, const std::vector<uint8_t>& bytes) {
+Json parseJson(const std::string& what, const std::string& file, std::span<const uint8_t> bytes) {
     const std::string name = what + " " + printable(file, 300);
     if (const uint32_t depth = jsonDepth(bytes); depth > kMaxJsonDepth)
         throw Error(name + ": its JSON nests more than " + std::to_string(kMaxJsonDepth) + " levels deep");

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,6 @@ class Field {
 // Nesting deeper than kMaxJsonDepth is refused before parsing; while parsing, the path to the
 // value being read is kept, so that even an error inside the text (a number too large for a
 // double) names its field.
-Json parseJson(const std::string& what, const std::string& file, const std::vector<uint8_t>& bytes);
+Json parseJson(const std::string& what, const std::string& file, std::span<const uint8_t> bytes);
 
 } // namespace vkt

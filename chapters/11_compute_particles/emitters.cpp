@@ -75,10 +75,12 @@ Forces parseForces(Field f) {
 
 void parseParticles(Field p, ParticleScene& s) {
     p.expect(Json::value_t::object, "an object");
-    s.count = uint32_t(p.number("count", 0, 0, kMaxParticles));
     if (p.has("count")) {
-        if (double(s.count) != p.at("count").number(0, kMaxParticles)) p.at("count").fail("must be a whole number");
-        s.countFrom = p.at("count").where();
+        Field count = p.at("count");
+        const double n = count.number(0, kMaxParticles);
+        if (n != std::floor(n)) count.fail("must be a whole number");
+        s.count = uint32_t(n);
+        s.countFrom = count.where();
     }
     if (p.has("integrator")) {
         Field i = p.at("integrator");
