@@ -6,12 +6,12 @@
 #ifdef BRDF_HALF // numerics_half.comp.spv: the shading functions in float16_t too
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
 #endif
-// tests/numerics: runs chapter 10's shading functions (and the guide's, for comparison) over a
-// grid of hard inputs (MODE 0), the colour functions over any float (MODE 2), one step of chapter
-// 11's particle integrators from hard states (MODE 3), or integrates the specular lobe over the
-// hemisphere for a grid of (N.V, roughness) cells (MODE 1), writing the results for the C++
-// double-precision reference. Built a second time with BRDF_HALF (numerics_half.comp.spv), where
-// MODE 0 evaluates our functions in float16_t in place of the guide's.
+// tests/numerics: runs chapter 10's shading functions (and the guide's, for comparison) over
+// stratified and adversarial inputs (MODE 0), the colour functions over any float (MODE 2), one
+// step of chapter 11's particle integrators from hard states (MODE 3), or integrates the specular
+// lobe over the hemisphere for a grid of (N.V, roughness) cells (MODE 1), writing the results for
+// the C++ double-precision reference. Built a second time with BRDF_HALF (numerics_half.comp.spv),
+// where MODE 0 evaluates our functions in float16_t in place of the guide's.
 // The geometry term's variant (chapter 10's --geometry): 1, Smith's separable G1 of GGX itself,
 // for the weak white furnace below.
 layout(constant_id = 2) const uint GEOMETRY = 0u;
@@ -35,13 +35,11 @@ layout(constant_id = 1) const int ALBEDO_SAMPLES = 4096;
 
 struct Sample {
     vec4 n, v, l;
-    vec4 params; // roughness, metallic, light distance, light intensity
+    vec4 params; // MODE 0: roughness, metallic, light intensity; MODE 2: four values
 };
 layout(std430, binding = 0) readonly buffer Inputs { Sample samples[]; };
 layout(std430, binding = 1) writeonly buffer Outputs { vec4 results[]; }; // 2 per sample
 layout(push_constant) uniform Push { uint count; } push;
-
-const vec3 kBaseColour = vec3(0.9, 0.5, 0.1);
 
 // The i-th of n points of the Hammersley set in [0, 1)^2.
 vec2 hammersley(uint i, uint n) {
@@ -54,16 +52,22 @@ void main() {
     if (i >= push.count) return;
     const Sample s = samples[i];
     if (MODE == 0) {
-        const vec3 ours = cookTorrance(s.n.xyz, s.v.xyz, s.l.xyz, kBaseColour, s.params.y, s.params.x);
-        results[2 * i] = vec4(ours, ours.g * s.params.w * inverseSquare(s.params.z));
+        // The normal is n.xyz, the view vector v.xyz, the vector from the surface to a point light
+        // l.xyz, the base colour (n.w, v.w, l.w). L and the falloff come from the light vector as
+        // pbr.frag's incoming() forms them.
+        const vec3 base = vec3(s.n.w, s.v.w, s.l.w);
+        const vec3 L = safeNormalize(s.l.xyz, vec3(0.0, 1.0, 0.0));
+        const vec3 ours = cookTorrance(s.n.xyz, s.v.xyz, L, base, s.params.y, s.params.x);
+        results[2 * i] = vec4(ours, s.params.z * inverseSquare(length(s.l.xyz)));
 #ifdef BRDF_HALF
         // The inputs rounded to float16_t, the functions evaluated in it, the result widened.
-        const vec3 fp16 = vec3(cookTorrance(f16vec3(s.n.xyz), f16vec3(s.v.xyz), f16vec3(s.l.xyz),
-                                            f16vec3(kBaseColour), float16_t(s.params.y), float16_t(s.params.x)));
-        results[2 * i + 1] = vec4(fp16, fp16.g * s.params.w * inverseSquare(s.params.z));
+        const vec3 fp16 = vec3(cookTorrance(f16vec3(s.n.xyz), f16vec3(s.v.xyz), f16vec3(L), f16vec3(base),
+                                            float16_t(s.params.y), float16_t(s.params.x)));
+        results[2 * i + 1] = vec4(fp16, 0.0);
 #else
-        const vec3 guide = guideCookTorrance(s.n.xyz, s.v.xyz, s.l.xyz, kBaseColour, s.params.y, s.params.x);
-        results[2 * i + 1] = vec4(guide, guide.g * s.params.w * guideAttenuation(s.params.z, vec3(0.0, 0.0, 1.0)));
+        // The guide's: the same light of unit colour, with its attenuation 1 / max(d^2, 0.001).
+        results[2 * i + 1] = vec4(guidePointLight(s.n.xyz, s.v.xyz, s.l.xyz, base, s.params.y, s.params.x,
+                                                  vec3(0.0, 0.0, 1.0)), 0.0);
 #endif
     } else if (MODE == 3) {
         // One step of integrator n.w from position n.xyz and velocity v.xyz over h = v.w, under
@@ -81,11 +85,14 @@ void main() {
         results[2 * i] = vec4(x, decayIntegrals(k, h).x);
         results[2 * i + 1] = vec4(v, (1.0 - exp(-k * h)) / k);
     } else if (MODE == 2) {
-        // The colour functions of one value; the guide's decode (pow(x, 2.2)) beside them, then
-        // Hill's fit of a grey and of a saturated red of that value.
+        // The colour functions of one value x = params.x, and the guide's decode (pow(x, 2.2))
+        // beside them; then one colour function of the colour params.yzw: Hill's fit (n.x = 0),
+        // the ACES transforms (1) or PBR Neutral (2).
         const float x = s.params.x;
+        const vec3 c = s.params.yzw;
         results[2 * i] = vec4(srgbEncode(x), srgbDecode(x), reinhard(x), acesFilmic(x));
-        results[2 * i + 1] = vec4(pow(x, 2.2), acesFitted(vec3(x)).g, acesFitted(vec3(x, 0.0, 0.0)).rg);
+        const vec3 mapped = s.n.x == 0.0 ? acesFitted(c) : s.n.x == 1.0 ? acesReference(c) : pbrNeutral(c);
+        results[2 * i + 1] = vec4(pow(x, 2.2), mapped);
     } else {
         // Directional albedo of the specular lobe with F = 1: the integral of specular * N.L over the
         // hemisphere, estimated with half vectors drawn from the GGX distribution (pdf of L:

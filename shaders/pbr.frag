@@ -134,15 +134,16 @@ void main() {
     vec3 emitted = emissive() ? push.emissiveMetallic.rgb : vec3(0.0);
     if (has(kTexEmissive)) emitted *= texture(emissiveMap, uv).rgb;
 
-    if (GUIDE_BRDF) { // no guard anywhere: normalize(0), 1/0 at a light on the surface, no roughness floor
-        const vec3 n = normalize(normal), v = normalize(frame.cameraPosition.xyz - worldPosition);
+    if (GUIDE_BRDF) { // the guide's code: no roughness floor, no guard on a normalization (brdf_guide.glsl)
         vec3 c = emitted + frame.ambient.rgb * base.rgb * occlusion;
         for (uint i = 0u; i < frame.counts.x + frame.counts.y + frame.counts.z; ++i) {
             const GpuLight light = lights[i];
             const bool directional = uint(light.position.w) == 2u;
+            // A directional light: its direction, with no falloff (attenuation coefficients 1, 0, 0).
             const vec3 toLight = directional ? -light.direction.xyz : light.position.xyz - worldPosition;
-            const float falloff = directional ? 1.0 : guideAttenuation(length(toLight), vec3(0.0, 0.0, 1.0));
-            c += guideCookTorrance(n, v, toLight, base.rgb, metallic, roughness) * light.radiance.rgb * falloff;
+            c += guidePointLight(normal, frame.cameraPosition.xyz - worldPosition, toLight, base.rgb, metallic, roughness,
+                                 directional ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0)) *
+                 light.radiance.rgb;
         }
         outColour = vec4(c, base.a);
         return;

@@ -548,13 +548,23 @@ target_link_libraries(numerics PRIVATE vkt::shaders vkt_warnings)
 set_target_properties(numerics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 add_dependencies(numerics spirv)
 vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validation strict
-         --albedo ${VKT_TEST_OUT}/albedo.csv --report ${VKT_TEST_OUT}/numerics.md
-         STDOUT_HAS "0 non-finite outputs of ours, 0 outside the precision bound" "0 outputs non-finite or outside \\[0, 1\\], 0 outside the bound" "directional albedo"
+         --albedo ${VKT_TEST_OUT}/albedo.csv --report ${VKT_TEST_OUT}/numerics.md --json ${VKT_TEST_OUT}/numerics.json
+         STDOUT_HAS "coverage: distinct values per input: N.x [0-9][0-9][0-9][0-9][0-9][0-9][0-9]"
+                    "[0-9][0-9][0-9][0-9][0-9][0-9][0-9] inputs in [0-9]+ families: 0 non-finite outputs of ours, 0 not black for a NaN or infinite input, 0 outside the precision bound in some channel \\(worst: [0-9.e-]+ of the bound\\), 0 falloffs outside theirs"
+                    "guide: the light on the surface: L = normalize\\(0\\) is NaN"
+                    "0 non-finite or outside \\[0, 1\\], 0 outside the bound or the contract" "directional albedo"
                     "integrators over [0-9]+ states: 0 non-finite steps where float can be finite, [0-9]+ at the point mass's centre or overflowing \\(as float must\\), 0 outside the bound"
                     # lavapipe offers shaderFloat16: the fp16 evaluation runs, and its floors are proven needed.
-                    "fp16: [0-9]+ inputs: 0 non-finite outputs, 0 outside the fp16 bound"
+                    "fp16: [0-9][0-9][0-9][0-9][0-9][0-9][0-9] inputs: 0 non-finite outputs, 0 not black for a NaN or infinite input, 0 outside the fp16 bound"
                     "with float's floors instead of fp16's: [1-9][0-9]* inputs with NaN or Inf"
                     "weak white furnace \\(Smith G1 of GGX\\)")
+# Each plausible bug planted in a copy of the shading or colour functions makes the harness fail.
+add_test(NAME numerics_planted_bugs COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/numerics_planted.py"
+         $<TARGET_FILE:numerics> "${PROJECT_SOURCE_DIR}/shaders" "${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE}")
+set_tests_properties(numerics_planted_bugs PROPERTIES LABELS "numerics" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "7 of 7 planted bugs caught; the copy without one passes"
+  ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 
 
 # ---- Chapter 10 ----

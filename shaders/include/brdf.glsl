@@ -10,6 +10,7 @@
 // parameter type, so both sets coexist and a call picks its precision by its arguments.
 #ifndef VKT_BRDF_GLSL
 #define VKT_BRDF_GLSL
+#include "finite.glsl"
 
 // The model's variants (chapter 10's --geometry and --fresnel, measured in docs/accuracy-cost.md):
 // an includer may define these as specialization constants before including this file.
@@ -35,7 +36,7 @@ const float kMinPerceptualRoughness = 0.045;
 #define real float
 #define real3 vec3
 #define BRDF_MIN_ROUGHNESS kMinPerceptualRoughness
-#define BRDF_TINY_SQUARED 1e-30  // a squared length below this is a zero vector
+#define BRDF_MIN_NORMAL 1.17549435e-38 // the smallest normal float: a vector below it is zero
 #define BRDF_MAX_F0 0.9999       // the exact Fresnel's refractive index is finite below 1
 #define BRDF_SATURATE(x) (x)
 #include "brdf_functions.glsl"
@@ -43,19 +44,19 @@ const float kMinPerceptualRoughness = 0.045;
 #ifdef BRDF_HALF
 // float16_t: 11 significant bits, normal numbers from 2^-14 (6.1e-5) to 65504. Each floor moves:
 // roughness 0.089 keeps alpha^2 = 6.3e-5 normal (0.045 would make it a denormal, which a device
-// may flush to zero: D would be 0/0 at its peak); a length below 2^-7 has a square below 2^-14;
+// may flush to zero: D would be 0/0 at its peak); a vector below 2^-14 counts as zero;
 // F0 up to 0.98 keeps the refractive index below 199, so that eta^2 stays below 65504. And a
 // quotient that exceeds 65504 saturates there instead of becoming Inf (and then NaN times 0).
 #define real float16_t
 #define real3 f16vec3
 #ifndef BRDF_HALF_WITH_FLOAT_FLOORS
 #define BRDF_MIN_ROUGHNESS 0.089
-#define BRDF_TINY_SQUARED 6.2e-5
+#define BRDF_MIN_NORMAL 6.10351562e-5
 #define BRDF_MAX_F0 0.98
 #define BRDF_SATURATE(x) min(x, real(65504.0))
 #else // the numerics harness only: fp16 with float's floors, to count what they let through
 #define BRDF_MIN_ROUGHNESS kMinPerceptualRoughness
-#define BRDF_TINY_SQUARED 1e-30
+#define BRDF_MIN_NORMAL 1.17549435e-38
 #define BRDF_MAX_F0 0.9999
 #define BRDF_SATURATE(x) (x)
 #endif

@@ -1,13 +1,22 @@
 // Chapter 10's shading functions over the type `real` (float or float16_t), with the floors
-// BRDF_MIN_ROUGHNESS, BRDF_TINY_SQUARED, BRDF_MAX_F0 and the saturation BRDF_SATURATE of that
+// BRDF_MIN_ROUGHNESS, BRDF_MIN_NORMAL, BRDF_MAX_F0 and the saturation BRDF_SATURATE of that
 // precision. Included only by brdf.glsl, once per precision (see there); no include guard, and
 // the macros it was given are undefined at the end, for the next precision to define again.
 
 //> brdf
-// v normalized, or `fallback` when v is (nearly) zero: normalize(0) is NaN.
+// v normalized, or `fallback` when v is zero (normalize(0) is NaN), has no component above a
+// denormal (which a device may flush to zero), or has a NaN or infinite component. v is first
+// scaled by a power of two, which is exact, so that its largest component lies in [0.5, 1]: its
+// squared length then neither overflows (as it would from |v| = 2^64 in float, 2^8 in fp16,
+// giving v * 0) nor underflows.
 real3 safeNormalize(real3 v, real3 fallback) {
-    const real lengthSquared = dot(v, v);
-    return lengthSquared > real(BRDF_TINY_SQUARED) ? v * inversesqrt(lengthSquared) : fallback;
+    if (!allFinite(vec3(v))) return fallback;
+    const real largest = max(abs(v.x), max(abs(v.y), abs(v.z)));
+    if (!(largest >= real(BRDF_MIN_NORMAL))) return fallback;
+    int exponent;
+    frexp(largest, exponent);
+    const real3 u = ldexp(v, ivec3(-exponent));
+    return u * inversesqrt(dot(u, u));
 }
 
 // The GGX (Trowbridge-Reitz) normal distribution; alpha = perceptual roughness squared. It needs
@@ -92,8 +101,10 @@ real3 fresnelVariant(real3 F0, real VdotH) {
 }
 //< brdf-variants
 
-// Inverse-square falloff with a distance floor.
+// Inverse-square falloff with a distance floor. A NaN or infinite distance gives 0: a light that
+// is nowhere, or infinitely far, lights nothing.
 real inverseSquare(real distance) {
+    if (!isFiniteValue(float(distance))) return real(0.0);
     const real d = max(distance, real(kMinLightDistance));
     return real(1.0) / (d * d);
 }
@@ -112,8 +123,15 @@ real specularGgx(real NdotV, real NdotL, real NdotH, real perceptualRoughness) {
 }
 
 // The reflected radiance per unit incoming radiance from direction L: (diffuse + specular) * N.L.
-// N, V, L need not be normalized; a zero vector gives a defined result, never NaN.
+// N, V, L need not be normalized, and a zero vector gives a defined result. The base colour and
+// metallic are clamped to [0, 1], the roughness to [floor, 1]. Any NaN or infinite input gives
+// black: a direction, colour or parameter that is not a number means nothing to shade with.
 real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, real perceptualRoughness) {
+    if (!allFinite(vec3(N)) || !allFinite(vec3(V)) || !allFinite(vec3(L)) || !allFinite(vec3(baseColour)) ||
+        !allFinite(vec3(metallic, perceptualRoughness, 0.0)))
+        return real3(0.0);
+    const real3 base = clamp(baseColour, real3(0.0), real3(1.0));
+    const real metal = clamp(metallic, real(0.0), real(1.0));
     const real3 n = safeNormalize(N, real3(0.0, 0.0, 1.0));
     const real3 v = safeNormalize(V, n);
     const real3 l = safeNormalize(L, n);
@@ -121,11 +139,11 @@ real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, r
     const real NdotL = clamp(dot(n, l), real(0.0), real(1.0));
     if (NdotL == real(0.0)) return real3(0.0); // light below the surface
     const real VdotH = clamp(dot(v, h), real(0.0), real(1.0));
-    const real3 F0 = mix(real3(0.04), baseColour, metallic);
+    const real3 F0 = mix(real3(0.04), base, metal);
     const real3 F = fresnelVariant(F0, VdotH);
     const real3 nxh = cross(n, h); // |N x H|^2 = 1 - N.H^2, without N.H's rounding
     const real3 specular = F * specularGgxSine(dot(n, v), NdotL, dot(n, h), dot(nxh, nxh), perceptualRoughness);
-    const real3 diffuse = (real(1.0) - F) * (real(1.0) - metallic) * baseColour / real(kPi);
+    const real3 diffuse = (real(1.0) - F) * (real(1.0) - metal) * base / real(kPi);
     return (diffuse + specular) * NdotL;
 }
 //< brdf
@@ -133,6 +151,6 @@ real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, r
 #undef real
 #undef real3
 #undef BRDF_MIN_ROUGHNESS
-#undef BRDF_TINY_SQUARED
+#undef BRDF_MIN_NORMAL
 #undef BRDF_MAX_F0
 #undef BRDF_SATURATE

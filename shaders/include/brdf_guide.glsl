@@ -1,30 +1,39 @@
-// The guide's shading functions with the defects its README lists, rewritten for comparison only:
-// no roughness floor, an unguarded half vector, attenuation 1 / (c + l d + q d^2) that is infinite
-// when c = 0 and the light sits on the surface. The numerics harness runs them beside brdf.glsl to
-// count what the guards prevent, and chapter 10 renders with them under --brdf guide to show it.
+// The guide's shading code as it is written (its PBR fragment shader, one point light), every
+// clamp it has kept: N.H, N.V, N.L and V.H floored at 0, the Fresnel base clamped to [0, 1],
+// 1e-4 added to the specular denominator, the attenuation floored at 1e-3. What it lacks is a
+// roughness floor (roughness 0 gives 0/0 at N.H = 1) and any guard on a normalization: of a zero
+// normal, a light on the surface (L = normalize(0)) or L = -V (H = normalize(0)). The numerics
+// harness runs it beside brdf.glsl to count what our guards prevent, and chapter 10 renders with
+// it under --brdf guide to show it.
 #ifndef VKT_BRDF_GUIDE_GLSL
 #define VKT_BRDF_GUIDE_GLSL
 
-float guideAttenuation(float distance, vec3 coefficients) {
-    return 1.0 / (coefficients.x + coefficients.y * distance + coefficients.z * distance * distance);
-}
-
-vec3 guideCookTorrance(vec3 N, vec3 V, vec3 L, vec3 baseColour, float metallic, float roughness) {
-    const vec3 n = normalize(N), v = normalize(V), l = normalize(L);
-    const vec3 h = normalize(v + l);
-    const float a = roughness * roughness;
-    const float a2 = a * a;
-    const float NdotH = max(dot(n, h), 0.0);
+// One point light at `toLight` from the surface, of unit colour: the guide's loop body, with its
+// attenuation 1 / max(c + l d + q d^2, 0.001) from `coefficients` (c, l, q).
+vec3 guidePointLight(vec3 normal, vec3 toViewer, vec3 toLight, vec3 albedo, float metallic, float roughness,
+                     vec3 coefficients) {
+    const float pi = 3.14159265359;
+    const vec3 N = normalize(normal), V = normalize(toViewer);
+    const vec3 F0 = mix(vec3(0.04), albedo, metallic);
+    const float distance = length(toLight);
+    const vec3 L = normalize(toLight);
+    const float att = coefficients.x + coefficients.y * distance + coefficients.z * distance * distance;
+    const float attenuation = 1.0 / max(att, 0.001);
+    const vec3 H = normalize(V + L);
+    // NDF_GGX
+    const float a = roughness * roughness, a2 = a * a;
+    const float NdotH = max(dot(N, H), 0.0);
     const float denom = NdotH * NdotH * (a2 - 1.0) + 1.0;
-    const float D = a2 / (3.14159265359 * denom * denom);
+    const float NDF = a2 / (pi * denom * denom);
+    // GeometrySmith: Schlick-GGX of N.V and N.L with k = (r + 1)^2 / 8
     const float k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
-    const float NdotV = max(dot(n, v), 0.0), NdotL = max(dot(n, l), 0.0);
-    const float G = (NdotV / (NdotV * (1.0 - k) + k)) * (NdotL / (NdotL * (1.0 - k) + k));
-    const vec3 F0 = mix(vec3(0.04), baseColour, metallic);
-    const vec3 F = F0 + (1.0 - F0) * pow(clamp(1.0 - max(dot(h, v), 0.0), 0.0, 1.0), 5.0);
-    const vec3 specular = D * G * F / (4.0 * NdotV * NdotL + 0.0001);
-    const vec3 diffuse = (vec3(1.0) - F) * (1.0 - metallic) * baseColour / 3.14159265359;
-    return (diffuse + specular) * NdotL;
+    const float NdotV = max(dot(N, V), 0.0), NdotL = max(dot(N, L), 0.0);
+    const float G = NdotV / (NdotV * (1.0 - k) + k) * (NdotL / (NdotL * (1.0 - k) + k));
+    // FresnelSchlick(max(dot(H, V), 0.0), F0)
+    const vec3 F = F0 + (1.0 - F0) * pow(clamp(1.0 - max(dot(H, V), 0.0), 0.0, 1.0), 5.0);
+    const vec3 specular = NDF * G * F / (4.0 * NdotV * NdotL + 0.0001);
+    const vec3 kD = (vec3(1.0) - F) * (1.0 - metallic);
+    return (kD * albedo / pi + specular) * attenuation * NdotL;
 }
 
 #endif

@@ -1,14 +1,16 @@
 // Chapter 10's colour functions: exposure and tone mapping from linear HDR to [0, 1], and the sRGB
 // transfer functions. The renderer and the numerics harness (tests/numerics) compile this file.
-// Each takes any float, negatives, denormals and 1e30 included, and returns a finite value.
+// Each takes any float and returns a finite value in [0, 1]: negatives, denormals and 1e30, and
+// NaN and the infinities too, which count as 0 and as the largest float of their sign (finiteOr,
+// finite.glsl: a compiler may assume that no value is NaN, so `x > 0.0 ? x : 0.0` is no guard).
 #ifndef VKT_COLOUR_GLSL
 #define VKT_COLOUR_GLSL
+#include "finite.glsl"
 
 //> colour
-// IEC 61966-2-1: linear [0, 1] to the sRGB encoding. `x > 0.0 ? ... : 0.0` also maps NaN to 0,
-// which clamp() is not required to do.
+// IEC 61966-2-1: linear [0, 1] to the sRGB encoding.
 float srgbEncode(float linear) {
-    const float c = linear > 0.0 ? min(linear, 1.0) : 0.0;
+    const float c = clamp(finiteOr(linear, 0.0), 0.0, 1.0);
     return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
 }
 
@@ -16,7 +18,7 @@ float srgbEncode(float linear) {
 // and near black by a factor of about 20: at c = 0.01 it gives 4.0e-5 instead of 7.7e-4, because
 // the curve is a line there, not a power.)
 float srgbDecode(float encoded) {
-    const float c = encoded > 0.0 ? min(encoded, 1.0) : 0.0;
+    const float c = clamp(finiteOr(encoded, 0.0), 0.0, 1.0);
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }
 
@@ -24,14 +26,14 @@ float srgbDecode(float encoded) {
 // capped at 1e30: the precision rules bound x / y only for |y| up to 2^126, and an implementation
 // that divides by multiplying with 1/y gets 0 for y = 3.4e38 (the H100 does).
 float reinhard(float x) {
-    const float c = clamp(x, 0.0, 1e30);
+    const float c = clamp(finiteOr(x, 0.0), 0.0, 1e30);
     return c / (1.0 + c);
 }
 
 // Narkowicz's fit of the ACES filmic curve. It reaches 1 at about 11 and the input is clamped at
 // 64 first: at 1e30 its x^2 terms overflow and inf / inf is NaN.
 float acesFilmic(float x) {
-    const float c = clamp(x, 0.0, 64.0);
+    const float c = clamp(finiteOr(x, 0.0), 0.0, 64.0);
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
 
@@ -39,7 +41,7 @@ float acesFilmic(float x) {
 // built in, so that a scene's exposure means about the same with each (acesFilmic runs a little
 // brighter), and capped at 6000: at 1e30 their squares overflow and inf / inf is NaN.
 vec3 acesExposed(vec3 colour) {
-    return clamp(colour, vec3(0.0), vec3(6000.0)) / 0.6;
+    return clamp(finiteOr(colour, 0.0), vec3(0.0), vec3(6000.0)) / 0.6;
 }
 
 // Hill's fit of the ACES reference rendering transform and sRGB output transform (RRT + ODT, ACES
@@ -153,7 +155,7 @@ vec3 acesReference(vec3 colour) {
 // The input is capped at 1e30 like Reinhard's; the compression's denominator is at least 0.24.
 vec3 pbrNeutral(vec3 colour) {
     const float kStart = 0.8 - 0.04, kDesaturation = 0.15;
-    vec3 c = clamp(colour, vec3(0.0), vec3(1e30));
+    vec3 c = clamp(finiteOr(colour, 0.0), vec3(0.0), vec3(1e30));
     const float x = min(c.r, min(c.g, c.b));
     c -= x < 0.08 ? x - 6.25 * x * x : 0.04;
     const float peak = max(c.r, max(c.g, c.b));

@@ -27,28 +27,68 @@ foreach(s projectile drag)
   set_property(TEST 11_particles_closed_form_${s} APPEND PROPERTY ENVIRONMENT
                "VKT_THEN=${ref}|SEMI|closed-form|SEMI|${VKT_PARTICLES}/${s}.json|SEMI|${VKT_TEST_OUT}/11_closed_${s}.json|SEMI|--expect-max|SEMI|2e-5")
 endforeach()
-# Explicit and semi-implicit Euler are first order: halving the step halves the error.
-foreach(i euler semi-implicit)
-  vkt_test(11_particles_order_${i}_h LABEL 11_compute_particles CMD ${run11} --frames 50 --dt 0.02 --integrator ${i}
-           --scene ${VKT_PARTICLES}/projectile.json --dump-particles ${VKT_TEST_OUT}/11_order_${i}_h.json)
-  vkt_test(11_particles_order_${i} LABEL 11_compute_particles CMD ${run11} --frames 100 --dt 0.01 --integrator ${i}
-           --scene ${VKT_PARTICLES}/projectile.json --dump-particles ${VKT_TEST_OUT}/11_order_${i}_h2.json)
-  set_tests_properties(11_particles_order_${i} PROPERTIES DEPENDS 11_particles_order_${i}_h)
-  set_property(TEST 11_particles_order_${i} APPEND PROPERTY ENVIRONMENT
-               "VKT_THEN=${ref}|SEMI|order|SEMI|${VKT_PARTICLES}/projectile.json|SEMI|${VKT_TEST_OUT}/11_order_${i}_h.json|SEMI|${VKT_TEST_OUT}/11_order_${i}_h2.json|SEMI|--order|SEMI|1")
+# The order of convergence of every integrator, against the true motion (Dormand-Prince 5(4) in
+# double, tests/particles/dormand_prince.hpp): runs at h, h/2 and h/4 along half an orbit of a point
+# mass, the least-squares slope of log error against log h within 0.3 of the theoretical order. With
+# linear drag, which every integrator applies as an exact decay split in halves around its step
+# (Strang splitting, second order), RK4 falls to order 2; the others keep theirs. Euler's methods
+# reach their asymptotic order only at small steps: 256 to 1024 steps per half orbit, against 8 to
+# 32 for Verlet and RK4 (whose errors at 32 steps, 1e-5 m, still lie far above float's rounding).
+foreach(c "euler;1;1" "semi-implicit;1;1" "verlet;2;2" "rk4;4;2")
+  list(GET c 0 i)
+  list(GET c 1 order)
+  list(GET c 2 order_with_drag)
+  foreach(sc orbit_order orbit_drag_order)
+    if(sc STREQUAL "orbit_order")
+      set(expect ${order})
+    else()
+      set(expect ${order_with_drag})
+    endif()
+    if(i STREQUAL "euler" OR i STREQUAL "semi-implicit")
+      set(runs "64;128;256")
+      set(frames --frames 4 --dt 0.7853981634)
+    else()
+      set(runs "8;16;32")
+      set(frames --frames 1 --dt 3.14159265)
+    endif()
+    set(dumps "")
+    foreach(n ${runs})
+      set(name 11_particles_order_${sc}_${i}_${n})
+      vkt_test(${name} LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 16x16 ${frames}
+               --substeps ${n} --integrator ${i} --scene ${VKT_PARTICLES}/${sc}.json --dump-particles ${VKT_TEST_OUT}/${name}.json)
+      list(APPEND dumps ${VKT_TEST_OUT}/${name}.json)
+    endforeach()
+    vkt_test(11_particles_order_${sc}_${i} LABEL 11_compute_particles CMD ${ref} order ${VKT_PARTICLES}/${sc}.json ${dumps} --order ${expect}
+             STDOUT_HAS "measured order" "order ok")
+    list(TRANSFORM runs PREPEND 11_particles_order_${sc}_${i}_)
+    set_tests_properties(11_particles_order_${sc}_${i} PROPERTIES DEPENDS "${runs}")
+  endforeach()
 endforeach()
-# Energy along two orbits of a point mass (circular, and eccentricity 0.21) over 10^4 steps of
-# 2.5 ms (500 frames of 20 substeps, about four turns): semi-implicit Euler and velocity Verlet
-# stay within 1e-3 with no trend; explicit Euler gains energy steadily.
-foreach(c "semi-implicit;--max-drift;1e-3" "verlet;--max-drift;1e-3" "euler;--min-growth;0.05")
+# Energy and angular momentum along two Kepler orbits of a point mass (circular, and eccentricity
+# 0.21) over 9820 steps of 2.5 ms (500 frames of 20 substeps, about four turns). The energy of
+# semi-implicit Euler, velocity Verlet and RK4 stays within 1e-3 with no trend (a regression
+# threshold: they measure 5e-4, 5e-5 and 9e-6); explicit Euler gains energy steadily (10%). The
+# angular momentum is conserved by the force, exactly by semi-implicit Euler and Verlet, and by RK4
+# to within its truncation error ((h w)^4 ~ 4e-11 a step): what remains is rounding, at most 8 ULP
+# of float a step (4 roundings of x and v), 9820 x 8 x 2^-24 = 4.7e-3 in all, a bound explicit
+# Euler exceeds tenfold.
+foreach(c "semi-implicit;--max-drift;1e-3;--max-momentum-drift;4.7e-3" "verlet;--max-drift;1e-3;--max-momentum-drift;4.7e-3"
+          "rk4;--max-drift;1e-3;--max-momentum-drift;4.7e-3" "euler;--min-growth;0.05")
   list(GET c 0 i)
   list(GET c 1 flag)
   list(GET c 2 value)
+  set(momentum "")
+  list(LENGTH c n)
+  if(n GREATER 3)
+    list(GET c 3 mflag)
+    list(GET c 4 mvalue)
+    set(momentum "|SEMI|${mflag}|SEMI|${mvalue}")
+  endif()
   vkt_test(11_particles_energy_${i} LABEL 11_compute_particles CMD ${run11} --size 16x16 --frames 500 --dt 0.05
            --substeps 20 --integrator ${i} --scene ${VKT_PARTICLES}/orbit.json --dump-particles ${VKT_TEST_OUT}/11_energy_${i}.json
            --dump-every 10 STDOUT_HAS "frames rendered: 500")
   set_property(TEST 11_particles_energy_${i} APPEND PROPERTY ENVIRONMENT
-               "VKT_THEN=${ref}|SEMI|energy|SEMI|${VKT_PARTICLES}/orbit.json|SEMI|${VKT_TEST_OUT}/11_energy_${i}.json|SEMI|${flag}|SEMI|${value}")
+               "VKT_THEN=${ref}|SEMI|energy|SEMI|${VKT_PARTICLES}/orbit.json|SEMI|${VKT_TEST_OUT}/11_energy_${i}.json|SEMI|${flag}|SEMI|${value}${momentum}")
 endforeach()
 # Long steps: dt = 0.5 s and a 10 s frame are split into steps of at most max_step; the step
 # counter started at 10^6 frames' worth, and just before it wraps at 2^32: the state stays finite.

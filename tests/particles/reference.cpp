@@ -6,11 +6,13 @@
 //
 //   particle_reference integrate SCENE DUMP [--tolerance T]      GPU state = double reference
 //   particle_reference closed-form SCENE DUMP [--expect-max E]   projectile against the closed form
-//   particle_reference order SCENE DUMP_H DUMP_H2 --order P      error(h) / error(h/2) = 2^P (+-10%)
-//   particle_reference energy SCENE DUMP --max-drift D | --min-growth G
+//   particle_reference order SCENE DUMP_H DUMP_H2 DUMP_H4 --order P
+//                                       the order against the true motion (Dormand-Prince 5(4)), P +- 0.3
+//   particle_reference energy SCENE DUMP --max-drift D | --min-growth G [--max-momentum-drift M]
 //   particle_reference finite DUMP                               every value finite
 //   particle_reference occlusion SCENE PFM                       visible and hidden particles
 #include "../tools/pfm.hpp"
+#include "dormand_prince.hpp"
 #include "emitters.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
@@ -245,14 +247,71 @@ int closedFormMode(const std::string& scenePath, const std::string& dumpPath, do
     return 0;
 }
 
-int orderMode(const std::string& scenePath, const std::string& coarse, const std::string& fine, double order) {
-    const Json a = readJson(coarse), b = readJson(fine);
-    const Setup setup = readScene(scenePath, a);
-    const double e1 = closedFormError(setup, a), e2 = closedFormError(readScene(scenePath, b), b);
-    const double ratio = e1 / e2, expected = std::pow(2.0, order);
-    std::printf("%s: error %.6g m at h, %.6g m at h/2: ratio %.4f (expected %.1f +- 10%%)\n",
-                vkt::integratorName(setup.particles.integrator), e1, e2, ratio, expected);
-    if (!(std::abs(ratio / expected - 1.0) <= 0.1)) return 1;
+// The largest position error of the dump's particles against their true motion from birth (all
+// born at the first step, none dying): Dormand-Prince 5(4) in double on the scene's forces.
+// `own` receives the truth's own error: the difference between tolerances 1e-13 and 1e-11.
+double trueMotionError(const Setup& setup, const Json& dump, double* own = nullptr) {
+    const Reference ref(setup.particles);
+    const Run run = runOf(dump);
+    const std::vector<Dumped> gpu = particlesOf(dump["particles"]);
+    vkt::test::Forces f;
+    f.gravity = ref.forces.gravityOn ? ref.forces.gravity : dvec3(0.0);
+    f.drag = ref.forces.dragOn ? ref.forces.drag : 0.0;
+    f.attractorOn = ref.forces.attractorOn;
+    f.attractor = ref.forces.attractor;
+    f.strength = ref.forces.strength;
+    f.softening2 = ref.forces.softening2;
+    const double t = double(run.steps) * double(run.h);
+    double worst = 0.0, worstOwn = 0.0;
+    for (uint32_t i = 0; i < gpu.size(); ++i) {
+        State s;
+        ref.respawn(i, uint32_t(run.startTick), s);
+        if (gpu[i].born != double(s.born) || !(gpu[i].life > 0.0))
+            throw vkt::Error("particle " + std::to_string(i) +
+                             " was born again during the run: no single motion to compare");
+        dvec3 x = s.x, v = s.v, x2 = s.x, v2 = s.v;
+        if (!vkt::test::trueMotion(f, t, x, v, 1e-13) || !vkt::test::trueMotion(f, t, x2, v2, 1e-11))
+            throw vkt::Error("particle " + std::to_string(i) + ": the true motion is singular");
+        worst = std::max(worst, glm::length(gpu[i].x - x));
+        worstOwn = std::max(worstOwn, glm::length(x2 - x));
+    }
+    if (own) *own = worstOwn;
+    return worst;
+}
+
+// The order of convergence from runs at h, h/2 and h/4: the least-squares slope of log2(error)
+// against log2(h), with the error against the true motion. Passes within 0.3 of `order`.
+int orderMode(const std::string& scenePath, const std::vector<std::string>& dumps, double order) {
+    std::vector<double> logH, logE;
+    std::string name;
+    std::printf("order against the true motion (Dormand-Prince 5(4) in double):\n");
+    for (const std::string& path : dumps) {
+        const Json d = readJson(path);
+        const Setup setup = readScene(scenePath, d);
+        name = vkt::integratorName(setup.particles.integrator);
+        double own = 0.0;
+        const double e = trueMotionError(setup, d, &own);
+        const double h = d["step"].get<double>();
+        std::printf("  h = %.6g s: largest position error %.6g m (the truth's own: %.3g m)\n", h, e, own);
+        if (!(e > 100.0 * own))
+            throw vkt::Error(path + ": the error is too close to the truth's own to measure an order");
+        logH.push_back(std::log2(h));
+        logE.push_back(std::log2(e));
+    }
+    const double n = double(logH.size());
+    double mh = 0, me = 0;
+    for (size_t i = 0; i < logH.size(); ++i) {
+        mh += logH[i] / n;
+        me += logE[i] / n;
+    }
+    double sxy = 0, sxx = 0;
+    for (size_t i = 0; i < logH.size(); ++i) {
+        sxy += (logH[i] - mh) * (logE[i] - me);
+        sxx += (logH[i] - mh) * (logH[i] - mh);
+    }
+    const double measured = sxy / sxx;
+    std::printf("%s: measured order %.3f (expected %.0f +- 0.3)\n", name.c_str(), measured, order);
+    if (!(std::abs(measured - order) <= 0.3)) return 1;
     std::printf("order ok\n");
     return 0;
 }
@@ -269,7 +328,16 @@ double energy(const vkt::ParticleScene& p, const Dumped& d) {
     return e;
 }
 
-int energyMode(const std::string& scenePath, const std::string& dumpPath, double maxDrift, double minGrowth) {
+// Angular momentum per unit mass about the attractor, (x - c) x v: a central force leaves it
+// constant (Kepler's second law), and so do semi-implicit Euler and velocity Verlet exactly, up to
+// rounding (each step changes v along x - c only, and x along the new v).
+dvec3 angularMomentum(const vkt::ParticleScene& p, const Dumped& d) {
+    const dvec3 c = p.forces.attractor ? dvec3(p.forces.attractor->position) : dvec3(0.0);
+    return glm::cross(d.x - c, d.v);
+}
+
+int energyMode(const std::string& scenePath, const std::string& dumpPath, double maxDrift, double minGrowth,
+               double maxMomentumDrift) {
     const Json dump = readJson(dumpPath);
     const Setup setup = readScene(scenePath, dump);
     const Json& snaps = dump["snapshots"];
@@ -278,9 +346,14 @@ int energyMode(const std::string& scenePath, const std::string& dumpPath, double
     int failures = 0;
     for (size_t i = 0; i < n; ++i) {
         std::vector<double> t, e;
+        double momentumDrift = 0.0;
+        const dvec3 l0 = angularMomentum(setup.particles, particlesOf(snaps[0]["particles"])[i]);
         for (const Json& s : snaps) {
             t.push_back(double(s["steps"].get<uint64_t>()) * s["step"].get<double>());
-            e.push_back(energy(setup.particles, particlesOf(s["particles"])[i]));
+            const Dumped d = particlesOf(s["particles"])[i];
+            e.push_back(energy(setup.particles, d));
+            momentumDrift =
+                std::max(momentumDrift, glm::length(angularMomentum(setup.particles, d) - l0) / glm::length(l0));
         }
         const double e0 = e.front();
         double drift = 0, mt = 0, me = 0;
@@ -297,11 +370,13 @@ int energyMode(const std::string& scenePath, const std::string& dumpPath, double
         const double trend = sxy / sxx * (t.back() - t.front()) / std::abs(e0);
         const double growth = (e.back() - e0) / std::abs(e0);
         std::printf("%s particle %zu: %zu snapshots over %.1f s (%llu steps); energy %.6f, largest relative drift "
-                    "%.3g, trend %.3g over the run, change at the end %+.3g\n",
+                    "%.3g, trend %.3g over the run, change at the end %+.3g; angular momentum drift %.3g\n",
                     vkt::integratorName(setup.particles.integrator), i, e.size(), t.back() - t.front(),
-                    static_cast<unsigned long long>(snaps.back()["steps"].get<uint64_t>()), e0, drift, trend, growth);
+                    static_cast<unsigned long long>(snaps.back()["steps"].get<uint64_t>()), e0, drift, trend, growth,
+                    momentumDrift);
         if (maxDrift > 0 && !(drift < maxDrift && std::abs(trend) < maxDrift)) ++failures;
         if (minGrowth > 0 && !(growth > minGrowth)) ++failures;
+        if (maxMomentumDrift > 0 && !(momentumDrift < maxMomentumDrift)) ++failures;
     }
     if (failures) return 1;
     std::printf("energy ok\n");
@@ -379,10 +454,11 @@ int main(int argc, char** argv) {
             return integrateMode(argv[2], argv[3], option(argc, argv, "--tolerance", 1e-4));
         if (mode == "closed-form" && argc >= 4)
             return closedFormMode(argv[2], argv[3], option(argc, argv, "--expect-max", 1e-4));
-        if (mode == "order" && argc >= 5) return orderMode(argv[2], argv[3], argv[4], option(argc, argv, "--order", 1));
+        if (mode == "order" && argc >= 6)
+            return orderMode(argv[2], {argv[3], argv[4], argv[5]}, option(argc, argv, "--order", 1));
         if (mode == "energy" && argc >= 4)
             return energyMode(argv[2], argv[3], option(argc, argv, "--max-drift", 0),
-                              option(argc, argv, "--min-growth", 0));
+                              option(argc, argv, "--min-growth", 0), option(argc, argv, "--max-momentum-drift", 0));
         if (mode == "finite" && argc >= 3) return finiteMode(argv[2]);
         if (mode == "occlusion" && argc >= 4) return occlusionMode(argv[2], argv[3]);
         std::fprintf(stderr, "usage: particle_reference integrate|closed-form|order|energy|finite|occlusion ...\n");

@@ -16,7 +16,11 @@ vkt_test(10_pbr_reference LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/rend
 # constant white environment are never brighter than it; the output names the energy each loses.
 vkt_test(10_pbr_furnace LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
          $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/furnace.json ${VKT_TEST_OUT}/10_furnace --hdr-format rgba32f --check --furnace 1
-         STDOUT_HAS "roughness 1.00 metallic 1.00: mean 0\\.[0-9]+" "furnace ok")
+         STDOUT_HAS "roughness 1.00 metallic 1.00: mean 0\\.[0-9]+ .*the directional albedo in double" "furnace ok")
+# Two-sided: a BRDF table starved of samples (4) loses energy the double albedo says is there.
+vkt_test(10_pbr_furnace_too_dark LABEL 10_pbr EXIT 1 CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
+         $<TARGET_FILE:pbr_reference> ${VKT_TEST_SCENES}/furnace.json ${VKT_TEST_OUT}/10_furnace_dark --hdr-format rgba32f
+         --lut-samples 4 --check --furnace 1 STDOUT_HAS "darker than the directional albedo allows")
 # The same shading in the default RGBA16F target, and with 4x MSAA: the reference still holds
 # where an fp16 value can (2^-11 relative rounding); 4x MSAA runs clean.
 vkt_test(10_pbr_reference_fp16 LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}
@@ -25,8 +29,11 @@ vkt_test(10_pbr_reference_fp16 LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr
 # The tone maps against their definitions in double (tests/pbr/tonemap_reference.cpp): each ACES
 # operator's 8-bit image (the two fits and the transforms themselves in float) within one step of
 # the same computation in double on the float read-back (rounding and the sRGB encoding's float
-# error, no more), and Hill's fit within 14 steps of the ACES transforms on a bright scene (11.4
-# measured: what the fit leaves out).
+# error, no more); Reinhard, PBR Neutral and the clamp of --tonemap none the same way; and Hill's
+# fit within 14 steps of the ACES transforms on a bright scene. The 14 is a regression threshold,
+# not a bound: Hill publishes no error against the transforms, and 11.4 is measured here. The
+# double transforms themselves are checked against values others published: 34 nodes of a LUT the
+# Academy's CTL rendered, and OpenColorIO's unit test (tests/data/aces_published.csv).
 set(tonemap ${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_tonemap.sh ${ch10} $<TARGET_FILE:tonemap_reference>)
 vkt_test(10_tonemap_reference_self_check LABEL 10_pbr CMD $<TARGET_FILE:tonemap_reference> --self-check
          STDOUT_HAS "self-check ok")
@@ -38,6 +45,14 @@ vkt_test(10_pbr_tonemap_aces_reference LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}
          ${VKT_TEST_OUT}/10_tonemap_reference 1.5 aces-reference --against aces --max-step 1 STDOUT_HAS "against aces in double")
 vkt_test(10_pbr_tonemap_aces_reference_sun LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/hard/sun_fp16.json
          ${VKT_TEST_OUT}/10_tonemap_sun 1.0 aces-reference --against aces --max-step 1 STDOUT_HAS "against aces in double")
+vkt_test(10_tonemap_reference_published LABEL 10_pbr CMD $<TARGET_FILE:tonemap_reference> --published
+         ${PROJECT_SOURCE_DIR}/tests/data/aces_published.csv STDOUT_HAS "35 published values .*: 0 outside their tolerance")
+foreach(c "reinhard;reinhard" "neutral;neutral" "none;clamp")
+  list(GET c 0 t)
+  list(GET c 1 against)
+  vkt_test(10_pbr_tonemap_${t}_reference LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/environment.json
+           ${VKT_TEST_OUT}/10_tonemap_${t}_ref 1.5 ${t} --against ${against} --max-step 1 STDOUT_HAS "against ${against} in double")
+endforeach()
 vkt_test(10_pbr_tonemap_fitted_near_aces LABEL 10_pbr CMD ${tonemap} ${VKT_SCENES}/environment.json
          ${VKT_TEST_OUT}/10_tonemap_aces 1.5 aces-fitted --against aces --max-step 14 STDOUT_HAS "against aces in double")
 vkt_test(10_pbr_msaa LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180 --msaa 4
@@ -202,9 +217,16 @@ set_property(TEST 10_pbr_default 10_pbr_environment 10_pbr_model_gltf 10_pbr_pan
 
 # --quality: every preset runs clean (the reference preset asks for more samples than lavapipe
 # offers and gets its largest, 4); a bad name is a usage error.
-foreach(q low medium high reference)
+# Each preset's sample counts reach the environment light's passes (a preset that set nothing
+# would run medium's).
+foreach(c "low;16;64;64" "medium;64;256;256" "high;256;256;256" "reference;1024;1024;1024")
+  list(GET c 0 q)
+  list(GET c 1 irradiance)
+  list(GET c 2 table)
+  list(GET c 3 prefiltered)
   vkt_test(10_pbr_quality_${q} LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 96x54 --quality ${q}
-           --scene ${VKT_SCENES}/environment.json STDOUT_HAS "environment light: 256x128")
+           --scene ${VKT_SCENES}/environment.json
+           STDOUT_HAS "environment light: 256x128.*irradiance [0-9.]+ \\(${irradiance} samples\\), BRDF table [0-9.]+ \\(${table}\\), prefiltered [0-9.]+ \\(${prefiltered}\\)")
 endforeach()
 vkt_test(10_pbr_bad_quality LABEL 10_pbr EXIT 2 CMD ${ch10} --quality best
          STDERR_HAS "--quality expects low, medium, high or reference, got 'best'")
@@ -237,6 +259,27 @@ vkt_test(10_pbr_precise LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render
 vkt_test(10_pbr_sample_inputs LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_finite.sh" ${ch10}
          $<TARGET_FILE:pbr_reference> ${VKT_SCENES}/default.json ${VKT_TEST_OUT}/10_sample_inputs 1e5 --msaa 4
          --sample-inputs STDOUT_HAS "finite ok")
+# Each variant does what it says. fp16 shading is used (the image differs from fp32's somewhere)
+# and stays close to fp32's: at most 1% of pixels more than 2 steps apart (a regression threshold;
+# the numerics harness holds fp16 to its bound value by value, and its median relative error,
+# 9e-4, is a fifth of a step in sRGB). Precise marks the shading's arithmetic NoContraction, and
+# sample inputs interpolate at each sample: both are read from the SPIR-V the chapter loads.
+vkt_test(10_pbr_fp16_default LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180
+         --shading-precision fp16 --output ${VKT_TEST_OUT}/10_fp16_default.png STDOUT_HAS "wrote .*10_fp16_default.png")
+vkt_test(10_pbr_fp16_close LABEL 10_pbr CMD $<TARGET_FILE:imgcheck> compare ${VKT_TEST_OUT}/10_fp16_default.png
+         ${VKT_TEST_OUT}/10_default.png 2 0.01)
+vkt_test(10_pbr_fp16_used LABEL 10_pbr CMD $<TARGET_FILE:imgcheck> differ ${VKT_TEST_OUT}/10_fp16_default.png
+         ${VKT_TEST_OUT}/10_default.png 0 0.0001)
+set_tests_properties(10_pbr_fp16_close 10_pbr_fp16_used PROPERTIES DEPENDS "10_pbr_fp16_default;10_pbr_default")
+find_program(VKT_SPIRV_DIS spirv-dis)
+if(VKT_SPIRV_DIS)
+  foreach(c "precise;NoContraction" "sample;OpDecorate %[A-Za-z0-9_]+ Sample")
+    list(GET c 0 variant)
+    list(GET c 1 decoration)
+    vkt_test(10_pbr_${variant}_spirv LABEL 10_pbr CMD ${VKT_SPIRV_DIS} ${PROJECT_BINARY_DIR}/shaders/pbr_${variant}.frag.spv
+             STDOUT_HAS "${decoration}")
+  endforeach()
+endif()
 # The three strongest at the objects' centre (0, -0.156, 0), by luminance x intensity / distance^2 worked out
 # from the scene file: lights 6 (0.881), 7 (0.650) and 0 (0.613), named by their place in the file.
 vkt_test(10_pbr_max_lights LABEL 10_pbr CMD ${ch10} --print-plan --scene ${VKT_SCENES}/effects/eight_points.json

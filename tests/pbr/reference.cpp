@@ -24,6 +24,7 @@
 // where the result is ill-conditioned (turning the normal by 1e-6 rad, more than fp32 rounding
 // does, moves it by more than a tenth of the tolerance, or shifting the surface by half a step of
 // the rasterizer's sub-pixel grid, 2^-9 pixel by default, moves it by more than half).
+#include "../tools/ggx_albedo.hpp"
 #include "../tools/pfm.hpp"
 #include "error.hpp"
 #include "scene.hpp"
@@ -260,30 +261,58 @@ int main(int argc, char** argv) try {
     };
 
     if (furnace) { //> furnace
+        // Too much light: no pixel above the environment's radiance (plus 1e-3 for the shading's
+        // float rounding and the table's fp16 storage). Too little: a perfectly reflective metal
+        // (F0 = 1) under a uniform environment reflects exactly its directional albedo E(N.V, r)
+        // (the split sum's table is then exact, the prefiltered light a constant), which the
+        // double integration of tests/tools/ggx_albedo.hpp gives converged. Each pixel on such a
+        // sphere must reach E(N.V, r) L - 0.02 L: the table's own error at its 256 Hammersley
+        // samples and 128x128 texels, and the tessellated sphere's normals against the exact
+        // sphere's that N.V is taken from, are stated below that (the largest is printed).
         std::vector<double> sum(scene.objects.size()), lo(scene.objects.size(), 1e300), hi(scene.objects.size());
+        std::vector<double> expected(scene.objects.size()), worstShort(scene.objects.size());
         std::vector<size_t> count(scene.objects.size());
-        size_t bad = 0;
+        size_t bad = 0, dark = 0;
         for (int y = 0; y < image.height; ++y)
             for (int x = 0; x < image.width; ++x) {
                 const dvec3 c = image.at(x, y);
                 for (int k = 0; k < 3; ++k)
                     if (!std::isfinite(c[k]) || c[k] > *furnace * (1 + 1e-3)) ++bad;
                 if ((x | y) & 1) continue; // every other pixel is enough for the statistics
-                if (const auto hit = tracer.trace(eye, ray(x + 0.5, y + 0.5))) {
-                    sum[hit->object] += c.g;
-                    lo[hit->object] = std::min(lo[hit->object], c.g);
-                    hi[hit->object] = std::max(hi[hit->object], c.g);
-                    ++count[hit->object];
+                const dvec3 dir = ray(x + 0.5, y + 0.5);
+                if (const auto hit = tracer.trace(eye, dir)) {
+                    const size_t o = hit->object;
+                    sum[o] += c.g;
+                    lo[o] = std::min(lo[o], c.g);
+                    hi[o] = std::max(hi[o], c.g);
+                    ++count[o];
+                    const vkt::PbrMaterial& m = scene.materials[size_t(scene.objects[o].material)];
+                    const bool mirror = m.metallic == 1.0f && m.baseColour == glm::vec4(1.0f);
+                    if (!mirror || scene.meshes[size_t(scene.objects[o].mesh)].name != "sphere") continue;
+                    const dvec3 centre(glm::dmat4(scene.objects[o].transform)[3]);
+                    const dvec3 n = glm::normalize(eye + hit->t * dir - centre);
+                    const double nv = std::clamp(glm::dot(n, -dir), 0.0, 1.0);
+                    const double e = *furnace * vkt::test::directionalAlbedo(nv, double(m.roughness), 16384,
+                                                                             vkt::test::Geometry::SchlickImageBased);
+                    expected[o] += e;
+                    worstShort[o] = std::max(worstShort[o], e - c.g);
+                    if (c.g < e - 0.02 * *furnace) ++dark;
                 }
             }
         for (size_t o = 0; o < scene.objects.size(); ++o) {
             const vkt::PbrMaterial& m = scene.materials[size_t(scene.objects[o].material)];
-            std::printf("roughness %.2f metallic %.2f: mean %.4f min %.4f max %.4f of %.4g (%zu pixels)\n",
-                        double(m.roughness), double(m.metallic), count[o] ? sum[o] / double(count[o]) : 0.0, lo[o],
-                        hi[o], *furnace, count[o]);
+            std::printf(
+                "roughness %.2f metallic %.2f: mean %.4f min %.4f max %.4f of %.4g (%zu pixels); the directional "
+                "albedo in double: mean %.4f, the largest shortfall %.4f\n",
+                double(m.roughness), double(m.metallic), count[o] ? sum[o] / double(count[o]) : 0.0, lo[o], hi[o],
+                *furnace, count[o], count[o] ? expected[o] / double(count[o]) : 0.0, worstShort[o]);
         }
         if (bad) {
             std::printf("FAIL: %zu channel(s) not finite or brighter than the environment\n", bad);
+            return 1;
+        }
+        if (dark) {
+            std::printf("FAIL: %zu pixel(s) darker than the directional albedo allows\n", dark);
             return 1;
         }
         std::printf("furnace ok\n");

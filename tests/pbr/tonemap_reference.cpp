@@ -5,15 +5,17 @@
 // Bradford adaptation); and, beside it, the two fits the renderer uses, also in double.
 //
 //   tonemap_reference --self-check
+//   tonemap_reference --published tests/data/aces_published.csv
 //   tonemap_reference --curves OUT.csv
-//   tonemap_reference HDR.pfm IMAGE.png EXPOSURE --against aces|filmic|fitted [--max-step N]
+//   tonemap_reference HDR.pfm IMAGE.png EXPOSURE --against aces|filmic|fitted|reinhard|neutral|clamp [--max-step N]
 //                     [--write REF.pfm] [--write-image IMAGE.pfm]
 //
 // HDR.pfm is chapter 10's --output-float (linear Rec. 709 radiance, before exposure) and IMAGE.png
 // its tone-mapped output. The image is compared, in sRGB code values, with the same HDR image
 // through: `aces`, the reference transforms applied to EXPOSURE x / 0.6 (the exposure that
 // Narkowicz's curve states it has built in, and that the renderer's aces-fitted divides by);
-// `filmic`, Narkowicz's curve in double; `fitted`, Hill's fit in double. It prints the RMSE and the
+// `filmic`, Narkowicz's curve in double; `fitted`, Hill's fit in double; `reinhard`, `neutral` (Khronos
+// PBR Neutral) and `clamp` (--tonemap none) the same in double. It prints the RMSE and the
 // largest difference in 8-bit steps; --max-step fails (exit 1) when the largest is above N.
 // --write stores the reference's code values as a PFM, and --write-image the image's (its 8-bit
 // values / 255), for the accuracy benchmark.
@@ -208,8 +210,9 @@ V3 rrt(V3 aces) {
     return m.ap1ToAp0 * rgb;
 }
 
-// The sRGB ODT (100 nits, dim surround): OCES to sRGB code values in [0, 1].
-V3 odtSrgb(const V3& oces) {
+// The ODT (100 nits, dim surround) up to the display's linear Rec. 709 values, before the clamp
+// to [0, 1] and the encoding.
+V3 odtLinear(const V3& oces) {
     const Matrices& m = matrices();
     V3 rgb = m.ap0ToAp1 * oces;
     for (double& c : rgb) c = (evaluate(odtSpline(), c) - 0.02) / (48.0 - 0.02); // luminance to linear code value
@@ -219,7 +222,12 @@ V3 odtSrgb(const V3& oces) {
     const double x = xyz[0] / sum, y = xyz[1] / sum, Y = std::pow(std::max(xyz[1], 0.0), 0.9811);
     xyz = {x * Y / std::max(y, 1e-10), Y, (1.0 - x - y) * Y / std::max(y, 1e-10)};
     rgb = saturate(m.xyzToAp1 * xyz, 0.93);
-    V3 display = m.xyzToRec709 * (m.d60ToD65 * (m.ap1ToXyz * rgb));
+    return m.xyzToRec709 * (m.d60ToD65 * (m.ap1ToXyz * rgb));
+}
+
+// The sRGB ODT (100 nits, dim surround): OCES to sRGB code values in [0, 1].
+V3 odtSrgb(const V3& oces) {
+    V3 display = odtLinear(oces);
     // The monitor curve with gamma 2.4 and offset 0.055, IEC 61966-2-1's encoding.
     const double gamma = 2.4, offset = 0.055;
     const double knee = std::pow(offset * gamma / ((gamma - 1.0) * (1.0 + offset)), gamma);
@@ -247,8 +255,84 @@ V3 fitted(const V3& rgb) { // Hill's fit
     return {vkt::test::srgbEncode(linear[0]), vkt::test::srgbEncode(linear[1]), vkt::test::srgbEncode(linear[2])};
 }
 
+V3 reinhardCurve(const V3& rgb) { // x / (1 + x), per channel
+    return {vkt::test::srgbEncode(vkt::test::reinhard(rgb[0])), vkt::test::srgbEncode(vkt::test::reinhard(rgb[1])),
+            vkt::test::srgbEncode(vkt::test::reinhard(rgb[2]))};
+}
+
+V3 neutral(const V3& rgb) { // Khronos PBR Neutral
+    const V3 linear = vkt::test::pbrNeutral(rgb);
+    return {vkt::test::srgbEncode(linear[0]), vkt::test::srgbEncode(linear[1]), vkt::test::srgbEncode(linear[2])};
+}
+
+V3 clampOnly(const V3& rgb) { // --tonemap none: the exposed value clamped to [0, 1]
+    return {vkt::test::srgbEncode(rgb[0]), vkt::test::srgbEncode(rgb[1]), vkt::test::srgbEncode(rgb[2])};
+}
+
 V3 aces(const V3& rgb) { // the reference, at the exposure the fits assume
     return odtSrgb(rrt(fromRec709({rgb[0] / 0.6, rgb[1] / 0.6, rgb[2] / 0.6})));
+}
+
+// The reference against values others published (tests/data/aces_published.csv): the Academy's
+// CTL through a LUT of the ACES 1.0 OCIO config (B), and OpenColorIO's unit test (A). B's code
+// values are printed to 6 significant digits from a float32 evaluation: each must match to half a
+// unit of its last digit plus the float32 evaluation's own error, which for about 20 matrix and
+// spline stages of 4 ULP each, with the cancellation of the matrices (a factor of up to 3 for a
+// colour far outside the gamut), is 20 x 4 x 3 x 2^-24 = 1.4e-5. A's must match to its test's
+// own tolerance, 1e-6.
+int published(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "r");
+    if (!f) throw vkt::Error(path + ": cannot open");
+    char line[512];
+    int rows = 0, failures = 0;
+    double worst = 0.0;
+    while (std::fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || !std::strncmp(line, "source,", 7)) continue;
+        char source = 0;
+        double in[3], out[3];
+        char printed[3][32];
+        if (std::sscanf(line, "%c,%lf,%lf,%lf,%31[^,],%31[^,],%31[^,\n]", &source, &in[0], &in[1], &in[2], printed[0],
+                        printed[1], printed[2]) != 7)
+            throw vkt::Error(path + ": a row that does not read as source,in,in,in,out,out,out: " + line);
+        for (int c = 0; c < 3; ++c) out[c] = std::atof(printed[c]);
+        V3 got{};
+        double tolerance[3];
+        if (source == 'B') {
+            const V3 ap0{0.18 * std::pow(2.0, -6.5 + 13.0 * in[0] / 32.0),
+                         0.18 * std::pow(2.0, -6.5 + 13.0 * in[1] / 32.0),
+                         0.18 * std::pow(2.0, -6.5 + 13.0 * in[2] / 32.0)};
+            got = odtLinear(rrt(ap0));
+            for (int c = 0; c < 3; ++c) {
+                got[c] = std::pow(std::clamp(got[c], 0.0, 1.0), 1.0 / 2.4);
+                // Half a unit of the last printed digit: 6 significant digits, or the digits given.
+                const char* dot = std::strchr(printed[c], '.');
+                const int decimals = dot ? int(std::strlen(dot + 1)) : 0;
+                tolerance[c] = 0.5 * std::pow(10.0, -decimals) + 1.4e-5;
+            }
+        } else if (source == 'A') {
+            got = matrices().rec709ToXyz * odtLinear(rrt({in[0], in[1], in[2]}));
+            for (double& t : tolerance) t = 1e-6;
+        } else {
+            throw vkt::Error(path + ": unknown source " + std::string(1, source));
+        }
+        bool ok = true;
+        for (int c = 0; c < 3; ++c) {
+            worst = std::max(worst, std::fabs(got[c] - out[c]) / tolerance[c]);
+            ok = ok && std::fabs(got[c] - out[c]) <= tolerance[c];
+        }
+        if (!ok) {
+            std::printf("FAILED: %c (%g %g %g): %.7f %.7f %.7f, published %s %s %s\n", source, in[0], in[1], in[2],
+                        got[0], got[1], got[2], printed[0], printed[1], printed[2]);
+            ++failures;
+        }
+        ++rows;
+    }
+    std::fclose(f);
+    std::printf(
+        "%d published values (%s): %d outside their tolerance; the largest difference is %.2f of its tolerance\n", rows,
+        path.c_str(), failures, worst);
+    if (rows < 30) throw vkt::Error(path + ": fewer than 30 published values");
+    return failures ? 1 : 0;
 }
 
 int selfCheck() {
@@ -308,12 +392,15 @@ int compare(int argc, char** argv) {
             throw vkt::Error(std::string("unknown argument ") + argv[i]);
     }
     using ToneMapFunction = V3 (*)(const V3&);
-    const ToneMapFunction reference = against == "aces"     ? aces
-                                      : against == "filmic" ? filmic
-                                      : against == "fitted" ? fitted
-                                                            : nullptr;
+    const ToneMapFunction reference = against == "aces"       ? aces
+                                      : against == "filmic"   ? filmic
+                                      : against == "fitted"   ? fitted
+                                      : against == "reinhard" ? reinhardCurve
+                                      : against == "neutral"  ? neutral
+                                      : against == "clamp"    ? clampOnly
+                                                              : nullptr;
     if (!reference || !(exposure > 0))
-        throw vkt::Error("expected --against aces|filmic|fitted and a positive exposure");
+        throw vkt::Error("expected --against aces|filmic|fitted|reinhard|neutral|clamp and a positive exposure");
     const vkt::FloatImage hdr = vkt::test::readPfm(hdrPath);
     int w = 0, h = 0, n = 0;
     unsigned char* png = stbi_load(pngPath.c_str(), &w, &h, &n, 3);
@@ -356,6 +443,7 @@ int compare(int argc, char** argv) {
 int main(int argc, char** argv) {
     try {
         if (argc == 2 && !std::strcmp(argv[1], "--self-check")) return selfCheck();
+        if (argc == 3 && !std::strcmp(argv[1], "--published")) return published(argv[2]);
         if (argc == 3 && !std::strcmp(argv[1], "--curves")) return curves(argv[2]);
         if (argc >= 6) return compare(argc, argv);
         std::fprintf(stderr,

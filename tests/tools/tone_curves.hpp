@@ -47,4 +47,26 @@ inline std::array<double, 3> acesFitted(const std::array<double, 3>& rgb) {
     return out;
 }
 
+// Khronos PBR Neutral (the Khronos 3D Commerce specification of the tone mapper): below 0.76 a
+// colour passes after a small black offset; above, the peak is compressed toward 1 and the colour
+// desaturated toward white. The input clamped to [0, 1e30], as the shader does.
+inline std::array<double, 3> pbrNeutral(const std::array<double, 3>& rgb) {
+    const double start = 0.8 - 0.04, desaturation = 0.15;
+    std::array<double, 3> c{};
+    for (int i = 0; i < 3; ++i) c[i] = std::clamp(rgb[i], 0.0, 1e30);
+    const double x = std::min({c[0], c[1], c[2]});
+    const double offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+    for (double& v : c) v -= offset;
+    const double peak = std::max({c[0], c[1], c[2]});
+    if (peak < start) {
+        for (double& v : c) v = std::max(v, 0.0);
+        return c;
+    }
+    const double d = 1.0 - start;
+    const double newPeak = 1.0 - d * d / (peak + d - start);
+    const double g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
+    for (double& v : c) v = std::clamp(v * newPeak / peak * (1.0 - g) + newPeak * g, 0.0, 1.0);
+    return c;
+}
+
 } // namespace vkt::test
