@@ -14,9 +14,10 @@ assets=${2:?assets folder}
 out=${3:?output directory}
 tools=${4:-$bin}
 mkdir -p "$out"
-"$bin/numerics" --validation strict --albedo "$out/albedo.csv" --report "$out/numerics.md" >"$out/numerics.txt" 2>&1
+"$bin/numerics" --validation strict --albedo "$out/albedo.csv" --report "$out/numerics.md" --json "$out/numerics.json" \
+  >"$out/numerics.txt" 2>&1
 echo "numerics: $?"
-grep -E "^(float controls|fp16|[0-9]+ inputs|colour|integrators|directional)" "$out/numerics.txt"
+grep -E "^(float controls|fp16|coverage|[0-9]+ inputs|  guide|the earlier grid|colour|integrators|directional|weak)" "$out/numerics.txt"
 hard=$assets/scenes/hard
 render() { # name, scene, flags...: renders at an odd size and checks the float read-back
   local name=$1 scene=$2

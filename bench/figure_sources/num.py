@@ -88,83 +88,117 @@ def harness(data):
     txt = f"{LAVAPIPE}/numerics.txt"
     device, driver, date = run_line(data, txt)
     one_run = lambda source: caption(device, driver, date, "one run of the harness", source)  # noqa: E731
+    j = data.json(f"{LAVAPIPE}/numerics.json")
+    sh = j["shading"]
+    totals = sh["totals"]
 
-    # The shading functions in fp32, ours and the guide's.
-    inputs, ours_nonfinite, ours_out, worst, guide = find(
-        data, txt, "# inputs: # non-finite outputs of ours, # outside the precision bound (worst: # of the bound); "
-                   "the guide's functions: # inputs with NaN or Inf")
-    data.fig("num.inputs", thousands(inputs))
-    data.fig("num.ours-nonfinite", "none" if int(ours_nonfinite) == 0 else thousands(ours_nonfinite))
-    data.fig("num.guide-nonfinite", thousands(guide))
-    data.fig("num.worst", sig(worst, 2))
-    claim(int(ours_out) == 0, "every value is within its bound on lavapipe", txt)
+    # The inputs, their families and their coverage.
+    data.fig("num.inputs", thousands(sh["inputs"]))
+    data.fig("num.families", words(len(sh["families"])))
+    stratified = sh["families"][0]
+    claim(stratified["family"].startswith("stratified") and stratified["inputs"] >= 10**6,
+          "the first family is the stratified one, with 10^6 inputs", f"{LAVAPIPE}/numerics.json")
+    data.fig("num.stratified", thousands(stratified["inputs"]))
+    distinct = sh["coverage"]["distinct"]
+    data.fig("num.distinct-min", thousands(min(distinct.values())))
+    data.fig("num.nonzero-share", f"{100 * sh['coverage']['nonzero_share']:.0f}%")
+    data.fig("num.stratified-nonzero", f"{100 * stratified['nonzero_reference'] / stratified['inputs']:.0f}%")
+    claim(totals["non_finite"] == 0 and totals["not_black"] == 0 and totals["out_of_bound"] == 0
+          and totals["falloff_out"] == 0, "every value of ours is finite, black where the contract says, and within "
+          "its bound", f"{LAVAPIPE}/numerics.json")
+    data.fig("num.worst", sig(sh["worst_of_bound"], 2))
+    lines = ["| family | inputs | reference not 0 | the guide's code: NaN or Inf |", "| --- | --- | --- | --- |"]
+    for f in sh["families"]:
+        lines.append(f"| {f['family']} | {thousands(f['inputs'])} | {thousands(f['nonzero_reference'])} | "
+                     f"{thousands(f['guide_non_finite'])} |")
+    data.table("numerics/families.md", one_run(f"{LAVAPIPE}/numerics.json") + "\n".join(lines))
 
-    # Where the guide's functions fail: the report's table and its summary line.
-    report = data.text(f"{LAVAPIPE}/numerics.md")
-    table = re.match(r"(\| where \|.*?\n)\n", report, re.S)
-    summary = re.search(r"^\d+ inputs; ours: .*$", report, re.M)
-    if not table or not summary:
-        raise SystemExit(f"bench/figures.py: {LAVAPIPE}/numerics.md: no table of the guide's failures")
-    counts = [int(n) for n in re.findall(r"\| (\d+) \|$", table.group(1), re.M)]
-    claim(sum(counts) == int(guide), f"the table's rows add up to the {guide} inputs", f"{LAVAPIPE}/numerics.md")
-    data.table("numerics/guide_failures.md",
-               one_run(f"{LAVAPIPE}/numerics.md") + table.group(1) + "\n" + summary.group(0) + "\n")
+    # The guide's failures, once per cause.
+    causes = sh["guide_causes"]
+    claim(all(c["cause"] != "other" for c in causes), "every failure of the guide's code has a named cause",
+          f"{LAVAPIPE}/numerics.json")
+    data.fig("num.guide-nonfinite", thousands(totals["guide_non_finite"]))
+    data.fig("num.guide-causes", words(len(causes)))
+    lines = ["| why the guide's code gives NaN or Inf | inputs | families of inputs where it occurs |",
+             "| --- | --- | --- |"]
+    for c in sorted(causes, key=lambda c: -c["inputs"]):
+        lines.append(f"| {c['cause']} | {thousands(c['inputs'])} | {len(c['families'])} |")
+    data.table("numerics/guide_causes.md", one_run(f"{LAVAPIPE}/numerics.json") + "\n".join(lines))
+    strat_guide = stratified["guide_non_finite"]
+    data.fig("num.guide-stratified", "none" if strat_guide == 0 else thousands(strat_guide))
+
+    # The old count, on the earlier harness's inputs, and the corrected one on the same inputs.
+    old_txt = f"{LAVAPIPE}/earlier_harness.txt"
+    old_inputs, _nf, _out, _worst, old_guide = find(
+        data, old_txt, "# inputs: # non-finite outputs of ours, # outside the precision bound (worst: # of the bound); "
+                       "the guide's functions: # inputs with NaN or Inf")
+    old_rows = re.findall(r"^\| (.*?) \| (\d+) \|$", data.text(f"{LAVAPIPE}/earlier_harness.md"), re.M)
+    at_surface = sum(int(n) for where, n in old_rows if "light at the surface" in where)
+    claim(sum(int(n) for _w, n in old_rows) == int(old_guide), "the earlier table adds up to its count",
+          f"{LAVAPIPE}/earlier_harness.md")
+    specials = next(f for f in sh["families"] if f["family"] == "the earlier special geometries")
+    grid = sh["earlier_grid"]
+    corrected = grid["guide_non_finite"] + specials["guide_non_finite"]
+    claim(grid["cells"] + specials["inputs"] == int(old_inputs), "the earlier grid and geometries are the earlier inputs",
+          f"{LAVAPIPE}/numerics.json")
+    claim(set(grid["by_cause"]) <= {c["cause"] for c in causes if c["cause"].startswith("roughness")},
+          "the corrected count on the earlier inputs is the roughness cause alone", f"{LAVAPIPE}/numerics.json")
+    data.fig("num.old-inputs", thousands(old_inputs))
+    data.fig("num.old-guide", thousands(old_guide))
+    data.fig("num.old-at-surface", thousands(at_surface))
+    data.fig("num.old-rest", thousands(int(old_guide) - at_surface))
+    data.fig("num.corrected-guide", thousands(corrected))
 
     # fp16.
-    (h_inputs, h_nonfinite, h_out, h_worst, h_median, h_rel_worst, _saturated, h_float_floors) = find(
-        data, txt, "fp16: # inputs: # non-finite outputs, # outside the fp16 bound (worst: # of the bound; relative "
-                   "error at roughness >= 0.25 where the value exceeds 0.01: median #, worst #), # saturated where the "
-                   "exact lobe exceeds 65504; with float's floors instead of fp16's: # inputs with NaN or Inf")
-    data.table("numerics/fp16.md", one_run(txt) + "\n".join([
-        f"| over the {thousands(h_inputs)} inputs | fp16, fp16's floors | fp16, float's floors |",
+    h = j["fp16"]
+    claim(h["non_finite"] == 0 and h["not_black"] == 0 and h["out_of_bound"] == 0,
+          "fp16 is finite and within its bound everywhere", f"{LAVAPIPE}/numerics.json")
+    data.table("numerics/fp16.md", one_run(f"{LAVAPIPE}/numerics.json") + "\n".join([
+        f"| over the {thousands(h['inputs'])} inputs | fp16, fp16's floors | fp16, float's floors |",
         "| --- | --- | --- |",
-        f"| inputs with NaN or Inf | {int(h_nonfinite)} | {int(h_float_floors)} |",
-        f"| outside the fp16 bound | {int(h_out)} (worst: {sig(h_worst, 2)} of the bound) | |",
-        f"| relative error, roughness >= 0.25, values above 0.01 | median {sci(h_median, 2)}, worst "
-        f"{sci(h_rel_worst, 2)} | |",
+        f"| inputs with NaN or Inf | {h['non_finite']} | {thousands(h['float_floors_non_finite'])} |",
+        f"| outside the fp16 bound | {h['out_of_bound']} (worst: {sig(h['worst_of_bound'], 2)} of the bound) | |",
+        f"| relative error, roughness >= 0.25, values above 0.01 | median {sci(h['median_relative'], 2)}, worst "
+        f"{sci(h['worst_relative'], 2)} | |",
+        f"| inputs fp16 cannot hold (only finiteness checked) | {thousands(h['bound_not_checked'])} | |",
     ]))
 
     # Colour.
-    values, c_bad, c_out, decode = find(
-        data, txt, "colour functions over # values: # outputs non-finite or outside [0, 1], # outside the bound; "
-                   "decoding with pow(x, 2.2) is off by up to #")
-    data.fig("num.colour-values", thousands(values))
-    data.fig("num.pow22-error", sig(decode, 2))
-    claim(int(c_bad) == 0 and int(c_out) == 0, "every colour output is finite, in [0, 1] and within its bound", txt)
+    c = j["colour"]
+    data.fig("num.colour-values", thousands(c["inputs"]))
+    data.fig("num.colour-outputs", thousands(c["outputs"]))
+    data.fig("num.pow22-error", sig(c["guide_decode_worst"], 2))
+    claim(c["non_finite"] == 0 and c["out_of_bound"] == 0,
+          "every colour output is finite, in [0, 1] and within its bound or contract", f"{LAVAPIPE}/numerics.json")
 
     # The integrators, and (1 - e^(-kh)) / k.
-    (states, s_nonfinite, s_expected, s_out, s_worst, guarded, naive, naive_wrong) = find(
-        data, txt, "integrators over # states: # non-finite steps where float can be finite, # at the point mass's "
-                   "centre or overflowing (as float must), # outside the bound (worst: # of the bound); "
-                   "(1 - e^(-kh)) / k guarded within # relative, naive off by up to # (# states over 1e-3)")
-    data.fig("num.int-states", states)
-    data.fig("num.int-worst", sig(s_worst, 2))
-    data.fig("num.int-expected", s_expected)
-    claim(int(s_nonfinite) == 0 and int(s_out) == 0,
-          "no step is non-finite where float can be finite and none is outside its bound", txt)
-    claim(float(guarded) <= 1e-3, "no state of the guarded form is off by more than 1e-3", txt)
-    data.table("numerics/decay.md", one_run(txt) + "\n".join([
-        "| (1 − e^(−kh)) / k over the states with drag and kh from 10⁻¹² to 10⁶ | largest relative error | states off "
-        "by more than 10⁻³ |",
+    g = j["integrators"]
+    data.fig("num.int-states", thousands(g["states"]))
+    data.fig("num.int-worst", sig(g["worst_of_bound"], 2))
+    data.fig("num.int-expected", thousands(g["expected_non_finite"]))
+    claim(g["non_finite"] == 0 and g["out_of_bound"] == 0,
+          "no step is non-finite where float can be finite and none is outside its bound", f"{LAVAPIPE}/numerics.json")
+    claim(g["decay_worst"] <= 1e-3, "no state of the guarded form is off by more than 1e-3", f"{LAVAPIPE}/numerics.json")
+    data.table("numerics/decay.md", one_run(f"{LAVAPIPE}/numerics.json") + "\n".join([
+        f"| (1 − e^(−kh)) / k over the {thousands(g['decay_states'])} states with drag and kh from 10⁻¹² to 10⁶ | "
+        "largest relative error | states off by more than 10⁻³ |",
         "| --- | --- | --- |",
-        f"| guarded (series below kh = 0.1) | {sci(guarded, 2)} | 0 |",
-        f"| naive | {sci(naive, 2)} | {int(naive_wrong)} |",
+        f"| guarded (series below kh = 0.1) | {sci(g['decay_worst'], 2)} | 0 |",
+        f"| naive | {sci(g['naive_worst'], 2)} | {thousands(g['naive_over_1e-3'])} |",
     ]))
 
     # The directional albedo.
-    a_max, a_diff, _nv, _r = find(
-        data, txt, "directional albedo (specular, F = 1): max # over 32x32 cells; worst relative difference from "
-                   "the double integration # (N.V #, roughness #)")
+    a = j["albedo"]
     rows = data.csv(f"{LAVAPIPE}/albedo.csv")
     top = max(rows, key=lambda r: float(r["albedo"]))
-    claim(abs(float(top["albedo"]) - float(a_max)) < 1e-6, "the albedo grid's largest cell is the harness's maximum",
+    claim(abs(float(top["albedo"]) - a["max_albedo"]) < 1e-6, "the albedo grid's largest cell is the harness's maximum",
           f"{LAVAPIPE}/albedo.csv")
-    claim(float(a_max) <= 1.0, "no albedo cell exceeds 1", txt)
-    data.fig("num.albedo-max", sig(a_max, 4))
+    claim(a["max_albedo"] <= 1.0, "no albedo cell exceeds 1", f"{LAVAPIPE}/numerics.json")
+    data.fig("num.albedo-max", sig(a["max_albedo"], 4))
     floor = float(top["roughness"]) < 0.045  # the shading clamps roughness to 0.045
     data.fig("num.albedo-max-where", f"at N.V = {sig(top['n_dot_v'], 2)} "
              + ("on the roughness floor" if floor else f"at roughness {sig(top['roughness'], 2)}"))
-    data.fig("num.albedo-vs-double", short_e(a_diff, 2))
+    data.fig("num.albedo-vs-double", short_e(a["worst_relative"], 2))
     grid = {(r["n_dot_v"], r["roughness"]): float(r["albedo"]) for r in rows}
     axis = sorted({r["n_dot_v"] for r in rows}, key=float)
     picks = [axis[0], axis[len(axis) // 2 - 1], axis[-1]]  # the grazing, middle and normal rows
@@ -177,15 +211,41 @@ def harness(data):
     data.fig("num.albedo-smooth-grazing", f"{100 * grid[(picks[0], picks[0])]:.0f}%")
 
     # The weak white furnace and the smooth limit.
-    f_gpu, f_converged, smith_lowest, schlick = find(
-        data, txt, "weak white furnace (Smith G1 of GGX): the GPU within # of the double estimator; with 64x the "
-                   "samples that estimator is within # of 1; the Smith albedo on the roughness floor is at least # "
-                   "at every N.V (Schlick-GGX: # at the lowest N.V)")
-    data.fig("num.furnace-gpu", sci(f_gpu, 2))
-    data.fig("num.furnace-converged", sci(f_converged, 2))
-    data.fig("num.smith-smooth-lowest", f"{float(smith_lowest):.4f}")
-    data.fig("num.schlick-grazing", sig(schlick, 2))
-    return int(guide)
+    data.fig("num.furnace-gpu", sci(a["furnace_gpu"], 2))
+    data.fig("num.furnace-converged", sci(a["furnace_converged"], 2))
+    data.fig("num.smith-smooth-lowest", f"{a['smooth_lowest']:.4f}")
+    data.fig("num.smith-smooth-converged", f"{a['smooth_converged_lowest']:.4f}")
+    data.fig("num.smith-smooth-worst", sci(a["smooth_worst"], 2))
+    data.fig("num.schlick-grazing", sig(a["schlick_lowest_nv"], 2))
+
+    # The planted bugs.
+    planted = data.text(f"{LAVAPIPE}/planted.txt")
+    lines = ["| bug planted in a copy of the shaders | what the harness reports |", "| --- | --- |"]
+    caught = re.findall(r"^ok   (.+?): exit 1; (.+)$", planted, re.M)
+    claim(re.search(r"^(\d+) of \1 planted bugs caught; the copy without one passes$", planted, re.M) is not None,
+          "every planted bug is caught", f"{LAVAPIPE}/planted.txt")
+    for name, what in caught:
+        lines.append(f"| {name} | {what} |")
+    data.table("numerics/planted.md", caption(device, driver, date, "one run of tests/tools/numerics_planted.py",
+                                              f"{LAVAPIPE}/planted.txt") + "\n".join(lines))
+
+    # The integrators' orders against the true motion.
+    orders = data.text(f"{LAVAPIPE}/orders.txt")
+    found = re.findall(r"^== (\S+) (\S+)\n(?:.*\n)*?\S+: measured order ([0-9.]+)", orders, re.M)
+    theory = {"euler": (1, 1), "semi-implicit": (1, 1), "verlet": (2, 2), "rk4": (4, 2)}
+    table = {}
+    for scene, integrator, measured in found:
+        table[(integrator, scene)] = float(measured)
+    lines = ["| integrator | order without drag (theory) | with drag, split around the step (theory) |",
+             "| --- | --- | --- |"]
+    for integrator, (plain, drag) in theory.items():
+        m0, m1 = table[(integrator, "orbit_order")], table[(integrator, "orbit_drag_order")]
+        claim(abs(m0 - plain) <= 0.3 and abs(m1 - drag) <= 0.3, f"{integrator} converges at its order",
+              f"{LAVAPIPE}/orders.txt")
+        lines.append(f"| {integrator} | {m0:.2f} ({plain}) | {m1:.2f} ({drag}) |")
+    data.table("numerics/orders.md", caption(device, driver, date, "one run of bench/particle_orders.sh",
+                                             f"{LAVAPIPE}/orders.txt") + "\n".join(lines))
+    return int(old_guide)
 
 
 def h100(data, lavapipe_guide):
