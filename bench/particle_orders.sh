@@ -11,9 +11,11 @@ mkdir -p "$out/dumps"
 for scene in orbit_order orbit_drag_order; do
   for integrator in euler semi-implicit verlet rk4; do
     case $integrator in
-      euler | semi-implicit) runs="64 128 256" frames="--frames 4 --dt 0.7853981634" ;;
-      *) runs="8 16 32" frames="--frames 1 --dt 3.14159265" ;;
+      euler | semi-implicit) runs="64 128 256" frames="--frames 4 --dt 0.7853981634" order=1 ;;
+      verlet) runs="8 16 32" frames="--frames 1 --dt 3.14159265" order=2 ;;
+      *) runs="8 16 32" frames="--frames 1 --dt 3.14159265" order=4 ;;
     esac
+    if [ "$scene" = orbit_drag_order ] && [ "$integrator" = rk4 ]; then order=2; fi # the drag split's order
     dumps=()
     for n in $runs; do
       d="$out/dumps/${scene}_${integrator}_$n.json"
@@ -22,8 +24,7 @@ for scene in orbit_order orbit_drag_order; do
       dumps+=("$d")
     done
     echo "== $scene $integrator" >>"$out/orders.txt"
-    # --order 0: print the measured order; the tests hold it to the theory
-    "$tools/particle_reference" order "$scenes/$scene.json" "${dumps[@]}" --order 0 >>"$out/orders.txt" || true
+    "$tools/particle_reference" order "$scenes/$scene.json" "${dumps[@]}" --order "$order" >>"$out/orders.txt" || true
   done
 done
 rm -r "$out/dumps"

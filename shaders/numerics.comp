@@ -54,11 +54,11 @@ void main() {
     if (MODE == 0) {
         // The normal is n.xyz, the view vector v.xyz, the vector from the surface to a point light
         // l.xyz, the base colour (n.w, v.w, l.w). L and the falloff come from the light vector as
-        // pbr.frag's incoming() forms them.
+        // pbr.frag's incoming() forms them (0 for a light vector that is not finite).
         const vec3 base = vec3(s.n.w, s.v.w, s.l.w);
         const vec3 L = safeNormalize(s.l.xyz, vec3(0.0, 1.0, 0.0));
         const vec3 ours = cookTorrance(s.n.xyz, s.v.xyz, L, base, s.params.y, s.params.x);
-        results[2 * i] = vec4(ours, s.params.z * inverseSquare(length(s.l.xyz)));
+        results[2 * i] = vec4(ours, allFinite(s.l.xyz) ? s.params.z * inverseSquare(length(s.l.xyz)) : 0.0);
 #ifdef BRDF_HALF
         // The inputs rounded to float16_t, the functions evaluated in it, the result widened.
         const vec3 fp16 = vec3(cookTorrance(f16vec3(s.n.xyz), f16vec3(s.v.xyz), f16vec3(L), f16vec3(base),

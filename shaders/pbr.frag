@@ -108,9 +108,9 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
         return light.radiance.rgb;
     }
     const vec3 toLight = light.position.xyz - position;
-    const float distance = length(toLight);
     L = safeNormalize(toLight, vec3(0.0, 1.0, 0.0)); // a light on the surface: any direction, no NaN
-    vec3 radiance = light.radiance.rgb * inverseSquare(distance);
+    if (!allFinite(toLight)) return vec3(0.0);       // a light vector that is not a number lights nothing
+    vec3 radiance = light.radiance.rgb * inverseSquare(length(toLight));
     if (type == 1u) { // spot: full inside the inner cone, smoothly to 0 at the outer
         const float t = clamp((dot(-L, light.direction.xyz) - light.cone.x) * light.cone.y, 0.0, 1.0);
         radiance *= t * t;

@@ -37,6 +37,9 @@ const float kMinPerceptualRoughness = 0.045;
 #define real3 vec3
 #define BRDF_MIN_ROUGHNESS kMinPerceptualRoughness
 #define BRDF_MIN_NORMAL 1.17549435e-38 // the smallest normal float: a vector below it is zero
+#define BRDF_MAX_EXPONENT 126           // -126: the least normal exponent
+#define BRDF_IS_FINITE(x) isFiniteValue(x)
+#define BRDF_ALL_FINITE(v) allFinite(v)
 #define BRDF_MAX_F0 0.9999       // the exact Fresnel's refractive index is finite below 1
 #define BRDF_SATURATE(x) (x)
 #include "brdf_functions.glsl"
@@ -49,6 +52,11 @@ const float kMinPerceptualRoughness = 0.045;
 // quotient that exceeds 65504 saturates there instead of becoming Inf (and then NaN times 0).
 #define real float16_t
 #define real3 f16vec3
+// Read from fp16's own bits (exponent mask 0x7c00): a conversion to float first would be an
+// instruction the no-NaN licence covers.
+#define BRDF_IS_FINITE(x) ((packFloat2x16(f16vec2(x, 0.0hf)) & 0x7c00u) != 0x7c00u)
+#define BRDF_ALL_FINITE(v) (BRDF_IS_FINITE((v).x) && BRDF_IS_FINITE((v).y) && BRDF_IS_FINITE((v).z))
+#define BRDF_MAX_EXPONENT 14
 #ifndef BRDF_HALF_WITH_FLOAT_FLOORS
 #define BRDF_MIN_ROUGHNESS 0.089
 #define BRDF_MIN_NORMAL 6.10351562e-5

@@ -1,5 +1,6 @@
 // Chapter 10's shading functions over the type `real` (float or float16_t), with the floors
-// BRDF_MIN_ROUGHNESS, BRDF_MIN_NORMAL, BRDF_MAX_F0 and the saturation BRDF_SATURATE of that
+// BRDF_MIN_ROUGHNESS, BRDF_MIN_NORMAL, BRDF_MAX_F0, BRDF_MAX_EXPONENT, the finiteness tests
+// BRDF_IS_FINITE and BRDF_ALL_FINITE, and the saturation BRDF_SATURATE of that
 // precision. Included only by brdf.glsl, once per precision (see there); no include guard, and
 // the macros it was given are undefined at the end, for the next precision to define again.
 
@@ -10,12 +11,14 @@
 // squared length then neither overflows (as it would from |v| = 2^64 in float, 2^8 in fp16,
 // giving v * 0) nor underflows.
 real3 safeNormalize(real3 v, real3 fallback) {
-    if (!allFinite(vec3(v))) return fallback;
+    if (!BRDF_ALL_FINITE(v)) return fallback;
     const real largest = max(abs(v.x), max(abs(v.y), abs(v.z)));
     if (!(largest >= real(BRDF_MIN_NORMAL))) return fallback;
     int exponent;
     frexp(largest, exponent);
-    const real3 u = ldexp(v, ivec3(-exponent));
+    // ldexp may flush its result when the exponent it is given is below the precision's least
+    // normal exponent: capped there, the largest component is at most 4 and dot(u, u) at most 48.
+    const real3 u = ldexp(v, ivec3(-min(exponent, BRDF_MAX_EXPONENT)));
     return u * inversesqrt(dot(u, u));
 }
 
@@ -104,7 +107,7 @@ real3 fresnelVariant(real3 F0, real VdotH) {
 // Inverse-square falloff with a distance floor. A NaN or infinite distance gives 0: a light that
 // is nowhere, or infinitely far, lights nothing.
 real inverseSquare(real distance) {
-    if (!isFiniteValue(float(distance))) return real(0.0);
+    if (!BRDF_IS_FINITE(distance)) return real(0.0);
     const real d = max(distance, real(kMinLightDistance));
     return real(1.0) / (d * d);
 }
@@ -127,8 +130,8 @@ real specularGgx(real NdotV, real NdotL, real NdotH, real perceptualRoughness) {
 // metallic are clamped to [0, 1], the roughness to [floor, 1]. Any NaN or infinite input gives
 // black: a direction, colour or parameter that is not a number means nothing to shade with.
 real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, real perceptualRoughness) {
-    if (!allFinite(vec3(N)) || !allFinite(vec3(V)) || !allFinite(vec3(L)) || !allFinite(vec3(baseColour)) ||
-        !allFinite(vec3(metallic, perceptualRoughness, 0.0)))
+    if (!BRDF_ALL_FINITE(N) || !BRDF_ALL_FINITE(V) || !BRDF_ALL_FINITE(L) || !BRDF_ALL_FINITE(baseColour) ||
+        !BRDF_IS_FINITE(metallic) || !BRDF_IS_FINITE(perceptualRoughness))
         return real3(0.0);
     const real3 base = clamp(baseColour, real3(0.0), real3(1.0));
     const real metal = clamp(metallic, real(0.0), real(1.0));
@@ -152,5 +155,8 @@ real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, r
 #undef real3
 #undef BRDF_MIN_ROUGHNESS
 #undef BRDF_MIN_NORMAL
+#undef BRDF_MAX_EXPONENT
+#undef BRDF_IS_FINITE
+#undef BRDF_ALL_FINITE
 #undef BRDF_MAX_F0
 #undef BRDF_SATURATE

@@ -248,9 +248,13 @@ Json checkShadingFloat(const vkt::Device& device, const vkt::SpirvShader& code, 
                     std::printf("  falloff out of bound: sample %zu: GPU %.9g, reference %.9g\n", i, w, falloff);
                 ++c.falloffOut;
             }
+            // The guide's code does not see the intensity: of the earlier grid's copies, one per
+            // intensity, only the first is counted for it.
+            const bool guideDuplicate =
+                in.families[f].begin == in.earlierGridBegin && i >= in.earlierGridEnd && i < in.families[f].end;
             bool guideBad = false;
             for (int k = 0; k < 3; ++k) guideBad = guideBad || !std::isfinite(guide[k]);
-            if (guideBad) {
+            if (guideBad && !guideDuplicate) {
                 ++c.guide;
                 auto& cause = causes[guideCause(s)];
                 if (guideCause(s) == "other" && cause.first < 3)
@@ -349,7 +353,6 @@ Json checkShadingHalf(const vkt::Device& device, const std::string& dir, const v
             const float m = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
             fits = fits && m <= 65504.0f && (m > 0x1p-13f || m < 0x1p-16f);
         }
-        for (int k = 0; k < 3; ++k) fits = fits && std::fabs((&s.n[3])[0]) <= 65504.0f;
         fits = fits && std::fabs(s.n[3]) <= 65504.0f && std::fabs(s.v[3]) <= 65504.0f &&
                std::fabs(s.l[3]) <= 65504.0f && std::fabs(s.params[0]) <= 65504.0f &&
                std::fabs(s.params[1]) <= 65504.0f;
@@ -511,7 +514,7 @@ bool colourWithinBound(int selector, const std::array<double, 3>& c, const float
 Json checkColour(const vkt::Device& device, const vkt::SpirvShader& code, std::vector<std::string>& failures) {
     const std::vector<Sample> values = colourInputs();
     const Run colour = runHarness(device, code, 2, values);
-    size_t nonFinite = 0, outOfBound = 0, nanInputs = 0, checked = 0;
+    size_t nonFinite = 0, outOfBound = 0, nanInputs = 0, checked = 0, acesContract = 0;
     double guideDecodeWorst = 0.0;
     // The ACES transforms have no double reference here (tests/pbr/tonemap_reference has it): a
     // non-finite channel must give what the contract's value for it gives.
@@ -560,6 +563,9 @@ Json checkColour(const vkt::Device& device, const vkt::SpirvShader& code, std::v
             std::memcpy(key.data(), finite.data(), 12);
             const auto it = acesOfFinite.find(key);
             if (it != acesOfFinite.end() &&
+                !std::isfinite(values[i].params[1] + values[i].params[2] + values[i].params[3]))
+                ++acesContract;
+            if (it != acesOfFinite.end() &&
                 (it->second[0] != mapped[0] || it->second[1] != mapped[1] || it->second[2] != mapped[2]))
                 if (outOfBound++ < 5)
                     std::printf("  the ACES transforms at a non-finite input differ from the contract's\n");
@@ -574,8 +580,10 @@ Json checkColour(const vkt::Device& device, const vkt::SpirvShader& code, std::v
     }
     std::printf(
         "colour functions: %zu outputs over %zu inputs (%zu of them NaN or infinite): %zu non-finite or outside "
-        "[0, 1], %zu outside the bound or the contract; decoding with pow(x, 2.2) is off by up to %.4f\n",
-        checked, values.size(), nanInputs, nonFinite, outOfBound, guideDecodeWorst);
+        "[0, 1], %zu outside the bound or the contract (the ACES transforms' contract checked on %zu non-finite "
+        "colours); decoding with pow(x, 2.2) is off by up to %.4f\n",
+        checked, values.size(), nanInputs, nonFinite, outOfBound, acesContract, guideDecodeWorst);
+    if (acesContract == 0) failures.push_back("no non-finite colour reached the ACES transforms' contract check");
     if (nonFinite > 0 || outOfBound > 0)
         failures.push_back("the colour functions failed on " + std::to_string(nonFinite + outOfBound) + " outputs");
     return {{"inputs", values.size()}, {"outputs", checked},         {"non_finite_inputs", nanInputs},

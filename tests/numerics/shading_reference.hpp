@@ -108,9 +108,13 @@ inline std::array<double, 3> referenceRgb(const Shading& s, double dNV = 0, doub
     return out;
 }
 
-// The bound a GPU value may differ from the reference by. The Vulkan specification's precision
-// appendix allows, for fp32: +, -, * correctly rounded; 1/x and x/y 2.5 ULP; inversesqrt 2 ULP;
-// clamp, min, max, frexp and ldexp exact. A dot product of unit vectors (3 products, 2 sums) is
+// The bound a GPU value may differ from the reference by: an estimate from the Vulkan
+// specification's precision appendix, not a proof. It allows, for fp32: +, -, * correctly rounded
+// (either neighbour, unless RoundingModeRTE is declared); 1/x and x/y 2.5 ULP (for |y| in
+// [2^-126, 2^126]); inversesqrt 2 ULP; clamp, min, max, frexp and ldexp exact; and it lets a
+// compiler reassociate unless NoContraction is declared, so no count of operations binds. The
+// budgets below follow those rules with margin, and the harness reports how much of them a device
+// uses. A dot product of unit vectors (3 products, 2 sums) is
 // then within 3 * 2^-24 of its exact value, and each normalization (inversesqrt and 3 products)
 // adds about 3 ULP to a vector; L is normalized twice (pbr.frag, then cookTorrance). So each
 // cosine the shader uses may be off by about 12 * 2^-24 absolute. A cosine with the half vector

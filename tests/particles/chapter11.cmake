@@ -70,8 +70,8 @@ endforeach()
 # threshold: they measure 5e-4, 5e-5 and 9e-6); explicit Euler gains energy steadily (10%). The
 # angular momentum is conserved by the force, exactly by semi-implicit Euler and Verlet, and by RK4
 # to within its truncation error ((h w)^4 ~ 4e-11 a step): what remains is rounding, at most 8 ULP
-# of float a step (4 roundings of x and v), 9820 x 8 x 2^-24 = 4.7e-3 in all, a bound explicit
-# Euler exceeds tenfold.
+# of float a step (4 roundings of x and v), 9820 x 8 x 2^-24 = 4.7e-3 in all. Explicit Euler
+# conserves neither and is held only to its growth.
 foreach(c "semi-implicit;--max-drift;1e-3;--max-momentum-drift;4.7e-3" "verlet;--max-drift;1e-3;--max-momentum-drift;4.7e-3"
           "rk4;--max-drift;1e-3;--max-momentum-drift;4.7e-3" "euler;--min-growth;0.05")
   list(GET c 0 i)

@@ -57,6 +57,15 @@ vkt_test(10_pbr_tonemap_fitted_near_aces LABEL 10_pbr CMD ${tonemap} ${VKT_SCENE
          ${VKT_TEST_OUT}/10_tonemap_aces 1.5 aces-fitted --against aces --max-step 14 STDOUT_HAS "against aces in double")
 vkt_test(10_pbr_msaa LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180 --msaa 4
          --output ${VKT_TEST_OUT}/10_msaa.png STDOUT_HAS "wrote .*10_msaa.png")
+# 4x MSAA takes effect and changes little else: against the default scene's frame at 1x
+# (10_pbr_default) at least 1% of pixels differ (the edges: a sample count that never reached the
+# pipeline would give none) and at most 5% by more than 2 steps (a broken resolve would change the
+# interiors too). Both are regression thresholds: 6.5% and 2.9% are measured.
+vkt_test(10_pbr_msaa_changes_edges LABEL 10_pbr CMD $<TARGET_FILE:imgcheck> differ ${VKT_TEST_OUT}/10_msaa.png
+         ${VKT_TEST_OUT}/10_default.png 0 0.01)
+vkt_test(10_pbr_msaa_keeps_interiors LABEL 10_pbr CMD $<TARGET_FILE:imgcheck> compare ${VKT_TEST_OUT}/10_msaa.png
+         ${VKT_TEST_OUT}/10_default.png 2 0.05)
+set_tests_properties(10_pbr_msaa_changes_edges 10_pbr_msaa_keeps_interiors PROPERTIES DEPENDS "10_pbr_msaa;10_pbr_default")
 # The chapter's default run: its float read-back is finite everywhere (and the reference agrees).
 vkt_test(10_pbr_default LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 320x180
          --output ${VKT_TEST_OUT}/10_default.png --output-float ${VKT_TEST_OUT}/10_default.pfm

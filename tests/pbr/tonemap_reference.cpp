@@ -275,8 +275,9 @@ V3 aces(const V3& rgb) { // the reference, at the exposure the fits assume
 
 // The reference against values others published (tests/data/aces_published.csv): the Academy's
 // CTL through a LUT of the ACES 1.0 OCIO config (B), and OpenColorIO's unit test (A). B's code
-// values are printed to 6 significant digits from a float32 evaluation: each must match to half a
-// unit of its last digit plus the float32 evaluation's own error, which for about 20 matrix and
+// values are printed to 6 significant digits from a float32 evaluation: each must match, in linear
+// light, to half a unit of its last digit (carried through the 2.4 power) plus the float32
+// evaluation's own error, which for about 20 matrix and
 // spline stages of 4 ULP each, with the cancellation of the matrices (a factor of up to 3 for a
 // colour far outside the gamut), is 20 x 4 x 3 x 2^-24 = 1.4e-5. A's must match to its test's
 // own tolerance, 1e-6.
@@ -302,12 +303,17 @@ int published(const std::string& path) {
                          0.18 * std::pow(2.0, -6.5 + 13.0 * in[1] / 32.0),
                          0.18 * std::pow(2.0, -6.5 + 13.0 * in[2] / 32.0)};
             got = odtLinear(rrt(ap0));
+            // Compared in linear light, where the float32 budget is worked out: the published code
+            // value V is L^(1/2.4), so half a unit of its last printed digit, dV, is 2.4 V^1.4 dV in
+            // L. "0" is exact (clamped); "1" has six significant digits.
             for (int c = 0; c < 3; ++c) {
-                got[c] = std::pow(std::clamp(got[c], 0.0, 1.0), 1.0 / 2.4);
-                // Half a unit of the last printed digit: 6 significant digits, or the digits given.
+                got[c] = std::clamp(got[c], 0.0, 1.0);
                 const char* dot = std::strchr(printed[c], '.');
-                const int decimals = dot ? int(std::strlen(dot + 1)) : 0;
-                tolerance[c] = 0.5 * std::pow(10.0, -decimals) + 1.4e-5;
+                const double dV = dot             ? 0.5 * std::pow(10.0, -double(std::strlen(dot + 1)))
+                                  : out[c] == 0.0 ? 0.0
+                                                  : 5e-6;
+                tolerance[c] = 2.4 * std::pow(out[c], 1.4) * dV + 1.4e-5;
+                out[c] = std::pow(out[c], 2.4);
             }
         } else if (source == 'A') {
             got = matrices().rec709ToXyz * odtLinear(rrt({in[0], in[1], in[2]}));
