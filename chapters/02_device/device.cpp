@@ -36,6 +36,7 @@ VkBool32& FeatureChain::operator[](Feature feature) {
     case Feature::BufferDeviceAddress: return has12 ? v12_.bufferDeviceAddress : unsupported_;
     case Feature::Synchronization2: return has13 ? v13_.synchronization2 : unsupported_;
     case Feature::DynamicRendering: return has13 ? v13_.dynamicRendering : unsupported_;
+    case Feature::PipelineStatisticsQuery: return core_.features.pipelineStatisticsQuery;
     case Feature::Count: break;
     }
     return unsupported_;

@@ -11,7 +11,7 @@ const char* featureName(Feature feature) {
     constexpr const char* kNames[kFeatureCount] = {
         "samplerAnisotropy",   "fillModeNonSolid", "sampleRateShading", "shaderFloat64",
         "shaderInt64",         "shaderFloat16",    "timelineSemaphore", "descriptorIndexing",
-        "bufferDeviceAddress", "synchronization2", "dynamicRendering",
+        "bufferDeviceAddress", "synchronization2", "dynamicRendering",  "pipelineStatisticsQuery",
     };
     return kNames[static_cast<size_t>(feature)];
 }

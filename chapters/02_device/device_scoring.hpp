@@ -27,6 +27,7 @@ enum class Feature : uint32_t {
     BufferDeviceAddress,
     Synchronization2,
     DynamicRendering,
+    PipelineStatisticsQuery, // chapter 10's --count-fragments
     Count
 };
 inline constexpr size_t kFeatureCount = static_cast<size_t>(Feature::Count);

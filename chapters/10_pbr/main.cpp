@@ -36,9 +36,11 @@ void run(const vkt::Options& options) {
     vkt::RenderApp app(kChapter, options,
                        {.requiredFeatures = {vkt::Feature::Synchronization2},
                         .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading,
-                                             vkt::Feature::ShaderFloat16}});
+                                             vkt::Feature::ShaderFloat16, vkt::Feature::PipelineStatisticsQuery}});
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) app.loop.end(*frame, renderer.record(*frame));
+    if (const std::optional<uint64_t> n = renderer.fragmentInvocations())
+        std::printf("fragment shader invocations in the HDR pass: %llu\n", static_cast<unsigned long long>(n.value()));
     const std::optional<vkt::FloatImage> linear = renderer.hdrImage();
     app.finish(linear ? &*linear : nullptr);
 }

@@ -20,6 +20,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--model", "FILE", "an .obj, .gltf or .glb model alone, in the default scene's light"},
         {"--msaa", "N", "samples per pixel of the HDR target (1, or what the device offers)"},
         {"--sample-shading", "", "with --msaa: run the fragment shader for every sample, not once per pixel"},
+        {"--count-fragments", "", "count the HDR pass's fragment shader invocations (a pipeline statistics query)"},
         {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
         {"--tonemap", "none|reinhard|aces|aces-fitted|aces-reference|neutral", "override the scene's tone map"},
         {"--exposure", "X", "override the scene's exposure"},
@@ -179,6 +180,7 @@ PbrSettings pbrSettings(const Options& options) {
     s.msaaExact = options.has("--msaa");
     s.msaa = options.uintValue("--msaa", preset.msaa, 1, 64);
     s.sampleShading = options.has("--sample-shading");
+    s.countFragments = options.has("--count-fragments");
     s.uber = options.has("--uber");
     const std::string precision = options.value("--shading-precision", "fp32");
     if (precision != "fp32" && precision != "fp16")
@@ -261,6 +263,20 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     if (settings_.sampleShading && msaa_ == 1) throw UsageError("--sample-shading needs --msaa (or a preset) above 1");
     if (settings_.sampleShading && !app.device.has(Feature::SampleRateShading))
         throw Error("--sample-shading: " + app.device.info.name + " does not offer the sampleRateShading feature");
+    if (settings_.countFragments) {
+        if (!app.device.has(Feature::PipelineStatisticsQuery))
+            throw Error("--count-fragments: " + app.device.info.name +
+                        " does not offer the pipelineStatisticsQuery feature");
+        for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) {
+            const VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                                             .queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS,
+                                             .queryCount = 1,
+                                             .pipelineStatistics =
+                                                 VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT};
+            fragmentQueries_.emplace_back(device_);
+            VK_CHECK(vkCreateQueryPool(device_, &info, nullptr, &fragmentQueries_.back().handle));
+        }
+    }
     samples_ = static_cast<VkSampleCountFlagBits>(msaa_);
     if ((msaa_ & (msaa_ - 1)) != 0 || (offered & samples_) == 0)
         throw UsageError("--msaa " + std::to_string(msaa_) + ": " + app.device.info.name + " offers " +
@@ -545,6 +561,14 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
     const shared::PbrFrame frameData = camera(frame.extent);
     std::memcpy(uniforms_[frame.slot].mapped, &frameData, sizeof frameData);
     loop_.beginPass(frame, "pbr pass");
+    // --count-fragments: how many times the fragment shader ran, which sample shading multiplies
+    // by the samples per pixel. A query is reset outside a render pass before it is begun again.
+    const VkQueryPool invocations = fragmentQueries_.empty() ? VK_NULL_HANDLE : fragmentQueries_[frame.slot].handle;
+    if (invocations) {
+        vkCmdResetQueryPool(frame.cmd, invocations, 0, 1);
+        vkCmdBeginQuery(frame.cmd, invocations, 0, 0);
+        lastQuerySlot_ = frame.slot;
+    }
     beginRenderPass(
         frame.cmd, hdrPass_, hdrFramebuffers_->get(loop_, frame.imageIndex), frame.extent,
         msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
@@ -570,6 +594,7 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
     }
     if (inside) inside({frame.cmd, hdrPass_.handle, samples_, frameData, frame.extent});
     vkCmdEndRenderPass(frame.cmd);
+    if (invocations) vkCmdEndQuery(frame.cmd, invocations, 0);
     loop_.endPass(frame);
 }
 
@@ -599,6 +624,16 @@ void PbrRenderer::recordFloatReadback(const Frame& frame) {
     lastFloatSlot_ = frame.slot;
 }
 //< record
+
+// After the loop: the last frame's fragment shader invocations in the HDR pass (--count-fragments).
+std::optional<uint64_t> PbrRenderer::fragmentInvocations() {
+    if (!lastQuerySlot_) return std::nullopt;
+    loop_.waitIdle();
+    uint64_t count = 0;
+    VK_CHECK(vkGetQueryPoolResults(device_, fragmentQueries_[*lastQuerySlot_].handle, 0, 1, sizeof count, &count,
+                                   sizeof count, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    return count;
+}
 
 // The HDR read-back as linear RGB floats.
 std::optional<FloatImage> PbrRenderer::hdrImage() {

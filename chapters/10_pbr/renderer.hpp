@@ -35,7 +35,8 @@ struct PbrSettings {
     uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
     bool msaaExact = false; // --msaa given
     bool sampleShading = false;
-    ShadingModel shading; // --show, --brdf, --geometry, --fresnel
+    bool countFragments = false; // --count-fragments
+    ShadingModel shading;        // --show, --brdf, --geometry, --fresnel
     bool uber = false;
     bool halfShading = false;  // --shading-precision fp16: the lights' BRDF in float16_t
     bool precise = false;      // --precise: the light sum without fused operations
@@ -90,6 +91,9 @@ class PbrRenderer {
     ImageState record(const Frame& frame, const Hook& insideHdrPass = {});
     // After the loop: the last frame's HDR image as linear RGB, when --output-float asked for it.
     std::optional<FloatImage> hdrImage();
+    // After the loop: the last frame's fragment shader invocations in the HDR pass, when
+    // --count-fragments asked for them.
+    std::optional<uint64_t> fragmentInvocations();
 
     VkRenderPass hdrPass() const { return hdrPass_.handle; }
     VkSampleCountFlagBits samples() const { return samples_; }
@@ -165,6 +169,8 @@ class PbrRenderer {
     std::vector<Buffer> floatReadback_;
     std::vector<VkExtent2D> floatExtent_;
     std::optional<uint32_t> lastFloatSlot_;
+    std::vector<QueryPool> fragmentQueries_; // --count-fragments: one per frame in flight
+    std::optional<uint32_t> lastQuerySlot_;
 };
 
 } // namespace vkt

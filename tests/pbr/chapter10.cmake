@@ -243,6 +243,12 @@ vkt_test(10_pbr_bad_quality LABEL 10_pbr EXIT 2 CMD ${ch10} --quality best
 # Sample shading (chapter 06's minSampleShading) with 4x MSAA; without MSAA it is a usage error.
 vkt_test(10_pbr_sample_shading LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x90 --msaa 4
          --sample-shading --output ${VKT_TEST_OUT}/10_sample_shading.png STDOUT_HAS "wrote .*10_sample_shading.png")
+# ... and shades every sample: at least 3.5 times the fragment shader invocations of 1x (a
+# pipeline statistics query). On a GPU that shades once per pixel under plain MSAA this catches a
+# flag that never reached the pipeline; lavapipe shades every sample under plain 4x MSAA already
+# (4.05 times 1x's count), so there it only shows that the count is right.
+vkt_test(10_pbr_sample_shading_invocations LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/fragment_ratio.sh" ${ch10}
+         3.5 --msaa 4 --sample-shading STDOUT_HAS "at least 3.5: ok")
 vkt_test(10_pbr_sample_shading_without_msaa LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --sample-shading
          STDERR_HAS "--sample-shading needs --msaa")
 
