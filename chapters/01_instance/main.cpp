@@ -3,8 +3,8 @@
 // Adds: the Vulkan loader's version, the instance layers and extensions on this machine, an
 // instance created with the Khronos validation layer (synchronization validation included) and a
 // debug messenger that prints and counts what the layer reports.
-// New common/ calls: vkt::loaderVersion, vkt::availableLayers, vkt::availableInstanceExtensions,
-// vkt::createInstance (instance.hpp); vkt::runChapter (app.hpp) and VK_CHECK (error.hpp).
+// This folder's calls: vkt::loaderVersion, vkt::availableLayers, vkt::availableInstanceExtensions,
+// vkt::createInstance (instance.hpp); common/'s: vkt::runChapter (app.hpp) and VK_CHECK (error.hpp).
 #include "app.hpp"
 #include "error.hpp"
 #include "instance.hpp"

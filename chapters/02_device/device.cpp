@@ -26,16 +26,9 @@ VkBool32& FeatureChain::operator[](Feature feature) {
     const bool has12 = core_.pNext != nullptr, has13 = v12_.pNext != nullptr;
     switch (feature) {
     case Feature::SamplerAnisotropy: return core_.features.samplerAnisotropy;
-    case Feature::FillModeNonSolid: return core_.features.fillModeNonSolid;
     case Feature::SampleRateShading: return core_.features.sampleRateShading;
-    case Feature::ShaderFloat64: return core_.features.shaderFloat64;
-    case Feature::ShaderInt64: return core_.features.shaderInt64;
     case Feature::ShaderFloat16: return has12 ? v12_.shaderFloat16 : unsupported_;
-    case Feature::TimelineSemaphore: return has12 ? v12_.timelineSemaphore : unsupported_;
-    case Feature::DescriptorIndexing: return has12 ? v12_.descriptorIndexing : unsupported_;
-    case Feature::BufferDeviceAddress: return has12 ? v12_.bufferDeviceAddress : unsupported_;
     case Feature::Synchronization2: return has13 ? v13_.synchronization2 : unsupported_;
-    case Feature::DynamicRendering: return has13 ? v13_.dynamicRendering : unsupported_;
     case Feature::PipelineStatisticsQuery: return core_.features.pipelineStatisticsQuery;
     case Feature::Count: break;
     }

@@ -9,9 +9,7 @@ namespace vkt {
 
 const char* featureName(Feature feature) {
     constexpr const char* kNames[kFeatureCount] = {
-        "samplerAnisotropy",   "fillModeNonSolid", "sampleRateShading", "shaderFloat64",
-        "shaderInt64",         "shaderFloat16",    "timelineSemaphore", "descriptorIndexing",
-        "bufferDeviceAddress", "synchronization2", "dynamicRendering",  "pipelineStatisticsQuery",
+        "samplerAnisotropy", "sampleRateShading", "shaderFloat16", "synchronization2", "pipelineStatisticsQuery",
     };
     return kNames[static_cast<size_t>(feature)];
 }

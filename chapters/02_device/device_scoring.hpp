@@ -14,20 +14,13 @@
 
 namespace vkt {
 
-// The device features the chapters may ask for, by name.
+// The device features the chapters ask for, by name, each with the chapter that uses it.
 enum class Feature : uint32_t {
-    SamplerAnisotropy,
-    FillModeNonSolid,
-    SampleRateShading,
-    ShaderFloat64,
-    ShaderInt64,
-    ShaderFloat16,
-    TimelineSemaphore,
-    DescriptorIndexing,
-    BufferDeviceAddress,
-    Synchronization2,
-    DynamicRendering,
-    PipelineStatisticsQuery, // chapter 10's --count-fragments
+    SamplerAnisotropy,       // chapter 08: anisotropic filtering (chapters 10 and 11 too)
+    SampleRateShading,       // chapter 06: sample shading with MSAA (chapter 10's --sample-shading)
+    ShaderFloat16,           // chapter 10: --shading-precision fp16 (and the numerics harness)
+    Synchronization2,        // every chapter from 03: the barriers, submissions and render passes
+    PipelineStatisticsQuery, // chapter 10: --count-fragments
     Count
 };
 inline constexpr size_t kFeatureCount = static_cast<size_t>(Feature::Count);

@@ -3,7 +3,7 @@
 // Adds: every physical device described (type, versions, the limits and features later chapters
 // use, queue families, memory heaps and types), scored with the reason for each rejection, the
 // choice (or --device), and a logical device with only the features it needs and the device has.
-// New common/ calls: vkt::enumeratePhysicalDevices, vkt::describePhysicalDevice, vkt::scoreDevice,
+// This folder's calls: vkt::enumeratePhysicalDevices, vkt::describePhysicalDevice, vkt::scoreDevice,
 // vkt::chooseDevice, vkt::chooseQueues, vkt::createDevice (device.hpp, device_scoring.hpp).
 #include "app.hpp"
 #include "device.hpp"
@@ -25,8 +25,7 @@ const vkt::ChapterInfo kChapter{
 const vkt::DeviceRequirements kRequirements{
     .minApiVersion = VK_API_VERSION_1_3,
     .requiredFeatures = {vkt::Feature::Synchronization2},
-    .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::FillModeNonSolid,
-                         vkt::Feature::SampleRateShading},
+    .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading},
 };
 //< requirements
 

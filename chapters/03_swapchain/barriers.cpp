@@ -11,40 +11,33 @@ void submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
 
 void submitAndWait(const Device& device, uint32_t family, VkQueue queue,
                    const std::function<void(VkCommandBuffer)>& record) {
+    // Owned, so that an exception anywhere below destroys both (after waiting for the device, as
+    // an owner does while unwinding); the command buffer goes with its pool.
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
                                            .queueFamilyIndex = family};
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(device.handle, &poolInfo, nullptr, &pool));
-    VkFence fence = VK_NULL_HANDLE;
-    try {
-        const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                                .commandPool = pool,
-                                                .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                                .commandBufferCount = 1};
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        VK_CHECK(vkAllocateCommandBuffers(device.handle, &alloc, &cmd));
-        const VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                             .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-        VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-        record(cmd);
-        VK_CHECK(vkEndCommandBuffer(cmd));
-        const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK(vkCreateFence(device.handle, &fenceInfo, nullptr, &fence));
-        const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
-                                                .commandBuffer = cmd};
-        const VkSubmitInfo2 submit{
-            .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
-        VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
-        VK_CHECK(vkWaitForFences(device.handle, 1, &fence, VK_TRUE, UINT64_MAX));
-    } catch (...) {
-        vkDeviceWaitIdle(device.handle);
-        if (fence) vkDestroyFence(device.handle, fence, nullptr);
-        vkDestroyCommandPool(device.handle, pool, nullptr);
-        throw;
-    }
-    vkDestroyFence(device.handle, fence, nullptr);
-    vkDestroyCommandPool(device.handle, pool, nullptr);
+    CommandPool pool(device.handle);
+    VK_CHECK(vkCreateCommandPool(device.handle, &poolInfo, nullptr, &pool.handle));
+    const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    Fence fence(device.handle);
+    VK_CHECK(vkCreateFence(device.handle, &fenceInfo, nullptr, &fence.handle));
+    const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                            .commandPool = pool,
+                                            .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                            .commandBufferCount = 1};
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateCommandBuffers(device.handle, &alloc, &cmd));
+    const VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                         .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record(cmd);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                            .commandBuffer = cmd};
+    const VkSubmitInfo2 submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
+    VK_CHECK(vkQueueSubmit2(queue, 1, &submit, fence));
+    VK_CHECK(vkWaitForFences(device.handle, 1, &fence.handle, VK_TRUE, UINT64_MAX));
 }
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,

@@ -2,6 +2,8 @@
 // they order), the copy of an image into a host-visible buffer, and one-off command submission.
 #pragma once
 
+#include "owner.hpp"
+
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
@@ -10,6 +12,11 @@
 namespace vkt {
 
 class Device;
+
+// The owners of the objects a submission needs (common/owner.hpp's template).
+using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
+using Fence = DeviceObject<VkFence, vkDestroyFence>;
+using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
 
 // Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
 // uploads and read-backs outside the frame loop.

@@ -50,7 +50,8 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                            .queueFamilyIndex = device_.families.graphics};
-    VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_));
+    pool_ = CommandPool(device_.handle);
+    VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_.handle));
     const QueueFamilyInfo& family = device_.info.queueFamilies[device_.families.graphics];
     timestamps_ = config.timestamps && family.timestampValidBits > 0 && device_.info.limits.timestampPeriod > 0;
 
@@ -66,9 +67,11 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
         VK_CHECK(vkAllocateCommandBuffers(device_.handle, &alloc, &s.cmd));
         const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
                                           .flags = VK_FENCE_CREATE_SIGNALED_BIT}; // the first wait returns at once
-        VK_CHECK(vkCreateFence(device_.handle, &fenceInfo, nullptr, &s.inFlight));
+        s.inFlight = Fence(device_.handle);
+        VK_CHECK(vkCreateFence(device_.handle, &fenceInfo, nullptr, &s.inFlight.handle));
         const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable));
+        s.imageAvailable = Semaphore(device_.handle);
+        VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable.handle));
         if (timestamps_) s.timer = PassTimer(device_.handle, kMaxPasses);
     }
     //< frames-in-flight
@@ -78,12 +81,7 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
 FrameLoop::~FrameLoop() {
     vkDeviceWaitIdle(device_.handle);
     destroyTarget();
-    for (Slot& s : slots_) {
-        vkDestroySemaphore(device_.handle, s.imageAvailable, nullptr);
-        vkDestroyFence(device_.handle, s.inFlight, nullptr);
-    }
-    slots_.clear(); // releases the read-back buffers and the query pools
-    vkDestroyCommandPool(device_.handle, pool_, nullptr);
+    slots_.clear(); // the fences, semaphores, read-back buffers and query pools; then the pool goes
 }
 
 VkFormat FrameLoop::format() const {
@@ -116,8 +114,9 @@ ImageState FrameLoop::finalState() const {
 }
 
 void FrameLoop::createTarget() {
+    // Headless images are always copied back at the end (that is their only output).
     const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | config_.extraUsage;
     if (headless()) {
         for (uint32_t i = 0; i < kFramesInFlight; ++i)
             offscreen_.push_back(
@@ -133,19 +132,21 @@ void FrameLoop::createTarget() {
                                       .graphicsFamily = device_.families.graphics,
                                       .presentFamily = *device_.families.present,
                                       .oldSwapchain = swapchain_.handle,
-                                      .readback = config_.readback});
+                                      .readback = config_.readback,
+                                      .extraUsage = config_.extraUsage});
         //< recreate-swapchain
         if (config_.readback && !readableFormat(swapchain_.format))
             throw Error("--output needs an 8-bit RGBA or BGRA swapchain format, and this surface offers format " +
                         std::to_string(int(swapchain_.format)));
     }
     const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    renderDone_.resize(headless() ? 0 : imageCount());
-    for (VkSemaphore& s : renderDone_) VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s));
+    for (uint32_t i = 0; i < (headless() ? 0 : imageCount()); ++i) {
+        renderDone_.emplace_back(device_.handle);
+        VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &renderDone_.back().handle));
+    }
 }
 
 void FrameLoop::destroyTarget() {
-    for (VkSemaphore s : renderDone_) vkDestroySemaphore(device_.handle, s, nullptr);
     renderDone_.clear();
     offscreen_.clear();
 }
@@ -156,7 +157,6 @@ void FrameLoop::recreate() {
     if (window_->shouldClose()) return;
     // Idle: no frame still uses the old images or their semaphores.
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
-    for (VkSemaphore s : renderDone_) vkDestroySemaphore(device_.handle, s, nullptr);
     renderDone_.clear();
     createTarget();
     ++generation_;
@@ -183,7 +183,7 @@ std::optional<Frame> FrameLoop::begin() {
         return std::nullopt;
     }
     Slot& slot = slots_[frameCounter_ % kFramesInFlight];
-    VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight.handle, VK_TRUE, UINT64_MAX));
     collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight)); // this slot's, just waited for
 
     const auto now = std::chrono::steady_clock::now();
@@ -219,7 +219,7 @@ std::optional<Frame> FrameLoop::begin() {
         }
     }
     // Reset only now: had the acquire thrown, a reset fence would never be signalled again.
-    VK_CHECK(vkResetFences(device_.handle, 1, &slot.inFlight));
+    VK_CHECK(vkResetFences(device_.handle, 1, &slot.inFlight.handle));
     VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
     const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
@@ -250,15 +250,17 @@ void PassTimer::reset(VkCommandBuffer cmd, uint64_t frameNumber) {
     frameNumber_ = frameNumber;
 }
 
+// A timestamp at ALL_COMMANDS is written once every command before it has finished: the pass's
+// first one marks where the work before it ends, its second where the pass's own work ends.
 void PassTimer::begin(VkCommandBuffer cmd, const char* name) {
     if (!pool_.handle || passes_.size() >= maxPasses_) return;
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_, uint32_t(2 * passes_.size()));
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_, uint32_t(2 * passes_.size()));
     passes_.push_back(name);
 }
 
 void PassTimer::end(VkCommandBuffer cmd) {
     if (!pool_.handle || passes_.empty()) return;
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool_, uint32_t(2 * passes_.size() - 1));
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_, uint32_t(2 * passes_.size() - 1));
     pending_ = true;
 }
 
@@ -361,7 +363,7 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlw
     // pending in an earlier present of another image when the next frame signals it again.
     const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
                                    .waitSemaphoreCount = 1,
-                                   .pWaitSemaphores = &renderDone_[frame.imageIndex],
+                                   .pWaitSemaphores = &renderDone_[frame.imageIndex].handle,
                                    .swapchainCount = 1,
                                    .pSwapchains = &swapchain_.handle,
                                    .pImageIndices = &frame.imageIndex};

@@ -40,11 +40,12 @@ struct FrameLoopConfig {
     Extent2D size{800, 600};  // headless image size (a window has its own)
     VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
     VkFormat headlessFormat = VK_FORMAT_B8G8R8A8_SRGB;
-    uint64_t frames = 0;      // begin() ends the loop after this many frames; 0: when the window closes
-    std::optional<double> dt; // animation time per frame; without it, the time since the first frame
-    bool readback = false;    // keep the last frame for lastImage() (--output, --output-float)
-    bool timestamps = false;  // GPU timestamps around passes: only when something reads them (--timings)
-    uint64_t warmup = 0;      // the first frames, left out of timingsJson()
+    uint64_t frames = 0;              // begin() ends the loop after this many frames; 0: when the window closes
+    std::optional<double> dt;         // animation time per frame; without it, the time since the first frame
+    bool readback = false;            // keep the last frame for lastImage() (--output, --output-float)
+    bool timestamps = false;          // GPU timestamps around passes: only when something reads them (--timings)
+    uint64_t warmup = 0;              // the first frames, left out of timingsJson()
+    VkImageUsageFlags extraUsage = 0; // what the chapter does to a frame's image besides rendering to it
 };
 
 // The last `capacity` samples of a per-frame measurement: a long windowed run keeps a window of
@@ -177,14 +178,14 @@ class FrameLoop {
     Window* window_;
     FrameLoopConfig config_;
 
-    Swapchain swapchain_;                 // windowed
-    std::vector<Image> offscreen_;        // headless
-    std::vector<VkSemaphore> renderDone_; // one per target image: a present waits on its own
-    VkCommandPool pool_ = VK_NULL_HANDLE;
+    Swapchain swapchain_;               // windowed
+    std::vector<Image> offscreen_;      // headless
+    std::vector<Semaphore> renderDone_; // one per target image: a present waits on its own
+    CommandPool pool_;
     struct Slot {
         VkCommandBuffer cmd = VK_NULL_HANDLE;
-        VkFence inFlight = VK_NULL_HANDLE;
-        VkSemaphore imageAvailable = VK_NULL_HANDLE;
+        Fence inFlight;
+        Semaphore imageAvailable;
         PassTimer timer; // the passes of this slot's last frame, read back after its fence
         Buffer readback;
         VkExtent2D readbackExtent{};

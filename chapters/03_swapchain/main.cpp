@@ -18,7 +18,9 @@ const vkt::ChapterInfo kChapter{
 };
 
 void run(const vkt::Options& options) {
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    // The frame's image is cleared with a transfer command, so it needs TRANSFER_DST usage.
+    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}},
+                       VK_IMAGE_USAGE_TRANSFER_DST_BIT);
     vkt::FrameLoop& loop = app.loop;
 
     //> loop

@@ -48,7 +48,8 @@ struct Buffer {
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkMemoryPropertyFlags properties);
 
-// A 2D image (one mip level, one layer) and its memory. Move-only.
+// A 2D image (one layer, `mipLevels` levels: 1 unless chapter 08 asks for a chain) and its
+// memory. Move-only.
 struct Image {
     Image() = default;
     Image(const Image&) = delete;

@@ -35,7 +35,7 @@ Device createAppDevice(const Instance& instance, const Window* window, DeviceReq
                                  options.device);
 }
 
-FrameLoopConfig loopConfig(const Options& options, const Device& device, Window* window) {
+FrameLoopConfig loopConfig(const Options& options, const Device& device, Window* window, VkImageUsageFlags usage) {
     VkPresentModeKHR presentMode = parsePresentMode(options.presentMode);
     if (window) {
         std::string note;
@@ -52,16 +52,18 @@ FrameLoopConfig loopConfig(const Options& options, const Device& device, Window*
             .dt = options.dt,
             .readback = !options.output.empty() || !options.outputFloat.empty(),
             .timestamps = !options.timings.empty(),
-            .warmup = options.warmup};
+            .warmup = options.warmup,
+            .extraUsage = usage};
 }
 
 } // namespace
 
-RenderApp::RenderApp(const ChapterInfo& chapter, const Options& opts, DeviceRequirements requirements)
+RenderApp::RenderApp(const ChapterInfo& chapter, const Options& opts, DeviceRequirements requirements,
+                     VkImageUsageFlags targetUsage)
     : options(opts), headless(useHeadless(options)), instance(createAppInstance(chapter, options, headless)),
       window(createAppWindow(chapter, options, instance, headless)),
       device(createAppDevice(instance, window.get(), std::move(requirements), options)),
-      loop(loopConfig(options, device, window.get())) {
+      loop(loopConfig(options, device, window.get(), targetUsage)) {
     std::printf("%s on %s, %ux%u, %s\n", chapter.name.c_str(), device.info.name.c_str(), loop.extent().width,
                 loop.extent().height, window ? presentModeName(loop.presentMode()) : "headless");
 }

@@ -19,7 +19,10 @@ namespace vkt {
 // so a RenderApp is neither copied nor moved: it is built in place, where it is used.
 class RenderApp {
   public:
-    RenderApp(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements);
+    // `targetUsage`: what the chapter does to a frame's image besides rendering to it and reading
+    // it back (chapter 03 clears it with a transfer command: TRANSFER_DST).
+    RenderApp(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements,
+              VkImageUsageFlags targetUsage = 0);
     RenderApp(const RenderApp&) = delete;
     RenderApp& operator=(const RenderApp&) = delete;
     RenderApp(RenderApp&&) = delete;

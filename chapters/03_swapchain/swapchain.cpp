@@ -107,9 +107,11 @@ SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& sup
         .imageColorSpace = format.colorSpace,
         .imageExtent = chooseExtent(support.capabilities, r.framebuffer),
         .imageArrayLayers = 1,
-        // TRANSFER_DST for clears, TRANSFER_SRC to read the last frame back for --output.
-        .imageUsage =
-            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+        // Only what is used: a surface need support no more than COLOR_ATTACHMENT. TRANSFER_SRC to
+        // read the last frame back (--output), and what the chapter asks for (chapter 03 clears
+        // with a transfer command: TRANSFER_DST).
+        .imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                      (r.readback ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u) | r.extraUsage,
         .imageSharingMode = shared ? VK_SHARING_MODE_CONCURRENT : VK_SHARING_MODE_EXCLUSIVE,
         .queueFamilyIndexCount = shared ? 2u : 0u,
         .pQueueFamilyIndices = nullptr, // set by the caller to out.families, which it keeps alive
@@ -120,8 +122,15 @@ SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& sup
         .clipped = r.readback ? VK_FALSE : VK_TRUE,
         .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
     };
-    if ((support.capabilities.supportedUsageFlags & out.info.imageUsage) != out.info.imageUsage)
-        throw Error("the surface does not support colour-attachment and transfer usage for swapchain images");
+    const VkImageUsageFlags missing = out.info.imageUsage & ~support.capabilities.supportedUsageFlags;
+    if (missing & VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)
+        throw Error("the surface does not support rendering to its images (COLOR_ATTACHMENT usage)");
+    if (missing & VK_IMAGE_USAGE_TRANSFER_SRC_BIT)
+        throw Error("--output reads the frame back with a copy, and the surface does not support TRANSFER_SRC usage "
+                    "for its images: render headless (--headless) to write an image");
+    if (missing)
+        throw Error("the surface does not support the image usage this chapter needs (" + std::to_string(missing) +
+                    "): the chapter cannot run in a window here");
     return out;
 }
 

@@ -60,6 +60,7 @@ struct SwapchainRequest {
     uint32_t presentFamily = 0;
     VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE; // handed over on recreation
     bool readback = false;                        // the images are copied back (--output): every pixel must be rendered
+    VkImageUsageFlags extraUsage = 0;             // what the chapter's commands need besides rendering to them
 };
 
 // OPAQUE when the surface supports it (the window shows our colour, not what lies behind it),

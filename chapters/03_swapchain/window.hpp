@@ -21,7 +21,8 @@ std::vector<std::string> windowInstanceExtensions();
 // Decides the mode of a rendering chapter: --headless, or no display, means headless.
 bool useHeadless(const Options& options);
 
-// Owns the GLFW window and its surface. Move-only. The surface must go before the instance.
+// Owns the GLFW window and its surface; neither copied nor moved (the GLFW callbacks hold its
+// address). The surface must go before the instance.
 class Window {
   public:
     Window(const std::string& title, Extent2D size, VkInstance instance);

@@ -13,7 +13,8 @@ RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
     // CLEAR: the old contents are not loaded (cheaper than LOAD). UNDEFINED initial layout: we
     // don't care what was there. STORE: the result is kept and left in the layout that
     // presentation or the read-back expects.
-    d.attachments.push_back({.format = format,
+    d.attachments.push_back({.sType = VK_STRUCTURE_TYPE_ATTACHMENT_DESCRIPTION_2,
+                             .format = format,
                              .samples = VK_SAMPLE_COUNT_1_BIT,
                              .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
                              .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
@@ -24,35 +25,52 @@ RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
     // In: the layout transition and our writes wait for (a) the acquire semaphore, whose wait
     // stage is COLOR_ATTACHMENT_OUTPUT, (b) the previous frame's colour writes to the same image
     // (write-after-write) and (c) a previous read-back copy of it (write-after-read).
-    d.in = {.srcSubpass = VK_SUBPASS_EXTERNAL,
-            .dstSubpass = 0,
-            .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-            .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-            .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-            .dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT};
+    // A write-after-read needs only the execution dependency: no access of the copy to make visible.
+    d.in = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+            .dstStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+            .dstAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
     // Out: a read-back copy after the pass sees the finished colour.
-    d.out = {.srcSubpass = 0,
-             .dstSubpass = VK_SUBPASS_EXTERNAL,
-             .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-             .dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT,
-             .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-             .dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT};
+    d.out = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+             .dstStages = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+             .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+             .dstAccess = VK_ACCESS_2_TRANSFER_READ_BIT};
     return d;
 }
 //< colour-pass
 
 //> create-render-pass
 RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
-    const VkSubpassDescription subpass{
+    const VkSubpassDescription2 subpass{
+        .sType = VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2,
         .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
         .colorAttachmentCount = 1,
         .pColorAttachments = &d.colour,
         .pResolveAttachments = d.resolve ? &*d.resolve : nullptr, // chapter 06
         .pDepthStencilAttachment = d.depth ? &*d.depth : nullptr, // chapter 09
     };
-    const VkSubpassDependency dependencies[] = {d.in, d.out};
-    const VkRenderPassCreateInfo info{
-        .sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO,
+    // Each dependency's scopes are a VkMemoryBarrier2 in its pNext: with one there, the
+    // dependency's own (synchronization 1) stage and access masks are ignored.
+    auto barrier = [](const PassDependency& p) {
+        return VkMemoryBarrier2{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                .srcStageMask = p.srcStages,
+                                .srcAccessMask = p.srcAccess,
+                                .dstStageMask = p.dstStages,
+                                .dstAccessMask = p.dstAccess};
+    };
+    const VkMemoryBarrier2 barriers[] = {barrier(d.in), barrier(d.out)};
+    const VkSubpassDependency2 dependencies[] = {
+        {.sType = VK_STRUCTURE_TYPE_SUBPASS_DEPENDENCY_2,
+         .pNext = &barriers[0],
+         .srcSubpass = VK_SUBPASS_EXTERNAL,
+         .dstSubpass = 0},
+        {.sType = VK_STRUCTURE_TYPE_SUBPASS_DEPENDENCY_2,
+         .pNext = &barriers[1],
+         .srcSubpass = 0,
+         .dstSubpass = VK_SUBPASS_EXTERNAL},
+    };
+    const VkRenderPassCreateInfo2 info{
+        .sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO_2,
         .attachmentCount = static_cast<uint32_t>(d.attachments.size()),
         .pAttachments = d.attachments.data(),
         .subpassCount = 1,
@@ -61,7 +79,7 @@ RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
         .pDependencies = dependencies,
     };
     RenderPass pass(device);
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass.handle));
+    VK_CHECK(vkCreateRenderPass2(device, &info, nullptr, &pass.handle));
     return pass;
 }
 //< create-render-pass

@@ -21,16 +21,29 @@ class FrameLoop;
 
 using RenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
 
+// Attachment `index` of the render pass, used by the subpass in `layout`.
+inline VkAttachmentReference2 attachmentReference(uint32_t index, VkImageLayout layout) {
+    return {.sType = VK_STRUCTURE_TYPE_ATTACHMENT_REFERENCE_2, .attachment = index, .layout = layout};
+}
+
 //> render-pass-desc
-// Everything vkCreateRenderPass takes for one subpass. Attachments are numbered in the order
+// A dependency between the pass and the work outside it, in synchronization-2 stages and accesses
+// (the same flags as every barrier in these chapters): createRenderPass makes it the
+// VkMemoryBarrier2 of a VkSubpassDependency2.
+struct PassDependency {
+    VkPipelineStageFlags2 srcStages = 0, dstStages = 0;
+    VkAccessFlags2 srcAccess = 0, dstAccess = 0;
+};
+
+// Everything vkCreateRenderPass2 takes for one subpass. Attachments are numbered in the order
 // they are added; a framebuffer lists its views in the same order.
 struct RenderPassDesc {
-    std::vector<VkAttachmentDescription> attachments; // [0]: the colour attachment (chapter 04)
-    VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    std::optional<VkAttachmentReference> resolve; // chapter 06: the single-sample target of MSAA
-    std::optional<VkAttachmentReference> depth;   // chapter 09: the depth buffer
-    VkSubpassDependency in{};                     // what the pass waits for (later chapters add stages)
-    VkSubpassDependency out{};                    // what waits for the pass: the read-back copy
+    std::vector<VkAttachmentDescription2> attachments; // [0]: the colour attachment (chapter 04)
+    VkAttachmentReference2 colour = attachmentReference(0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    std::optional<VkAttachmentReference2> resolve; // chapter 06: the single-sample target of MSAA
+    std::optional<VkAttachmentReference2> depth;   // chapter 09: the depth buffer
+    PassDependency in;                             // what the pass waits for (later chapters add stages)
+    PassDependency out;                            // what waits for the pass: the read-back copy
 };
 //< render-pass-desc
 

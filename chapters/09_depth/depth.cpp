@@ -89,7 +89,8 @@ glm::mat4 perspectiveDepth(float fovyRadians, float aspect, float n, float f, bo
 uint32_t addDepth(RenderPassDesc& desc, VkFormat format) {
     const uint32_t index = static_cast<uint32_t>(desc.attachments.size());
     // Cleared every frame and never needed afterwards: DONT_CARE saves the store.
-    desc.attachments.push_back({.format = format,
+    desc.attachments.push_back({.sType = VK_STRUCTURE_TYPE_ATTACHMENT_DESCRIPTION_2,
+                                .format = format,
                                 .samples = desc.attachments[0].samples,
                                 .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
                                 .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
@@ -97,15 +98,15 @@ uint32_t addDepth(RenderPassDesc& desc, VkFormat format) {
                                 .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
                                 .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
                                 .finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL});
-    desc.depth = VkAttachmentReference{index, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    desc.depth = attachmentReference(index, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
     // This frame's clear (a depth write) waits for the previous frame's depth tests and writes to
     // the shared image: a write-after-write hazard across frames in flight.
-    const VkPipelineStageFlags tests =
-        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    desc.in.srcStageMask |= tests;
-    desc.in.dstStageMask |= tests;
-    desc.in.srcAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    desc.in.dstAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    desc.in.srcStages |= tests;
+    desc.in.dstStages |= tests;
+    desc.in.srcAccess |= VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    desc.in.dstAccess |= VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     return index;
 }
 //< add-depth-impl

@@ -38,7 +38,14 @@ void run(const vkt::Options& options) {
                         .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading,
                                              vkt::Feature::ShaderFloat16, vkt::Feature::PipelineStatisticsQuery}});
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
-    while (const std::optional<vkt::Frame> frame = app.loop.begin()) app.loop.end(*frame, renderer.record(*frame));
+    // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
+    // pass, the tone map into the frame's image, and the present (or the headless read-back).
+    while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
+        renderer.recordHdrPass(*frame);
+        renderer.recordTonemapPass(*frame);
+        renderer.recordFloatReadback(*frame);
+        app.loop.end(*frame, vkt::renderPassResult(app.loop.finalLayout()));
+    }
     if (const std::optional<uint64_t> n = renderer.fragmentInvocations())
         std::printf("fragment shader invocations in the HDR pass: %llu\n", static_cast<unsigned long long>(n.value()));
     const std::optional<vkt::FloatImage> linear = renderer.hdrImage();

@@ -305,13 +305,11 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     depthFormat_ = chooseDepthFormat(app.device);
     RenderPassDesc hdrDesc = colourPass(settings_.hdr, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     hdrDesc.attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    hdrDesc.in.srcStageMask |= VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
-    hdrDesc.out = {.srcSubpass = 0,
-                   .dstSubpass = VK_SUBPASS_EXTERNAL,
-                   .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   .dstStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                   .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                   .dstAccessMask = VK_ACCESS_SHADER_READ_BIT};
+    hdrDesc.in.srcStages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    hdrDesc.out = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   .dstStages = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   .dstAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     if (msaa_ > 1) addMultisampling(hdrDesc, samples_); // attachment 0 multisampled, 1 the HDR image
     addDepth(hdrDesc, depthFormat_);
     hdrPass_ = createRenderPass(device_, hdrDesc);
@@ -477,7 +475,7 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
                               .samples = samples_,
                               .minSampleShading = settings_.sampleShading ? 1.0f : 0.0f,
                               .blend = f.alpha == AlphaMode::Blend,
-                              .depthStencil = depthState({}),
+                              .depthStencil = depthState(kPbrDepth),
                               .layout = layout,
                               .renderPass = hdrPass_};
     // The vertex attributes the variant's vertex shader still reads (no UVs without textures...).
@@ -542,7 +540,7 @@ shared::PbrFrame PbrRenderer::camera(VkExtent2D extent) const {
     const float aspect = float(extent.width) / float(extent.height);
     const Camera& cam = scene_.camera;
     return {.view = glm::lookAt(cam.position, cam.target, cam.up),
-            .projection = perspectiveDepth(cam.fovY, aspect, cam.nearPlane, cam.farPlane, false),
+            .projection = perspectiveDepth(cam.fovY, aspect, cam.nearPlane, cam.farPlane, kPbrDepth.reverseZ),
             .cameraPosition = {cam.position, 1.0f},
             .ambient = {scene_.ambient, 0.0f},
             .environment = {radiance_ ? 1.0f : 0.0f, float(ibl_.levels), hdrMax_, 0.0f},
@@ -569,10 +567,12 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
         vkCmdBeginQuery(frame.cmd, invocations, 0, 0);
         lastQuerySlot_ = frame.slot;
     }
-    beginRenderPass(
-        frame.cmd, hdrPass_, hdrFramebuffers_->get(loop_, frame.imageIndex), frame.extent,
-        msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {}, {.depthStencil = {1.0f, 0}}}
-                  : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}}, {.depthStencil = {1.0f, 0}}});
+    beginRenderPass(frame.cmd, hdrPass_, hdrFramebuffers_->get(loop_, frame.imageIndex), frame.extent,
+                    msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
+                                                                    {},
+                                                                    {.depthStencil = {kPbrDepth.clearValue(), 0}}}
+                              : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
+                                                                    {.depthStencil = {kPbrDepth.clearValue(), 0}}});
     setViewportAndScissor(frame.cmd, frame.extent);
     VkPipeline bound = VK_NULL_HANDLE;
     int boundMesh = -1;

@@ -29,6 +29,11 @@ namespace vkt {
 // a chapter's own static ChapterInfo is built from it, and statics of two files have no order.)
 std::vector<ExtraFlag> pbrFlags();
 
+// The depth test of the HDR pass, for every pipeline drawn in it (chapter 11's particles too):
+// reverse-Z, as chapter 09 teaches it (near 1, far 0, GREATER, cleared to 0), for the precision
+// floating point gives far from the camera.
+inline constexpr DepthMode kPbrDepth{.reverseZ = true};
+
 // What the flags ask of the renderer (defaults: the "medium" quality preset).
 struct PbrSettings {
     VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -87,7 +92,14 @@ class PbrRenderer {
     };
     using Hook = std::function<void(const PassContext&)>;
 
-    // Records one frame into frame.cmd and returns how it leaves the frame's image.
+    // One frame's passes, in order (chapter 10's main.cpp records them one by one):
+    // pass 1 shades the scene into the HDR image (`inside` records more draws in the same pass:
+    // chapter 11's particles); pass 2 tone-maps it into the frame's image; then the HDR image's
+    // read-back when --output-float asked for it.
+    void recordHdrPass(const Frame& frame, const Hook& inside = {});
+    void recordTonemapPass(const Frame& frame);
+    void recordFloatReadback(const Frame& frame);
+    // All three, and how they leave the frame's image (chapter 11).
     ImageState record(const Frame& frame, const Hook& insideHdrPass = {});
     // After the loop: the last frame's HDR image as linear RGB, when --output-float asked for it.
     std::optional<FloatImage> hdrImage();
@@ -119,9 +131,6 @@ class PbrRenderer {
     void createDescriptors();
     void createPipelines();
     shared::PbrFrame camera(VkExtent2D extent) const;
-    void recordHdrPass(const Frame& frame, const Hook& inside);
-    void recordTonemapPass(const Frame& frame);
-    void recordFloatReadback(const Frame& frame);
 
     RenderApp& app_;
     FrameLoop& loop_;

@@ -167,8 +167,8 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
                               .cullMode = VK_CULL_MODE_NONE,
                               .samples = samples,
                               .blend = true,
-                              .additive = true, // light adds up in any order: no sorting needed
-                              .depthStencil = depthState({}),
+                              .additive = true,                      // light adds up in any order: no sorting needed
+                              .depthStencil = depthState(kPbrDepth), // chapter 10's reverse-Z
                               .layout = drawLayout_,
                               .renderPass = hdrPass};
     desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against the scene, never hiding each other

@@ -35,9 +35,6 @@ struct ParticleSnapshot {
 // buffer of its own on Device::compute (a dedicated compute family where the device has one).
 enum class UpdateQueue { Graphics, Compute };
 
-using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
-using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
-
 struct ParticleOptions {
     UpdateQueue queue = UpdateQueue::Graphics;
     bool timed = false;       // the frame loop times passes: time the compute queue's too

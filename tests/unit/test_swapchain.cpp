@@ -1,4 +1,5 @@
 // Chapter 03's surface choices, on made-up surface capabilities.
+#include "error.hpp"
 #include "swapchain.hpp"
 
 #include <gtest/gtest.h>
@@ -40,6 +41,18 @@ vkt::SurfaceSupport invented(VkCompositeAlphaFlagsKHR alpha) {
     return s;
 }
 } // namespace
+
+TEST(SwapchainInfo, TransferUsageOnlyWhenUsed) {
+    // A surface that offers only COLOR_ATTACHMENT can show frames; only a read-back needs more.
+    vkt::SurfaceSupport support = invented(VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR);
+    support.capabilities.supportedUsageFlags = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    EXPECT_EQ(vkt::swapchainInfo({}, support).info.imageUsage, VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT));
+    EXPECT_THROW(vkt::swapchainInfo({.readback = true}, support), vkt::Error);
+    EXPECT_THROW(vkt::swapchainInfo({.extraUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT}, support), vkt::Error);
+    support.capabilities.supportedUsageFlags |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    EXPECT_EQ(vkt::swapchainInfo({.readback = true}, support).info.imageUsage,
+              VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+}
 
 TEST(SwapchainInfo, ClippedOnlyWhenNothingIsReadBack) {
     // Clipping lets the driver skip pixels another window covers: a read-back would see garbage.
