@@ -97,6 +97,7 @@ void run(const vkt::Options& options) {
 
     // Two surfaces at `first` and `second` distance, drawn in that order; true when the far
     // (green) one shows anywhere.
+    vkt::Buffer readback;
     auto farShows = [&](const Target& t, bool reverse, double first, double second, bool nearFirst) {
         const std::optional<vkt::Frame> frame = loop.begin();
         if (!frame) throw vkt::Error("the frame loop ended early");
@@ -115,10 +116,17 @@ void run(const vkt::Options& options) {
             vkCmdDraw(frame->cmd, 3, 1, 0, 0);
         }
         vkCmdEndRenderPass(frame->cmd);
-        loop.end(*frame, vkt::renderPassResult(loop.finalLayout()), /*readbackAlways=*/true);
-        const vkt::Image8 image = loop.lastImage();
-        for (size_t p = 0; p < image.rgba.size(); p += 4)
-            if (image.rgba[p + 1] > image.rgba[p]) return true;
+        // Every frame is read back, into the sweep's own buffer (the loop keeps only the last).
+        vkt::recordReadback(app.device, frame->cmd, frame->image, vkt::renderPassResult(loop.finalLayout()),
+                            frame->extent, 4, readback);
+        loop.end(*frame,
+                 {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        loop.waitIdle();
+        readback.invalidate();
+        const uint8_t* px = static_cast<const uint8_t*>(readback.mapped);
+        const bool bgra = loop.format() == VK_FORMAT_B8G8R8A8_SRGB || loop.format() == VK_FORMAT_B8G8R8A8_UNORM;
+        for (size_t p = 0; p < size_t(frame->extent.width) * frame->extent.height * 4; p += 4)
+            if (px[p + 1] > px[bgra ? p + 2 : p]) return true; // green above red
         return false;
     };
 

@@ -314,14 +314,13 @@ void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, co
 }
 
 //> end-frame
-void FrameLoop::end(const Frame& frame, const ImageState& last, bool readbackAlways,
-                    const FrameSemaphores& semaphores) {
+void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores) {
     Slot& slot = slots_[frame.slot];
     if (last.layout != finalLayout())
         throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
     // A window can be closed at any frame, so windowed every frame may be the last: read each back.
     // Headless, only the last one is.
-    if (readbackAlways || readsBack(frame)) {
+    if (readsBack(frame)) {
         recordReadback(device_, frame.cmd, frame.image, last, frame.extent, 4, slot.readback);
         if (last.layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) // back to PRESENT_SRC for the presentation engine
             imageBarrier(frame.cmd, frame.image,

@@ -154,9 +154,8 @@ class FrameLoop {
     void addPassTicks(uint64_t frameNumber, const char* name, uint64_t begin, uint64_t end, uint32_t family);
     // `last` says how the chapter left the image (its layout must be finalLayout()). The image is
     // copied to a host buffer when config.readback asks for it (every windowed frame, since any can
-    // be the last; the last headless one) or when `readbackAlways`. Submits and presents.
-    void end(const Frame& frame, const ImageState& last, bool readbackAlways = false,
-             const FrameSemaphores& semaphores = {});
+    // be the last; the last headless one). Submits and presents.
+    void end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores = {});
     // Whether end() reads this frame back: a chapter with images of its own to read back (chapter
     // 10's HDR target) copies them in the same frames.
     bool readsBack(const Frame& frame) const;

@@ -114,7 +114,7 @@ void run(const vkt::Options& options) {
         system->recordUpdate(app.loop, *frame, vkt::stepsFor(particles, seconds));
         const vkt::ImageState last =
             renderer.record(*frame, [&](const vkt::PbrRenderer::PassContext& pass) { system->recordDraw(pass); });
-        app.loop.end(*frame, last, false, system->endFrame(*frame));
+        app.loop.end(*frame, last, system->endFrame(*frame));
     }
     //< frame
     if (system) system->collectAll(app.loop); // the last frames' snapshots and compute-queue timings

@@ -1,0 +1,126 @@
+// Chapter 10: the pipelines of the plan's variants (renderer.hpp).
+#include "renderer.hpp"
+
+#include "error.hpp"
+
+#include <algorithm>
+
+namespace vkt {
+
+namespace {
+
+// The drawing order: opaque and masked first, then blended back to front (they do not write depth).
+// An object is blended when any of its draws is, as the plan says.
+std::vector<size_t> drawOrder(const Scene& scene, const Plan& plan) {
+    std::vector<size_t> order(scene.objects.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto blended = [&](size_t i) {
+        return std::any_of(plan.variantOf[i].begin(), plan.variantOf[i].end(),
+                           [&](uint32_t v) { return plan.variants[v].features.alpha == AlphaMode::Blend; });
+    };
+    auto distance = [&](size_t i) {
+        return glm::length(glm::vec3(scene.objects[i].transform[3]) - scene.camera.position);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if (blended(a) != blended(b)) return !blended(a);
+        return blended(a) && distance(a) > distance(b);
+    });
+    return order;
+}
+
+} // namespace
+
+//> pipelines
+// One pipeline per variant of the plan (uber: one shader, a pipeline per blending and culling
+// state, which no uniform can switch). Each specialized variant's fragment shader is the
+// common one with its constants frozen and its dead code removed.
+const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_t variant) {
+    const bool uber = settings_.uber;
+    const DrawFeatures& f = plan_.variants[variant].features;
+    const uint32_t state = uint32_t(f.alpha == AlphaMode::Blend) | uint32_t(f.doubleSided) << 1;
+    const std::pair key(uber ? state : variant, materialTextureBits(m));
+    auto it = pipelines_.find(key);
+    if (it != pipelines_.end()) return it->second;
+    const std::string label = uber ? " (uber)" : " (variant " + std::to_string(variant) + ")";
+    SpirvShader code = checkSpirv(
+        fragmentCode_.path + label, VK_SHADER_STAGE_FRAGMENT_BIT,
+        specializeSpirv(fragmentCode_.words, fragmentConstants(plan_, uber ? nullptr : &f, settings_.shading)));
+    SpirvShader vertexVariant = checkSpirv(vertexCode_.path + label, VK_SHADER_STAGE_VERTEX_BIT,
+                                           specializeSpirv(vertexCode_.words, vertexConstants(code.inputLocations)));
+    ShaderModule vertexModule = createShaderModule(device_, vertexVariant);
+    ShaderModule module = createShaderModule(device_, code);
+    PipelineLayout layout =
+        createPipelineLayout(device_, {frameLayout_, materialLayouts_.at(key.second)}, {pushRange_});
+    GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
+                              .fragment = module.handle,
+                              .vertexCode = &vertexVariant,
+                              .fragmentCode = &code,
+                              .bindings = {PbrVertex::binding()},
+                              .cullMode = f.doubleSided ? VkCullModeFlags(VK_CULL_MODE_NONE)
+                                                        : VkCullModeFlags(VK_CULL_MODE_BACK_BIT),
+                              .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+                              .samples = samples_,
+                              .minSampleShading = settings_.sampleShading ? 1.0f : 0.0f,
+                              .blend = f.alpha == AlphaMode::Blend,
+                              .depthStencil = depthState(kPbrDepth),
+                              .layout = layout,
+                              .renderPass = hdrPass_};
+    // The vertex attributes the variant's vertex shader still reads (no UVs without textures...).
+    for (const VkVertexInputAttributeDescription& a : PbrVertex::attributes())
+        if (std::count(desc.vertexCode->inputLocations.begin(), desc.vertexCode->inputLocations.end(), a.location))
+            desc.attributes.push_back(a);
+    if (desc.blend) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
+    Pipeline pipeline = createGraphicsPipeline(device_, cache_.handle, desc);
+    return pipelines_
+        .emplace(key, Built{std::move(vertexVariant), std::move(code), std::move(vertexModule), std::move(module),
+                            std::move(layout), std::move(pipeline)})
+        .first->second;
+}
+
+void PbrRenderer::createPipelines() {
+    pushRange_ = {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::PbrPush)};
+    // Every draw of the frame, in drawing order, with its pipeline: built (or found) once, here,
+    // not looked up again in every frame.
+    const auto buildStart = std::chrono::steady_clock::now();
+    for (const size_t o : drawOrder(scene_, plan_)) {
+        const PbrMesh& mesh = scene_.meshes[size_t(scene_.objects[o].mesh)];
+        for (size_t p = 0; p < mesh.submeshes.size(); ++p) {
+            const int index = materialIndex(scene_.objects[o], mesh.submeshes[p]);
+            const int mat = index >= 0 ? index : defaultMaterial_;
+            draws_.push_back(
+                {o, &mesh.submeshes[p], mat, &pipelineFor(scene_.materials[size_t(mat)], plan_.variantOf[o][p])});
+        }
+    }
+    std::printf("%zu pipeline(s) built for %zu variant(s) of the plan%s in %.1f ms\n", pipelines_.size(),
+                plan_.variants.size(), settings_.uber ? " (uber shader)" : "",
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count());
+
+    // The tone-map pass: a screen-filling triangle that reads the HDR image.
+    constexpr VkShaderStageFlags kFrag = VK_SHADER_STAGE_FRAGMENT_BIT;
+    const std::vector<VkDescriptorSetLayoutBinding> tonemapBindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
+    tonemapSetLayout_ = createSetLayout(device_, tonemapBindings);
+    tonemapPool_ = createPoolFor(device_, tonemapBindings, 1);
+    tonemapSet_ = allocateSets(device_, tonemapPool_, tonemapSetLayout_, 1)[0];
+    const VkPushConstantRange tonemapRange{kFrag, 0, sizeof(shared::TonemapPush)};
+    tonemapLayout_ = createPipelineLayout(device_, {tonemapSetLayout_}, {tonemapRange});
+    fullscreen_ = createShaderModule(device_, fullscreenCode_);
+    // The scene's operator as the shader's specialization constant: the driver compiles that
+    // operator alone, not a branch over all of them.
+    const uint32_t toneMap = uint32_t(scene_.toneMap);
+    const VkSpecializationMapEntry toneMapEntry{0, 0, sizeof toneMap};
+    const VkSpecializationInfo toneMapConstant{1, &toneMapEntry, sizeof toneMap, &toneMap};
+    tonemapFragment_ = createShaderModule(device_, tonemapCode_);
+    tonemapPipeline_ = createGraphicsPipeline(device_, cache_.handle,
+                                              {.vertex = fullscreen_.handle,
+                                               .fragment = tonemapFragment_.handle,
+                                               .vertexCode = &fullscreenCode_,
+                                               .fragmentCode = &tonemapCode_,
+                                               .fragmentConstants = &toneMapConstant,
+                                               .cullMode = VK_CULL_MODE_NONE,
+                                               .layout = tonemapLayout_,
+                                               .renderPass = tonemapPass_});
+}
+//< pipelines
+
+} // namespace vkt
