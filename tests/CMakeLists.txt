@@ -80,6 +80,19 @@ vkt_test(lesson_placement_can_fail LABEL build EXIT 1
          CMD ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/placement_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_placement.cmake
          STDERR_HAS "vkCreateRenderPass appears in chapters/09_depth/depth.cpp")
 set_tests_properties(layering_includes lesson_placement PROPERTIES LABELS "build")
+# Debian's python3 runs the Python tools (with python3-numpy, python3-skimage, python3-matplotlib).
+find_program(VKT_DEBIAN_PYTHON python3 HINTS /usr/bin NO_DEFAULT_PATH)
+if(NOT VKT_DEBIAN_PYTHON)
+  find_program(VKT_DEBIAN_PYTHON python3)
+endif()
+# No reach-forward: the public names a chapter folder declares that its own chapter never uses,
+# each on tests/data/public_name_exceptions.txt with its reason, or the test fails; proven able to
+# fail on a fixture whose chapter declares a name for a later one.
+add_test(NAME public_names COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/public_names.py" "${PROJECT_SOURCE_DIR}")
+vkt_test(public_names_can_fail LABEL build EXIT 1
+         CMD ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/public_names.py" "${CMAKE_CURRENT_SOURCE_DIR}/data/public_names_bad"
+         STDOUT_HAS "01_first:forALaterChapter: declared in chapters/01_first/first.hpp")
+set_tests_properties(public_names PROPERTIES LABELS "build" PASS_REGULAR_EXPRESSION "0 not excepted; 0 stale exceptions")
 # The committed .clang-format is applied to every C++ file and GLSL-shared header.
 find_program(VKT_CLANG_FORMAT clang-format)
 if(VKT_CLANG_FORMAT)
@@ -519,10 +532,6 @@ set_property(TEST 01_instance_strict 01_instance_leak_strict 02_device_strict 03
 # reference, that the error does not rise as accuracy rises (within the stated tolerance), and that
 # the derived bounds hold. No timing is asserted, and one repeat publishes none. Debian's python3
 # runs it, with python3-numpy, python3-skimage and python3-matplotlib.
-find_program(VKT_DEBIAN_PYTHON python3 HINTS /usr/bin NO_DEFAULT_PATH)
-if(NOT VKT_DEBIAN_PYTHON)
-  find_program(VKT_DEBIAN_PYTHON python3)
-endif()
 set(VKT_BENCH_ENV "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}")
 add_test(NAME accuracy_cost_quick COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/accuracy_cost.py" "${PROJECT_BINARY_DIR}"
                                           "${CMAKE_CURRENT_BINARY_DIR}/accuracy-quick" --quick --check --repeats=1)

@@ -1,5 +1,7 @@
 #include "pipeline.hpp"
 
+#include "checked_file.hpp"
+
 #include "device.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
@@ -157,79 +159,15 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-std::string userCacheDirectory() {
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return xdg;
-    if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.cache";
-    return {};
-}
-
 namespace {
-
-// The file starts with a header of our own before Vulkan's data: a tag, the data's size and an
-// FNV-1a hash of it. A file whose size or hash does not match (truncated, or damaged on disk) is
-// ignored, so no driver is ever handed a corrupt body.
-struct CacheFileHeader {
-    char tag[8] = {'v', 'k', 't', '-', 'p', 'c', '1', '\0'};
-    uint64_t size = 0;
-    uint64_t hash = 0;
-};
-static_assert(sizeof(CacheFileHeader) == 24);
+// Our own header before Vulkan's data (common/checked_file.hpp: a tag, the size and a checksum),
+// so that no driver is ever handed a truncated or damaged body.
+constexpr char kCacheTag[8] = {'v', 'k', 't', '-', 'p', 'c', '1', '\0'};
 constexpr uint64_t kMaxCacheBytes = uint64_t(1) << 30; // a larger "cache" is not one of ours
-
-uint64_t fnv1a(const char* data, size_t size) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (size_t i = 0; i < size; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
-    return h;
-}
-
-std::vector<uint8_t> withFileHeader(const char* data, size_t size) {
-    CacheFileHeader header;
-    header.size = size;
-    header.hash = fnv1a(data, size);
-    std::vector<uint8_t> out(sizeof header + size);
-    std::memcpy(out.data(), &header, sizeof header);
-    std::memcpy(out.data() + sizeof header, data, size);
-    return out;
-}
-
 } // namespace
 
-// The Vulkan data of a cache file, or nothing with `problem` set. Only a regular file is opened:
-// a FIFO or a device at the cache path would block or never end.
 std::vector<char> readPipelineCacheFile(const std::string& path, const char*& problem) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return {}; // no cache yet
-    if (!std::filesystem::is_regular_file(status)) {
-        problem = "not a regular file";
-        return {};
-    }
-    const auto bytes = std::filesystem::file_size(path, ec);
-    if (ec || bytes > kMaxCacheBytes) {
-        problem = ec ? "cannot read its size" : "larger than 1 GiB";
-        return {};
-    }
-    std::vector<char> file(bytes);
-    std::ifstream in(path, std::ios::binary);
-    if (!in || !in.read(file.data(), static_cast<std::streamsize>(bytes))) {
-        problem = "cannot be read";
-        return {};
-    }
-    CacheFileHeader header;
-    if (file.size() < sizeof header) {
-        problem = "shorter than its header";
-        return {};
-    }
-    std::memcpy(&header, file.data(), sizeof header);
-    if (std::memcmp(header.tag, CacheFileHeader{}.tag, sizeof header.tag) != 0) {
-        problem = "not written by this program";
-        return {};
-    }
-    if (header.size != file.size() - sizeof header || header.hash != fnv1a(file.data() + sizeof header, header.size)) {
-        problem = "its size or checksum does not match (truncated or damaged)";
-        return {};
-    }
-    return std::vector<char>(file.begin() + sizeof header, file.end());
+    return readChecked(path, kCacheTag, kMaxCacheBytes, problem);
 }
 
 const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props) {
@@ -284,7 +222,7 @@ PipelineCache::~PipelineCache() {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
     try { // a unique temporary, renamed when complete: parallel runs never see each other's half-written file
-        writeFiles({{path, withFileHeader(data.data(), size)}});
+        writeFiles({{path, withChecksum(kCacheTag, data.data(), size)}});
     } catch (const Error& e) { // a cache that cannot be saved costs the next run time, nothing else
         std::fprintf(stderr, "warning: the pipeline cache was not saved: %s\n", e.what());
     }

@@ -55,7 +55,8 @@ uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 
 // The Vulkan data of a cache file written by PipelineCache, or nothing with `problem` set: a file
-// that is not regular, too large, truncated, damaged (its size or checksum differs) or not ours.
+// that is not regular, too large, truncated, damaged (its size or checksum differs) or not ours
+// (common/checked_file.hpp, support).
 std::vector<char> readPipelineCacheFile(const std::string& path, const char*& problem);
 // Why Vulkan's own header of cache `data` says it is not for this device and driver, or nullptr.
 const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props);
@@ -76,8 +77,5 @@ class PipelineCache {
   private:
     VkDevice device_;
 };
-
-// The user's cache folder: $XDG_CACHE_HOME, else $HOME/.cache.
-std::string userCacheDirectory();
 
 } // namespace vkt

@@ -1,0 +1,80 @@
+#include "checked_file.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace vkt {
+
+namespace {
+
+struct Header {
+    char tag[8];
+    uint64_t size;
+    uint64_t hash;
+};
+static_assert(sizeof(Header) == 24);
+
+uint64_t fnv1a(const char* data, size_t size) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (size_t i = 0; i < size; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
+    return h;
+}
+
+} // namespace
+
+std::vector<uint8_t> withChecksum(const char (&tag)[8], const void* data, size_t size) {
+    Header header{};
+    std::memcpy(header.tag, tag, sizeof header.tag);
+    header.size = size;
+    header.hash = fnv1a(static_cast<const char*>(data), size);
+    std::vector<uint8_t> out(sizeof header + size);
+    std::memcpy(out.data(), &header, sizeof header);
+    if (size) std::memcpy(out.data() + sizeof header, data, size);
+    return out;
+}
+
+std::vector<char> readChecked(const std::string& path, const char (&tag)[8], uint64_t maxBytes, const char*& problem) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return {}; // no file yet
+    if (!std::filesystem::is_regular_file(status)) {
+        problem = "not a regular file";
+        return {};
+    }
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (ec || bytes > maxBytes) {
+        problem = ec ? "cannot read its size" : "larger than the limit";
+        return {};
+    }
+    std::vector<char> file(bytes);
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !in.read(file.data(), static_cast<std::streamsize>(bytes))) {
+        problem = "cannot be read";
+        return {};
+    }
+    Header header{};
+    if (file.size() < sizeof header) {
+        problem = "shorter than its header";
+        return {};
+    }
+    std::memcpy(&header, file.data(), sizeof header);
+    if (std::memcmp(header.tag, tag, sizeof header.tag) != 0) {
+        problem = "not written by this program";
+        return {};
+    }
+    if (header.size != file.size() - sizeof header || header.hash != fnv1a(file.data() + sizeof header, header.size)) {
+        problem = "its size or checksum does not match (truncated or damaged)";
+        return {};
+    }
+    return std::vector<char>(file.begin() + sizeof header, file.end());
+}
+
+std::string userCacheDirectory() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return xdg;
+    if (const char* home = std::getenv("HOME"); home && *home) return std::string(home) + "/.cache";
+    return {};
+}
+
+} // namespace vkt

@@ -1,0 +1,27 @@
+// A file of the program's own that must come back exactly as it was written (chapter 06's pipeline
+// cache): before the body, a tag, the body's size and an FNV-1a hash of it. A file that is not a
+// regular one, too large, truncated, damaged or somebody else's is refused with the reason.
+//
+// Support, not a Vulkan lesson: chapter 06 calls it in one line.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+// The bytes to write for `size` bytes of `data` under the 8-byte `tag`.
+std::vector<uint8_t> withChecksum(const char (&tag)[8], const void* data, size_t size);
+
+// The body of such a file at `path`: empty, with `problem` left alone, when there is no file;
+// empty with `problem` set when it is not a regular file (never opened then, so a FIFO cannot
+// block), larger than `maxBytes`, unreadable, shorter than its header, another tag, or a size or
+// checksum that does not match.
+std::vector<char> readChecked(const std::string& path, const char (&tag)[8], uint64_t maxBytes, const char*& problem);
+
+// The user's cache folder: $XDG_CACHE_HOME, else $HOME/.cache ("" when neither is set).
+std::string userCacheDirectory();
+
+} // namespace vkt
