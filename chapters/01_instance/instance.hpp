@@ -20,8 +20,9 @@ struct InstanceConfig {
 };
 
 // Where the debug messenger delivers messages (instance.cpp). The layer keeps the pointer it was
-// given at vkCreateInstance and uses it until vkDestroyInstance returns, so it lives on the heap,
-// owned by the Instance: moving the Instance moves the owner, never the sink itself.
+// given at vkCreateInstance and uses it again during vkDestroyInstance (the messenger object
+// uses it in between), so it lives on the heap, owned by the Instance: moving the Instance moves
+// the owner, never the sink itself.
 struct MessageSink;
 
 // Owns a VkInstance, its debug messenger and their message sink. Move-only; destroys the
