@@ -49,16 +49,20 @@ void run(const vkt::Options& options) {
     if (msaa > 1) vkt::addMultisampling(passDesc, samples);
     const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
-    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle,
-                                                               {.vertex = vertex,
-                                                                .fragment = fragment,
-                                                                .vertexCode = &vertexCode,
-                                                                .fragmentCode = &fragmentCode,
-                                                                .samples = samples,
-                                                                .layout = layout,
-                                                                .renderPass = renderPass});
+    // The shader modules are needed only while the pipeline is created (it keeps what it needs of
+    // them), so they live in this lambda and are destroyed as soon as the pipeline exists.
+    const vkt::Pipeline pipeline = [&] {
+        const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+        const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+        return vkt::createGraphicsPipeline(device, cache.handle,
+                                           {.vertex = vertex,
+                                            .fragment = fragment,
+                                            .vertexCode = &vertexCode,
+                                            .fragmentCode = &fragmentCode,
+                                            .samples = samples,
+                                            .layout = layout,
+                                            .renderPass = renderPass});
+    }();
     //< pipeline
 
     //> msaa-target

@@ -72,8 +72,7 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
     if (desc.blend) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
     Pipeline pipeline = createGraphicsPipeline(device_, cache_.handle, desc);
     return pipelines_
-        .emplace(key, Built{std::move(vertexVariant), std::move(code), std::move(vertexModule), std::move(module),
-                            std::move(layout), std::move(pipeline)})
+        .emplace(key, Built{std::move(layout), std::move(pipeline)}) // the modules go at the end of this scope
         .first->second;
 }
 

@@ -113,9 +113,9 @@ class PbrRenderer {
     VkFormat depthFormat() const { return depthFormat_; }
 
   private:
+    // A variant's pipeline and its layout. Its shader modules are gone once the pipeline exists: a
+    // pipeline keeps what it needs of them, and no variant is rebuilt.
     struct Built {
-        SpirvShader vertexCode, code;
-        ShaderModule vertexModule, module;
         PipelineLayout layout;
         Pipeline pipeline;
     };

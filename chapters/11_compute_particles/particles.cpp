@@ -141,10 +141,11 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
                                                                                     {5, plan.ground},
                                                                                     {6, uint32_t(scene.layout)}}));
     updateInstructions_ = instructionCount(updateVariant.words);
-    updateModule_ = createShaderModule(vk, updateVariant);
+    // The shader modules of this constructor go at its end: a pipeline keeps what it needs of them.
+    const ShaderModule updateModule = createShaderModule(vk, updateVariant);
     updateLayout_ = createPipelineLayout(vk, {setLayout_},
                                          {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(shared::ParticlePush))}});
-    update_ = createComputePipeline(vk, updateModule_, updateLayout_);
+    update_ = createComputePipeline(vk, updateModule, updateLayout_);
     //< update-pipeline
 
     //> draw-pipeline
@@ -154,12 +155,12 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     const SpirvShader vertexVariant = checkSpirv(vertexCode.path + " (specialized)", VK_SHADER_STAGE_VERTEX_BIT,
                                                  specializeSpirv(vertexCode.words, {{0, scene.billboards}}));
     const SpirvShader fragmentCode = loadSpirv(shaderDir + "/particle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
-    vertexModule_ = createShaderModule(vk, vertexVariant);
-    fragmentModule_ = createShaderModule(vk, fragmentCode);
+    const ShaderModule vertexModule = createShaderModule(vk, vertexVariant);
+    const ShaderModule fragmentModule = createShaderModule(vk, fragmentCode);
     drawLayout_ =
         createPipelineLayout(vk, {}, {{VK_SHADER_STAGE_VERTEX_BIT, 0, uint32_t(sizeof(shared::ParticleDrawPush))}});
-    GraphicsPipelineDesc desc{.vertex = vertexModule_.handle,
-                              .fragment = fragmentModule_.handle,
+    GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
+                              .fragment = fragmentModule.handle,
                               .vertexCode = &vertexVariant,
                               .fragmentCode = &fragmentCode,
                               .topology = scene.billboards ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
@@ -216,10 +217,11 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
         writeBufferDescriptor(vk, copySet_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scratchSource_.handle);
         copyPipelineLayout_ =
             createPipelineLayout(vk, {copyLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(uint32_t))}});
-        copyModule_ = createShaderModule(vk, loadSpirv(shaderDir + "/bandwidth.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT));
+        const ShaderModule copyModule =
+            createShaderModule(vk, loadSpirv(shaderDir + "/bandwidth.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT));
         Specialization copyConstant;
         copyConstant.set(0, int32_t(1)); // COPY
-        copy_ = createComputePipeline(vk, copyModule_, copyPipelineLayout_, &copyConstant);
+        copy_ = createComputePipeline(vk, copyModule, copyPipelineLayout_, &copyConstant);
     }
 
     if (onCompute) {

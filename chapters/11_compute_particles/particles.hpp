@@ -112,10 +112,8 @@ class ParticleSystem {
     DescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
     PipelineLayout updateLayout_;
-    ShaderModule updateModule_;
     Pipeline update_;
     PipelineLayout drawLayout_;
-    ShaderModule vertexModule_, fragmentModule_;
     Pipeline draw_;
     // --dump-every: per frame in flight, a host buffer and which frame it holds.
     struct Pending {
@@ -142,7 +140,6 @@ class ParticleSystem {
     DescriptorPool copyPool_;
     VkDescriptorSet copySet_ = VK_NULL_HANDLE;
     PipelineLayout copyPipelineLayout_;
-    ShaderModule copyModule_;
     Pipeline copy_;
 };
 
