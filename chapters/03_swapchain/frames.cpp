@@ -13,37 +13,7 @@ namespace vkt {
 namespace {
 constexpr uint32_t kMaxPasses = 8; // timed passes per frame
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t rank = static_cast<size_t>(std::ceil(p * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-    return out + "\"";
-}
-
-std::string stats(const SampleWindow& w) {
-    const std::vector<double>& v = w.values();
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p5\": %.6f, \"p95\": %.6f, \"samples\": %zu}",
-                  percentile(v, 0.5), percentile(v, 0.05), percentile(v, 0.95), v.size());
-    return buf;
-}
 } // namespace
-
-void SampleWindow::add(double value) {
-    if (values_.size() < capacity)
-        values_.push_back(value);
-    else
-        values_[next_++ % capacity] = value; // overwrite the oldest
-}
 
 FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), window_(config.window), config_(config) {
     if (config.frames != 0) lastFrame_ = config.frames - 1;
@@ -408,11 +378,11 @@ std::string FrameLoop::timingsJson() {
     out << "  \"frames\": " << frameCounter_ << ",\n";
     out << "  \"warmup_frames\": " << config_.warmup << ",\n";
     out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
-    out << "  \"cpu_frame_ms\": " << stats(cpuFrameMs_) << ",\n";
+    out << "  \"cpu_frame_ms\": " << statsJson(cpuFrameMs_) << ",\n";
     out << "  \"gpu_ms\": {";
     bool first = true;
     for (const auto& [name, samples] : gpuMs_) {
-        out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << stats(samples);
+        out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << statsJson(samples);
         first = false;
     }
     out << (first ? "" : "\n  ") << "}\n}\n";

@@ -11,6 +11,7 @@
 #include "image_io.hpp"
 #include "memory.hpp"
 #include "owner.hpp"
+#include "sample_stats.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
 
@@ -46,19 +47,6 @@ struct FrameLoopConfig {
     bool timestamps = false;          // GPU timestamps around passes: only when something reads them (--timings)
     uint64_t warmup = 0;              // the first frames, left out of timingsJson()
     VkImageUsageFlags extraUsage = 0; // what the chapter does to a frame's image besides rendering to it
-};
-
-// The last `capacity` samples of a per-frame measurement: a long windowed run keeps a window of
-// them instead of growing without bound.
-class SampleWindow {
-  public:
-    static constexpr size_t capacity = 4096;
-    void add(double value);
-    const std::vector<double>& values() const { return values_; }
-
-  private:
-    std::vector<double> values_;
-    size_t next_ = 0;
 };
 
 // What a chapter records into for one frame.

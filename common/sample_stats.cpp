@@ -1,0 +1,40 @@
+#include "sample_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace vkt {
+
+void SampleWindow::add(double value) {
+    if (values_.size() < capacity)
+        values_.push_back(value);
+    else
+        values_[next_++ % capacity] = value; // overwrite the oldest
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t rank = static_cast<size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+}
+
+std::string statsJson(const SampleWindow& w) {
+    const std::vector<double>& v = w.values();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p5\": %.6f, \"p95\": %.6f, \"samples\": %zu}",
+                  percentile(v, 0.5), percentile(v, 0.05), percentile(v, 0.95), v.size());
+    return buf;
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    return out + "\"";
+}
+
+} // namespace vkt
