@@ -230,6 +230,15 @@ vkt_render_test(04_render_pass_clear_animated LABEL 04_render_pass
                 CMD ${ch04} --size 80x50 --frames 5 --dt 1.3 --output ${VKT_TEST_OUT}/04_t4.png
                 CHECK clear ${VKT_TEST_OUT}/04_t4.png 5.2)
 vkt_windowed_test(04_render_pass_windowed LABEL 04_render_pass PROGRAM 04_render_pass SIZE 320x240)
+# Dynamic rendering clears to the same image as the render pass, headless and in a window.
+vkt_render_test(04_render_pass_dynamic LABEL 04_render_pass
+                CMD ${ch04} --size 80x50 --frames 5 --dt 1.3 --dynamic-rendering --output ${VKT_TEST_OUT}/04_dynamic.png
+                CHECK clear ${VKT_TEST_OUT}/04_dynamic.png 5.2)
+vkt_test(04_render_pass_dynamic_equals_pass LABEL 04_render_pass CMD $<TARGET_FILE:imgcheck> compare
+         ${VKT_TEST_OUT}/04_t4.png ${VKT_TEST_OUT}/04_dynamic.png 0 0)
+set_tests_properties(04_render_pass_dynamic_equals_pass PROPERTIES DEPENDS "04_render_pass_clear_animated;04_render_pass_dynamic")
+vkt_windowed_test(04_render_pass_dynamic_windowed LABEL 04_render_pass PROGRAM 04_render_pass SIZE 320x240
+                  ARGS --dynamic-rendering)
 
 # ---- chapter 05 ----
 set(ch05 $<TARGET_FILE:05_shaders>)

@@ -30,6 +30,7 @@ VkBool32& FeatureChain::operator[](Feature feature) {
     case Feature::ShaderFloat16: return has12 ? v12_.shaderFloat16 : unsupported_;
     case Feature::Synchronization2: return has13 ? v13_.synchronization2 : unsupported_;
     case Feature::PipelineStatisticsQuery: return core_.features.pipelineStatisticsQuery;
+    case Feature::DynamicRendering: return has13 ? v13_.dynamicRendering : unsupported_;
     case Feature::Count: break;
     }
     return unsupported_;

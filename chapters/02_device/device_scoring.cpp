@@ -9,7 +9,8 @@ namespace vkt {
 
 const char* featureName(Feature feature) {
     constexpr const char* kNames[kFeatureCount] = {
-        "samplerAnisotropy", "sampleRateShading", "shaderFloat16", "synchronization2", "pipelineStatisticsQuery",
+        "samplerAnisotropy", "sampleRateShading",       "shaderFloat16",
+        "synchronization2",  "pipelineStatisticsQuery", "dynamicRendering",
     };
     return kNames[static_cast<size_t>(feature)];
 }

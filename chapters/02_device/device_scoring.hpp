@@ -21,6 +21,7 @@ enum class Feature : uint32_t {
     ShaderFloat16,           // chapter 10: --shading-precision fp16 (and the numerics harness)
     Synchronization2,        // every chapter from 03: the barriers, submissions and render passes
     PipelineStatisticsQuery, // chapter 10: --count-fragments
+    DynamicRendering,        // chapter 04: --dynamic-rendering
     Count
 };
 inline constexpr size_t kFeatureCount = static_cast<size_t>(Feature::Count);

@@ -3,7 +3,9 @@
 // Adds (render_pass.*): the clear of chapter 03 done by a render pass instead of
 // vkCmdClearColorImage. The render pass names the layouts, so the two hand-written barriers of
 // chapter 03 disappear: the initial and final layouts and the subpass dependencies express them.
-// One framebuffer per target image, rebuilt whenever the swapchain is. Builds on chapters 01-03.
+// One framebuffer per target image, rebuilt whenever the swapchain is. --dynamic-rendering does
+// the same with Vulkan 1.3's dynamic rendering: no render pass, no framebuffers. Builds on
+// chapters 01-03.
 #include "app.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
@@ -14,10 +16,14 @@ const vkt::ChapterInfo kChapter{
     .name = "04_render_pass",
     .summary = "Clears the window (or an offscreen image) through a render pass.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
+    .extraFlags = {{"--dynamic-rendering", "", "clear with vkCmdBeginRendering instead of a render pass"}},
 };
 
 void run(const vkt::Options& options) {
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    const bool dynamic = options.has("--dynamic-rendering");
+    vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2}};
+    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
@@ -31,6 +37,16 @@ void run(const vkt::Options& options) {
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> record
         const VkClearValue clear{.color = vkt::animatedClearColour(frame->seconds)};
+        if (dynamic) {
+            loop.beginPass(*frame, "dynamic rendering");
+            // UNDEFINED: the old contents are not needed; the source stages chain to the acquire wait.
+            vkt::clearWithDynamicRendering(frame->cmd, frame->image, frame->view, frame->extent, clear,
+                                           {VK_IMAGE_LAYOUT_UNDEFINED, vkt::kAcquireWaitStages, VK_ACCESS_2_NONE},
+                                           loop.finalState());
+            loop.endPass(*frame);
+            loop.end(*frame, loop.finalState());
+            continue;
+        }
         loop.beginPass(*frame, "render pass");
         vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
         vkCmdEndRenderPass(frame->cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
