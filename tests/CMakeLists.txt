@@ -78,7 +78,7 @@ vkt_test(layering_includes_can_fail LABEL build EXIT 1
 add_test(NAME lesson_placement COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_placement.cmake")
 vkt_test(lesson_placement_can_fail LABEL build EXIT 1
          CMD ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/placement_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_placement.cmake
-         STDERR_HAS "vkCreateRenderPass appears in chapters/09_depth/depth.cpp")
+         STDERR_HAS "vkCreateRenderPass2 appears in chapters/09_depth/depth.cpp")
 set_tests_properties(layering_includes lesson_placement PROPERTIES LABELS "build")
 # Debian's python3 runs the Python tools (with python3-numpy, python3-skimage, python3-matplotlib).
 find_program(VKT_DEBIAN_PYTHON python3 HINTS /usr/bin NO_DEFAULT_PATH)

@@ -4,7 +4,7 @@
 set(calls
   "vkCreateInstance=01_instance"
   "vkCreateSwapchainKHR=03_swapchain" "vkAcquireNextImageKHR=03_swapchain" "vkQueuePresentKHR=03_swapchain"
-  "vkCreateRenderPass=04_render_pass" "vkCreateFramebuffer=04_render_pass"
+  "vkCreateRenderPass2=04_render_pass" "vkCreateFramebuffer=04_render_pass" "vkCmdBeginRendering=04_render_pass"
   "vkCreateShaderModule=05_shaders" "vkCreateComputePipelines=05_shaders"
   "vkCreateGraphicsPipelines=06_pipeline" "vkCreatePipelineCache=06_pipeline"
   "vkCreateDescriptorPool=05_shaders" "vkCreateDescriptorSetLayout=05_shaders" "vkCreatePipelineLayout=05_shaders"

@@ -17,7 +17,7 @@ namespace vkt {
 // The device features the chapters ask for, by name, each with the chapter that uses it.
 enum class Feature : uint32_t {
     SamplerAnisotropy,       // chapter 08: anisotropic filtering (chapters 10 and 11 too)
-    SampleRateShading,       // chapter 06: sample shading with MSAA (chapter 10's --sample-shading)
+    SampleRateShading,       // chapter 10: --sample-shading and --sample-inputs with MSAA
     ShaderFloat16,           // chapter 10: --shading-precision fp16 (and the numerics harness)
     Synchronization2,        // every chapter from 03: the barriers, submissions and render passes
     PipelineStatisticsQuery, // chapter 10: --count-fragments

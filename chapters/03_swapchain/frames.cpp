@@ -84,7 +84,7 @@ ImageState FrameLoop::finalState() const {
 }
 
 void FrameLoop::createTarget() {
-    // Headless images are always copied back at the end (that is their only output).
+    // TRANSFER_SRC so that a headless image can be read back (--output, --output-float).
     const VkImageUsageFlags usage =
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | config_.extraUsage;
     if (headless()) {

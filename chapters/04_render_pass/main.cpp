@@ -10,6 +10,8 @@
 #include "render_app.hpp"
 #include "render_pass.hpp"
 
+#include <optional>
+
 namespace {
 
 const vkt::ChapterInfo kChapter{
@@ -29,9 +31,13 @@ void run(const vkt::Options& options) {
 
     //> objects
     // Owners, declared after the frame loop, go before it: the loop has waited for the GPU by then.
-    const vkt::RenderPass renderPass =
-        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
-    vkt::FramebufferSet framebuffers(device, renderPass); // one per target image, rebuilt with the swapchain
+    // Dynamic rendering needs neither.
+    vkt::RenderPass renderPass;
+    std::optional<vkt::FramebufferSet> framebuffers; // one per target image, rebuilt with the swapchain
+    if (!dynamic) {
+        renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+        framebuffers.emplace(device, renderPass);
+    }
     //< objects
 
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
@@ -48,7 +54,8 @@ void run(const vkt::Options& options) {
             continue;
         }
         loop.beginPass(*frame, "render pass");
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers->get(loop, frame->imageIndex), frame->extent,
+                             {clear});
         vkCmdEndRenderPass(frame->cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
         loop.endPass(*frame);
         // The pass left the image in finalLayout, last touched by colour-attachment writes.

@@ -4,6 +4,8 @@
 #include "error.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 
 namespace vkt {
 

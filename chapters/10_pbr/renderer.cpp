@@ -105,8 +105,8 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     //> hdr-pass
     // Pass 1 renders into the HDR image and leaves it for the tone-map pass to sample. All frames
     // in flight share that image (and the depth and multisampled ones): this frame's writes wait
-    // for the previous frame's tone-map reads and float read-back (write-after-read), which the
-    // pass's incoming dependency adds to chapter 04's.
+    // for the previous frame's tone-map reads (write-after-read: FRAGMENT_SHADER, added to the
+    // incoming dependency) and float read-back (a transfer, which chapter 04's already covers).
     depthFormat_ = chooseDepthFormat(app.device);
     RenderPassDesc hdrDesc = colourPass(settings_.hdr, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     hdrDesc.attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;

@@ -87,7 +87,7 @@ void run(const vkt::Options& options) {
     vkt::RenderApp app(kChapter, options,
                        {.requiredFeatures = {vkt::Feature::Synchronization2},
                         .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading,
-                                             vkt::Feature::ShaderFloat16}});
+                                             vkt::Feature::ShaderFloat16, vkt::Feature::PipelineStatisticsQuery}});
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     std::optional<vkt::ParticleSystem> system;
     if (particles.count > 0) {
@@ -118,6 +118,8 @@ void run(const vkt::Options& options) {
     }
     //< frame
     if (system) system->collectAll(app.loop); // the last frames' snapshots and compute-queue timings
+    if (const std::optional<uint64_t> n = renderer.fragmentInvocations())
+        std::printf("fragment shader invocations in the HDR pass: %llu\n", static_cast<unsigned long long>(n.value()));
 
     std::vector<vkt::OutputFile> outputs; // written with --output and the others, all or nothing
     if (!dumpPath.empty()) {

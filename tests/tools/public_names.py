@@ -7,6 +7,10 @@ scope (functions, types, aliases, constants) that no code of that folder uses ap
 declaration and definition, and fails on any that tests/data/public_name_exceptions.txt does not
 list with a reason.
 
+Names are matched as words, not resolved: a member that shares its name with another in the
+same folder (PbrRenderer::record and an environment pass's record, say) counts as used. The test
+can miss such a name; it cannot flag a name that is used.
+
   public_names.py REPO_ROOT            the report; exit 1 on a name not excepted
   public_names.py REPO_ROOT --list     every such name, excepted or not (to write the exceptions)
 """

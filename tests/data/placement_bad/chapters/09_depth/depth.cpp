@@ -1,4 +1,4 @@
 // A later chapter that writes a render pass of its own.
 void g() {
-    vkCreateRenderPass(0, 0, 0, 0);
+    vkCreateRenderPass2(0, 0, 0, 0);
 }
