@@ -198,6 +198,12 @@ def env_lit(ref_hi, ref, scale):
 
 # ---- the benchmark ----
 
+def in_order(settings, measured):
+    """The settings that were measured, in their knob's order, each with its measurement (what
+    Bench.timed returns for it); a setting the device does not offer has none and is left out."""
+    return [(s, measured[s[0]]) for s in settings if s[0] in measured]
+
+
 class Bench:
     def __init__(self, build, out, opts):
         self.build, self.out, self.opts = build, out, opts
@@ -366,10 +372,7 @@ class Bench:
 
         measured, missing = yield from self.timed(name, settings, run_one)
         rows = []
-        for label, extra, rank in settings:
-            if label not in measured:
-                continue
-            tsum, csum, p = measured[label]
+        for (label, extra, rank), (tsum, csum, p) in in_order(settings, measured):
             codes = ref_codes
             if codes is None:  # chapter 10: the reference's HDR through the tone curve in double
                 try:
@@ -583,10 +586,7 @@ def tone_map_knob(b):
 
     measured, missing = yield from b.timed(name, settings, run_one)
     rows = []
-    for op, _, rank in settings:
-        if op not in measured:
-            continue
-        tsum, csum, p = measured[op]
+    for (op, _, rank), (tsum, csum, p) in in_order(settings, measured):
         row = dict(knob=name, setting=op, rank=rank, group="ACES" if op.startswith("aces") else op,
                    reference="published transforms" if op.startswith("aces") else "", is_reference=0,
                    time_pass="tone-map pass")
@@ -653,10 +653,7 @@ def depth_knob(b, name, cases, note, resolved):
 
     measured, missing = yield from b.timed(name, [s[:3] for s in settings], run_one)
     rows = []
-    for label, _, rank, group, key in settings:
-        if label not in measured:
-            continue
-        tsum, csum, _ = measured[label]
+    for (label, _, rank, group, key), (tsum, csum, _) in in_order(settings, measured):
         row = dict(knob=name, setting=label, rank=rank, group=group, reference="direct measurement", is_reference=0,
                    time_pass="depth pass", physical=resolved[key], physical_unit="smallest separation resolved at "
                    "1000 units, in scene units")
@@ -696,10 +693,7 @@ def particle_knob(b):
 
     measured, missing = yield from b.timed(name, settings, run_one)
     rows = []
-    for label, (integrator, _), rank in settings:
-        if label not in measured:
-            continue
-        tsum, csum, pl = measured[label]
+    for (label, (integrator, _), rank), (tsum, csum, pl) in in_order(settings, measured):
         row = dict(knob=name, setting=label, rank=rank, group=integrator, reference="closed form", is_reference=0,
                    time_pass="particle update", physical=pl["err"], physical_unit="largest position error (m)")
         row.update(b.time_fields(tsum, csum))

@@ -18,29 +18,24 @@ def lines_of(folder):
 
 def collect(data):
     chapters = sorted(d for d in os.listdir(os.path.join(ROOT, "chapters")) if re.match(r"^\d\d_", d))
+    files = {c: lines_of(f"chapters/{c}") for c in chapters}
     common = lines_of("common")
     common_total = sum(common.values())
     rows = ["| chapter | files | lines it adds | largest file | lines read by its end (with common/) |",
             "| --- | --- | --- | --- | --- |"]
     read = common_total
-    first_six = 0
-    largest_lesson = ("", 0)
     for c in chapters:
-        files = lines_of(f"chapters/{c}")
-        added = sum(files.values())
+        added = sum(files[c].values())
         read += added
-        name, biggest = max(files.items(), key=lambda kv: kv[1])
-        if biggest > largest_lesson[1]:
-            largest_lesson = (name, biggest)
-        if int(c[:2]) <= 6:
-            first_six += added
-        rows.append(f"| {c} | {len(files)} | {added:,} | {os.path.basename(name)} ({biggest:,}) | {read:,} |")
+        name, biggest = max(files[c].items(), key=lambda kv: kv[1])
+        rows.append(f"| {c} | {len(files[c])} | {added:,} | {os.path.basename(name)} ({biggest:,}) | {read:,} |")
     rows.append(f"| common/ | {len(common)} | {common_total:,} | | |")
     data.table("readme/path.md", "<sub>Counted by bench/figure_sources/path.py from the sources as they "
                "are committed.</sub>\n\n" + "\n".join(rows))
-    data.fig("path.first-six", f"{first_six:,}")
-    data.fig("path.ch03", f"{sum(lines_of('chapters/03_swapchain').values()):,}")
-    data.fig("path.largest", f"{largest_lesson[1]:,}")
-    data.fig("path.largest-file", os.path.relpath(largest_lesson[0], "chapters"))
-    over = sum(1 for c in chapters for n in lines_of(f"chapters/{c}").values() if n > 350)
-    data.fig("path.over-350", str(over))
+    every = {name: n for c in chapters for name, n in files[c].items()}
+    largest = max(every, key=every.get)
+    data.fig("path.first-six", f"{sum(sum(files[c].values()) for c in chapters if int(c[:2]) <= 6):,}")
+    data.fig("path.ch03", f"{sum(files['03_swapchain'].values()):,}")
+    data.fig("path.largest", f"{every[largest]:,}")
+    data.fig("path.largest-file", os.path.relpath(largest, "chapters"))
+    data.fig("path.over-350", str(sum(1 for n in every.values() if n > 350)))

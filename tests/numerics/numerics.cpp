@@ -142,7 +142,26 @@ std::string guideCause(const Sample& s) {
 struct ShadingCounts {
     size_t inputs = 0, nonFinite = 0, contract = 0, outOfBound = 0, falloffOut = 0, nonzero = 0, guide = 0;
     size_t saturated = 0, skipped = 0;
+    ShadingCounts& operator+=(const ShadingCounts& o) {
+        inputs += o.inputs, nonFinite += o.nonFinite, contract += o.contract, outOfBound += o.outOfBound;
+        falloffOut += o.falloffOut, nonzero += o.nonzero, guide += o.guide, saturated += o.saturated;
+        skipped += o.skipped;
+        return *this;
+    }
 };
+
+// The point light's falloff on the GPU, `w`, against I / max(d, 0.01)^2: to 32 ULP (three roundings
+// and a division on a length from sqrt(dot)); 0 for a light vector that is not finite; 0 allowed
+// where d^2 leaves float's range; the largest float or Inf where the exact value does.
+bool falloffWithinBound(const Sample& s, double w) {
+    const double falloff = vkt::test::referenceFalloff(d3(s.l), s.params[2]);
+    if (!vkt::test::finite(d3(s.l))) return w == 0.0;
+    const double close = 32 * 0x1p-24 * falloff;
+    if (dot(d3(s.l), d3(s.l)) > double(FLT_MAX)) return w == 0.0 || std::fabs(w - falloff) <= close;
+    if (falloff > double(FLT_MAX)) return w >= double(FLT_MAX) * (1 - 32 * 0x1p-24);
+    // A denormal intensity may be flushed to zero.
+    return std::fabs(w - falloff) <= close + (s.params[2] < FLT_MIN ? falloff : 0.0) + 0x1p-126;
+}
 
 Json countsJson(const ShadingCounts& c) {
     return {{"inputs", c.inputs},           {"non_finite", c.nonFinite},   {"not_black", c.contract},
@@ -230,22 +249,12 @@ Json checkShadingFloat(const vkt::Device& device, const vkt::SpirvShader& code, 
                     ++c.outOfBound;
                 }
             }
-            // The falloff: I / max(d, 0.01)^2 to 32 ULP (three roundings and a division on a length
-            // from sqrt(dot)); 0 where d^2 leaves float's range; the largest float or Inf where the
-            // exact value does.
-            const double falloff = vkt::test::referenceFalloff(d3(s.l), s.params[2]);
-            const double lengthSquared = dot(d3(s.l), d3(s.l));
             const double w = ours[3];
-            const bool falloffOk =
-                !vkt::test::finite(d3(s.l))       ? w == 0.0
-                : lengthSquared > double(FLT_MAX) ? (w == 0.0 || std::fabs(w - falloff) <= 32 * 0x1p-24 * falloff)
-                : falloff > double(FLT_MAX)
-                    ? w >= double(FLT_MAX) * (1 - 32 * 0x1p-24)
-                    : std::fabs(w - falloff) <=
-                          32 * 0x1p-24 * falloff + (s.params[2] < FLT_MIN ? falloff : 0.0) + 0x1p-126;
+            const bool falloffOk = falloffWithinBound(s, w);
             if (!falloffOk) {
                 if (printed++ < 5)
-                    std::printf("  falloff out of bound: sample %zu: GPU %.9g, reference %.9g\n", i, w, falloff);
+                    std::printf("  falloff out of bound: sample %zu: GPU %.9g, reference %.9g\n", i, w,
+                                vkt::test::referenceFalloff(d3(s.l), s.params[2]));
                 ++c.falloffOut;
             }
             // The guide's code does not see the intensity: of the earlier grid's copies, one per
@@ -256,8 +265,9 @@ Json checkShadingFloat(const vkt::Device& device, const vkt::SpirvShader& code, 
             for (int k = 0; k < 3; ++k) guideBad = guideBad || !std::isfinite(guide[k]);
             if (guideBad && !guideDuplicate) {
                 ++c.guide;
-                auto& cause = causes[guideCause(s)];
-                if (guideCause(s) == "other" && cause.first < 3)
+                const std::string why = guideCause(s);
+                auto& cause = causes[why];
+                if (why == "other" && cause.first < 3)
                     std::printf(
                         "  guide, no named cause (%s): N (%g %g %g) V (%g %g %g) light (%g %g %g) base (%g %g %g) "
                         "r %g metallic %g\n",
@@ -268,7 +278,7 @@ Json checkShadingFloat(const vkt::Device& device, const vkt::SpirvShader& code, 
                 cause.second.insert(f);
                 if (i >= in.earlierGridBegin && i < in.earlierGridEnd) {
                     ++earlierGuide;
-                    ++earlierCauses[guideCause(s)];
+                    ++earlierCauses[why];
                 }
             }
         }
@@ -278,13 +288,7 @@ Json checkShadingFloat(const vkt::Device& device, const vkt::SpirvShader& code, 
         Json j = countsJson(c);
         j["family"] = in.families[f].name;
         families.push_back(j);
-        total.inputs += c.inputs;
-        total.nonFinite += c.nonFinite;
-        total.contract += c.contract;
-        total.outOfBound += c.outOfBound;
-        total.falloffOut += c.falloffOut;
-        total.nonzero += c.nonzero;
-        total.guide += c.guide;
+        total += c;
     }
     Json guideCauses = Json::array();
     for (const auto& [cause, v] : causes) {

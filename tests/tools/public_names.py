@@ -14,6 +14,7 @@ can miss such a name; it cannot flag a name that is used.
   public_names.py REPO_ROOT            the report; exit 1 on a name not excepted
   public_names.py REPO_ROOT --list     every such name, excepted or not (to write the exceptions)
 """
+import functools
 import os
 import re
 import sys
@@ -32,12 +33,18 @@ def strip_comments(text):
     return "\n".join(line.split("//", 1)[0] for line in text.splitlines())
 
 
+@functools.lru_cache(maxsize=None)
+def code_lines(path):
+    """A file's lines without comments, read once however many names are looked up in it."""
+    return strip_comments(open(path, encoding="utf-8").read()).splitlines()
+
+
 def declared(header):
     """Namespace-scope names, and the public member functions of the classes and structs there."""
     names = {}
     depth = 0
     current, public = None, False
-    for line in strip_comments(open(header, encoding="utf-8").read()).splitlines():
+    for line in code_lines(header):
         if line.startswith("namespace"):
             depth = 0  # a namespace does not nest what it holds
             continue
@@ -71,7 +78,7 @@ def uses(name, files):
     definition = re.compile(r"^[A-Za-z_][\w:<>,\s\*&]*?\b(?:\w+::)?%s\s*\(" % re.escape(name))
     count = 0
     for f in files:
-        for line in strip_comments(open(f, encoding="utf-8").read()).splitlines():
+        for line in code_lines(f):
             if not word.search(line):
                 continue
             m = DECL[0].match(line.strip())
