@@ -47,7 +47,8 @@ import timing  # noqa: E402
 
 FIELDS = ["knob", "setting", "rank", "group", "reference", "is_reference", "repeats", "time_pass", "time_ms_median",
           "time_ms_lo", "time_ms_hi", "cpu_frame_ms_median", "de00_mean", "de00_p99", "region_de00_mean", "ssim255",
-          "code_rmse", "rel_err_mean", "rel_err_p99", "rel_err_max", "loglum_rmse", "physical", "physical_unit", "image", "device",
+          "code_rmse", "rel_err_mean", "rel_err_p99", "rel_err_max", "loglum_rmse", "physical", "physical_unit", "reference_error",
+          "image", "device",
           "driver", "date", "size", "frames", "warmup"]
 
 from accuracy_rules import REFERENCE_KINDS, TOLERANCE_ABS, TOLERANCE_REL  # noqa: E402,F401
@@ -218,8 +219,31 @@ class Bench:
         self.failures, self.notes = [], []
         self.pending = []  # the knobs' generators (add, run_all)
         self.scenes = os.path.join(build, "assets", "scenes")
-        self.tool = next((os.path.join(build, d, "tonemap_reference") for d in ("tests", "bin")
-                          if os.path.exists(os.path.join(build, d, "tonemap_reference"))), None)
+        self.tool = self.find_tool("tonemap_reference")
+        self.truths = {}  # (scene, size) -> what ibl_truth returns
+
+    def find_tool(self, name):
+        """A test program of the build (build/tests), or of a packed build (bin/)."""
+        return next((os.path.join(self.build, d, name) for d in ("tests", "bin")
+                     if os.path.exists(os.path.join(self.build, d, name))), None)
+
+    def ibl_truth(self, scene):
+        """Chapter 10's environment light in double for `scene` at the benchmark's size, by
+        tests/pbr/ibl_reference: (the mean of its two independent halves, half A, half B, its summary
+        line). NaN where it does not compute (edges, textured surfaces)."""
+        key = (scene, self.w, self.h)
+        if key not in self.truths:
+            tool = self.find_tool("ibl_reference")
+            if tool is None:
+                raise Failed("ibl_reference is not built")
+            grid = 64 if self.quick else 128
+            a, b = os.path.join(self.tmp, "truth_a.pfm"), os.path.join(self.tmp, "truth_b.pfm")
+            done = subprocess.run([tool, scene, f"{self.w}x{self.h}", str(grid), a, b], capture_output=True, text=True)
+            if done.returncode != 0:
+                raise Failed(f"ibl_reference: {done.stderr.strip()}")
+            ha, hb = read_pfm(a), read_pfm(b)
+            self.truths[key] = ((ha + hb) / 2, ha, hb, done.stdout.strip())
+        return self.truths[key]
 
     def want(self, name):
         return not self.opts["only"] or name in self.opts["only"]
@@ -326,7 +350,7 @@ class Bench:
 
     def _knob(self, name, chapter, settings, reference_extra, region_of, note, reference, scale=4, time_pass=None,
              cost_from_stdout=None, group_by_setting=False, clamp=None, display="srgb", reference_setting=None,
-             bounds=()):
+             bounds=(), truth=None):
         """settings: [(label, extra args, accuracy rank)]. scale: the reference's resolution factor
         (1: the reference is a setting at the same size). time_pass: the --timings pass whose GPU
         time is the cost (default: the first). cost_from_stdout: a function of the chapter's
@@ -334,18 +358,30 @@ class Bench:
         --output-float is its 8-bit target decoded) or "filmic" (chapter 10: the reference's HDR
         through the scene's tone curve in double). reference_setting: the label of the setting
         that is the reference itself (error 0 by construction, no evidence). bounds: [(setting,
-        field, limit, why)]: a derived bound that setting's error must keep under --check."""
+        field, limit, why)]: a derived bound that setting's error must keep under --check. truth: a
+        scene whose ground truth tests/pbr/ibl_reference computes in double; it replaces the
+        rendered reference, and the pixels it leaves out (NaN) are outside the region and count
+        as no error in the whole-image figures (each setting's own value stands in for them)."""
         if not self.want(name):
             return
         w, h = self.w, self.h
+        known = None
         try:
-            ref_lin_hi, ref_png_hi, _, _ = self.render(chapter, (w * scale, h * scale), reference_extra, slug(name) + "_ref")
+            if truth:
+                ref_lin, half_a, half_b, summary = self.ibl_truth(truth)
+                known = np.isfinite(ref_lin).all(axis=2)
+                ref_lin_hi = ref_lin = np.where(known[..., None], ref_lin, 0.0)
+                note += f"; the ground truth: {summary}"
+            else:
+                ref_lin_hi, ref_png_hi, _, _ = self.render(chapter, (w * scale, h * scale), reference_extra,
+                                                           slug(name) + "_ref")
         except Failed as e:
             self.failures.append(f"{name}: the reference failed: {e}")
             self.results[name] = ([], note, len(settings))
             return
-        ref_lin = downsample(ref_lin_hi, scale)
-        region = region_of(ref_lin_hi, ref_lin, scale)
+        if not truth:
+            ref_lin = downsample(ref_lin_hi, scale)
+        region = region_of(ref_lin_hi, ref_lin, scale) & (known if known is not None else True)
         ref_codes = srgb_encode(ref_lin) if display == "srgb" else None
         ref_pfm = os.path.join(self.tmp, slug(name) + "_ref_down.pfm")
         write_pfm(ref_pfm, ref_lin)
@@ -372,15 +408,29 @@ class Bench:
 
         measured, missing = yield from self.timed(name, settings, run_one)
         rows = []
+        own_error = None  # the ground truth's own error, in the region's CIEDE2000
         for (label, extra, rank), (tsum, csum, p) in in_order(settings, measured):
-            codes = ref_codes
+            codes, lin_ref = ref_codes, ref_lin
+            exposure = chapter_exposure(extra, self.scenes)
+            if truth:  # the setting's own pixels stand in where the ground truth has none
+                lin_ref = np.where(known[..., None], ref_lin, p["lin"])
+                write_pfm(ref_pfm, lin_ref)
             if codes is None:  # chapter 10: the reference's HDR through the tone curve in double
                 try:
-                    codes = self.tone_map(ref_pfm, p["pngpath"], chapter_exposure(extra, self.scenes), "filmic")
+                    codes = self.tone_map(ref_pfm, p["pngpath"], exposure, "filmic")
+                    if truth and own_error is None:
+                        # Half the CIEDE2000 between the two independent halves: one standard
+                        # deviation of their mean, in the unit the knob is judged by.
+                        halves = []
+                        for k, half in enumerate((half_a, half_b)):
+                            path = os.path.join(self.tmp, f"truth_half_{k}.pfm")
+                            write_pfm(path, np.where(known[..., None], half, p["lin"]))
+                            halves.append(self.tone_map(path, p["pngpath"], exposure, "filmic"))
+                        own_error = display_errors(halves[0], halves[1], region)["region_de00_mean"] / 2
                 except Failed as e:
                     self.failures.append(f"{name}: {label}: {e}")
                     continue
-            lin_img, lin_ref = p["lin"], ref_lin
+            lin_img = p["lin"]
             if clamp is not None:
                 lin_img, lin_ref = np.minimum(lin_img, clamp), np.minimum(lin_ref, clamp)
             row = dict(knob=name, setting=label, rank=rank, group=label if group_by_setting else "", reference=reference,
@@ -390,11 +440,17 @@ class Bench:
             if display != "srgb":
                 row.update(hdr_errors(lin_img, lin_ref, region))
             row["image"] = p["image"]
+            row["reference_error"] = own_error if own_error is not None else ""
             for setting, field, limit, why in bounds:
                 if setting == label and not row[field] <= limit:
                     self.failures.append(f"{name}: {label}: {field} {row[field]:.3g} is above its bound {limit:.3g} "
                                          f"({why})")
             rows.append(row)
+        if own_error is not None:
+            note += f"; its own error: {own_error:.3g} CIEDE2000 in the region"
+            if not own_error < TOLERANCE_ABS:
+                self.failures.append(f"{name}: the ground truth's own error ({own_error:.3g} CIEDE2000) is not below "
+                                     f"the smallest difference the benchmark tells apart ({TOLERANCE_ABS})")
         self.settle(name, rows, note, settings, missing)
 
     def time_fields(self, tsum, csum):
@@ -528,8 +584,9 @@ def chapter_knobs(b):
            eight, lit, "chapter 10's eight-light scene with --max-lights N (the N lights with the most radiance at the "
            "scene's centre); region: lit pixels", "convergence", scale=1, display="filmic", reference_setting="8")
     full = ["--irradiance-samples", "1024", "--prefilter-samples", "1024", "--lut-samples", "1024"]
-    env = ["--scene", os.path.join(scenes, "environment.json")] + hdr
-    counts = [4, 16, 64] if b.quick else [4, 16, 64, 256]
+    env_scene = os.path.join(scenes, "environment.json")
+    env = ["--scene", env_scene] + hdr
+    counts = [4, 16, 64, 1024] if b.quick else [4, 16, 64, 256, 1024]
     for flag, label, which in [("--irradiance-samples", "irradiance samples", "irradiance"),
                                ("--prefilter-samples", "prefilter samples", "prefiltered"),
                                ("--lut-samples", "BRDF-table samples", "BRDF table")]:
@@ -538,10 +595,19 @@ def chapter_knobs(b):
             extra = list(full)
             extra[extra.index(flag) + 1] = str(n)
             settings.append((str(n), env + extra, i))
-        b.knob(label, "10_pbr", settings, env + full, lit_interior,
-               f"chapter 10's environment scene, {label} per texel (the others at 1024); reference: 1024 at the same "
-               "size; region: lit pixels; cost: that pass's GPU time, paid once at load, not per frame",
-               "convergence", scale=1, cost_from_stdout=load_pass(which), display="filmic")
+        b.knob(label, "10_pbr", settings, None, lit_interior,
+               f"chapter 10's environment scene, {label} per texel (the others at 1024); reference: the split sum's "
+               "integrals in double (tests/pbr/ibl_reference); region: lit pixels away from edges, untextured; cost: "
+               "that pass's GPU time, paid once at load, not per frame",
+               "monte carlo", scale=1, cost_from_stdout=load_pass(which), display="filmic", truth=env_scene)
+    widths = [128, 256] if b.quick else [128, 256, 512]
+    b.knob("prefiltered map size", "10_pbr",
+           [(f"{w}x{w // 2}", env + full + ["--prefilter-width", str(w)], i) for i, w in enumerate(widths)], None,
+           lit_interior, "chapter 10's environment scene, the prefiltered map's base level (each of its five levels "
+           "halves it; level 4, roughness 1, is a sixteenth as wide), every sample count at 1024; reference: the split "
+           "sum's integrals in double (tests/pbr/ibl_reference); region: lit pixels away from edges, untextured; "
+           "cost: the prefiltered pass's GPU time, paid once at load", "monte carlo", scale=1,
+           cost_from_stdout=load_pass("prefiltered"), display="filmic", truth=env_scene)
     envq = ["--scene", os.path.join(scenes, "environment.json")]
     b.knob("quality presets", "10_pbr", [(q, envq + ["--quality", q], i) for i, q in enumerate(["low", "medium", "high"])],
            envq + ["--quality", "reference"], env_lit,

@@ -5,6 +5,7 @@ bench/accuracy_report.py (which writes the tables): the kinds of reference and t
 REFERENCE_KINDS = {
     "closed form": "a closed-form solution",
     "published transforms": "the published transforms, in double",
+    "monte carlo": "the model's integrals by Monte Carlo in double, with their own error stated (a ground truth)",
     "direct measurement": "measured directly, no reference image",
     "convergence": "the same renderer at its most accurate setting (convergence only)",
     "supersampled": "the same renderer at its most accurate setting, at 4x the resolution and box-filtered "

@@ -13,6 +13,8 @@ cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
 [ -x "$build/tests/pbr_reference" ] && cp "$build/tests/pbr_reference" "$dest/bin/"
 # Chapter 11's physics reference and its test scenes, likewise.
 [ -x "$build/tests/particle_reference" ] && cp "$build/tests/particle_reference" "$dest/bin/"
+# Chapter 10's environment light in double (the accuracy benchmark's sample-count knobs).
+[ -x "$build/tests/ibl_reference" ] && cp "$build/tests/ibl_reference" "$dest/bin/"
 # Chapter 10's tone maps in double (the accuracy benchmark's tone-map knob).
 [ -x "$build/tests/tonemap_reference" ] && cp "$build/tests/tonemap_reference" "$dest/bin/"
 mkdir -p "$dest/assets/test_particles" && cp "$root"/tests/data/particles/*.json "$dest/assets/test_particles/"

@@ -550,7 +550,7 @@ add_test(NAME accuracy_check_fails COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT
                                            "${PROJECT_BINARY_DIR}")
 set_tests_properties(accuracy_cost_quick accuracy_check_fails PROPERTIES LABELS "bench" TIMEOUT 300
   ENVIRONMENT "${VKT_BENCH_ENV}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
-set_tests_properties(accuracy_check_fails PROPERTIES PASS_REGULAR_EXPRESSION "6 of 6 cases as expected")
+set_tests_properties(accuracy_check_fails PROPERTIES PASS_REGULAR_EXPRESSION "8 of 8 cases as expected")
 # The timing method's interval and Pareto rules (bench/timing.py), and every measured figure on
 # the pages against the committed data it is written from (bench/figures.py).
 add_test(NAME bench_timing_self_test COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/timing.py" --self-test)

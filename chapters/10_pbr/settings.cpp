@@ -37,6 +37,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--irradiance-samples", "N", "environment light: samples per irradiance texel"},
         {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
         {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
+        {"--prefilter-width", "N", "environment light: the prefiltered map's width (level 0; default 128)"},
         kShaderDirFlag,
     };
 }
@@ -139,6 +140,7 @@ PbrSettings pbrSettings(const Options& options) {
     s.ibl.irradianceSamples = options.uintValue("--irradiance-samples", preset.irradianceSamples, 1, 1u << 16);
     s.ibl.prefilterSamples = options.uintValue("--prefilter-samples", preset.prefilterSamples, 1, 1u << 16);
     s.ibl.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
+    s.ibl.prefilterWidth = options.uintValue("--prefilter-width", s.ibl.prefilterWidth, 16, 4096);
     return s;
 }
 

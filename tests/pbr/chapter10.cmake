@@ -4,8 +4,19 @@ add_executable(pbr_reference pbr/reference.cpp)
 target_link_libraries(pbr_reference PRIVATE vkt::pbr vkt_warnings)
 add_executable(tonemap_reference pbr/tonemap_reference.cpp)
 target_link_libraries(tonemap_reference PRIVATE vkt::pbr vkt_warnings)
+add_executable(ibl_reference pbr/ibl_reference.cpp)
+target_link_libraries(ibl_reference PRIVATE vkt::pbr vkt_warnings Threads::Threads)
 set(VKT_SCENES "${PROJECT_SOURCE_DIR}/assets/scenes")
 set(VKT_TEST_SCENES "${CMAKE_CURRENT_SOURCE_DIR}/data/scenes")
+
+# The environment light's ground truth in double (the accuracy benchmark's reference for the
+# environment's sample counts): its closed form against quadrature, its estimators against
+# environments whose integrals are known, A and B each against a second integration method.
+vkt_test(10_ibl_reference_self_check LABEL 10_pbr CMD $<TARGET_FILE:ibl_reference> --self-check
+         STDOUT_HAS "self-check ok")
+vkt_test(10_ibl_reference_refuses_lights LABEL 10_pbr EXIT 1 CMD $<TARGET_FILE:ibl_reference>
+         ${VKT_SCENES}/default.json 8x8 2 ${VKT_TEST_OUT}/ibl_a.pfm ${VKT_TEST_OUT}/ibl_b.pfm
+         STDERR_HAS "ibl_reference: .*default.json: the scene has lights")
 
 # The default scene (the sphere grid and the textured glTF panel) against the reference.
 vkt_test(10_pbr_reference LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/render_and_check.sh" ${ch10}

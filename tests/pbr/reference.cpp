@@ -28,6 +28,7 @@
 #include "../tools/pfm.hpp"
 #include "error.hpp"
 #include "scene.hpp"
+#include "trace.hpp"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -47,6 +48,10 @@ namespace {
 using glm::dvec2;
 using glm::dvec3;
 using glm::dvec4;
+using vkt::test::Hit;
+using vkt::test::srgbDecode;
+using vkt::test::Tracer;
+using vkt::test::uniformTexel;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Pfm {
@@ -118,84 +123,6 @@ dvec3 shade(const vkt::Scene& scene, const Surface& s, const dvec3& eye) {
 }
 //< reference-brdf
 
-double srgbDecode(double c) {
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-struct Hit {
-    double t = 1e300;
-    size_t object = 0;
-    uint32_t tri = 0;
-    double b1 = 0, b2 = 0;
-};
-
-class Tracer {
-  public:
-    explicit Tracer(const vkt::Scene& scene) : scene_(scene) {
-        for (const vkt::SceneObject& o : scene.objects) {
-            const vkt::PbrMesh& m = scene.meshes[size_t(o.mesh)];
-            const glm::dmat4 model(o.transform);
-            std::vector<dvec3> p;
-            dvec3 centre(0);
-            for (const vkt::PbrVertex& v : m.vertices) p.push_back(dvec3(model * dvec4(dvec3(v.position), 1.0)));
-            for (const dvec3& q : p) centre += q / double(p.size());
-            double radius = 0;
-            for (const dvec3& q : p) radius = std::max(radius, glm::length(q - centre));
-            world_.push_back(std::move(p));
-            bounds_.push_back({centre, radius});
-        }
-    }
-
-    std::optional<Hit> trace(const dvec3& origin, const dvec3& dir) const {
-        Hit best;
-        bool any = false;
-        for (size_t o = 0; o < world_.size(); ++o) {
-            const dvec3 oc = origin - bounds_[o].first;
-            const double b = glm::dot(oc, dir), c = glm::dot(oc, oc) - bounds_[o].second * bounds_[o].second * 1.0001;
-            if (b * b - c < 0) continue;
-            const std::vector<uint32_t>& idx = scene_.meshes[size_t(scene_.objects[o].mesh)].indices;
-            for (uint32_t t = 0; t + 2 < idx.size(); t += 3) {
-                const dvec3 &a = world_[o][idx[t]], &e1 = world_[o][idx[t + 1]] - a, &e2 = world_[o][idx[t + 2]] - a;
-                const dvec3 pv = glm::cross(dir, e2);
-                const double det = glm::dot(e1, pv);
-                if (std::abs(det) < 1e-300) continue;
-                const dvec3 tv = origin - a;
-                const double u = glm::dot(tv, pv) / det;
-                if (u < 0 || u > 1) continue;
-                const dvec3 qv = glm::cross(tv, e1);
-                const double v = glm::dot(dir, qv) / det;
-                if (v < 0 || u + v > 1) continue;
-                const double dist = glm::dot(e2, qv) / det;
-                if (dist > 1e-9 && dist < best.t) {
-                    best = {dist, o, t, u, v};
-                    any = true;
-                }
-            }
-        }
-        return any ? std::optional(best) : std::nullopt;
-    }
-
-  private:
-    const vkt::Scene& scene_;
-    std::vector<std::vector<dvec3>> world_;
-    std::vector<std::pair<dvec3, double>> bounds_;
-};
-
-// A texel of a material's image, or nothing when the texels around it (radius 8) differ: there
-// the GPU's filtering blends neighbours and the reference would need its exact footprint.
-std::optional<glm::dvec4> uniformTexel(const vkt::Image8& image, dvec2 uv) {
-    const int w = int(image.width), h = int(image.height);
-    const int x = int(std::floor((uv.x - std::floor(uv.x)) * w)), y = int(std::floor((uv.y - std::floor(uv.y)) * h));
-    const uint8_t* centre = &image.rgba[(size_t(y) * size_t(w) + size_t(x)) * 4];
-    for (int dy = -8; dy <= 8; ++dy)
-        for (int dx = -8; dx <= 8; ++dx) {
-            const int sx = std::clamp(x + dx, 0, w - 1), sy = std::clamp(y + dy, 0, h - 1);
-            if (std::memcmp(&image.rgba[(size_t(sy) * size_t(w) + size_t(sx)) * 4], centre, 4) != 0)
-                return std::nullopt;
-        }
-    return glm::dvec4(centre[0], centre[1], centre[2], centre[3]) / 255.0;
-}
-
 } // namespace
 
 int main(int argc, char** argv) try {
@@ -251,14 +178,9 @@ int main(int argc, char** argv) try {
     const Tracer tracer(scene);
 
     // The camera ray through pixel (x + 0.5, y + 0.5), from the scene's camera, in double.
-    const vkt::Camera& cam = scene.camera;
-    const dvec3 eye(cam.position), forward = glm::normalize(dvec3(cam.target) - eye);
-    const dvec3 right = glm::normalize(glm::cross(forward, dvec3(cam.up))), up = glm::cross(right, forward);
-    const double tanHalf = std::tan(double(cam.fovY) / 2), aspect = double(image.width) / image.height;
-    auto ray = [&](double px, double py) {
-        const double nx = 2.0 * px / image.width - 1.0, ny = 1.0 - 2.0 * py / image.height; // +Y up
-        return glm::normalize(forward + right * (nx * tanHalf * aspect) + up * (ny * tanHalf));
-    };
+    const vkt::test::CameraRays ray(scene.camera, image.width, image.height);
+    const dvec3 eye = ray.eye, forward = ray.forward, right = ray.right, up = ray.up;
+    const double tanHalf = ray.tanHalf, aspect = ray.aspect;
 
     if (furnace) { //> furnace
         // Too much light: no pixel above the environment's radiance (plus 1e-3 for the shading's
@@ -345,26 +267,14 @@ int main(int argc, char** argv) try {
 
     size_t compared = 0, texturedCompared = 0, edges = 0, textured = 0, illConditioned = 0, failures = 0;
     double worst = 0;
-    // The material of the triangle a hit is on: the object's, else its submesh's, else glTF's default.
-    auto materialAt = [&](const Hit& h) {
-        const vkt::SceneObject& o = scene.objects[h.object];
-        int index = -1;
-        for (const vkt::PbrSubmesh& sm : scene.meshes[size_t(o.mesh)].submeshes)
-            if (h.tri >= sm.firstIndex && h.tri < sm.firstIndex + sm.indexCount) index = vkt::materialIndex(o, sm);
-        return index >= 0 ? scene.materials[size_t(index)] : vkt::PbrMaterial{};
-    };
+    auto materialAt = [&](const Hit& h) { return vkt::test::materialAt(scene, h); };
     // The untextured surface a ray through (x, y) hits on `object`, for the conditioning test.
     auto plainSurfaceAt = [&](double x, double y, size_t object) -> std::optional<Surface> {
         const dvec3 dir = ray(x, y);
         const auto h = tracer.trace(eye, dir);
         if (!h || h->object != object) return std::nullopt;
-        const vkt::SceneObject& o = scene.objects[h->object];
-        const vkt::PbrMesh& m = scene.meshes[size_t(o.mesh)];
         const vkt::PbrMaterial mat = materialAt(*h);
-        const glm::dvec3 n0(m.vertices[m.indices[h->tri]].normal), n1(m.vertices[m.indices[h->tri + 1]].normal),
-            n2(m.vertices[m.indices[h->tri + 2]].normal);
-        const glm::dmat3 nm = glm::inverseTranspose(glm::dmat3(glm::dmat4(o.transform)));
-        const dvec3 n = glm::normalize(nm * ((1 - h->b1 - h->b2) * n0 + h->b1 * n1 + h->b2 * n2));
+        const dvec3 n = vkt::test::normalAt(scene, *h);
         return Surface{eye + dir * h->t,      n,   dvec3(mat.baseColour), double(mat.metallic),
                        double(mat.roughness), 1.0, dvec3(mat.emissive)};
     };
@@ -392,9 +302,7 @@ int main(int argc, char** argv) try {
             return w0 * glm::dvec4(member(*v[0])) + hit->b1 * glm::dvec4(member(*v[1])) +
                    hit->b2 * glm::dvec4(member(*v[2]));
         };
-        const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(glm::dmat4(object.transform)));
-        dvec3 n =
-            glm::normalize(normalMatrix * dvec3(lerp([](const vkt::PbrVertex& q) { return glm::vec4(q.normal, 0); })));
+        const dvec3 n = vkt::test::normalAt(scene, *hit);
         const dvec2 uv = dvec2(lerp([](const vkt::PbrVertex& q) { return glm::vec4(q.uv, 0, 0); }));
         const dvec4 tan4 = lerp([](const vkt::PbrVertex& q) { return q.tangent; });
         bool uniform = true, anyTexture = false;

@@ -25,19 +25,23 @@ exec "{real}" "$@"
 """
 
 
-def fake_build(tmp, chapter=None, match=None, action=None):
+def fake_build(tmp, program=None, match=None, action=None):
+    """A copy of the build of links, with `program` (bin/NAME, or tests/NAME for a test tool)
+    replaced by the planted fault."""
     root = os.path.join(tmp, "build")
-    os.makedirs(os.path.join(root, "bin"))
-    for name in os.listdir(os.path.join(build, "bin")):
-        os.symlink(os.path.join(build, "bin", name), os.path.join(root, "bin", name))
-    for name in ("assets", "tests", "shaders"):
+    for folder in ("bin", "tests"):
+        os.makedirs(os.path.join(root, folder))
+        for name in os.listdir(os.path.join(build, folder)):
+            os.symlink(os.path.join(build, folder, name), os.path.join(root, folder, name))
+    for name in ("assets", "shaders"):
         if os.path.exists(os.path.join(build, name)):
             os.symlink(os.path.join(build, name), os.path.join(root, name))
-    if chapter:
-        path = os.path.join(root, "bin", chapter)
+    if program:
+        folder, name = program.split("/") if "/" in program else ("bin", program)
+        path = os.path.join(root, folder, name)
         os.remove(path)
         with open(path, "w") as f:
-            f.write(WRAPPER.format(match=match, action=action, real=os.path.join(build, "bin", chapter)))
+            f.write(WRAPPER.format(match=match, action=action, real=os.path.join(build, folder, name)))
         os.chmod(path, 0o755)
     return root
 
@@ -69,6 +73,10 @@ cases = [
     ("the HDR target breaks its bound", "hdr_target", "10_pbr", "--hdr-format rgba16f",
      replace("--hdr-format rgba16f", "--hdr-format rgba16f --max-lights 3"), 1,
      "hdr target: rgba16f: rel_err_max"),
+    ("the ground truth fails", "prefilter_samples", "tests/ibl_reference", "96x72", "echo 'planted' >&2; exit 1", 1,
+     "FAILED: prefilter samples: the reference failed: ibl_reference: planted"),
+    ("the ground truth is too noisy to rank the settings", "prefilter_samples", "tests/ibl_reference", "96x72 64",
+     replace("96x72 64", "96x72 2"), 1, "prefilter samples: the ground truth's own error"),
 ]
 bad = 0
 for what, knob, chapter, match, action, rc, text in cases:
