@@ -31,7 +31,7 @@ from accuracy_rules import REFERENCE_KINDS, TOLERANCE_ABS, TOLERANCE_REL  # noqa
 
 ORDER = ["msaa", "texture filtering", "depth", "depth format", "pbr msaa", "pbr sample shading", "hdr target",
          "brdf variants", "shading precision", "precise", "number of lights", "irradiance samples", "prefilter samples",
-         "BRDF-table samples", "quality presets", "tone map", "particle integrators"]
+         "BRDF-table samples", "prefiltered map size", "quality presets", "tone map", "particle integrators"]
 KNEE_SHARE = 0.10
 
 

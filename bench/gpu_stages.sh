@@ -19,7 +19,7 @@ XDG_CACHE_HOME=$(mktemp -d) XDG_RUNTIME_DIR=$(mktemp -d)
 export XDG_CACHE_HOME XDG_RUNTIME_DIR PYTHONUNBUFFERED=1
 ln -sfn "$g" "$root/.gpu-build"
 ten="pbr_msaa,pbr_sample_shading,hdr_target,brdf_variants,shading_precision,precise,number_of_lights,tone_map"
-ten="$ten,irradiance_samples,prefilter_samples,BRDF-table_samples,quality_presets"
+ten="$ten,irradiance_samples,prefilter_samples,BRDF-table_samples,prefiltered_map_size,quality_presets"
 stage() {
   case $1 in
   device)
