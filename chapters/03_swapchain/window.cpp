@@ -36,6 +36,7 @@ bool useHeadless(const Options& options) {
     return true;
 }
 
+//> surface-extensions
 std::vector<std::string> windowInstanceExtensions() {
     if (!ensureGlfw()) throw Error("glfwInit failed: no window system");
     uint32_t count = 0;
@@ -43,10 +44,13 @@ std::vector<std::string> windowInstanceExtensions() {
     if (!names) throw Error("GLFW found no Vulkan surface support for this window system");
     return std::vector<std::string>(names, names + count);
 }
+//< surface-extensions
 
 Window::Window(const std::string& title, Extent2D size, VkInstance instance) : instance_(instance) {
     if (!ensureGlfw()) throw Error("glfwInit failed: no window system");
+    //> no-api
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API); // Vulkan draws; no OpenGL context
+    //< no-api
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     glfw =
         glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
@@ -70,11 +74,13 @@ Window::Window(const std::string& title, Extent2D size, VkInstance instance) : i
     glfwSetKeyCallback(glfw, [](GLFWwindow* w, int key, int, int action, int) {
         if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
     });
+    //> create-surface
     const VkResult result = glfwCreateWindowSurface(instance, glfw, nullptr, &surface);
     if (result != VK_SUCCESS) {
         glfwDestroyWindow(glfw);
         throwVkError(result, "glfwCreateWindowSurface", __FILE__, __LINE__);
     }
+    //< create-surface
 }
 
 Window::~Window() {
