@@ -33,7 +33,8 @@ ACCURACY = "bench/results/2026-12-18-lavapipe/accuracy"
 # Pairs of runs of the reduced set, one right after the other (accuracy_cost.py --stability).
 ACCURACY_STABILITY = ["bench/results/2026-12-18-lavapipe/accuracy-stability",
                       "bench/results/2026-12-18-lavapipe/accuracy-stability-15",
-                      "bench/results/2026-12-18-lavapipe/accuracy-stability-3"]
+                      "bench/results/2026-12-18-lavapipe/accuracy-stability-3",
+                      "bench/results/2026-12-18-lavapipe/accuracy-stability-4"]
 
 
 class Data:
