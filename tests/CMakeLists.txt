@@ -293,6 +293,19 @@ vkt_test(06_pipeline_msaa_unsupported LABEL 06_pipeline EXIT 1 CMD ${ch06} --hea
          STDERR_HAS "--msaa 16: .* offers" STDERR_LINES_MAX 1)
 vkt_test(06_pipeline_msaa_not_power_of_two LABEL 06_pipeline EXIT 2 CMD ${ch06} --msaa 3 STDERR_HAS "power of two")
 vkt_windowed_test(06_pipeline_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240)
+# Dynamic rendering (chapter 04's PassTarget) draws the same images as the render pass, bit for bit,
+# in chapters 06-09: with and without MSAA's resolve, and with chapter 09's depth attachment.
+# vkt_dynamic_equals(NAME LABEL REFERENCE_TEST REFERENCE.png PROGRAM ARGS...)
+function(vkt_dynamic_equals name label reference_test reference)
+  vkt_render_test(${name} LABEL ${label} CMD ${ARGN} --dynamic-rendering --output ${VKT_TEST_OUT}/${name}.png
+                  CHECK compare ${VKT_TEST_OUT}/${reference} ${VKT_TEST_OUT}/${name}.png 0 0)
+  set_tests_properties(${name} PROPERTIES DEPENDS ${reference_test})
+endfunction()
+vkt_dynamic_equals(06_pipeline_dynamic 06_pipeline 06_pipeline_triangle 06_1x.png ${ch06} --size 320x240)
+vkt_dynamic_equals(06_pipeline_dynamic_msaa4 06_pipeline 06_pipeline_triangle_msaa4 06_4x.png ${ch06} --size 320x240
+                   --msaa 4)
+vkt_windowed_test(06_pipeline_dynamic_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240
+                  ARGS --msaa 4 --dynamic-rendering)
 
 # The pipeline cache: a corrupt file and a foreign one are ignored with a warning; a good one is used.
 add_test(NAME 06_pipeline_cache_files COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.sh" ${ch06} "${CMAKE_CURRENT_BINARY_DIR}/cache-test")
@@ -344,6 +357,8 @@ endforeach()
 vkt_render_test(07_buffers_cube_wide LABEL 07_buffers CMD ${ch07} --size 400x150 --frames 2 --dt 0.7 --output ${VKT_TEST_OUT}/07_wide.png
                 CHECK cube ${VKT_TEST_OUT}/07_wide.png 0.7 1)
 vkt_windowed_test(07_buffers_windowed LABEL 07_buffers PROGRAM 07_buffers SIZE 320x240)
+vkt_dynamic_equals(07_buffers_dynamic 07_buffers 07_buffers_cube_wide 07_wide.png ${ch07} --size 400x150 --frames 2
+                   --dt 0.7)
 vkt_test(07_buffers_bad_exposure LABEL 07_buffers EXIT 2 CMD ${ch07} --exposure bright STDERR_HAS "--exposure expects")
 
 # ---- chapter 08 ----
@@ -369,6 +384,8 @@ vkt_render_test(08_textures_mipmaps_change_grazing LABEL 08_textures CMD ${ch08}
                 CHECK differ ${VKT_TEST_OUT}/08_grazing_a1.png ${VKT_TEST_OUT}/08_grazing_nomips.png 4 0.02 STDOUT_HAS "1 mip level")
 set_tests_properties(08_textures_mipmaps_change_grazing PROPERTIES DEPENDS 08_textures_grazing_isotropic)
 vkt_windowed_test(08_textures_windowed LABEL 08_textures PROGRAM 08_textures SIZE 320x240)
+vkt_dynamic_equals(08_textures_dynamic 08_textures 08_textures_one_to_one 08_flat.png ${ch08} --view flat --filter nearest
+                   --no-mipmaps)
 foreach(c IN ITEMS "missing.png;no such file" "empty.png;the file is empty" "truncated.png;the file is truncated or corrupt"
                    "not_an_image.png;not an image in a format stb_image reads" "zero_size.png;it has no pixels"
                    "huge_declared.bmp;1x16711681 pixels is more than the chapters load"
@@ -428,6 +445,8 @@ vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x24
                 CHECK coverage ${VKT_TEST_OUT}/09_spider.png 0.05 STDOUT_HAS "19 group\\(s\\), 5 material\\(s\\)")
 set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDOUT=warning: material")
 vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
+vkt_dynamic_equals(09_depth_dynamic 09_depth 09_depth_model 09_torus.png ${ch09} --size 320x240 --frames 3 --dt 0.4)
+vkt_windowed_test(09_depth_dynamic_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ARGS --dynamic-rendering)
 # One polygon of 5000 corners (generated here): triangulating it would take seconds to minutes.
 set(VKT_HUGE_POLYGON "${CMAKE_CURRENT_BINARY_DIR}/huge_polygon.obj")
 if(NOT EXISTS "${VKT_HUGE_POLYGON}")

@@ -21,7 +21,8 @@ const vkt::ChapterInfo kChapter{
     .summary = "Draws the first triangle through a graphics pipeline, optionally with MSAA.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
     .extraFlags = {{"--msaa", "N", "samples per pixel: 1, 2, 4, 8 ... as the device offers (lavapipe: 1 or 4)"},
-                   vkt::kShaderDirFlag},
+                   vkt::kShaderDirFlag,
+                   vkt::kDynamicRenderingFlag},
 };
 
 // Linear; the tests' oracle uses the same documented value.
@@ -34,7 +35,10 @@ void run(const vkt::Options& options) {
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    const bool dynamic = options.has("--dynamic-rendering");
+    vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2}};
+    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
     const auto samples = static_cast<VkSampleCountFlagBits>(msaa);
@@ -42,12 +46,28 @@ void run(const vkt::Options& options) {
         throw vkt::Error("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
                          vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) + " samples");
 
-    //> pipeline
     vkt::PipelineCache cache(app.device);
     std::printf("pipeline cache %s: %s\n", cache.path.c_str(), cache.loaded ? "loaded" : "new");
     vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
     if (msaa > 1) vkt::addMultisampling(passDesc, samples);
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
+    //> msaa-target
+    // With MSAA the pass draws into a multisampled image of the target's size (recreated with the
+    // swapchain) and resolves it into the target: attachment 0 multisampled, attachment 1 the target.
+    vkt::Image msaaTarget;
+    vkt::PassTarget pass(
+        device, passDesc, dynamic,
+        [&](VkExtent2D extent) {
+            if (msaa > 1)
+                msaaTarget = vkt::createImage2D(
+                    app.device, extent, loop.format(),
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
+        },
+        [&](vkt::PassImage target) {
+            return msaa > 1 ? std::vector<vkt::PassImage>{{msaaTarget.handle, msaaTarget.view}, target}
+                            : std::vector<vkt::PassImage>{target};
+        });
+    //< msaa-target
+    //> pipeline
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
     // The shader modules are needed only while the pipeline is created (it keeps what it needs of
     // them), so they live in this lambda and are destroyed as soon as the pipeline exists.
@@ -61,35 +81,20 @@ void run(const vkt::Options& options) {
                                             .fragmentCode = &fragmentCode,
                                             .samples = samples,
                                             .layout = layout,
-                                            .renderPass = renderPass});
+                                            .renderPass = pass.renderPass(),
+                                            .rendering = &pass.desc()});
     }();
     //< pipeline
 
-    //> msaa-target
-    // With MSAA the pass draws into a multisampled image of the target's size (recreated with the
-    // swapchain) and resolves it into the target: attachment 0 multisampled, attachment 1 the target.
-    vkt::Image msaaTarget;
-    vkt::FramebufferSet framebuffers(
-        device, renderPass,
-        [&](VkExtent2D extent) {
-            if (msaa > 1)
-                msaaTarget = vkt::createImage2D(
-                    app.device, extent, loop.format(),
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples);
-        },
-        [&](VkImageView target) {
-            return msaa > 1 ? std::vector<VkImageView>{msaaTarget.view, target} : std::vector<VkImageView>{target};
-        });
-    //< msaa-target
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw
         const VkClearValue clear{.color = kBackground};
         loop.beginPass(*frame, "triangle");
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        pass.begin(loop, frame->cmd, frame->imageIndex, {frame->image, frame->view}, frame->extent, {clear});
         vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame->cmd, frame->extent);
         vkCmdDraw(frame->cmd, 3, 1, 0, 0); // three vertices, positions from gl_VertexIndex
-        vkCmdEndRenderPass(frame->cmd);
+        pass.end(frame->cmd);
         loop.endPass(*frame);
         //< draw
         loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));

@@ -104,8 +104,21 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
     const VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
                                                    .dynamicStateCount = 2,
                                                    .pDynamicStates = dynamics};
+    // Without a render pass (dynamic rendering), the pipeline names the formats it renders into.
+    const RenderPassDesc* r = d.renderPass == VK_NULL_HANDLE ? d.rendering : nullptr;
+    const VkFormat colourFormat = r ? r->attachments[r->colour.attachment].format : VK_FORMAT_UNDEFINED;
+    const VkFormat depthFormat = r && r->depth ? r->attachments[r->depth->attachment].format : VK_FORMAT_UNDEFINED;
+    const bool stencil = depthFormat == VK_FORMAT_D16_UNORM_S8_UINT || depthFormat == VK_FORMAT_D24_UNORM_S8_UINT ||
+                         depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT;
+    const VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+                                                  .colorAttachmentCount = 1,
+                                                  .pColorAttachmentFormats = &colourFormat,
+                                                  .depthAttachmentFormat = depthFormat,
+                                                  .stencilAttachmentFormat =
+                                                      stencil ? depthFormat : VK_FORMAT_UNDEFINED};
     const VkGraphicsPipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+        .pNext = r ? &rendering : nullptr,
         .stageCount = 2,
         .pStages = stages,
         .pVertexInputState = &vertexInput,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "descriptors.hpp"
+#include "pass_target.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
 
@@ -40,6 +41,8 @@ struct GraphicsPipelineDesc {
     std::optional<VkPipelineDepthStencilStateCreateInfo> depthStencil;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
+    // With no renderPass: dynamic rendering into the attachments of this description (their formats).
+    const RenderPassDesc* rendering = nullptr;
 };
 //< builder
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);

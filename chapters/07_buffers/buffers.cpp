@@ -89,7 +89,7 @@ glm::mat4 perspectiveVulkan(float fovyRadians, float aspect, float zNear, float 
 
 GraphicsPipelineDesc meshPipelineDesc(const ShaderModule& vertex, const ShaderModule& fragment,
                                       const SpirvShader& vertexCode, const SpirvShader& fragmentCode,
-                                      VkPipelineLayout layout, VkRenderPass renderPass) {
+                                      VkPipelineLayout layout, const PassTarget& pass) {
     const auto attributes = Vertex::attributes();
     return {.vertex = vertex,
             .fragment = fragment,
@@ -99,7 +99,8 @@ GraphicsPipelineDesc meshPipelineDesc(const ShaderModule& vertex, const ShaderMo
             .attributes = {attributes.begin(), attributes.end()},
             .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
             .layout = layout,
-            .renderPass = renderPass};
+            .renderPass = pass.renderPass(),
+            .rendering = &pass.desc()};
 }
 
 void drawMesh(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,

@@ -88,7 +88,7 @@ GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, co
 // counter-clockwise on screen). A chapter changes what it needs in the result.
 GraphicsPipelineDesc meshPipelineDesc(const ShaderModule& vertex, const ShaderModule& fragment,
                                       const SpirvShader& vertexCode, const SpirvShader& fragmentCode,
-                                      VkPipelineLayout layout, VkRenderPass renderPass);
+                                      VkPipelineLayout layout, const PassTarget& pass);
 
 // Records one draw of `mesh` over the whole image: the pipeline, dynamic viewport and scissor, the
 // mesh's buffers, descriptor set 0 and the vertex stage's push constants.

@@ -28,7 +28,8 @@ const vkt::ChapterInfo kChapter{
     .summary = "A spinning cube from vertex, index and uniform buffers.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
     .extraFlags = {{"--exposure", "X", "push-constant multiplier of the colour, 0..4 (default 1)"},
-                   vkt::kShaderDirFlag},
+                   vkt::kShaderDirFlag,
+                   vkt::kDynamicRenderingFlag},
 };
 
 constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
@@ -79,7 +80,10 @@ void run(const vkt::Options& options) {
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/mesh.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/mesh.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}});
+    const bool dynamic = options.has("--dynamic-rendering");
+    vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2}};
+    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
@@ -108,14 +112,12 @@ void run(const vkt::Options& options) {
     //< descriptors
 
     vkt::PipelineCache cache(app.device);
-    const vkt::RenderPass renderPass =
-        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    vkt::PassTarget pass(device, vkt::colourPass(loop.format(), loop.finalLayout()), dynamic);
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
-        device, cache.handle, vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass));
+        device, cache.handle, vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass));
 
-    vkt::FramebufferSet framebuffers(device, renderPass);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw
         // This slot's fence was waited on in begin(): the GPU is done with this uniform buffer.
@@ -125,10 +127,10 @@ void run(const vkt::Options& options) {
 
         const VkClearValue clear{.color = kBackground};
         loop.beginPass(*frame, "cube");
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        pass.begin(loop, frame->cmd, frame->imageIndex, {frame->image, frame->view}, frame->extent, {clear});
         // Pipeline, viewport and scissor, the cube's buffers, this slot's descriptor set, push constants:
         vkt::drawMesh(frame->cmd, frame->extent, pipeline, layout, sets[frame->slot], cube, push);
-        vkCmdEndRenderPass(frame->cmd);
+        pass.end(frame->cmd);
         loop.endPass(*frame);
         //< draw
         loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));

@@ -36,7 +36,8 @@ const vkt::ChapterInfo kChapter{
                     "maximum anisotropy, 1 = off (default: the device's maximum, when it has the feature)"},
                    {"--no-mipmaps", "", "sample level 0 only"},
                    {"--dump-mips", "DIR", "write every mip level as DIR/mipN.png"},
-                   vkt::kShaderDirFlag},
+                   vkt::kShaderDirFlag,
+                   vkt::kDynamicRenderingFlag},
 };
 
 constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
@@ -87,9 +88,11 @@ void run(const vkt::Options& options) {
 
     vkt::Options sized = options; // the flat view draws one texel per pixel
     if (flat && !sized.size) sized.size = vkt::Extent2D{pixels.width, pixels.height};
-    vkt::RenderApp app(
-        kChapter, sized,
-        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    const bool dynamic = options.has("--dynamic-rendering");
+    vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2},
+                                  .optionalFeatures = {vkt::Feature::SamplerAnisotropy}};
+    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    vkt::RenderApp app(kChapter, sized, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
@@ -134,25 +137,23 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
 
     vkt::PipelineCache cache(app.device);
-    const vkt::RenderPass renderPass =
-        vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    vkt::PassTarget pass(device, vkt::colourPass(loop.format(), loop.finalLayout()), dynamic);
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     vkt::GraphicsPipelineDesc pipelineDesc =
-        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass);
+        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
     pipelineDesc.cullMode = VK_CULL_MODE_NONE; // a quad, seen from either side
     const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
 
-    vkt::FramebufferSet framebuffers(device, renderPass);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         view.transforms = makeView(flat, frame->extent).transforms; // the aspect ratio follows the window
         std::memcpy(uniforms[frame->slot].mapped, &view.transforms, sizeof view.transforms);
         const vkt::shared::DrawPush push{.tint = {1, 1, 1, 1}, .exposure = 1.0f};
         const VkClearValue clear{.color = kBackground};
         loop.beginPass(*frame, "textured quad");
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers.get(loop, frame->imageIndex), frame->extent, {clear});
+        pass.begin(loop, frame->cmd, frame->imageIndex, {frame->image, frame->view}, frame->extent, {clear});
         vkt::drawMesh(frame->cmd, frame->extent, pipeline, layout, sets[frame->slot], quad, push);
-        vkCmdEndRenderPass(frame->cmd);
+        pass.end(frame->cmd);
         loop.endPass(*frame);
         loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
     }

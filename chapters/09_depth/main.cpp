@@ -40,7 +40,8 @@ const vkt::ChapterInfo kChapter{
                    {"--infinite-far", "", "with --reverse-z: no far plane at all"},
                    {"--depth-format", "d32|d24|d16", "the depth buffer's format (default: the most precise offered)"},
                    {"--demo", "overlap|overlap-swapped", "two overlapping quads at known depths instead of the model"},
-                   vkt::kShaderDirFlag},
+                   vkt::kShaderDirFlag,
+                   vkt::kDynamicRenderingFlag},
 };
 
 constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
@@ -114,9 +115,11 @@ void run(const vkt::Options& options) {
             model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
             model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
 
-    vkt::RenderApp app(
-        kChapter, options,
-        {.requiredFeatures = {vkt::Feature::Synchronization2}, .optionalFeatures = {vkt::Feature::SamplerAnisotropy}});
+    const bool dynamic = options.has("--dynamic-rendering");
+    vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2},
+                                  .optionalFeatures = {vkt::Feature::SamplerAnisotropy}};
+    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
 
@@ -126,15 +129,14 @@ void run(const vkt::Options& options) {
                                      : vkt::chooseDepthFormat(app.device);
     std::printf("depth format %s, %s%s\n", vkt::depthFormatName(depthFormat), reverseZ ? "reverse-Z" : "standard depth",
                 options.has("--infinite-far") ? " with an infinite far plane" : "");
-    vkt::Image depthImage; // one for all frames in flight: the render pass orders their use of it
+    vkt::Image depthImage; // one for all frames in flight: the pass's dependencies order their use of it
     vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
     vkt::addDepth(passDesc, depthFormat); // attachment 1
-    const vkt::RenderPass renderPass = vkt::createRenderPass(device, passDesc);
-    vkt::FramebufferSet framebuffers(
-        device, renderPass,
+    vkt::PassTarget pass(
+        device, passDesc, dynamic,
         [&](VkExtent2D extent) { depthImage = vkt::createDepthImage(app.device, extent, depthFormat); },
-        [&](VkImageView target) {
-            return std::vector<VkImageView>{target, depthImage.view};
+        [&](vkt::PassImage target) {
+            return std::vector<vkt::PassImage>{target, {depthImage.handle, depthImage.view}};
         });
     //< depth-setup
 
@@ -174,7 +176,7 @@ void run(const vkt::Options& options) {
     const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
     const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
     vkt::GraphicsPipelineDesc pipelineDesc =
-        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, renderPass);
+        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
     pipelineDesc.depthStencil = vkt::depthState(depthMode); // the field chapter 06 left for this chapter
     const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
     //< pipelines
@@ -196,8 +198,8 @@ void run(const vkt::Options& options) {
                       const std::vector<vkt::Vertex>& quadList) {
         std::memcpy(uniforms[frame.slot].mapped, &transforms, sizeof transforms);
         loop.beginPass(frame, "depth pass");
-        vkt::beginRenderPass(frame.cmd, renderPass, framebuffers.get(loop, frame.imageIndex), frame.extent,
-                             {{.color = kBackground}, {.depthStencil = {depthMode.clearValue(), 0}}});
+        pass.begin(loop, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent,
+                   {{.color = kBackground}, {.depthStencil = {depthMode.clearValue(), 0}}});
         vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkt::setViewportAndScissor(frame.cmd, frame.extent);
         vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frameSets[frame.slot], 0,
@@ -224,7 +226,7 @@ void run(const vkt::Options& options) {
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
             }
         }
-        vkCmdEndRenderPass(frame.cmd);
+        pass.end(frame.cmd);
         loop.endPass(frame);
         return vkt::renderPassResult(loop.finalLayout());
     };

@@ -33,10 +33,7 @@ void run(const vkt::Options& options) {
     }
     std::printf("%s\n", vkt::sceneSummary(scene).c_str());
 
-    vkt::RenderApp app(kChapter, options,
-                       {.requiredFeatures = {vkt::Feature::Synchronization2},
-                        .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading,
-                                             vkt::Feature::ShaderFloat16, vkt::Feature::PipelineStatisticsQuery}});
+    vkt::RenderApp app(kChapter, options, vkt::pbrDeviceRequirements(settings));
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
     // pass, the tone map into the frame's image, and the present (or the headless read-back).

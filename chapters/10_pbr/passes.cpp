@@ -56,12 +56,12 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
         vkCmdBeginQuery(frame.cmd, invocations, 0, 0);
         lastQuerySlot_ = frame.slot;
     }
-    beginRenderPass(frame.cmd, hdrPass_, hdrFramebuffers_->get(loop_, frame.imageIndex), frame.extent,
-                    msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
-                                                                    {},
-                                                                    {.depthStencil = {kPbrDepth.clearValue(), 0}}}
-                              : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
-                                                                    {.depthStencil = {kPbrDepth.clearValue(), 0}}});
+    hdr_->begin(loop_, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent,
+                msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
+                                                                {},
+                                                                {.depthStencil = {kPbrDepth.clearValue(), 0}}}
+                          : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
+                                                                {.depthStencil = {kPbrDepth.clearValue(), 0}}});
     setViewportAndScissor(frame.cmd, frame.extent);
     VkPipeline bound = VK_NULL_HANDLE;
     int boundMesh = -1;
@@ -81,15 +81,15 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
                                     &materialSets_[size_t(draw.material)], 0, nullptr);
         vkCmdDrawIndexed(frame.cmd, draw.part->indexCount, 1, draw.part->firstIndex, 0, 0);
     }
-    if (inside) inside({frame.cmd, hdrPass_.handle, samples_, frameData, frame.extent});
-    vkCmdEndRenderPass(frame.cmd);
+    if (inside) inside({frame.cmd, samples_, frameData, frame.extent});
+    hdr_->end(frame.cmd);
     if (invocations) vkCmdEndQuery(frame.cmd, invocations, 0);
     loop_.endPass(frame);
 }
 
 void PbrRenderer::recordTonemapPass(const Frame& frame) {
     loop_.beginPass(frame, "tone-map pass");
-    beginRenderPass(frame.cmd, tonemapPass_, tonemapFramebuffers_->get(loop_, frame.imageIndex), frame.extent,
+    tonemap_->begin(loop_, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent,
                     {{.color = {{0, 0, 0, 1}}}});
     vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, tonemapPipeline_);
     setViewportAndScissor(frame.cmd, frame.extent);
@@ -98,7 +98,7 @@ void PbrRenderer::recordTonemapPass(const Frame& frame) {
     const shared::TonemapPush tonePush{scene_.exposure, unorm ? 1u : 0u, 0.0f, 0.0f};
     vkCmdPushConstants(frame.cmd, tonemapLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof tonePush, &tonePush);
     vkCmdDraw(frame.cmd, 3, 1, 0, 0);
-    vkCmdEndRenderPass(frame.cmd);
+    tonemap_->end(frame.cmd);
     loop_.endPass(frame);
 }
 

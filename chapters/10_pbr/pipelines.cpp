@@ -66,7 +66,8 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
                               .blend = f.alpha == AlphaMode::Blend,
                               .depthStencil = depthState(kPbrDepth),
                               .layout = layout,
-                              .renderPass = hdrPass_};
+                              .renderPass = hdr_->renderPass(),
+                              .rendering = &hdr_->desc()};
     // The vertex attributes the variant's vertex shader still reads (no UVs without textures...).
     for (const VkVertexInputAttributeDescription& a : PbrVertex::attributes())
         if (std::count(desc.vertexCode->inputLocations.begin(), desc.vertexCode->inputLocations.end(), a.location))
@@ -120,7 +121,8 @@ void PbrRenderer::createPipelines() {
                                                .fragmentConstants = &toneMapConstant,
                                                .cullMode = VK_CULL_MODE_NONE,
                                                .layout = tonemapLayout_,
-                                               .renderPass = tonemapPass_});
+                                               .renderPass = tonemap_->renderPass(),
+                                               .rendering = &tonemap_->desc()});
 }
 //< pipelines
 

@@ -117,9 +117,31 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
                    .dstAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     if (msaa_ > 1) addMultisampling(hdrDesc, samples_); // attachment 0 multisampled, 1 the HDR image
     addDepth(hdrDesc, depthFormat_);
-    hdrPass_ = createRenderPass(device_, hdrDesc);
     //< hdr-pass
-    tonemapPass_ = createRenderPass(device_, colourPass(loop_.format(), loop_.finalLayout()));
+    //> targets
+    // The HDR image, the multisampled colour and the depth follow the display's size: recreated
+    // with the swapchain, and the tone-map pass's descriptor pointed at the new HDR image (the
+    // frame loop has waited for the GPU before a recreation, so no frame uses the old one).
+    hdr_.emplace(
+        device_, hdrDesc, settings_.dynamicRendering,
+        [this](VkExtent2D extent) {
+            hdrImage_ = createImage2D(app_.device, extent, settings_.hdr,
+                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+            if (msaa_ > 1)
+                msaaImage_ = createImage2D(
+                    app_.device, extent, settings_.hdr,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_);
+            depthImage_ = createDepthImage(app_.device, extent, depthFormat_, samples_);
+            writeSamplerDescriptor(device_, tonemapSet_, 0, hdrImage_.view, hdrSampler_);
+        },
+        [this](PassImage) { // the HDR pass renders into its own images, not the frame's
+            const PassImage hdr{hdrImage_.handle, hdrImage_.view}, depth{depthImage_.handle, depthImage_.view};
+            return msaa_ > 1 ? std::vector<PassImage>{{msaaImage_.handle, msaaImage_.view}, hdr, depth}
+                             : std::vector<PassImage>{hdr, depth};
+        });
+    tonemap_.emplace(device_, colourPass(loop_.format(), loop_.finalLayout()), settings_.dynamicRendering);
+    //< targets
 
     // Samplers: one for material textures (trilinear, anisotropic where offered), one for the
     // environment maps (u wraps around, v clamps at the poles), one nearest for the HDR image.
@@ -141,30 +163,6 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
 
     createDescriptors();
     createPipelines();
-
-    //> targets
-    // The HDR image, the multisampled colour and the depth follow the display's size: recreated
-    // with the swapchain, and the tone-map pass's descriptor pointed at the new HDR image (the
-    // frame loop has waited for the GPU before a recreation, so no frame uses the old one).
-    hdrFramebuffers_.emplace(
-        device_, hdrPass_.handle,
-        [this](VkExtent2D extent) {
-            hdrImage_ = createImage2D(app_.device, extent, settings_.hdr,
-                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-            if (msaa_ > 1)
-                msaaImage_ = createImage2D(
-                    app_.device, extent, settings_.hdr,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_);
-            depthImage_ = createDepthImage(app_.device, extent, depthFormat_, samples_);
-            writeSamplerDescriptor(device_, tonemapSet_, 0, hdrImage_.view, hdrSampler_);
-        },
-        [this](VkImageView) {
-            return msaa_ > 1 ? std::vector<VkImageView>{msaaImage_.view, hdrImage_.view, depthImage_.view}
-                             : std::vector<VkImageView>{hdrImage_.view, depthImage_.view};
-        });
-    tonemapFramebuffers_.emplace(device_, tonemapPass_.handle);
-    //< targets
 
     for (const PbrMesh& m : scene_.meshes)
         meshes_.push_back(

@@ -43,9 +43,10 @@ struct PbrSettings {
     bool countFragments = false; // --count-fragments
     ShadingModel shading;        // --show, --brdf, --geometry, --fresnel
     bool uber = false;
-    bool halfShading = false;  // --shading-precision fp16: the lights' BRDF in float16_t
-    bool precise = false;      // --precise: the light sum without fused operations
-    bool sampleInputs = false; // --sample-inputs: inputs interpolated at each sample (per-sample shading)
+    bool halfShading = false;      // --shading-precision fp16: the lights' BRDF in float16_t
+    bool precise = false;          // --precise: the light sum without fused operations
+    bool sampleInputs = false;     // --sample-inputs: inputs interpolated at each sample (per-sample shading)
+    bool dynamicRendering = false; // --dynamic-rendering: both passes with vkCmdBeginRendering (chapter 06)
     IblSettings ibl;
 };
 // The fragment shader's SPIR-V for those settings: pbr.frag built with or without PBR_HALF,
@@ -53,6 +54,10 @@ struct PbrSettings {
 // change).
 std::string pbrFragmentFile(const PbrSettings& settings);
 PbrSettings pbrSettings(const Options& options); // vkt::UsageError for a bad value
+// What the renderer asks of the device: synchronization 2, dynamic rendering when the settings
+// ask for it, and the optional features that settings may use (anisotropy, sample shading,
+// float16 shading, the fragment count).
+DeviceRequirements pbrDeviceRequirements(const PbrSettings& settings);
 
 // The scene the command line names: --scene, --model (alone in chapter 10's default scene's
 // light) or `defaultScene` (empty: chapter 10's), with --tonemap, --exposure and --max-lights applied.
@@ -85,7 +90,6 @@ class PbrRenderer {
     // particles), with the pass, its sample count and the frame's camera.
     struct PassContext {
         VkCommandBuffer cmd;
-        VkRenderPass renderPass;
         VkSampleCountFlagBits samples;
         const shared::PbrFrame& camera;
         VkExtent2D extent;
@@ -107,7 +111,7 @@ class PbrRenderer {
     // --count-fragments asked for them.
     std::optional<uint64_t> fragmentInvocations();
 
-    VkRenderPass hdrPass() const { return hdrPass_.handle; }
+    const PassTarget& hdrPass() const { return *hdr_; } // what a pipeline drawn inside it is made for
     VkSampleCountFlagBits samples() const { return samples_; }
     VkPipelineCache pipelineCache() const { return cache_.handle; }
     VkFormat depthFormat() const { return depthFormat_; }
@@ -146,7 +150,7 @@ class PbrRenderer {
     std::optional<HdrImage> radiance_;
     Ibl ibl_;
     VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
-    RenderPass hdrPass_, tonemapPass_;
+    std::optional<PassTarget> hdr_, tonemap_;
     uint32_t maxLevels_ = 1;
     std::map<std::pair<int, bool>, Texture> textures_; // (image, sRGB) -> texture
     Texture white_, flatNormal_;
@@ -171,7 +175,6 @@ class PbrRenderer {
     ShaderModule fullscreen_, tonemapFragment_;
     Pipeline tonemapPipeline_;
     Image hdrImage_, msaaImage_, depthImage_;
-    std::optional<FramebufferSet> hdrFramebuffers_, tonemapFramebuffers_;
     std::vector<GpuMesh> meshes_;
     uint32_t texelBytes_ = 8;
     float hdrMax_ = 65504.0f;

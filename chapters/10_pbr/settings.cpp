@@ -39,6 +39,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
         {"--prefilter-width", "N", "environment light: the prefiltered map's width (level 0; default 128)"},
         kShaderDirFlag,
+        kDynamicRenderingFlag,
     };
 }
 
@@ -137,11 +138,20 @@ PbrSettings pbrSettings(const Options& options) {
     s.halfShading = precision == "fp16";
     s.precise = options.has("--precise");
     s.sampleInputs = options.has("--sample-inputs");
+    s.dynamicRendering = options.has("--dynamic-rendering");
     s.ibl.irradianceSamples = options.uintValue("--irradiance-samples", preset.irradianceSamples, 1, 1u << 16);
     s.ibl.prefilterSamples = options.uintValue("--prefilter-samples", preset.prefilterSamples, 1, 1u << 16);
     s.ibl.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
     s.ibl.prefilterWidth = options.uintValue("--prefilter-width", s.ibl.prefilterWidth, 16, 4096);
     return s;
+}
+
+DeviceRequirements pbrDeviceRequirements(const PbrSettings& settings) {
+    DeviceRequirements needs{.requiredFeatures = {Feature::Synchronization2},
+                             .optionalFeatures = {Feature::SamplerAnisotropy, Feature::SampleRateShading,
+                                                  Feature::ShaderFloat16, Feature::PipelineStatisticsQuery}};
+    if (settings.dynamicRendering) needs.requiredFeatures.push_back(Feature::DynamicRendering);
+    return needs;
 }
 
 Scene loadPbrScene(const Options& options, const SceneExtension* extension, const std::string& defaultScene) {

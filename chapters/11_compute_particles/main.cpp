@@ -84,10 +84,7 @@ void run(const vkt::Options& options) {
     }
     std::printf("%s\n%s", vkt::sceneSummary(scene).c_str(), vkt::particlePlanReport(particles, plan).c_str());
 
-    vkt::RenderApp app(kChapter, options,
-                       {.requiredFeatures = {vkt::Feature::Synchronization2},
-                        .optionalFeatures = {vkt::Feature::SamplerAnisotropy, vkt::Feature::SampleRateShading,
-                                             vkt::Feature::ShaderFloat16, vkt::Feature::PipelineStatisticsQuery}});
+    vkt::RenderApp app(kChapter, options, vkt::pbrDeviceRequirements(settings));
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     std::optional<vkt::ParticleSystem> system;
     if (particles.count > 0) {

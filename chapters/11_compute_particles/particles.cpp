@@ -53,7 +53,7 @@ constexpr uint32_t kComputePasses = 3; // timed on the compute queue: the update
 
 ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                                const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
-                               VkRenderPass hdrPass, VkSampleCountFlagBits samples)
+                               const PassTarget& hdrPass, VkSampleCountFlagBits samples)
     : device_(device), scene_(scene), options_(options), tick_(options.startTick) {
     const VkDevice vk = device.handle;
     const DeviceLimits& limits = device.info.limits;
@@ -171,7 +171,8 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
                               .additive = true,                      // light adds up in any order: no sorting needed
                               .depthStencil = depthState(kPbrDepth), // chapter 10's reverse-Z
                               .layout = drawLayout_,
-                              .renderPass = hdrPass};
+                              .renderPass = hdrPass.renderPass(),
+                              .rendering = &hdrPass.desc()};
     desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against the scene, never hiding each other
     if (scene.layout == ParticleLayout::Aos) {
         desc.bindings = {{0, sizeof(shared::Particle), VK_VERTEX_INPUT_RATE_INSTANCE}};

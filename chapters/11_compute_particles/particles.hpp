@@ -50,7 +50,7 @@ class ParticleSystem {
   public:
     ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                    const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
-                   VkRenderPass hdrPass, VkSampleCountFlagBits samples);
+                   const PassTarget& hdrPass, VkSampleCountFlagBits samples);
     ParticleSystem(const ParticleSystem&) = delete;
     ParticleSystem& operator=(const ParticleSystem&) = delete;
 

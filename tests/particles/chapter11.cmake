@@ -179,6 +179,13 @@ vkt_windowed_test(11_particles_windowed LABEL 11_compute_particles PROGRAM 11_co
                   ARGS --particles 4096)
 vkt_windowed_test(11_particles_windowed_compute_queue LABEL 11_compute_particles PROGRAM 11_compute_particles
                   SIZE 320x180 ARGS --particles 4096 --update-queue compute)
+# Dynamic rendering: the particles drawn inside chapter 10's HDR pass the same, bit for bit.
+vkt_render_test(11_particles_pass LABEL 11_compute_particles CMD ${ch11} --size 160x90 --frames 4 --dt 0.05
+                --particles 4096 --output ${VKT_TEST_OUT}/11_pass.png CHECK coverage ${VKT_TEST_OUT}/11_pass.png 0.05)
+vkt_dynamic_equals(11_particles_dynamic 11_compute_particles 11_particles_pass 11_pass.png ${ch11} --size 160x90
+                   --frames 4 --dt 0.05 --particles 4096)
+vkt_windowed_test(11_particles_windowed_dynamic LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
+                  ARGS --particles 4096 --dynamic-rendering)
 
 # Bad input: one line naming the file and the field, or the flag; nothing written.
 foreach(c IN ITEMS "bad_integrator;particles.integrator: unknown integrator \"leapfrog\""

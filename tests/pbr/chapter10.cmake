@@ -318,3 +318,13 @@ vkt_test(10_pbr_bad_max_lights LABEL 10_pbr EXIT 2 CMD ${ch10} --max-lights some
 vkt_test(10_pbr_bad_geometry LABEL 10_pbr EXIT 2 CMD ${ch10} --geometry beckmann
          STDERR_HAS "--geometry expects schlick-ggx, smith-ggx or height-correlated, got 'beckmann'")
 vkt_test(10_pbr_bad_fresnel LABEL 10_pbr EXIT 2 CMD ${ch10} --fresnel cook STDERR_HAS "--fresnel expects schlick or exact")
+
+# Dynamic rendering (--dynamic-rendering): both passes, with and without MSAA, give the render
+# passes' images bit for bit.
+vkt_render_test(10_pbr_pass LABEL 10_pbr CMD ${ch10} --size 160x120 --frames 2 --dt 0 --output ${VKT_TEST_OUT}/10_pass.png
+                CHECK coverage ${VKT_TEST_OUT}/10_pass.png 0.05)
+vkt_dynamic_equals(10_pbr_dynamic 10_pbr 10_pbr_pass 10_pass.png ${ch10} --size 160x120 --frames 2 --dt 0)
+vkt_render_test(10_pbr_pass_msaa4 LABEL 10_pbr CMD ${ch10} --size 160x120 --frames 2 --dt 0 --msaa 4
+                --output ${VKT_TEST_OUT}/10_pass_msaa4.png CHECK coverage ${VKT_TEST_OUT}/10_pass_msaa4.png 0.05)
+vkt_dynamic_equals(10_pbr_dynamic_msaa4 10_pbr 10_pbr_pass_msaa4 10_pass_msaa4.png ${ch10} --size 160x120 --frames 2
+                   --dt 0 --msaa 4)

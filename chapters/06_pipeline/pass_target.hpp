@@ -1,0 +1,66 @@
+// Chapter 06: one pass from one description, recorded with a render pass and framebuffers or
+// with dynamic rendering (--dynamic-rendering, chapters 06-09): chapter 04's pass with what
+// chapter 06 adds to it (a multisampled colour and its resolve) and what chapter 09 adds (depth).
+#pragma once
+
+#include "options.hpp"
+#include "render_pass.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <vector>
+
+namespace vkt {
+
+class FrameLoop;
+
+//> pass-target
+// The flag that records a chapter's passes with dynamic rendering (chapters 06-09).
+inline const ExtraFlag kDynamicRenderingFlag{"--dynamic-rendering", "",
+                                             "record the passes with vkCmdBeginRendering instead of a render pass"};
+
+// An image a pass renders into, with the view it is rendered through.
+struct PassImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+};
+//< pass-target
+
+//> pass-target-class
+// One pass from one description, recorded either way: a render pass with its framebuffers, or
+// (dynamic) Vulkan 1.3's dynamic rendering, where the attachments are named when rendering begins
+// and what the render pass did around them (each attachment's layout transitions, the incoming and
+// outgoing dependencies) is image barriers derived from the same description. `resize` and
+// `attachments` are FramebufferSet's, with images beside the views: `attachments` lists the pass's
+// images for a frame's target, in the description's attachment order (default: the target alone).
+class PassTarget {
+  public:
+    using Attachments = std::function<std::vector<PassImage>(PassImage target)>;
+    PassTarget(VkDevice device, RenderPassDesc desc, bool dynamic, FramebufferSet::Resize resize = {},
+               Attachments attachments = {});
+
+    const RenderPassDesc& desc() const { return desc_; }
+    // The render pass a pipeline is made for; VK_NULL_HANDLE with dynamic rendering, where the
+    // pipeline names the formats instead (GraphicsPipelineDesc::rendering, chapter 06).
+    VkRenderPass renderPass() const { return pass_.handle; }
+    // Begins the pass over the whole frame, with one clear value per attachment that is cleared.
+    void begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imageIndex, PassImage target, VkExtent2D extent,
+               std::initializer_list<VkClearValue> clears);
+    void end(VkCommandBuffer cmd);
+
+  private:
+    VkDevice device_;
+    RenderPassDesc desc_;
+    RenderPass pass_;
+    std::optional<FramebufferSet> framebuffers_; // render pass only
+    FramebufferSet::Resize resize_;
+    Attachments attachments_;
+    uint64_t generation_ = ~0ull;
+    std::vector<PassImage> current_; // dynamic rendering: this frame's attachments, for end()
+};
+//< pass-target-class
+
+} // namespace vkt
