@@ -4,9 +4,11 @@
 // vkCmdClearColorImage. The render pass names the layouts, so the two hand-written barriers of
 // chapter 03 disappear: the initial and final layouts and the subpass dependencies express them.
 // One framebuffer per target image, rebuilt whenever the swapchain is. --dynamic-rendering does
-// the same with Vulkan 1.3's dynamic rendering: no render pass, no framebuffers. Builds on
+// the same with Vulkan 1.3's dynamic rendering (pass_target.*): no render pass, no framebuffers,
+// and the layouts and dependencies of the same description recorded as barriers. Builds on
 // chapters 01-03.
 #include "app.hpp"
+#include "pass_target.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 
@@ -18,7 +20,7 @@ const vkt::ChapterInfo kChapter{
     .name = "04_render_pass",
     .summary = "Clears the window (or an offscreen image) through a render pass.",
     .groups = vkt::kDeviceFlags | vkt::kRenderFlags,
-    .extraFlags = {{"--dynamic-rendering", "", "clear with vkCmdBeginRendering instead of a render pass"}},
+    .extraFlags = {vkt::kDynamicRenderingFlag},
 };
 
 void run(const vkt::Options& options) {
@@ -31,11 +33,15 @@ void run(const vkt::Options& options) {
 
     //> objects
     // Owners, declared after the frame loop, go before it: the loop has waited for the GPU by then.
-    // Dynamic rendering needs neither.
+    // Dynamic rendering needs neither a render pass nor framebuffers, only the description.
+    const vkt::RenderPassDesc desc = vkt::colourPass(loop.format(), loop.finalLayout());
     vkt::RenderPass renderPass;
     std::optional<vkt::FramebufferSet> framebuffers; // one per target image, rebuilt with the swapchain
-    if (!dynamic) {
-        renderPass = vkt::createRenderPass(device, vkt::colourPass(loop.format(), loop.finalLayout()));
+    std::optional<vkt::PassTarget> dynamicPass;
+    if (dynamic) {
+        dynamicPass.emplace(device, desc, true);
+    } else {
+        renderPass = vkt::createRenderPass(device, desc);
         framebuffers.emplace(device, renderPass);
     }
     //< objects
@@ -45,12 +51,11 @@ void run(const vkt::Options& options) {
         const VkClearValue clear{.color = vkt::animatedClearColour(frame->seconds)};
         if (dynamic) {
             loop.beginPass(*frame, "dynamic rendering");
-            // UNDEFINED: the old contents are not needed; the source stages chain to the acquire wait.
-            vkt::clearWithDynamicRendering(frame->cmd, frame->image, frame->view, frame->extent, clear,
-                                           {VK_IMAGE_LAYOUT_UNDEFINED, vkt::kAcquireWaitStages, VK_ACCESS_2_NONE},
-                                           loop.finalState());
+            dynamicPass->begin(loop, frame->cmd, frame->imageIndex, {frame->image, frame->view}, frame->extent,
+                               {clear});
+            dynamicPass->end(frame->cmd); // the clear is the load operation, as in the render pass
             loop.endPass(*frame);
-            loop.end(*frame, loop.finalState());
+            loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
             continue;
         }
         loop.beginPass(*frame, "render pass");

@@ -97,33 +97,6 @@ void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer frame
 }
 //< begin-render-pass-impl
 
-//> dynamic-rendering-impl
-void clearWithDynamicRendering(VkCommandBuffer cmd, VkImage image, VkImageView view, VkExtent2D extent,
-                               const VkClearValue& clear, const ImageState& from, const ImageState& to) {
-    // In: what the render pass's initial layout and incoming dependency did.
-    const ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-    imageBarrier(cmd, image, from, attachment);
-    // The attachment, with the load and store operations a render pass would have held.
-    const VkRenderingAttachmentInfo colour{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                           .imageView = view,
-                                           .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                           .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                           .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
-                                           .clearValue = clear};
-    const VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                                    .renderArea = {{0, 0}, extent},
-                                    .layerCount = 1,
-                                    .colorAttachmentCount = 1,
-                                    .pColorAttachments = &colour};
-    vkCmdBeginRendering(cmd, &rendering);
-    vkCmdEndRendering(cmd);
-    // Out: what the final layout and outgoing dependency did.
-    imageBarrier(cmd, image, {attachment.layout, attachment.stage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}, to);
-}
-//< dynamic-rendering-impl
-
 ImageState renderPassResult(VkImageLayout finalLayout) {
     return {finalLayout, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
 }

@@ -60,15 +60,6 @@ void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer frame
 ImageState renderPassResult(VkImageLayout finalLayout);
 //< begin-render-pass
 
-//> dynamic-rendering
-// The same clear without a render pass or framebuffers (Vulkan 1.3's dynamic rendering): the
-// attachment is named where the rendering begins, and the layout transitions a render pass makes
-// are ordinary barriers around it. `from` says how the frame left the image (its layout may be
-// UNDEFINED), `to` how the chapter hands it on (FrameLoop::finalState()).
-void clearWithDynamicRendering(VkCommandBuffer cmd, VkImage image, VkImageView view, VkExtent2D extent,
-                               const VkClearValue& clear, const ImageState& from, const ImageState& to);
-//< dynamic-rendering
-
 //> framebuffer-set
 // One framebuffer per target image, rebuilt whenever the frame loop recreated its images (a new
 // swapchain: new views, maybe a new size). `resize` runs first on each rebuild, to recreate the

@@ -4,7 +4,6 @@
 #pragma once
 
 #include "descriptors.hpp"
-#include "pass_target.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
 

@@ -5,6 +5,7 @@
 #include "barriers.hpp"
 #include "descriptors.hpp"
 #include "memory.hpp"
+#include "pass_target.hpp"
 #include "pipeline.hpp"
 #include "shared.h"
 

@@ -9,6 +9,7 @@
 #include "depth.hpp"
 #include "effects.hpp"
 #include "environment.hpp"
+#include "pass_target.hpp"
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
@@ -46,7 +47,7 @@ struct PbrSettings {
     bool halfShading = false;      // --shading-precision fp16: the lights' BRDF in float16_t
     bool precise = false;          // --precise: the light sum without fused operations
     bool sampleInputs = false;     // --sample-inputs: inputs interpolated at each sample (per-sample shading)
-    bool dynamicRendering = false; // --dynamic-rendering: both passes with vkCmdBeginRendering (chapter 06)
+    bool dynamicRendering = false; // --dynamic-rendering: both passes with dynamic rendering (chapter 04)
     IblSettings ibl;
 };
 // The fragment shader's SPIR-V for those settings: pbr.frag built with or without PBR_HALF,

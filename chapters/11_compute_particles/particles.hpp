@@ -12,6 +12,7 @@
 #include "emitters.hpp"
 #include "frames.hpp"
 #include "owner.hpp"
+#include "pass_target.hpp"
 #include "renderer.hpp"
 #include "shader.hpp"
 

@@ -1,6 +1,6 @@
-// Chapter 06: one pass from one description, recorded with a render pass and framebuffers or
-// with dynamic rendering (--dynamic-rendering, chapters 06-09): chapter 04's pass with what
-// chapter 06 adds to it (a multisampled colour and its resolve) and what chapter 09 adds (depth).
+// Chapter 04: one pass from one description, recorded with a render pass and framebuffers or
+// with dynamic rendering (--dynamic-rendering). Chapter 04 clears through it; chapters 06-11 draw
+// through it, whatever they add to the description (a multisampled colour and its resolve, depth).
 #pragma once
 
 #include "options.hpp"
@@ -18,7 +18,7 @@ namespace vkt {
 class FrameLoop;
 
 //> pass-target
-// The flag that records a chapter's passes with dynamic rendering (chapters 06-09).
+// The flag that records a chapter's passes with dynamic rendering (chapters 04 and 06-11).
 inline const ExtraFlag kDynamicRenderingFlag{"--dynamic-rendering", "",
                                              "record the passes with vkCmdBeginRendering instead of a render pass"};
 
