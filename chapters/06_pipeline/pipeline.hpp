@@ -18,6 +18,14 @@ namespace vkt {
 class Device;
 
 //> builder
+// The colour attachment written as the fragment shader outputs it, no blending: this chapter's
+// pipelines. A chapter that blends fills in its own state (chapter 10's transparent materials,
+// chapter 11's additive particles).
+inline constexpr VkPipelineColorBlendAttachmentState kNoBlending{
+    .blendEnable = VK_FALSE,
+    .colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+
 struct GraphicsPipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
     VkShaderModule fragment = VK_NULL_HANDLE;
@@ -34,8 +42,7 @@ struct GraphicsPipelineDesc {
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     float minSampleShading = 0.0f; // > 0: sample shading (the sampleRateShading feature), 1 = every sample
-    bool blend = false;            // premultiplied-free "over" alpha blending when true
-    bool additive = false;         // with blend: add the source, weighted by its alpha (chapter 11's particles)
+    VkPipelineColorBlendAttachmentState colourBlend = kNoBlending;
     // Chapter 09 fills this (depth.hpp: depthState); without it the pipeline has no depth test.
     std::optional<VkPipelineDepthStencilStateCreateInfo> depthStencil;
     VkPipelineLayout layout = VK_NULL_HANDLE;

@@ -113,10 +113,12 @@ void run(const vkt::Options& options) {
 
     vkt::PipelineCache cache(app.device);
     vkt::PassTarget pass(device, vkt::colourPass(loop.format(), loop.finalLayout()), dynamic);
-    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(
-        device, cache.handle, vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass));
+    const vkt::Pipeline pipeline = [&] { // the modules live only while the pipeline is made (chapter 06)
+        const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+        const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+        return vkt::createGraphicsPipeline(
+            device, cache.handle, vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass));
+    }();
 
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> draw

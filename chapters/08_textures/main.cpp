@@ -138,12 +138,14 @@ void run(const vkt::Options& options) {
 
     vkt::PipelineCache cache(app.device);
     vkt::PassTarget pass(device, vkt::colourPass(loop.format(), loop.finalLayout()), dynamic);
-    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    vkt::GraphicsPipelineDesc pipelineDesc =
-        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
-    pipelineDesc.cullMode = VK_CULL_MODE_NONE; // a quad, seen from either side
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
+    const vkt::Pipeline pipeline = [&] { // the modules live only while the pipeline is made (chapter 06)
+        const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+        const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+        vkt::GraphicsPipelineDesc desc =
+            vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
+        desc.cullMode = VK_CULL_MODE_NONE; // a quad, seen from either side
+        return vkt::createGraphicsPipeline(device, cache.handle, desc);
+    }();
 
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         view.transforms = makeView(flat, frame->extent).transforms; // the aspect ratio follows the window

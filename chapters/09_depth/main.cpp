@@ -173,12 +173,14 @@ void run(const vkt::Options& options) {
 
     //> pipelines
     vkt::PipelineCache cache(app.device);
-    const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
-    const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-    vkt::GraphicsPipelineDesc pipelineDesc =
-        vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
-    pipelineDesc.depthStencil = vkt::depthState(depthMode); // the field chapter 06 left for this chapter
-    const vkt::Pipeline pipeline = vkt::createGraphicsPipeline(device, cache.handle, pipelineDesc);
+    const vkt::Pipeline pipeline = [&] { // the modules live only while the pipeline is made (chapter 06)
+        const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
+        const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
+        vkt::GraphicsPipelineDesc desc =
+            vkt::meshPipelineDesc(vertex, fragment, vertexCode, fragmentCode, layout, pass);
+        desc.depthStencil = vkt::depthState(depthMode); // the field chapter 06 left for this chapter
+        return vkt::createGraphicsPipeline(device, cache.handle, desc);
+    }();
     //< pipelines
 
     // The model's buffers are uploaded once; the quads change every frame, so each frame in

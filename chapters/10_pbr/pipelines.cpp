@@ -11,6 +11,19 @@ namespace vkt {
 
 namespace {
 
+// glTF's BLEND alpha mode: the colour over what is behind it, weighted by its alpha (not
+// premultiplied); alpha accumulates the same way.
+constexpr VkPipelineColorBlendAttachmentState kAlphaOver{.blendEnable = VK_TRUE,
+                                                         .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+                                                         .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                                         .colorBlendOp = VK_BLEND_OP_ADD,
+                                                         .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+                                                         .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                                         .alphaBlendOp = VK_BLEND_OP_ADD,
+                                                         .colorWriteMask =
+                                                             VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                             VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+
 // The drawing order: opaque and masked first, then blended back to front (they do not write depth).
 // An object is blended when any of its draws is, as the plan says.
 std::vector<size_t> drawOrder(const Scene& scene, const Plan& plan) {
@@ -63,7 +76,7 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
                               .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
                               .samples = samples_,
                               .minSampleShading = settings_.sampleShading ? 1.0f : 0.0f,
-                              .blend = f.alpha == AlphaMode::Blend,
+                              .colourBlend = f.alpha == AlphaMode::Blend ? kAlphaOver : kNoBlending,
                               .depthStencil = depthState(kPbrDepth),
                               .layout = layout,
                               .renderPass = hdr_->renderPass(),
@@ -72,7 +85,8 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
     for (const VkVertexInputAttributeDescription& a : PbrVertex::attributes())
         if (std::count(desc.vertexCode->inputLocations.begin(), desc.vertexCode->inputLocations.end(), a.location))
             desc.attributes.push_back(a);
-    if (desc.blend) desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
+    if (desc.colourBlend.blendEnable)
+        desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against opaque depth only
     Pipeline pipeline = createGraphicsPipeline(device_, cache_.handle, desc);
     return pipelines_
         .emplace(key, Built{std::move(layout), std::move(pipeline)}) // the modules go at the end of this scope
@@ -106,16 +120,17 @@ void PbrRenderer::createPipelines() {
     tonemapSet_ = allocateSets(device_, tonemapPool_, tonemapSetLayout_, 1)[0];
     const VkPushConstantRange tonemapRange{kFrag, 0, sizeof(shared::TonemapPush)};
     tonemapLayout_ = createPipelineLayout(device_, {tonemapSetLayout_}, {tonemapRange});
-    fullscreen_ = createShaderModule(device_, fullscreenCode_);
     // The scene's operator as the shader's specialization constant: the driver compiles that
     // operator alone, not a branch over all of them.
     const uint32_t toneMap = uint32_t(scene_.toneMap);
     const VkSpecializationMapEntry toneMapEntry{0, 0, sizeof toneMap};
     const VkSpecializationInfo toneMapConstant{1, &toneMapEntry, sizeof toneMap, &toneMap};
-    tonemapFragment_ = createShaderModule(device_, tonemapCode_);
+    // The modules live only while the pipeline is made.
+    const ShaderModule fullscreen = createShaderModule(device_, fullscreenCode_);
+    const ShaderModule tonemapFragment = createShaderModule(device_, tonemapCode_);
     tonemapPipeline_ = createGraphicsPipeline(device_, cache_.handle,
-                                              {.vertex = fullscreen_.handle,
-                                               .fragment = tonemapFragment_.handle,
+                                              {.vertex = fullscreen.handle,
+                                               .fragment = tonemapFragment.handle,
                                                .vertexCode = &fullscreenCode_,
                                                .fragmentCode = &tonemapCode_,
                                                .fragmentConstants = &toneMapConstant,

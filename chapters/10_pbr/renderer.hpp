@@ -173,7 +173,6 @@ class PbrRenderer {
     DescriptorPool tonemapPool_;
     VkDescriptorSet tonemapSet_ = VK_NULL_HANDLE;
     PipelineLayout tonemapLayout_;
-    ShaderModule fullscreen_, tonemapFragment_;
     Pipeline tonemapPipeline_;
     Image hdrImage_, msaaImage_, depthImage_;
     std::vector<GpuMesh> meshes_;

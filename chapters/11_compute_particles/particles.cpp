@@ -15,6 +15,18 @@ namespace vkt {
 
 namespace {
 
+// Emitted light adds to what is there, weighted by the particle's alpha (its fade with age).
+constexpr VkPipelineColorBlendAttachmentState kAdditive{.blendEnable = VK_TRUE,
+                                                        .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+                                                        .dstColorBlendFactor = VK_BLEND_FACTOR_ONE,
+                                                        .colorBlendOp = VK_BLEND_OP_ADD,
+                                                        .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+                                                        .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+                                                        .alphaBlendOp = VK_BLEND_OP_ADD,
+                                                        .colorWriteMask =
+                                                            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                            VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+
 std::string mib(VkDeviceSize bytes) {
     char text[32];
     std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
@@ -167,8 +179,7 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
                                                            : VK_PRIMITIVE_TOPOLOGY_POINT_LIST,
                               .cullMode = VK_CULL_MODE_NONE,
                               .samples = samples,
-                              .blend = true,
-                              .additive = true,                      // light adds up in any order: no sorting needed
+                              .colourBlend = kAdditive,              // light adds up in any order: no sorting needed
                               .depthStencil = depthState(kPbrDepth), // chapter 10's reverse-Z
                               .layout = drawLayout_,
                               .renderPass = hdrPass.renderPass(),
