@@ -21,7 +21,8 @@ std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& p
 uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                           VkMemoryPropertyFlags required, const char* what);
 
-// A 2D view of one mip level and layer of `image`: for swapchain and our own images alike.
+// A 2D view of the first `mipLevels` levels and the first layer of `image`: for swapchain and our
+// own images alike.
 VkImageView createImageView(VkDevice device, VkImage image, VkFormat format,
                             VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
