@@ -238,7 +238,8 @@ class Bench:
                 raise Failed("ibl_reference is not built")
             grid = 64 if self.quick else 128
             a, b = os.path.join(self.tmp, "truth_a.pfm"), os.path.join(self.tmp, "truth_b.pfm")
-            done = subprocess.run([tool, scene, f"{self.w}x{self.h}", str(grid), a, b], capture_output=True, text=True)
+            done = subprocess.run([tool, scene, f"{self.w}x{self.h}", str(grid), a, b, "--background", "color"],
+                                  capture_output=True, text=True)
             if done.returncode != 0:
                 raise Failed(f"ibl_reference: {done.stderr.strip()}")
             ha, hb = read_pfm(a), read_pfm(b)
@@ -584,8 +585,10 @@ def chapter_knobs(b):
            eight, lit, "chapter 10's eight-light scene with --max-lights N (the N lights with the most radiance at the "
            "scene's centre); region: lit pixels", "convergence", scale=1, display="filmic", reference_setting="8")
     full = ["--irradiance-samples", "1024", "--prefilter-samples", "1024", "--lut-samples", "1024"]
+    # The environment scene without its background drawn: the error measured is the surfaces'
+    # (the background is the same lookup at every setting).
     env_scene = os.path.join(scenes, "environment.json")
-    env = ["--scene", env_scene] + hdr
+    env = ["--scene", env_scene, "--background", "color"] + hdr
     counts = [4, 16, 64, 1024] if b.quick else [4, 16, 64, 256, 1024]
     for flag, label, which in [("--irradiance-samples", "irradiance samples", "irradiance"),
                                ("--prefilter-samples", "prefilter samples", "prefiltered"),
@@ -608,7 +611,7 @@ def chapter_knobs(b):
            "sum's integrals in double (tests/pbr/ibl_reference); region: lit pixels away from edges, untextured; "
            "cost: the prefiltered pass's GPU time, paid once at load", "monte carlo", scale=1,
            cost_from_stdout=load_pass("prefiltered"), display="filmic", truth=env_scene)
-    envq = ["--scene", os.path.join(scenes, "environment.json")]
+    envq = ["--scene", os.path.join(scenes, "environment.json"), "--background", "color"]
     b.knob("quality presets", "10_pbr", [(q, envq + ["--quality", q], i) for i, q in enumerate(["low", "medium", "high"])],
            envq + ["--quality", "reference"], env_lit,
            "chapter 10's environment scene with --quality; reference: --quality reference at 4x the resolution; "
@@ -637,7 +640,7 @@ def tone_map_knob(b):
     scene = os.path.join(b.scenes, "environment.json")
     exposure = float(json.load(open(scene)).get("exposure", 1.0))
     ops = ["aces", "aces-fitted", "aces-reference", "reinhard", "neutral", "none"]
-    settings = [(op, ["--scene", scene, "--tonemap", op], i) for i, op in enumerate(ops)]
+    settings = [(op, ["--scene", scene, "--background", "color", "--tonemap", op], i) for i, op in enumerate(ops)]
 
     def run_one(s, r):
         op, extra, _ = s

@@ -23,7 +23,7 @@ foreach(half "" "_half")
     endforeach()
   endforeach()
 endforeach()
-vkt_add_shaders(spirv SOURCES pattern.comp triangle.vert triangle.frag mesh.vert mesh.frag textured.frag model.vert model.frag depth_pair.vert flat_colour.frag bandwidth.comp numerics.comp pbr.vert pbr.frag fullscreen.vert tonemap.frag ibl.comp particles.comp particle.vert particle.frag
+vkt_add_shaders(spirv SOURCES pattern.comp triangle.vert triangle.frag mesh.vert mesh.frag textured.frag model.vert model.frag depth_pair.vert flat_colour.frag bandwidth.comp numerics.comp pbr.vert pbr.frag fullscreen.vert tonemap.frag background.vert background.frag ibl.comp particles.comp particle.vert particle.frag
                  VARIANTS numerics_half.comp=numerics.comp:BRDF_HALF
                           numerics_half_float_floors.comp=numerics.comp:BRDF_HALF_WITH_FLOAT_FLOORS
                           ${pbr_variants})

@@ -86,6 +86,13 @@ struct PbrPush {
 // The tone-map pass: the HDR image in, the display image out.
 // The operator is not in it: it is tonemap.frag's specialization constant, so that the pipeline
 // holds only the operator the scene asks for.
+// Chapter 10's environment background (background.vert, background.frag): the world-space view
+// ray through each corner of the full-screen triangle, and the largest value the HDR target stores.
+struct BackgroundPush {
+    vec4 rays[3]; // xyz, not normalized: the rasterizer interpolates them linearly, as a ray is
+    vec4 limits;  // x: 65504 for RGBA16F, else nearly float's largest
+};
+
 struct TonemapPush {
     float exposure;
     uint encodeSrgb; // 1: the target is UNORM, so the shader encodes sRGB itself

@@ -45,6 +45,7 @@ Plan makePlan(const Scene& scene, uint32_t samples) {
                   uint32_t(plan.lightUsers[2].size()),
                   scene.environment.has_value(),
                   !scene.environment && scene.ambient != glm::vec3(0.0f),
+                  scene.environmentBackground,
                   scene.toneMap,
                   samples};
     std::map<DrawFeatures, uint32_t> index;
@@ -81,6 +82,7 @@ std::vector<std::string> absentEffects(const Plan& plan) {
     if (!s.directionalLights) absent.push_back("directional lights");
     if (!s.environment) absent.push_back("environment light (irradiance, prefiltered map, BRDF table)");
     if (!s.ambient) absent.push_back("ambient light");
+    if (!s.background) absent.push_back("environment background");
     uint32_t textures = 0;
     bool mask = false, blend = false, emissive = false, doubleSided = false;
     for (const Variant& v : plan.variants) {
@@ -188,7 +190,8 @@ std::string planReport(const Plan& plan, const std::vector<uint32_t>& fragment, 
         << (s.spotLights ? " (" + list(plan.lightUsers[1]) + ")" : "") << ", " << s.directionalLights
         << " directional light(s)" << (s.directionalLights ? " (" + list(plan.lightUsers[2]) + ")" : "")
         << (s.environment ? ", environment light (environment)" : "") << (s.ambient ? ", ambient light (ambient)" : "")
-        << "; tone map " << toneMapName(s.toneMap) << "; " << s.samples << " sample(s) per pixel\n";
+        << (s.background ? ", environment background (background)" : "") << "; tone map " << toneMapName(s.toneMap)
+        << "; " << s.samples << " sample(s) per pixel\n";
     const size_t uberCount = instructionCount(specializeSpirv(fragment, fragmentConstants(plan, nullptr, model)));
     for (size_t i = 0; i < plan.variants.size(); ++i) {
         const Variant& v = plan.variants[i];

@@ -23,7 +23,8 @@ namespace vkt {
 struct SceneFeatures {
     uint32_t pointLights = 0, spotLights = 0, directionalLights = 0;
     bool environment = false;
-    bool ambient = false; // a non-zero ambient colour and no environment
+    bool ambient = false;    // a non-zero ambient colour and no environment
+    bool background = false; // the environment drawn behind the scene (scene "background")
     ToneMap toneMap = ToneMap::Aces;
     uint32_t samples = 1; // MSAA
 };

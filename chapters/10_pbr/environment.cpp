@@ -312,6 +312,8 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
              for (const Image* out : {&ibl.irradiance, &ibl.brdfLut, &ibl.prefiltered})
                  imageBarrier(cmd, out->handle, written, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, out->mipLevels, 0, 1});
+             // And the environment itself, for a scene that draws it behind the objects.
+             imageBarrier(cmd, ibl.environment.handle, read, sampled, {VK_IMAGE_ASPECT_COLOR_BIT, 0, envLevels, 0, 1});
          },
          -1});
 

@@ -56,16 +56,25 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
         vkCmdBeginQuery(frame.cmd, invocations, 0, 0);
         lastQuerySlot_ = frame.slot;
     }
+    // A "color" background is the clear colour (linear radiance, exposed with the scene).
+    const glm::vec3 b = scene_.backgroundColour;
+    const VkClearValue colour{.color = {{b.r, b.g, b.b, 1}}};
     hdr_->begin(loop_, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent,
-                msaa_ > 1 ? std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
-                                                                {},
-                                                                {.depthStencil = {kPbrDepth.clearValue(), 0}}}
-                          : std::initializer_list<VkClearValue>{{.color = {{0, 0, 0, 1}}},
-                                                                {.depthStencil = {kPbrDepth.clearValue(), 0}}});
+                msaa_ > 1
+                    ? std::initializer_list<VkClearValue>{colour, {}, {.depthStencil = {kPbrDepth.clearValue(), 0}}}
+                    : std::initializer_list<VkClearValue>{colour, {.depthStencil = {kPbrDepth.clearValue(), 0}}});
     setViewportAndScissor(frame.cmd, frame.extent);
     VkPipeline bound = VK_NULL_HANDLE;
     int boundMesh = -1;
+    // The environment behind the scene, after the opaque draws (where they cover the screen the
+    // depth test then skips it) and before the blended ones (which must blend over it).
+    bool background = backgroundPipeline_.handle != VK_NULL_HANDLE;
     for (const Draw& draw : draws_) {
+        if (background && scene_.materials[size_t(draw.material)].alphaMode == AlphaMode::Blend) {
+            recordBackground(frame, frameData);
+            background = false;
+            bound = VK_NULL_HANDLE; // it bound a pipeline and a set of its own
+        }
         const SceneObject& object = scene_.objects[draw.object];
         if (object.mesh != boundMesh) meshes_[size_t(boundMesh = object.mesh)].bind(frame.cmd);
         const Built& built = *draw.built;
@@ -81,11 +90,34 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
                                     &materialSets_[size_t(draw.material)], 0, nullptr);
         vkCmdDrawIndexed(frame.cmd, draw.part->indexCount, 1, draw.part->firstIndex, 0, 0);
     }
+    if (background) recordBackground(frame, frameData);
     if (inside) inside({frame.cmd, samples_, frameData, frame.extent});
     hdr_->end(frame.cmd);
     if (invocations) vkCmdEndQuery(frame.cmd, invocations, 0);
     loop_.endPass(frame);
 }
+
+//> record-background
+void PbrRenderer::recordBackground(const Frame& frame, const shared::PbrFrame& camera) {
+    // The world-space ray through each corner of the screen-filling triangle: the point under the
+    // corner on the near plane (depth 1 in reverse-Z), from the inverse projection, turned from
+    // view space into the world by the inverse of the view's rotation (its transpose).
+    shared::BackgroundPush push{.limits = {hdrMax_, 0.0f, 0.0f, 0.0f}};
+    const glm::mat4 unproject = glm::inverse(camera.projection);
+    const glm::mat3 toWorld = glm::transpose(glm::mat3(camera.view));
+    const glm::vec2 corners[3] = {{-1, -1}, {3, -1}, {-1, 3}}; // background.vert's, as fullscreen.vert's
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4 p = unproject * glm::vec4(corners[i], 1.0f, 1.0f);
+        push.rays[i] = glm::vec4(toWorld * (glm::vec3(p) / p.w), 0.0f);
+    }
+    vkCmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backgroundPipeline_);
+    vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backgroundLayout_, 0, 1, &backgroundSet_, 0,
+                            nullptr);
+    vkCmdPushConstants(frame.cmd, backgroundLayout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof push, &push);
+    vkCmdDraw(frame.cmd, 3, 1, 0, 0);
+}
+//< record-background
 
 void PbrRenderer::recordTonemapPass(const Frame& frame) {
     loop_.beginPass(frame, "tone-map pass");

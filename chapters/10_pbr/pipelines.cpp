@@ -138,7 +138,43 @@ void PbrRenderer::createPipelines() {
                                                .layout = tonemapLayout_,
                                                .renderPass = tonemap_->renderPass(),
                                                .rendering = &tonemap_->desc()});
+    if (scene_.environmentBackground) createBackgroundPipeline();
 }
 //< pipelines
+
+//> background-pipeline
+// The environment behind the scene: the HDR pass's samples and formats, the environment's base
+// level as its one binding, the view rays as push constants. Its depth test passes only where the
+// depth is still the clear value, the far plane of reverse-Z (0): where nothing was drawn. It
+// writes no depth, so whatever the pass draws after it is not hidden by it.
+void PbrRenderer::createBackgroundPipeline() {
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    backgroundSetLayout_ = createSetLayout(device_, bindings);
+    backgroundPool_ = createPoolFor(device_, bindings, 1);
+    backgroundSet_ = allocateSets(device_, backgroundPool_, backgroundSetLayout_, 1)[0];
+    writeSamplerDescriptor(device_, backgroundSet_, 0, ibl_.environment.view, environmentSampler_);
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                    sizeof(shared::BackgroundPush)};
+    backgroundLayout_ = createPipelineLayout(device_, {backgroundSetLayout_}, {range});
+    static_assert(kPbrDepth.reverseZ, "the background sits at depth 0, the far plane of reverse-Z");
+    VkPipelineDepthStencilStateCreateInfo depth = depthState(kPbrDepth);
+    depth.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL; // 0 >= 0 where the clear value is left
+    depth.depthWriteEnable = VK_FALSE;
+    const ShaderModule vertex = createShaderModule(device_, backgroundVertexCode_);
+    const ShaderModule fragment = createShaderModule(device_, backgroundFragmentCode_);
+    backgroundPipeline_ = createGraphicsPipeline(device_, cache_.handle,
+                                                 {.vertex = vertex.handle,
+                                                  .fragment = fragment.handle,
+                                                  .vertexCode = &backgroundVertexCode_,
+                                                  .fragmentCode = &backgroundFragmentCode_,
+                                                  .cullMode = VK_CULL_MODE_NONE,
+                                                  .samples = samples_,
+                                                  .depthStencil = depth,
+                                                  .layout = backgroundLayout_,
+                                                  .renderPass = hdr_->renderPass(),
+                                                  .rendering = &hdr_->desc()});
+}
+//< background-pipeline
 
 } // namespace vkt

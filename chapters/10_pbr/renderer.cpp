@@ -48,6 +48,10 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     fragmentCode_ = loadSpirv(shaderDir_ + "/" + pbrFragmentFile(settings_), VK_SHADER_STAGE_FRAGMENT_BIT);
     fullscreenCode_ = loadSpirv(shaderDir_ + "/fullscreen.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     tonemapCode_ = loadSpirv(shaderDir_ + "/tonemap.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    if (scene_.environmentBackground) { // only a scene that draws its environment loads these
+        backgroundVertexCode_ = loadSpirv(shaderDir_ + "/background.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+        backgroundFragmentCode_ = loadSpirv(shaderDir_ + "/background.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    }
     if (scene_.environment) radiance_ = environmentRadiance(*scene_.environment);
 
     // The preset's sample count, or the largest the device offers below it; --msaa exactly, or an error.

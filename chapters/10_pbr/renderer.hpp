@@ -103,6 +103,8 @@ class PbrRenderer {
     // read-back when --output-float asked for it.
     void recordHdrPass(const Frame& frame, const Hook& inside = {});
     void recordTonemapPass(const Frame& frame);
+    // Inside the HDR pass, after the opaque draws: the environment where nothing was drawn.
+    void recordBackground(const Frame& frame, const shared::PbrFrame& camera);
     void recordFloatReadback(const Frame& frame);
     // All three, and how they leave the frame's image (chapter 11).
     ImageState record(const Frame& frame, const Hook& insideHdrPass = {});
@@ -135,6 +137,7 @@ class PbrRenderer {
     const Built& pipelineFor(const PbrMaterial& m, uint32_t variant);
     void createDescriptors();
     void createPipelines();
+    void createBackgroundPipeline();
     shared::PbrFrame camera(VkExtent2D extent) const;
 
     RenderApp& app_;
@@ -148,6 +151,7 @@ class PbrRenderer {
     uint32_t msaa_ = 1;
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     SpirvShader vertexCode_, fragmentCode_, fullscreenCode_, tonemapCode_;
+    SpirvShader backgroundVertexCode_, backgroundFragmentCode_; // scene "background": "environment"
     std::optional<HdrImage> radiance_;
     Ibl ibl_;
     VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
@@ -174,6 +178,11 @@ class PbrRenderer {
     VkDescriptorSet tonemapSet_ = VK_NULL_HANDLE;
     PipelineLayout tonemapLayout_;
     Pipeline tonemapPipeline_;
+    DescriptorSetLayout backgroundSetLayout_;
+    DescriptorPool backgroundPool_;
+    VkDescriptorSet backgroundSet_ = VK_NULL_HANDLE;
+    PipelineLayout backgroundLayout_;
+    Pipeline backgroundPipeline_; // none unless the scene draws its environment
     Image hdrImage_, msaaImage_, depthImage_;
     std::vector<GpuMesh> meshes_;
     uint32_t texelBytes_ = 8;

@@ -203,6 +203,21 @@ Scene parseScene(const std::string& path, const Json& root, const SceneExtension
         e.checkKeys();
         scene.environment = env;
     }
+    scene.environmentBackground = scene.environment.has_value();
+    if (top.has("background")) {
+        Field b = top.at("background");
+        if (b.json().is_array()) {
+            scene.environmentBackground = false;
+            scene.backgroundColour = b.vec3(0.0, 1e6);
+        } else if (const std::string kind = b.string(); kind == "color") {
+            scene.environmentBackground = false;
+        } else if (kind == "environment") {
+            if (!scene.environment) b.fail("\"environment\" needs the scene's \"environment\", and it has none");
+            scene.environmentBackground = true;
+        } else {
+            b.fail("expected \"environment\", \"color\" or [r, g, b], got " + quote(kind, 40));
+        }
+    }
 
     std::map<std::string, int> named;
     if (top.has("materials")) {

@@ -61,6 +61,12 @@ struct Scene {
     std::vector<Light> lights;
     glm::vec3 ambient{0.0f};
     std::optional<Environment> environment;
+    // What the camera sees where no object is: the environment itself (drawn in the HDR pass at
+    // the far plane, exposed and tone-mapped with the scene), or a constant linear radiance.
+    // "background": "environment" | "color" | [r, g, b]; "environment" is the default when the
+    // scene has one, and "color" (black) otherwise.
+    bool environmentBackground = false;
+    glm::vec3 backgroundColour{0.0f};
     float exposure = 1.0f;
     ToneMap toneMap = ToneMap::Aces;
 };

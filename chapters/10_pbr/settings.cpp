@@ -19,6 +19,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--count-fragments", "", "count the HDR pass's fragment shader invocations (a pipeline statistics query)"},
         {"--hdr-format", "rgba16f|rgba32f", "the HDR colour target (default rgba16f)"},
         {"--tonemap", "none|reinhard|aces|aces-fitted|aces-reference|neutral", "override the scene's tone map"},
+        {"--background", "environment|color", "override the scene's background (color: the scene's colour, or black)"},
         {"--exposure", "X", "override the scene's exposure"},
         {"--show", "shaded|base|normal|material|diffuse|specular|D|G|F",
          "output one input or term of the shading instead of the colour"},
@@ -169,6 +170,14 @@ Scene loadPbrScene(const Options& options, const SceneExtension* extension, cons
         scene.exposure = float(*x);
     }
     if (options.has("--max-lights")) keepStrongestLights(scene, options.uintValue("--max-lights", 0, 0, 1u << 20));
+    if (options.has("--background")) {
+        const std::string b = options.value("--background", "");
+        if (b != "environment" && b != "color")
+            throw UsageError("--background expects environment or color, got '" + b + "'");
+        if (b == "environment" && !scene.environment)
+            throw UsageError("--background environment: the scene has no environment");
+        scene.environmentBackground = b == "environment";
+    }
     return scene;
 }
 

@@ -132,6 +132,10 @@ foreach(c
     "bad_camera.json|camera: position and target are the same point"
     "bad_gltf_buffer.json|objects\\[0\\].model: model .*bad_missing_buffer.gltf: File not found"
     "bad_gltf_index.json|meshes\\[0\\].primitives\\[0\\].indices: index 7 at position 2 is out of range \\(3 vertices\\)"
+    "bad_background_kind.json|background: expected \"environment\", \"color\" or \\[r, g, b\\], got \"sky\""
+    "bad_background_no_environment.json|background: \"environment\" needs the scene's \"environment\", and it has none"
+    "bad_background_colour.json|background: expected an array of 3 numbers, got an array of 2 element"
+    "bad_background_negative.json|background\\[1\\]: must be in \\[0, 1e\\+06\\], got -1"
     )
   string(REPLACE "|" ";" c "${c}")
   list(GET c 0 file)
@@ -328,3 +332,23 @@ vkt_render_test(10_pbr_pass_msaa4 LABEL 10_pbr CMD ${ch10} --size 160x120 --fram
                 --output ${VKT_TEST_OUT}/10_pass_msaa4.png CHECK coverage ${VKT_TEST_OUT}/10_pass_msaa4.png 0.05)
 vkt_dynamic_equals(10_pbr_dynamic_msaa4 10_pbr 10_pbr_pass_msaa4 10_pass_msaa4.png ${ch10} --size 160x120 --frames 2
                    --dt 0 --msaa 4)
+
+# The environment behind the scene: in a scene of nothing else, every pixel is the environment's
+# radiance in its view direction, by a lookup of the equirect image in double, within the bound
+# of the GPU's bilinear weights (tests/pbr/ibl_reference.cpp --background-check); and the sun is
+# where the camera's rotation puts it. With 4x MSAA too (the triangle covers every sample alike).
+foreach(m 1 4)
+  vkt_test(10_pbr_background_msaa${m} LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 160x120 --frames 2
+           --dt 0 --msaa ${m} --scene ${VKT_TEST_SCENES}/background_only.json --hdr-format rgba32f
+           --output-float ${VKT_TEST_OUT}/10_background_${m}.pfm STDOUT_HAS "wrote ")
+  set_property(TEST 10_pbr_background_msaa${m} APPEND PROPERTY ENVIRONMENT
+               "VKT_THEN=$<TARGET_FILE:ibl_reference>|SEMI|--background-check|SEMI|${VKT_TEST_SCENES}/background_only.json|SEMI|${VKT_TEST_OUT}/10_background_${m}.pfm")
+endforeach()
+# The plan names it as an effect, and lists it as absent where the scene has no environment;
+# --background color leaves it out of a scene that has one.
+vkt_test(10_pbr_background_in_plan LABEL 10_pbr CMD ${ch10} --print-plan --scene ${VKT_SCENES}/environment.json
+         STDOUT_HAS "environment light \\(environment\\), environment background \\(background\\)")
+vkt_test(10_pbr_background_absent LABEL 10_pbr CMD ${ch10} --print-plan --scene ${VKT_SCENES}/environment.json
+         --background color STDOUT_HAS "absent, so they cost nothing: .*environment background")
+vkt_test(10_pbr_background_flag_needs_environment LABEL 10_pbr EXIT 2 CMD ${ch10} --print-plan --background environment
+         STDERR_HAS "--background environment: the scene has no environment")

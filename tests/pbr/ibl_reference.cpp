@@ -2,7 +2,8 @@
 // its environment alone, the three integrals of the split-sum model evaluated by Monte Carlo
 // integration, each with its own error estimated.
 //
-//   ibl_reference SCENE.json WxH GRID HALF_A.pfm HALF_B.pfm
+//   ibl_reference SCENE.json WxH GRID HALF_A.pfm HALF_B.pfm [--background color]
+//   ibl_reference --background-check SCENE.json IMAGE.pfm [--subtexel-bits N]
 //   ibl_reference --self-check
 //
 // The chapter estimates the same integrals on the GPU with a few hundred Hammersley points, reads
@@ -29,12 +30,24 @@
 // estimated twice, from independent samples, into HALF_A and HALF_B: their mean is the reference,
 // and half their difference is its own error (one standard deviation). Pixels the model cannot be
 // compared at are NaN: an object's edge (a neighbouring pixel centre sees something else) and
-// textured surfaces. A pixel that sees nothing is 0, the chapter's clear colour.
+// textured surfaces. A pixel that sees nothing is what the chapter draws there: the environment's
+// radiance in that direction (its base level, bilinear, as above) when the scene's background is
+// the environment, else the background colour; --background color overrides the scene as the
+// chapter's flag does.
+//
+// --background-check: IMAGE.pfm is chapter 10's --output-float of a scene that shows nothing but
+// its environment. Every pixel must equal the lookup above in its view direction, within what
+// the GPU's bilinear filter may differ by: its weights are rounded to N bits (the device's
+// subTexelPrecisionBits, 8 on lavapipe and the H100), so a pixel may be off by up to 2^-N of
+// the largest difference between the four texels it blends, plus 10^-5 of its value for float
+// rounding in the direction and the interpolation. The brightest pixel must also be where the
+// lookup's is (within a pixel): the sun lands where the direction convention says.
 //
 // --self-check: the closed form against quadrature, and the estimators against environments whose
 // answer is known: a constant one (E = P = L, A + B = the directional albedo of
 // tests/tools/ggx_albedo.hpp) and L(d) = 1 + d.y (E(n) = 1 + 2/3 n.y).
 #include "../tools/ggx_albedo.hpp"
+#include "../tools/pfm.hpp"
 #include "environment.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
@@ -96,6 +109,24 @@ class Environment {
         const int ya = int(y0), yb = std::min(ya + 1, h_ - 1);
         return (1 - ty) * ((1 - tx) * at(xa, ya) + tx * at(xb, ya)) + ty * ((1 - tx) * at(xa, yb) + tx * at(xb, yb));
     }
+
+    // The largest difference, over the channels, between the four texels radiance(d) blends.
+    double spread(const dvec3& d) const {
+        const dvec2 uv = toUv(d);
+        const double fx = uv.x * w_ - 0.5, fy = std::clamp(uv.y * h_ - 0.5, 0.0, double(h_ - 1));
+        const int xa = ((int(std::floor(fx)) % w_) + w_) % w_, xb = (xa + 1) % w_;
+        const int ya = int(std::floor(fy)), yb = std::min(ya + 1, h_ - 1);
+        const dvec3 t[4] = {at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb)};
+        double s = 0;
+        for (int c = 0; c < 3; ++c) {
+            const double lo = std::min({t[0][c], t[1][c], t[2][c], t[3][c]});
+            const double hi = std::max({t[0][c], t[1][c], t[2][c], t[3][c]});
+            s = std::max(s, hi - lo);
+        }
+        return s;
+    }
+    int width() const { return w_; }
+    int height() const { return h_; }
 
     // A direction drawn from the texel distribution, uniform in (u, v) within its texel.
     dvec3 sample(double r1, double r2, double r3, double r4) const {
@@ -388,12 +419,64 @@ int selfCheck() {
     return failures ? 1 : 0;
 }
 
+// --background-check (see the top of the file).
+int backgroundCheck(const std::string& scenePath, const std::string& imagePath, int bits) {
+    const vkt::Scene scene = vkt::loadScene(scenePath);
+    if (!scene.objects.empty()) throw vkt::Error(scenePath + ": the scene must show nothing but its environment");
+    const Environment env = sceneEnvironment(scene);
+    const vkt::FloatImage image = vkt::test::readPfm(imagePath);
+    const int w = int(image.width), h = int(image.height);
+    const vkt::test::CameraRays ray(scene.camera, w, h);
+    // The weights' rounding, once per axis, and the direction's: GLSL's atan and acos may be off
+    // by 4096 ULP in Vulkan, about 2^-12 of u and v, that is that fraction of the map's texels.
+    const double texels = 2.0 * std::ldexp(1.0, -bits) + std::ldexp(1.0, -12) * (env.width() + env.height());
+    size_t outside = 0;
+    double worst = 0;
+    int gpuBest[2] = {0, 0}, refBest[2] = {0, 0};
+    double gpuMax = -1, refMax = -1;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const dvec3 d = ray(x + 0.5, y + 0.5);
+            const dvec3 want = env.radiance(d);
+            const float* got = &image.rgb[(size_t(y) * w + x) * 3];
+            const double bound = env.spread(d) * texels;
+            for (int c = 0; c < 3; ++c) {
+                const double err = std::abs(double(got[c]) - want[c]);
+                const double limit = bound + 1e-5 * std::abs(want[c]) + 1e-7;
+                worst = std::max(worst, err / limit);
+                if (!(err <= limit) && outside++ < 5)
+                    std::printf("pixel (%d, %d) channel %d: GPU %.7g, lookup %.7g, bound %.3g\n", x, y, c,
+                                double(got[c]), want[c], limit);
+            }
+            const double lg = 0.2126 * double(got[0]) + 0.7152 * double(got[1]) + 0.0722 * double(got[2]);
+            const double lr = 0.2126 * want.r + 0.7152 * want.g + 0.0722 * want.b;
+            if (lg > gpuMax) gpuMax = lg, gpuBest[0] = x, gpuBest[1] = y;
+            if (lr > refMax) refMax = lr, refBest[0] = x, refBest[1] = y;
+        }
+    const bool sun = std::abs(gpuBest[0] - refBest[0]) <= 1 && std::abs(gpuBest[1] - refBest[1]) <= 1;
+    std::printf("%dx%d pixels against the lookup in double: %zu channel(s) outside the bound, the largest error %.3g "
+                "of it; the brightest pixel at (%d, %d), the lookup's at (%d, %d)\n",
+                w, h, outside, worst, gpuBest[0], gpuBest[1], refBest[0], refBest[1]);
+    if (outside || !sun) {
+        std::printf("FAIL: %s\n",
+                    outside ? "pixels outside the bound" : "the brightest pixel is not where the lookup's is");
+        return 1;
+    }
+    std::printf("background ok\n");
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) try {
     if (argc == 2 && std::strcmp(argv[1], "--self-check") == 0) return selfCheck();
-    if (argc != 6) {
-        std::fprintf(stderr, "usage: ibl_reference SCENE.json WxH GRID HALF_A.pfm HALF_B.pfm\n"
+    if ((argc == 4 || argc == 6) && std::strcmp(argv[1], "--background-check") == 0)
+        return backgroundCheck(argv[2], argv[3], argc == 6 ? std::atoi(argv[5]) : 8);
+    const bool colourBackground =
+        argc == 8 && std::strcmp(argv[6], "--background") == 0 && std::strcmp(argv[7], "color") == 0;
+    if (argc != 6 && !colourBackground) {
+        std::fprintf(stderr, "usage: ibl_reference SCENE.json WxH GRID HALF_A.pfm HALF_B.pfm [--background color]\n"
+                             "       ibl_reference --background-check SCENE.json IMAGE.pfm [--subtexel-bits N]\n"
                              "       ibl_reference --self-check\n");
         return 2;
     }
@@ -417,7 +500,10 @@ int main(int argc, char** argv) try {
         for (int x = 0; x < width; ++x) {
             const size_t i = size_t(y) * width + x;
             const auto hit = tracer.trace(ray.eye, ray(x + 0.5, y + 0.5));
-            dvec3 value[2] = {dvec3(0), dvec3(0)};
+            // Nothing hit: what the chapter draws behind the scene.
+            const dvec3 behind = scene.environmentBackground && !colourBackground ? env.radiance(ray(x + 0.5, y + 0.5))
+                                                                                  : dvec3(scene.backgroundColour);
+            dvec3 value[2] = {behind, behind};
             if (hit) {
                 bool edge = false;
                 for (const dvec2 d : {dvec2(-1, 0), dvec2(1, 0), dvec2(0, -1), dvec2(0, 1)}) {

@@ -1,0 +1,19 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+//> shader
+// Chapter 10: the environment's radiance in the pixel's view direction, from the base level of the
+// same image the environment light integrates, into the HDR target before exposure and tone
+// mapping, so that it is exposed and tone-mapped with the scene.
+#include "shared.h"
+#include "include/environment.glsl"
+
+layout(set = 0, binding = 0) uniform sampler2D environment; // equirect, linear radiance
+layout(push_constant) uniform Push { BackgroundPush push; };
+layout(location = 0) in vec3 ray;
+layout(location = 0) out vec4 outColour;
+
+void main() {
+    const vec3 radiance = textureLod(environment, equirectUv(normalize(ray)), 0.0).rgb;
+    outColour = vec4(min(radiance, vec3(push.limits.x)), 1.0); // what the target can hold
+}
+//< shader
