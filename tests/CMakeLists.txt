@@ -446,6 +446,12 @@ vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x24
 set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDOUT=warning: material")
 vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
 vkt_dynamic_equals(09_depth_dynamic 09_depth 09_depth_model 09_torus.png ${ch09} --size 320x240 --frames 3 --dt 0.4)
+# A depth format with stencil (where offered): the stencil attachment gets the description's own
+# operations, and the image is still the render pass's.
+vkt_render_test(09_depth_model_d24 LABEL 09_depth CMD ${ch09} --size 320x240 --frames 3 --dt 0.4 --depth-format d24
+                --output ${VKT_TEST_OUT}/09_torus_d24.png CHECK coverage ${VKT_TEST_OUT}/09_torus_d24.png 0.1)
+vkt_dynamic_equals(09_depth_dynamic_d24 09_depth 09_depth_model_d24 09_torus_d24.png ${ch09} --size 320x240 --frames 3
+                   --dt 0.4 --depth-format d24)
 vkt_windowed_test(09_depth_dynamic_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ARGS --dynamic-rendering)
 # One polygon of 5000 corners (generated here): triangulating it would take seconds to minutes.
 set(VKT_HUGE_POLYGON "${CMAKE_CURRENT_BINARY_DIR}/huge_polygon.obj")

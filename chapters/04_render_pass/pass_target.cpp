@@ -86,14 +86,21 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
     }
     const std::optional<VkRenderingAttachmentInfo> depth =
         desc_.depth ? std::optional(attachment(desc_.depth->attachment)) : std::nullopt;
+    // A format with stencil: the same view and layout, with the description's stencil operations.
     const bool stencil = depth && hasStencil(desc_.attachments[desc_.depth->attachment].format);
+    std::optional<VkRenderingAttachmentInfo> stencilInfo;
+    if (stencil) {
+        stencilInfo = *depth;
+        stencilInfo->loadOp = desc_.attachments[desc_.depth->attachment].stencilLoadOp;
+        stencilInfo->storeOp = desc_.attachments[desc_.depth->attachment].stencilStoreOp;
+    }
     const VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                     .renderArea = {{0, 0}, extent},
                                     .layerCount = 1,
                                     .colorAttachmentCount = 1,
                                     .pColorAttachments = &colour,
                                     .pDepthAttachment = depth ? &*depth : nullptr,
-                                    .pStencilAttachment = stencil ? &*depth : nullptr};
+                                    .pStencilAttachment = stencil ? &*stencilInfo : nullptr};
     vkCmdBeginRendering(cmd, &rendering);
 }
 
@@ -107,7 +114,7 @@ void PassTarget::end(VkCommandBuffer cmd) {
     // what the outgoing dependency lets follow.
     for (uint32_t i = 0; i < current_.size(); ++i) {
         const VkAttachmentDescription2& a = desc_.attachments[i];
-        if (a.storeOp != VK_ATTACHMENT_STORE_OP_STORE) continue;
+        if (a.storeOp != VK_ATTACHMENT_STORE_OP_STORE && a.stencilStoreOp != VK_ATTACHMENT_STORE_OP_STORE) continue;
         const Use use = useOf(desc_, i);
         const ImageState written{use.state.layout, use.state.stage,
                                  use.state.access & (VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |

@@ -37,10 +37,11 @@
 //
 // --background-check: IMAGE.pfm is chapter 10's --output-float of a scene that shows nothing but
 // its environment. Every pixel must equal the lookup above in its view direction, within what
-// the GPU's bilinear filter may differ by: its weights are rounded to N bits (the device's
-// subTexelPrecisionBits, 8 on lavapipe and the H100), so a pixel may be off by up to 2^-N of
-// the largest difference between the four texels it blends, plus 10^-5 of its value for float
-// rounding in the direction and the interpolation. The brightest pixel must also be where the
+// the GPU may differ by: the bilinear filter's weights are rounded to N bits (the device's
+// subTexelPrecisionBits, 8 on lavapipe and the H100), up to 2^-N per axis; GLSL's atan and acos
+// may be off by 4096 ULP, up to 2^-10 rad, which moves the lookup by that fraction of the map's
+// texels across u and v; each times the largest difference between the texels of the 4x4 block
+// around the four it blends; plus 10^-5 of the value for float rounding. The brightest pixel must also be where the
 // lookup's is (within a pixel): the sun lands where the direction convention says.
 //
 // --self-check: the closed form against quadrature, and the estimators against environments whose
@@ -110,17 +111,21 @@ class Environment {
         return (1 - ty) * ((1 - tx) * at(xa, ya) + tx * at(xb, ya)) + ty * ((1 - tx) * at(xa, yb) + tx * at(xb, yb));
     }
 
-    // The largest difference, over the channels, between the four texels radiance(d) blends.
+    // The largest difference, over the channels, between texels of the 4x4 block around the four
+    // that radiance(d) blends: a lookup moved by a fraction of a texel may blend the neighbours.
     double spread(const dvec3& d) const {
         const dvec2 uv = toUv(d);
         const double fx = uv.x * w_ - 0.5, fy = std::clamp(uv.y * h_ - 0.5, 0.0, double(h_ - 1));
-        const int xa = ((int(std::floor(fx)) % w_) + w_) % w_, xb = (xa + 1) % w_;
-        const int ya = int(std::floor(fy)), yb = std::min(ya + 1, h_ - 1);
-        const dvec3 t[4] = {at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb)};
+        const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
         double s = 0;
         for (int c = 0; c < 3; ++c) {
-            const double lo = std::min({t[0][c], t[1][c], t[2][c], t[3][c]});
-            const double hi = std::max({t[0][c], t[1][c], t[2][c], t[3][c]});
+            double lo = 1e300, hi = -1e300;
+            for (int dy = -1; dy <= 2; ++dy)
+                for (int dx = -1; dx <= 2; ++dx) {
+                    const double v = at(((x0 + dx) % w_ + w_) % w_, std::clamp(y0 + dy, 0, h_ - 1))[c];
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
             s = std::max(s, hi - lo);
         }
         return s;
@@ -427,9 +432,11 @@ int backgroundCheck(const std::string& scenePath, const std::string& imagePath, 
     const vkt::FloatImage image = vkt::test::readPfm(imagePath);
     const int w = int(image.width), h = int(image.height);
     const vkt::test::CameraRays ray(scene.camera, w, h);
-    // The weights' rounding, once per axis, and the direction's: GLSL's atan and acos may be off
-    // by 4096 ULP in Vulkan, about 2^-12 of u and v, that is that fraction of the map's texels.
-    const double texels = 2.0 * std::ldexp(1.0, -bits) + std::ldexp(1.0, -12) * (env.width() + env.height());
+    // The weights' rounding, once per axis, and the direction's: GLSL's atan may be off by 4096
+    // ULP in Vulkan (acos inherits that bound), and an angle up to pi has ULPs of 2^-22, so up to
+    // 2^-10 rad: 2^-10 / (2 pi) of u and 2^-10 / pi of v, times the map's texels across each.
+    const double texels =
+        2.0 * std::ldexp(1.0, -bits) + std::ldexp(1.0, -10) * (env.width() / (2 * kPi) + env.height() / kPi);
     size_t outside = 0;
     double worst = 0;
     int gpuBest[2] = {0, 0}, refBest[2] = {0, 0};
@@ -470,8 +477,19 @@ int backgroundCheck(const std::string& scenePath, const std::string& imagePath, 
 
 int main(int argc, char** argv) try {
     if (argc == 2 && std::strcmp(argv[1], "--self-check") == 0) return selfCheck();
-    if ((argc == 4 || argc == 6) && std::strcmp(argv[1], "--background-check") == 0)
-        return backgroundCheck(argv[2], argv[3], argc == 6 ? std::atoi(argv[5]) : 8);
+    if ((argc == 4 || argc == 6) && std::strcmp(argv[1], "--background-check") == 0) {
+        int bits = 8;
+        if (argc == 6) {
+            char* end = nullptr;
+            const long n = std::strtol(argv[5], &end, 10);
+            if (std::strcmp(argv[4], "--subtexel-bits") != 0 || *end != '\0' || n < 4 || n > 16) {
+                std::fprintf(stderr, "ibl_reference: --subtexel-bits expects a count from 4 to 16\n");
+                return 2;
+            }
+            bits = int(n);
+        }
+        return backgroundCheck(argv[2], argv[3], bits);
+    }
     const bool colourBackground =
         argc == 8 && std::strcmp(argv[6], "--background") == 0 && std::strcmp(argv[7], "color") == 0;
     if (argc != 6 && !colourBackground) {
