@@ -24,9 +24,8 @@ const vkt::ChapterInfo kChapter{
 };
 
 void run(const vkt::Options& options) {
-    const bool dynamic = options.has("--dynamic-rendering");
     vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2}};
-    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    const bool dynamic = vkt::useDynamicRendering(options, needs);
     vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;

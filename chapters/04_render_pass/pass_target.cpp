@@ -9,7 +9,7 @@ namespace vkt {
 //> pass-target-impl
 PassTarget::PassTarget(VkDevice device, RenderPassDesc desc, bool dynamic, FramebufferSet::Resize resize,
                        Attachments attachments)
-    : device_(device), desc_(std::move(desc)), resize_(std::move(resize)), attachments_(std::move(attachments)) {
+    : desc_(std::move(desc)), resize_(std::move(resize)), attachments_(std::move(attachments)) {
     if (dynamic) return;
     pass_ = createRenderPass(device, desc_);
     framebuffers_.emplace(device, pass_.handle, resize_, [this](VkImageView target) {
@@ -21,11 +21,17 @@ PassTarget::PassTarget(VkDevice device, RenderPassDesc desc, bool dynamic, Frame
     });
 }
 
-namespace {
+bool useDynamicRendering(const Options& options, DeviceRequirements& needs) {
+    const bool dynamic = options.has("--dynamic-rendering");
+    if (dynamic) needs.requiredFeatures.push_back(Feature::DynamicRendering);
+    return dynamic;
+}
 
 bool hasStencil(VkFormat f) {
     return f == VK_FORMAT_D16_UNORM_S8_UINT || f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
+
+namespace {
 
 // How the subpass uses attachment `i`: its layout there, and the stage and access of that use.
 struct Use {

@@ -3,6 +3,7 @@
 // through it, whatever they add to the description (a multisampled colour and its resolve, depth).
 #pragma once
 
+#include "device.hpp"
 #include "options.hpp"
 #include "render_pass.hpp"
 
@@ -21,6 +22,12 @@ class FrameLoop;
 // The flag that records a chapter's passes with dynamic rendering (chapters 04 and 06-11).
 inline const ExtraFlag kDynamicRenderingFlag{"--dynamic-rendering", "",
                                              "record the passes with vkCmdBeginRendering instead of a render pass"};
+
+// Whether --dynamic-rendering was given; if so, `needs` asks for the dynamicRendering feature.
+bool useDynamicRendering(const Options& options, DeviceRequirements& needs);
+
+// Whether a depth format also holds stencil (its views and barriers then name both aspects).
+bool hasStencil(VkFormat format);
 
 // An image a pass renders into, with the view it is rendered through.
 struct PassImage {
@@ -52,7 +59,6 @@ class PassTarget {
     void end(VkCommandBuffer cmd);
 
   private:
-    VkDevice device_;
     RenderPassDesc desc_;
     RenderPass pass_;
     std::optional<FramebufferSet> framebuffers_; // render pass only

@@ -36,9 +36,8 @@ void run(const vkt::Options& options) {
     const vkt::SpirvShader vertexCode = vkt::loadSpirv(dir + "/triangle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
     const vkt::SpirvShader fragmentCode = vkt::loadSpirv(dir + "/triangle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    const bool dynamic = options.has("--dynamic-rendering");
     vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2}};
-    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    const bool dynamic = vkt::useDynamicRendering(options, needs);
     vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;

@@ -5,6 +5,7 @@
 #include "device.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
+#include "pass_target.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -97,8 +98,7 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
     const RenderPassDesc* r = d.renderPass == VK_NULL_HANDLE ? d.rendering : nullptr;
     const VkFormat colourFormat = r ? r->attachments[r->colour.attachment].format : VK_FORMAT_UNDEFINED;
     const VkFormat depthFormat = r && r->depth ? r->attachments[r->depth->attachment].format : VK_FORMAT_UNDEFINED;
-    const bool stencil = depthFormat == VK_FORMAT_D16_UNORM_S8_UINT || depthFormat == VK_FORMAT_D24_UNORM_S8_UINT ||
-                         depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT;
+    const bool stencil = hasStencil(depthFormat);
     const VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                                   .colorAttachmentCount = 1,
                                                   .pColorAttachmentFormats = &colourFormat,

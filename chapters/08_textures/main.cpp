@@ -88,10 +88,9 @@ void run(const vkt::Options& options) {
 
     vkt::Options sized = options; // the flat view draws one texel per pixel
     if (flat && !sized.size) sized.size = vkt::Extent2D{pixels.width, pixels.height};
-    const bool dynamic = options.has("--dynamic-rendering");
     vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2},
                                   .optionalFeatures = {vkt::Feature::SamplerAnisotropy}};
-    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    const bool dynamic = vkt::useDynamicRendering(options, needs);
     vkt::RenderApp app(kChapter, sized, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;

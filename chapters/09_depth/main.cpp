@@ -115,10 +115,9 @@ void run(const vkt::Options& options) {
             model.mesh.vertices.size(), model.mesh.faceCorners, model.mesh.indices.size() / 3, model.mesh.groups,
             model.mesh.materials.size(), model.mesh.normalsComputed ? ", normals computed" : "");
 
-    const bool dynamic = options.has("--dynamic-rendering");
     vkt::DeviceRequirements needs{.requiredFeatures = {vkt::Feature::Synchronization2},
                                   .optionalFeatures = {vkt::Feature::SamplerAnisotropy}};
-    if (dynamic) needs.requiredFeatures.push_back(vkt::Feature::DynamicRendering);
+    const bool dynamic = vkt::useDynamicRendering(options, needs);
     vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;

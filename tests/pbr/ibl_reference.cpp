@@ -93,8 +93,7 @@ class Environment {
             for (int x = 0; x < w_; ++x) {
                 double around = 0;
                 for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                        around = std::max(around, luminance(at((x + dx + w_) % w_, std::clamp(y + dy, 0, h_ - 1))));
+                    for (int dx = -1; dx <= 1; ++dx) around = std::max(around, luminance(wrapped(x + dx, y + dy)));
                 row[x + 1] = row[x] + (around + 0.1 * mean + 1e-30) * s;
             }
             marginal_[size_t(y) + 1] = marginal_[size_t(y)] + row[w_];
@@ -103,26 +102,24 @@ class Environment {
 
     // Bilinear between texel centres; u wraps, v clamps (the chapter's sampler).
     dvec3 radiance(const dvec3& d) const {
-        const dvec2 uv = toUv(d);
-        const double fx = uv.x * w_ - 0.5, fy = std::clamp(uv.y * h_ - 0.5, 0.0, double(h_ - 1));
-        const double x0 = std::floor(fx), y0 = std::floor(fy), tx = fx - x0, ty = fy - y0;
-        const int xa = ((int(x0) % w_) + w_) % w_, xb = (xa + 1) % w_;
-        const int ya = int(y0), yb = std::min(ya + 1, h_ - 1);
-        return (1 - ty) * ((1 - tx) * at(xa, ya) + tx * at(xb, ya)) + ty * ((1 - tx) * at(xa, yb) + tx * at(xb, yb));
+        const dvec2 f = texelPosition(d);
+        const int x0 = int(std::floor(f.x)), y0 = int(std::floor(f.y));
+        const double tx = f.x - x0, ty = f.y - y0;
+        return (1 - ty) * ((1 - tx) * wrapped(x0, y0) + tx * wrapped(x0 + 1, y0)) +
+               ty * ((1 - tx) * wrapped(x0, y0 + 1) + tx * wrapped(x0 + 1, y0 + 1));
     }
 
     // The largest difference, over the channels, between texels of the 4x4 block around the four
     // that radiance(d) blends: a lookup moved by a fraction of a texel may blend the neighbours.
     double spread(const dvec3& d) const {
-        const dvec2 uv = toUv(d);
-        const double fx = uv.x * w_ - 0.5, fy = std::clamp(uv.y * h_ - 0.5, 0.0, double(h_ - 1));
-        const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+        const dvec2 f = texelPosition(d);
+        const int x0 = int(std::floor(f.x)), y0 = int(std::floor(f.y));
         double s = 0;
         for (int c = 0; c < 3; ++c) {
             double lo = 1e300, hi = -1e300;
             for (int dy = -1; dy <= 2; ++dy)
                 for (int dx = -1; dx <= 2; ++dx) {
-                    const double v = at(((x0 + dx) % w_ + w_) % w_, std::clamp(y0 + dy, 0, h_ - 1))[c];
+                    const double v = wrapped(x0 + dx, y0 + dy)[c];
                     lo = std::min(lo, v);
                     hi = std::max(hi, v);
                 }
@@ -164,6 +161,14 @@ class Environment {
   private:
     static double luminance(const dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
     const dvec3& at(int x, int y) const { return texels_[size_t(y) * size_t(w_) + size_t(x)]; }
+    // Texel (x, y) as the sampler reaches it: wrapping around in x (longitude), clamped in y.
+    const dvec3& wrapped(int x, int y) const { return at((x % w_ + w_) % w_, std::clamp(y, 0, h_ - 1)); }
+    // Where direction d falls in texel units, texel centres at integers; y clamped to the centres
+    // of the first and last rows (the sampler's clamp to edge).
+    dvec2 texelPosition(const dvec3& d) const {
+        const dvec2 uv = toUv(d);
+        return {uv.x * w_ - 0.5, std::clamp(uv.y * h_ - 0.5, 0.0, double(h_ - 1))};
+    }
     static int find(const double* cdf, int n, double target) { // the i with cdf[i] <= target < cdf[i + 1]
         const int i = int(std::upper_bound(cdf, cdf + n + 1, target) - cdf) - 1;
         return std::clamp(i, 0, n - 1);
