@@ -10,10 +10,13 @@
 #include "descriptors.hpp"
 #include "device.hpp"
 #include "error.hpp"
+#include "frames.hpp"
 #include "image_io.hpp"
 #include "instance.hpp"
 #include "memory.hpp"
+#include "particles.hpp"
 #include "shader.hpp"
+#include "submitter.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -37,19 +40,20 @@ struct Result {
     double bytesMoved = 0, medianMs = 0, minMs = 0;
 };
 
-// Records `op` `repeats` times between timestamps on `queue`, with a full barrier between
+// Records `op` `repeats` times between timestamps on the queue of `family`, with a full barrier between
 // repetitions so they do not overlap, and returns the durations in ms.
-std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQueue queue, uint32_t repeats,
+std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, uint32_t repeats,
                                  const std::function<void(VkCommandBuffer)>& op) {
     const VkQueryPoolCreateInfo qi{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                    .queryType = VK_QUERY_TYPE_TIMESTAMP,
                                    .queryCount = 2 * repeats};
-    VkQueryPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateQueryPool(device.handle, &qi, nullptr, &pool));
+    vkt::QueryPool pool(device.handle);
+    VK_CHECK(vkCreateQueryPool(device.handle, &qi, nullptr, &pool.handle));
     // Queries are reset on the graphics queue: vkCmdResetQueryPool needs a graphics or compute
     // queue, and a transfer-only family has neither.
-    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats); });
-    vkt::submitAndWait(device, family, queue, [&](VkCommandBuffer cmd) {
+    vkt::Submitter submitter(device);
+    submitter.submitAndWait([&](VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats); });
+    submitter.submitAndWait(family, [&](VkCommandBuffer cmd) {
         for (uint32_t r = 0; r < repeats; ++r) {
             vkt::fullBarrier(cmd);
             vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, 2 * r);
@@ -60,7 +64,6 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, VkQ
     std::vector<uint64_t> ticks(2 * repeats);
     VK_CHECK(vkGetQueryPoolResults(device.handle, pool, 0, 2 * repeats, ticks.size() * sizeof(uint64_t), ticks.data(),
                                    sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-    vkDestroyQueryPool(device.handle, pool, nullptr);
     const uint32_t bits = device.info.queueFamilies[family].timestampValidBits;
     const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
     std::vector<double> ms;
@@ -127,20 +130,18 @@ void run(const vkt::Options& options) {
 
     std::vector<Result> results;
     // Warm-up: one of each, untimed in the results (clocks ramp up, pages get mapped).
-    timeRepeated(device, device.families.graphics, device.graphics, 3,
-                 [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
+    timeRepeated(device, device.families.graphics, 3, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
     results.push_back(summarize("vkCmdCopyBuffer", "graphics", 2 * b,
-                                timeRepeated(device, device.families.graphics, device.graphics, repeats, copyBuffer)));
+                                timeRepeated(device, device.families.graphics, repeats, copyBuffer)));
     if (device.families.transfer)
-        results.push_back(
-            summarize("vkCmdCopyBuffer", "transfer", 2 * b,
-                      timeRepeated(device, *device.families.transfer, device.transfer, repeats, copyBuffer)));
-    results.push_back(summarize("compute write", "graphics", b,
-                                timeRepeated(device, device.families.graphics, device.graphics, repeats,
-                                             [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
-    results.push_back(summarize("compute copy", "graphics", 2 * b,
-                                timeRepeated(device, device.families.graphics, device.graphics, repeats,
-                                             [&](VkCommandBuffer cmd) { dispatch(cmd, copy); })));
+        results.push_back(summarize("vkCmdCopyBuffer", "transfer", 2 * b,
+                                    timeRepeated(device, *device.families.transfer, repeats, copyBuffer)));
+    results.push_back(summarize(
+        "compute write", "graphics", b,
+        timeRepeated(device, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
+    results.push_back(summarize(
+        "compute copy", "graphics", 2 * b,
+        timeRepeated(device, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, copy); })));
 
     std::string csv = "device,operation,queue,bytes_moved,median_ms,min_ms,gb_per_s\n";
     for (const Result& r : results) {

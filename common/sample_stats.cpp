@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace vkt {
 
@@ -26,6 +27,27 @@ std::string statsJson(const SampleWindow& w) {
     std::snprintf(buf, sizeof buf, "{\"median\": %.6f, \"p5\": %.6f, \"p95\": %.6f, \"samples\": %zu}",
                   percentile(v, 0.5), percentile(v, 0.05), percentile(v, 0.95), v.size());
     return buf;
+}
+
+void FrameTimings::addGpuPass(std::string_view pass, double ms) {
+    auto it = gpu_.find(pass);
+    if (it == gpu_.end()) it = gpu_.emplace(std::string(pass), SampleWindow{}).first;
+    it->second.add(ms);
+}
+
+std::string FrameTimings::json(const std::vector<std::pair<std::string, std::string>>& fields) const {
+    std::ostringstream out;
+    out << "{\n";
+    for (const auto& [name, value] : fields) out << "  " << jsonString(name) << ": " << value << ",\n";
+    out << "  \"cpu_frame_ms\": " << statsJson(cpu_) << ",\n";
+    out << "  \"gpu_ms\": {";
+    bool first = true;
+    for (const auto& [name, samples] : gpu_) {
+        out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << statsJson(samples);
+        first = false;
+    }
+    out << (first ? "" : "\n  ") << "}\n}\n";
+    return out.str();
 }
 
 std::string jsonString(const std::string& s) {

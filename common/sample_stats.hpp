@@ -1,11 +1,14 @@
-// Per-frame measurements and how the timings file reports them: a bounded window of samples, and
-// its median, 5th and 95th percentiles as JSON.
+// Per-frame measurements and how the timings file reports them: a bounded window of samples, its
+// median, 5th and 95th percentiles, and the file of CPU frame times and GPU pass times.
 //
 // Support, not a Vulkan lesson: chapter 03's frame loop calls it for --timings.
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace vkt {
@@ -28,6 +31,20 @@ double percentile(std::vector<double> v, double p);
 
 // {"median": ..., "p5": ..., "p95": ..., "samples": n} of the window.
 std::string statsJson(const SampleWindow& w);
+
+// What --timings collects: how long each frame took on the CPU, and each named pass on the GPU.
+class FrameTimings {
+  public:
+    void addCpuFrame(double ms) { cpu_.add(ms); }
+    void addGpuPass(std::string_view pass, double ms);
+    // The timings file: `fields` first (each a name and a value already in JSON), then
+    // "cpu_frame_ms" and "gpu_ms" (one entry per pass), each as statsJson.
+    std::string json(const std::vector<std::pair<std::string, std::string>>& fields) const;
+
+  private:
+    SampleWindow cpu_;
+    std::map<std::string, SampleWindow, std::less<>> gpu_;
+};
 
 // `s` as a JSON string: quotes and backslashes escaped, control characters left out.
 std::string jsonString(const std::string& s);

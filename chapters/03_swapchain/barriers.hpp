@@ -1,5 +1,5 @@
 // Chapter 03: synchronization2 image barriers (layout transitions with the stages and accesses
-// they order), the copy of an image into a host-visible buffer, and one-off command submission.
+// they order) and the copy of an image into a host-visible buffer.
 #pragma once
 
 #include "owner.hpp"
@@ -7,22 +7,13 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <functional>
 
 namespace vkt {
-
-class Device;
 
 // The owners of the objects a submission needs (common/owner.hpp's template).
 using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceObject<VkFence, vkDestroyFence>;
 using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
-
-// Records with `record`, submits to the graphics queue (or the queue of `family`) and waits: for
-// uploads and read-backs outside the frame loop.
-void submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record);
-void submitAndWait(const Device& device, uint32_t family, VkQueue queue,
-                   const std::function<void(VkCommandBuffer)>& record);
 
 // Where an image was last used: the layout it is in and the stage/access of that use.
 struct ImageState {
@@ -43,11 +34,6 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
 
 // Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
 void copyToHostBarrier(VkCommandBuffer cmd);
-
-// Every earlier command finished and its writes visible to every later command: for timed work
-// that must not overlap what comes before or after it (bench/bandwidth, chapter 11's
-// --compare-bandwidth). Far too coarse for ordinary synchronization.
-void fullBarrier(VkCommandBuffer cmd);
 
 // Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
 void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);

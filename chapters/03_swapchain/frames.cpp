@@ -4,9 +4,7 @@
 #include "error.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <sstream>
 
 namespace vkt {
 
@@ -42,7 +40,7 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
         const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         s.imageAvailable = Semaphore(device_.handle);
         VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable.handle));
-        if (timestamps_) s.timer = PassTimer(device_.handle, kMaxPasses);
+        if (timestamps_) s.timer = PassTimer(device_, device_.families.graphics, kMaxPasses);
     }
     //< frames-in-flight
     createTarget();
@@ -158,7 +156,7 @@ std::optional<Frame> FrameLoop::begin() {
 
     const auto now = std::chrono::steady_clock::now();
     if (lastBegin_ && frameCounter_ > config_.warmup) // the time since the previous frame began
-        cpuFrameMs_.add(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
+        timings_.addCpuFrame(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
     lastBegin_ = now;
     if (!start_) start_ = now;
 
@@ -196,6 +194,9 @@ std::optional<Frame> FrameLoop::begin() {
     VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
     slot.timer.reset(slot.cmd, f.number);
 
+    // A window can be closed at any frame, so windowed every frame may be the last: each is read
+    // back. Headless, only the last one is.
+    f.readBack = config_.readback && (!headless() || f.number == lastFrame_);
     f.cmd = slot.cmd;
     f.image = headless() ? offscreen_[f.imageIndex].handle : swapchain_.images[f.imageIndex];
     f.view = view(f.imageIndex);
@@ -204,11 +205,14 @@ std::optional<Frame> FrameLoop::begin() {
 }
 //< begin-frame
 
-PassTimer::PassTimer(VkDevice device, uint32_t maxPasses) : pool_(device), maxPasses_(maxPasses) {
+PassTimer::PassTimer(const Device& device, uint32_t family, uint32_t maxPasses)
+    : pool_(device.handle), maxPasses_(maxPasses), msPerTick_(double(device.info.limits.timestampPeriod) * 1e-6) {
+    const uint32_t bits = device.info.queueFamilies[family].timestampValidBits;
+    mask_ = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
     const VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                      .queryType = VK_QUERY_TYPE_TIMESTAMP,
                                      .queryCount = 2 * maxPasses};
-    VK_CHECK(vkCreateQueryPool(device, &info, nullptr, &pool_.handle));
+    VK_CHECK(vkCreateQueryPool(device.handle, &info, nullptr, &pool_.handle));
     passes_.reserve(maxPasses);
     ticks_.resize(2 * maxPasses);
 }
@@ -234,7 +238,7 @@ void PassTimer::end(VkCommandBuffer cmd) {
     pending_ = true;
 }
 
-void PassTimer::collect(const std::function<void(uint64_t, const char*, uint64_t, uint64_t)>& each) {
+void PassTimer::collect(const std::function<void(uint64_t, const char*, double)>& each) {
     if (!pending_) return;
     pending_ = false;
     // Called only once the work has finished, so the results are available: no WAIT_BIT, which
@@ -244,7 +248,10 @@ void PassTimer::collect(const std::function<void(uint64_t, const char*, uint64_t
                                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
     if (r == VK_NOT_READY) return; // cannot happen after the fence; never block for it
     VK_CHECK(r);
-    for (size_t p = 0; p < passes_.size(); ++p) each(frameNumber_, passes_[p], ticks_[2 * p], ticks_[2 * p + 1]);
+    // Only the low timestampValidBits of a timestamp count; the difference wraps within them.
+    for (size_t p = 0; p < passes_.size(); ++p)
+        each(frameNumber_, passes_[p],
+             double(((ticks_[2 * p + 1] & mask_) - (ticks_[2 * p] & mask_)) & mask_) * msPerTick_);
 }
 
 void FrameLoop::beginPass(const Frame& frame, const char* name) {
@@ -256,20 +263,11 @@ void FrameLoop::endPass(const Frame& frame) {
 }
 
 void FrameLoop::collectTimestamps(uint32_t slot) {
-    slots_[slot].timer.collect([&](uint64_t frame, const char* name, uint64_t begin, uint64_t end) {
-        addPassTicks(frame, name, begin, end, device_.families.graphics);
-    });
+    slots_[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { addPassTime(frame, name, ms); });
 }
 
-void FrameLoop::addPassTicks(uint64_t frameNumber, const char* name, uint64_t begin, uint64_t end, uint32_t family) {
-    if (frameNumber < config_.warmup) return; // the queries were read, so they are free again; not counted
-    // Only the low timestampValidBits of a timestamp count; the difference wraps within them.
-    const uint32_t bits = device_.info.queueFamilies[family].timestampValidBits;
-    const uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
-    const uint64_t delta = ((end & mask) - (begin & mask)) & mask;
-    auto it = gpuMs_.find(std::string_view(name));
-    if (it == gpuMs_.end()) it = gpuMs_.emplace(std::string(name), SampleWindow{}).first;
-    it->second.add(static_cast<double>(delta) * static_cast<double>(device_.info.limits.timestampPeriod) * 1e-6);
+void FrameLoop::addPassTime(uint64_t frameNumber, const char* name, double ms) {
+    if (frameNumber >= config_.warmup) timings_.addGpuPass(name, ms); // warm-up frames are read, not counted
 }
 
 void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, const ImageState& from, VkExtent2D extent,
@@ -288,9 +286,7 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
     Slot& slot = slots_[frame.slot];
     if (last.layout != finalLayout())
         throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
-    // A window can be closed at any frame, so windowed every frame may be the last: read each back.
-    // Headless, only the last one is.
-    if (readsBack(frame)) {
+    if (frame.readBack) {
         recordReadback(device_, frame.cmd, frame.image, last, frame.extent, 4, slot.readback);
         if (last.layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) // back to PRESENT_SRC for the presentation engine
             imageBarrier(frame.cmd, frame.image,
@@ -306,24 +302,24 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
                                             .commandBuffer = frame.cmd};
     // Waits: the acquired image (windowed), then the chapter's; signals: the present's semaphore
     // (windowed), then the chapter's.
-    std::vector<VkSemaphoreSubmitInfo> waits, signals;
+    FrameSemaphores all;
     if (!headless()) {
-        waits.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
-                         .semaphore = slot.imageAvailable,
-                         .stageMask = kAcquireWaitStages});
-        signals.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
-                           .semaphore = renderDone_[frame.imageIndex],
-                           .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT});
+        all.wait.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                            .semaphore = slot.imageAvailable,
+                            .stageMask = kAcquireWaitStages});
+        all.signal.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                              .semaphore = renderDone_[frame.imageIndex],
+                              .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT});
     }
-    waits.insert(waits.end(), semaphores.wait.begin(), semaphores.wait.end());
-    signals.insert(signals.end(), semaphores.signal.begin(), semaphores.signal.end());
+    all.wait.insert(all.wait.end(), semaphores.wait.begin(), semaphores.wait.end());
+    all.signal.insert(all.signal.end(), semaphores.signal.begin(), semaphores.signal.end());
     const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
-                               .waitSemaphoreInfoCount = uint32_t(waits.size()),
-                               .pWaitSemaphoreInfos = waits.data(),
+                               .waitSemaphoreInfoCount = uint32_t(all.wait.size()),
+                               .pWaitSemaphoreInfos = all.wait.data(),
                                .commandBufferInfoCount = 1,
                                .pCommandBufferInfos = &cmdInfo,
-                               .signalSemaphoreInfoCount = uint32_t(signals.size()),
-                               .pSignalSemaphoreInfos = signals.data()};
+                               .signalSemaphoreInfoCount = uint32_t(all.signal.size()),
+                               .pSignalSemaphoreInfos = all.signal.data()};
     VK_CHECK(vkQueueSubmit2(device_.graphics, 1, &submit, slot.inFlight));
     ++frameCounter_;
     if (headless()) return;
@@ -343,10 +339,6 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
         VK_CHECK(r);
 }
 //< end-frame
-
-bool FrameLoop::readsBack(const Frame& frame) const {
-    return config_.readback && (!headless() || frame.number == lastFrame_);
-}
 
 void FrameLoop::waitIdle() const {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
@@ -370,23 +362,15 @@ Image8 FrameLoop::lastImage() {
 std::string FrameLoop::timingsJson() {
     waitIdle();
     for (uint32_t s = 0; s < slots_.size(); ++s) collectTimestamps(s);
-    std::ostringstream out;
-    out << "{\n  \"device\": " << jsonString(device_.info.name) << ",\n";
-    out << "  \"driver\": " << jsonString(device_.info.driverName + " " + device_.info.driverInfo) << ",\n";
-    out << "  \"mode\": \"" << (headless() ? "headless" : "windowed") << "\",\n";
-    out << "  \"size\": [" << extent().width << ", " << extent().height << "],\n";
-    out << "  \"frames\": " << frameCounter_ << ",\n";
-    out << "  \"warmup_frames\": " << config_.warmup << ",\n";
-    out << "  \"timestamp_period_ns\": " << device_.info.limits.timestampPeriod << ",\n";
-    out << "  \"cpu_frame_ms\": " << statsJson(cpuFrameMs_) << ",\n";
-    out << "  \"gpu_ms\": {";
-    bool first = true;
-    for (const auto& [name, samples] : gpuMs_) {
-        out << (first ? "\n" : ",\n") << "    " << jsonString(name) << ": " << statsJson(samples);
-        first = false;
-    }
-    out << (first ? "" : "\n  ") << "}\n}\n";
-    return out.str();
+    char period[32];
+    std::snprintf(period, sizeof period, "%g", double(device_.info.limits.timestampPeriod));
+    return timings_.json({{"device", jsonString(device_.info.name)},
+                          {"driver", jsonString(device_.info.driverName + " " + device_.info.driverInfo)},
+                          {"mode", headless() ? "\"headless\"" : "\"windowed\""},
+                          {"size", "[" + std::to_string(extent().width) + ", " + std::to_string(extent().height) + "]"},
+                          {"frames", std::to_string(frameCounter_)},
+                          {"warmup_frames", std::to_string(config_.warmup)},
+                          {"timestamp_period_ns", period}});
 }
 
 } // namespace vkt

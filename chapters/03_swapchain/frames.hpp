@@ -17,7 +17,6 @@
 
 #include <chrono>
 #include <functional>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,6 +58,8 @@ struct Frame {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     VkExtent2D extent{};
+    bool readBack = false; // end() copies this frame's image for lastImage(): a chapter with
+                           // images of its own to read back copies them in the same frames
 };
 
 // Records the read-back of a colour image into a host-visible buffer (grown to fit): a barrier
@@ -69,34 +70,36 @@ void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, co
 
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
-// GPU timestamps around named passes in one command buffer, read back once it has finished: what
-// the frame loop keeps per frame in flight, and what a chapter keeps for work it submits to
-// another queue (chapter 11's compute queue). Empty (records nothing) unless created.
+// GPU timestamps around named passes in one command buffer, read back once it has finished. The
+// frame loop keeps one per frame in flight; work submitted to another queue keeps its own, made
+// for that queue's family. Empty (records nothing) unless created.
 class PassTimer {
   public:
     PassTimer() = default;
-    PassTimer(VkDevice device, uint32_t maxPasses);
+    PassTimer(const Device& device, uint32_t family, uint32_t maxPasses);
     // At the start of the command buffer, for the frame it belongs to.
     void reset(VkCommandBuffer cmd, uint64_t frameNumber);
     // A pass's two timestamps (`name` must outlive the timer, a literal say); passes beyond
     // maxPasses are not timed.
     void begin(VkCommandBuffer cmd, const char* name);
     void end(VkCommandBuffer cmd);
-    // Once the command buffer's work has finished: each pass's frame, name and two timestamps,
-    // once. Never blocks.
-    void collect(const std::function<void(uint64_t frame, const char* name, uint64_t begin, uint64_t end)>& each);
+    // Once the command buffer's work has finished: each pass's frame, name and duration in
+    // milliseconds, once. Never blocks.
+    void collect(const std::function<void(uint64_t frame, const char* name, double ms)>& each);
 
   private:
     QueryPool pool_;
     uint32_t maxPasses_ = 0;
+    uint64_t mask_ = 0;               // the bits of a timestamp that count (the family's timestampValidBits)
+    double msPerTick_ = 0;            // timestampPeriod, in milliseconds
     std::vector<const char*> passes_; // names of the passes timed in the last command buffer
     std::vector<uint64_t> ticks_;     // their timestamps
     uint64_t frameNumber_ = 0;
     bool pending_ = false;
 };
 
-// Semaphores a chapter adds to a frame's submission: work it submitted to another queue that the
-// frame must wait for, and work that must wait for the frame (chapter 11's compute queue).
+// Semaphores a frame's submission waits on and signals besides the loop's own: the frame loop
+// builds its acquire and present semaphores this way, and a chapter adds work on another queue.
 struct FrameSemaphores {
     std::vector<VkSemaphoreSubmitInfo> wait, signal;
 };
@@ -137,16 +140,13 @@ class FrameLoop {
     void endPass(const Frame& frame);
     // The frame's timer, for a chapter that records timed passes in its own functions.
     PassTimer& timer(const Frame& frame) { return slots_[frame.slot].timer; }
-    // A pass a chapter timed on another queue (of `family`) with its own queries: its two
-    // timestamps, read once `frameNumber` finished, join the same statistics.
-    void addPassTicks(uint64_t frameNumber, const char* name, uint64_t begin, uint64_t end, uint32_t family);
+    // A pass's GPU time, in the statistics of timingsJson() unless its frame is a warm-up frame:
+    // how the loop's own timers report, and how work timed on another queue joins them.
+    void addPassTime(uint64_t frameNumber, const char* name, double ms);
     // `last` says how the chapter left the image (its layout must be finalLayout()). The image is
     // copied to a host buffer when config.readback asks for it (every windowed frame, since any can
     // be the last; the last headless one). Submits and presents.
     void end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores = {});
-    // Whether end() reads this frame back: a chapter with images of its own to read back (chapter
-    // 10's HDR target) copies them in the same frames.
-    bool readsBack(const Frame& frame) const;
 
     // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
     Image8 lastImage();
@@ -188,8 +188,7 @@ class FrameLoop {
     bool finished_ = false;
 
     bool timestamps_ = false; // asked for, and the queue supports them
-    std::map<std::string, SampleWindow, std::less<>> gpuMs_;
-    SampleWindow cpuFrameMs_;
+    FrameTimings timings_;
     std::optional<std::chrono::steady_clock::time_point> start_, lastBegin_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -76,18 +77,18 @@ VkClearColorValue animatedClearColour(double seconds) {
 }
 
 //> finish
-void RenderApp::finish(const FloatImage* linear, std::vector<OutputFile> more) {
+void RenderApp::finish(std::vector<OutputFile> more) {
     // The loop waited for the GPU when it ended; lastImage() and timingsJson() wait again anyway.
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files = std::move(more);
     if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {
         const Image8 image = loop.lastImage();
         if (!options.output.empty()) files.push_back({options.output, encodePng(image)});
-        // Chapters 03-09 render into an 8-bit sRGB target: this is that image, decoded to linear.
-        if (!options.outputFloat.empty())
-            files.push_back({options.outputFloat, linear
-                                                      ? encodePfm(linear->width, linear->height, linear->rgb)
-                                                      : encodePfm(image.width, image.height, decodeToLinear(image))});
+        // The 8-bit sRGB target decoded to linear, unless the chapter has an image of its own.
+        const bool own =
+            std::any_of(files.begin(), files.end(), [&](const OutputFile& f) { return f.path == options.outputFloat; });
+        if (!options.outputFloat.empty() && !own)
+            files.push_back({options.outputFloat, encodePfm(image.width, image.height, decodeToLinear(image))});
     }
     if (!options.timings.empty()) {
         const std::string json = loop.timingsJson();

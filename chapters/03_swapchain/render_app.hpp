@@ -36,10 +36,9 @@ class RenderApp {
     FrameLoop loop;
 
     // After the frame loop: waits for the GPU, writes the outputs asked for and prints what ran.
-    // `linear` is what --output-float writes when a chapter renders in HDR; without it, the 8-bit
-    // target decoded to linear. `more` are a chapter's own outputs, written all or nothing with
-    // the others.
-    void finish(const FloatImage* linear = nullptr, std::vector<OutputFile> more = {});
+    // `more` are a chapter's own files, written all or nothing with the others; one at the
+    // --output-float path replaces the default, the 8-bit target decoded to linear.
+    void finish(std::vector<OutputFile> more = {});
 };
 //< render-app
 

@@ -5,8 +5,8 @@
 // The compute shader writes into a storage image that is read back to PNG: the shader path proven
 // end to end before graphics pipelines arrive. Always headless; it needs no window or frame loop,
 // so it takes only --size and --output of the rendering flags. New here (shader.*): SPIR-V
-// loading, shader modules, specialization constants, and the owners of the objects a pipeline is
-// made of. Builds on chapters 01-04.
+// loading, shader modules, specialization constants, the owners of the objects a pipeline is
+// made of, and one-off submission (submitter.*). Builds on chapters 01-04.
 #include "app.hpp"
 #include "barriers.hpp"
 #include "descriptors.hpp"
@@ -16,6 +16,7 @@
 #include "instance.hpp"
 #include "memory.hpp"
 #include "shader.hpp"
+#include "submitter.hpp"
 
 #include <cstdio>
 
@@ -87,7 +88,9 @@ void run(const vkt::Options& options) {
     //< descriptor-set
 
     //> dispatch
-    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
+    // One command buffer, recorded, submitted and waited for (submitter.cpp, this folder).
+    vkt::Submitter submitter(device);
+    submitter.submitAndWait([&](VkCommandBuffer cmd) {
         // Storage images are written in GENERAL layout.
         vkt::imageBarrier(
             cmd, image.handle, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE},
@@ -114,8 +117,9 @@ void run(const vkt::Options& options) {
         vkt::writePng(options.output, {size.width, size.height, std::vector<uint8_t>(bytes, bytes + readback.size)});
         std::printf("wrote %s\n", options.output.c_str());
     }
-    // Leaving run(): the owners release pool, pipeline, module and layouts in reverse order of
-    // creation (submitAndWait left the GPU idle); then the buffer, image, device and instance.
+    // Leaving run(): the owners release in reverse order of creation (the submission was waited
+    // for): the submitter's pool and fence, the descriptor pool, pipeline, module and layouts, then
+    // the buffer, image, device and instance.
 }
 
 } // namespace

@@ -29,8 +29,9 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, const BufferAccess& fro
 //< buffer-barrier
 
 //> upload
-Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+Buffer uploadBuffer(Submitter& submitter, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    const Device& device = submitter.device;
     if (size == 0) throw Error("uploadBuffer: nothing to upload");
     Buffer staging = createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -41,7 +42,7 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
     const VkBufferCopy region{0, 0, size};
     if (!device.families.transfer) {
         // One queue does everything: copy, then make the copy visible to the first use.
-        submitAndWait(device, [&](VkCommandBuffer cmd) {
+        submitter.submitAndWait([&](VkCommandBuffer cmd) {
             vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
             bufferBarrier(cmd, buffer.handle, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
                           {dstStage, dstAccess});
@@ -51,12 +52,12 @@ Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, 
     // A dedicated transfer family: the buffer is EXCLUSIVE to one family at a time, so the transfer
     // queue releases it and the graphics queue acquires it, with matching barriers on both sides.
     const uint32_t from = *device.families.transfer, to = device.families.graphics;
-    submitAndWait(device, from, device.transfer, [&](VkCommandBuffer cmd) {
+    submitter.submitAndWait(from, [&](VkCommandBuffer cmd) {
         vkCmdCopyBuffer(cmd, staging.handle, buffer.handle, 1, &region);
         bufferBarrier(cmd, buffer.handle, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, {}, from,
                       to); // release: the destination scope is ignored here
     });
-    submitAndWait(device, to, device.graphics, [&](VkCommandBuffer cmd) {
+    submitter.submitAndWait(to, [&](VkCommandBuffer cmd) {
         bufferBarrier(cmd, buffer.handle, {}, {dstStage, dstAccess}, from, to); // acquire: the source scope is ignored
     });
     return buffer;

@@ -8,6 +8,7 @@
 #include "pass_target.hpp"
 #include "pipeline.hpp"
 #include "shared.h"
+#include "submitter.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -54,13 +55,13 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, const BufferAccess& fro
 // A device-local buffer filled with `bytes` through a host-visible staging buffer. With a dedicated
 // transfer family the copy runs there and ownership moves to the graphics family (release on the
 // transfer queue, acquire on the graphics queue); `dstStage`/`dstAccess` name the first use.
-Buffer uploadBuffer(const Device& device, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+Buffer uploadBuffer(Submitter& submitter, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 template <typename T>
-Buffer uploadBuffer(const Device& device, const std::vector<T>& items, VkBufferUsageFlags usage,
+Buffer uploadBuffer(Submitter& submitter, const std::vector<T>& items, VkBufferUsageFlags usage,
                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    return uploadBuffer(device, items.data(), sizeof(T) * items.size(), usage, dstStage, dstAccess);
+    return uploadBuffer(submitter, items.data(), sizeof(T) * items.size(), usage, dstStage, dstAccess);
 }
 
 //> gpu-mesh
@@ -73,11 +74,11 @@ struct GpuMesh {
     void bind(VkCommandBuffer cmd) const; // vertex buffer at binding 0, and the index buffer
 };
 template <typename Index>
-GpuMesh uploadMesh(const Device& device, const std::vector<Vertex>& vertices, const std::vector<Index>& indices) {
+GpuMesh uploadMesh(Submitter& submitter, const std::vector<Vertex>& vertices, const std::vector<Index>& indices) {
     static_assert(sizeof(Index) == 2 || sizeof(Index) == 4, "Vulkan indices are 16 or 32 bits");
-    return {uploadBuffer(device, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+    return {uploadBuffer(submitter, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                          VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
-            uploadBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+            uploadBuffer(submitter, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
                          VK_ACCESS_2_INDEX_READ_BIT),
             static_cast<uint32_t>(indices.size()), sizeof(Index) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }

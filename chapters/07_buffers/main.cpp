@@ -85,12 +85,13 @@ void run(const vkt::Options& options) {
     vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
+    vkt::Submitter submitter(app.device); // uploads and read-backs outside the frame loop
 
     //> buffers
     // Vertex and index buffers in device-local memory, each filled through a staging buffer.
     const std::vector<vkt::Vertex> vertices = cubeVertices();
     const std::vector<uint16_t> indices = cubeIndices(); // 16-bit indices: fewer bytes for small meshes
-    const vkt::GpuMesh cube = vkt::uploadMesh(app.device, vertices, indices);
+    const vkt::GpuMesh cube = vkt::uploadMesh(submitter, vertices, indices);
     // One uniform buffer per frame in flight: the CPU writes frame N+1's while the GPU reads frame N's.
     const std::vector<vkt::Buffer> uniforms =
         vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);

@@ -94,10 +94,11 @@ void run(const vkt::Options& options) {
     vkt::RenderApp app(kChapter, sized, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
+    vkt::Submitter submitter(app.device); // uploads and read-backs outside the frame loop
 
     //> texture
     const vkt::Texture texture =
-        vkt::createTexture(app.device, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
+        vkt::createTexture(submitter, pixels, {.srgb = true, .mipmaps = !options.has("--no-mipmaps")});
     const float maxAnisotropy =
         app.device.has(vkt::Feature::SamplerAnisotropy) ? app.device.info.limits.maxSamplerAnisotropy : 1.0f;
     const float anisotropy =
@@ -112,10 +113,10 @@ void run(const vkt::Options& options) {
     if (options.has("--dump-mips"))
         for (uint32_t level = 0; level < texture.image.mipLevels; ++level)
             vkt::writePng(options.value("--dump-mips", "") + "/mip" + std::to_string(level) + ".png",
-                          vkt::readTextureLevel(app.device, texture, level));
+                          vkt::readTextureLevel(submitter, texture, level));
 
     View view = makeView(flat, loop.extent());
-    const vkt::GpuMesh quad = vkt::uploadMesh(app.device, view.vertices, std::vector<uint16_t>{0, 1, 2, 2, 3, 0});
+    const vkt::GpuMesh quad = vkt::uploadMesh(submitter, view.vertices, std::vector<uint16_t>{0, 1, 2, 2, 3, 0});
     const std::vector<vkt::Buffer> uniforms =
         vkt::createUniformBuffers(app.device, sizeof(vkt::shared::FrameUniforms), vkt::kFramesInFlight);
 

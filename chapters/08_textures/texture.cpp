@@ -97,7 +97,8 @@ VkImageSubresourceRange levels(uint32_t first, uint32_t count) {
 } // namespace
 
 //> create-texture
-Texture createTexture(const Device& device, const Image8& pixels, const TextureOptions& options) {
+Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureOptions& options) {
+    const Device& device = submitter.device;
     const VkFormat format = options.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
     const VkExtent2D extent{pixels.width, pixels.height};
     if (extent.width > device.info.limits.maxImageDimension2D || extent.height > device.info.limits.maxImageDimension2D)
@@ -129,7 +130,7 @@ Texture createTexture(const Device& device, const Image8& pixels, const TextureO
     std::memcpy(staging.mapped, pixels.rgba.data(), pixels.rgba.size());
 
     const VkImage image = t.image.handle;
-    submitAndWait(device, [&](VkCommandBuffer cmd) {
+    submitter.submitAndWait([&](VkCommandBuffer cmd) {
         const ImageState transferDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                                      VK_ACCESS_2_TRANSFER_WRITE_BIT};
         const ImageState transferSrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
@@ -204,12 +205,13 @@ void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindi
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 
-Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level) {
+Image8 readTextureLevel(Submitter& submitter, const Texture& texture, uint32_t level) {
+    const Device& device = submitter.device;
     const VkExtent2D e{std::max(texture.image.extent.width >> level, 1u),
                        std::max(texture.image.extent.height >> level, 1u)};
     Buffer readback = createBuffer(device, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-    submitAndWait(device, [&](VkCommandBuffer cmd) {
+    submitter.submitAndWait([&](VkCommandBuffer cmd) {
         const ImageState src{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                              VK_ACCESS_2_TRANSFER_READ_BIT};
         imageBarrier(cmd, texture.image.handle, kShaderRead, src, levels(level, 1));

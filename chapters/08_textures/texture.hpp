@@ -5,6 +5,7 @@
 #include "image_io.hpp"
 #include "memory.hpp"
 #include "owner.hpp"
+#include "submitter.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -36,7 +37,7 @@ struct Texture {
 
 // Uploads `pixels` through a staging buffer and generates the mip chain on the GPU. Prints why
 // when mipmaps were wanted but the format does not support linear-filtered blits.
-Texture createTexture(const Device& device, const Image8& pixels, const TextureOptions& options);
+Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureOptions& options);
 
 struct SamplerOptions {
     VkFilter filter = VK_FILTER_LINEAR;
@@ -54,7 +55,7 @@ void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindi
                             VkSampler sampler);
 
 // Reads mip level `level` back (for the tests of the mip chain). The texture stays readable.
-Image8 readTextureLevel(const Device& device, const Texture& texture, uint32_t level);
+Image8 readTextureLevel(Submitter& submitter, const Texture& texture, uint32_t level);
 
 uint32_t mipLevelCount(VkExtent2D extent); // floor(log2(max(w, h))) + 1
 

@@ -121,6 +121,7 @@ void run(const vkt::Options& options) {
     vkt::RenderApp app(kChapter, options, needs);
     vkt::FrameLoop& loop = app.loop;
     const VkDevice device = app.device.handle;
+    vkt::Submitter submitter(app.device); // uploads and read-backs outside the frame loop
 
     //> depth-setup
     const VkFormat depthFormat = options.has("--depth-format")
@@ -143,7 +144,7 @@ void run(const vkt::Options& options) {
     std::vector<vkt::Texture> textures;
     uint32_t mipLevels = 1; // one sampler for all textures: it must reach the deepest level of any
     for (const vkt::Image8& image : model.images) {
-        textures.push_back(vkt::createTexture(app.device, image, {}));
+        textures.push_back(vkt::createTexture(submitter, image, {}));
         mipLevels = std::max(mipLevels, textures.back().image.mipLevels);
     }
     const vkt::Sampler sampler = vkt::createSampler(
@@ -185,7 +186,7 @@ void run(const vkt::Options& options) {
     // The model's buffers are uploaded once; the quads change every frame, so each frame in
     // flight has a host-visible vertex buffer of its own.
     vkt::GpuMesh gpuModel;
-    if (!quads) gpuModel = vkt::uploadMesh(app.device, model.mesh.vertices, model.mesh.indices);
+    if (!quads) gpuModel = vkt::uploadMesh(submitter, model.mesh.vertices, model.mesh.indices);
     std::vector<vkt::Buffer> quadVertices;
     for (uint32_t i = 0; quads && i < vkt::kFramesInFlight; ++i)
         quadVertices.push_back(

@@ -150,8 +150,9 @@ using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 } // namespace
 
 //> build-ibl
-Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& settings,
+Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& settings,
              const std::string& shaderDir) {
+    const Device& device = submitter.device;
     const VkDevice dev = device.handle;
     Ibl ibl;
     ibl.levels = std::max(1u, settings.prefilterLevels);
@@ -329,7 +330,7 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
     const auto start = std::chrono::steady_clock::now();
     for (uint32_t i = 0; i < work.size(); ++i) {
         throwIfStopRequested();
-        submitAndWait(device, [&](VkCommandBuffer cmd) {
+        submitter.submitAndWait([&](VkCommandBuffer cmd) {
             if (timed) vkCmdResetQueryPool(cmd, queries.handle, 2 * i, 2);
             if (timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, queries.handle, 2 * i);
             work[i].record(cmd);
@@ -353,14 +354,15 @@ Ibl buildIbl(const Device& device, const HdrImage& radiance, const IblSettings& 
 }
 //< build-ibl
 
-Ibl placeholderIbl(const Device& device) {
+Ibl placeholderIbl(Submitter& submitter) {
+    const Device& device = submitter.device;
     Ibl ibl;
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     ibl.environment = createImage2D(device, {1, 1}, kFloatFormat, usage);
     ibl.irradiance = createImage2D(device, {1, 1}, kFloatFormat, usage);
     ibl.prefiltered = createImage2D(device, {1, 1}, kFloatFormat, usage);
     ibl.brdfLut = createImage2D(device, {1, 1}, kFloatFormat, usage);
-    submitAndWait(device, [&](VkCommandBuffer cmd) {
+    submitter.submitAndWait([&](VkCommandBuffer cmd) {
         const ImageState dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                              VK_ACCESS_2_TRANSFER_WRITE_BIT};
         const VkClearColorValue black{};

@@ -45,8 +45,7 @@ void run(const vkt::Options& options) {
     }
     if (const std::optional<uint64_t> n = renderer.fragmentInvocations())
         std::printf("fragment shader invocations in the HDR pass: %llu\n", static_cast<unsigned long long>(n.value()));
-    const std::optional<vkt::FloatImage> linear = renderer.hdrImage();
-    app.finish(linear ? &*linear : nullptr);
+    app.finish(renderer.outputs()); // --output-float from the HDR image, the rest as chapter 03 writes them
 }
 //< main
 

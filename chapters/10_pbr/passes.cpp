@@ -136,7 +136,7 @@ void PbrRenderer::recordTonemapPass(const Frame& frame) {
 
 // --output-float: the HDR image as rendered, before exposure and tone mapping.
 void PbrRenderer::recordFloatReadback(const Frame& frame) {
-    if (app_.options.outputFloat.empty() || !loop_.readsBack(frame)) return;
+    if (app_.options.outputFloat.empty() || !frame.readBack) return;
     recordReadback(
         app_.device, frame.cmd, hdrImage_.handle,
         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE},
@@ -157,8 +157,8 @@ std::optional<uint64_t> PbrRenderer::fragmentInvocations() {
 }
 
 // The HDR read-back as linear RGB floats.
-std::optional<FloatImage> PbrRenderer::hdrImage() {
-    if (!lastFloatSlot_) return std::nullopt;
+std::vector<OutputFile> PbrRenderer::outputs() {
+    if (!lastFloatSlot_) return {};
     loop_.waitIdle();
     const Buffer& buffer = floatReadback_[*lastFloatSlot_];
     buffer.invalidate();
@@ -169,7 +169,7 @@ std::optional<FloatImage> PbrRenderer::hdrImage() {
             linear.rgb[i * 3 + c] = texelBytes_ == 16
                                         ? static_cast<const float*>(buffer.mapped)[i * 4 + c]
                                         : glm::unpackHalf1x16(static_cast<const uint16_t*>(buffer.mapped)[i * 4 + c]);
-    return linear;
+    return {{app_.options.outputFloat, encodePfm(linear.width, linear.height, linear.rgb)}};
 }
 
 } // namespace vkt

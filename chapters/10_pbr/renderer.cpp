@@ -39,8 +39,8 @@ HdrImage environmentRadiance(const Environment& env) {
 } // namespace
 
 PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settings, const std::string& shaderDir)
-    : app_(app), loop_(app.loop), device_(app.device.handle), scene_(scene), settings_(settings), shaderDir_(shaderDir),
-      cache_(app.device) {
+    : app_(app), loop_(app.loop), device_(app.device.handle), submitter_(app.device), scene_(scene),
+      settings_(settings), shaderDir_(shaderDir), cache_(app.device) {
     // Triangles without a material (a glTF primitive may have none) use glTF's default material.
     defaultMaterial_ = int(scene_.materials.size());
     scene_.materials.push_back(PbrMaterial{.name = "default"});
@@ -95,8 +95,8 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     //> ibl
     // The environment light's maps are computed once, here. A scene without one builds none of
     // it (its variants have no such bindings); only the uber shader needs black 1x1 stand-ins.
-    ibl_ = radiance_        ? buildIbl(app.device, *radiance_, settings_.ibl, shaderDir_)
-           : settings_.uber ? placeholderIbl(app.device) // the uber shader's layout has the bindings anyway
+    ibl_ = radiance_        ? buildIbl(submitter_, *radiance_, settings_.ibl, shaderDir_)
+           : settings_.uber ? placeholderIbl(submitter_) // the uber shader's layout has the bindings anyway
                             : Ibl{};
     if (radiance_)
         std::printf("environment light: %ux%u, maps built in %.1f ms; GPU ms: irradiance %.3f (%u samples), "
@@ -149,8 +149,8 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
 
     // Samplers: one for material textures (trilinear, anisotropic where offered), one for the
     // environment maps (u wraps around, v clamps at the poles), one nearest for the HDR image.
-    white_ = createTexture(app.device, {1, 1, {255, 255, 255, 255}}, {.srgb = false});
-    flatNormal_ = createTexture(app.device, {1, 1, {128, 128, 255, 255}}, {.srgb = false});
+    white_ = createTexture(submitter_, {1, 1, {255, 255, 255, 255}}, {.srgb = false});
+    flatNormal_ = createTexture(submitter_, {1, 1, {128, 128, 255, 255}}, {.srgb = false});
     for (const PbrMaterial& m : scene_.materials) {
         const MaterialTextures& t = m.textures;
         for (const auto& [index, srgb] :
@@ -170,9 +170,9 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
 
     for (const PbrMesh& m : scene_.meshes)
         meshes_.push_back(
-            {uploadBuffer(app.device, m.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+            {uploadBuffer(submitter_, m.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                           VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT),
-             uploadBuffer(app.device, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+             uploadBuffer(submitter_, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
                           VK_ACCESS_2_INDEX_READ_BIT),
              uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
     texelBytes_ = settings_.hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
@@ -186,7 +186,7 @@ const Texture& PbrRenderer::textureFor(int image, bool srgb) {
     if (it == textures_.end()) {
         it = textures_
                  .emplace(std::pair(image, srgb),
-                          createTexture(app_.device, scene_.images[size_t(image)].pixels, {.srgb = srgb}))
+                          createTexture(submitter_, scene_.images[size_t(image)].pixels, {.srgb = srgb}))
                  .first;
         maxLevels_ = std::max(maxLevels_, it->second.image.mipLevels);
     }
@@ -212,7 +212,7 @@ void PbrRenderer::createDescriptors() {
         for (const Light& l : scene_.lights) // sorted by type, as the shader's loops expect
             if (l.type == type) lightData.push_back(gpuLight(l));
     if (lightData.empty()) lightData.push_back({}); // a buffer cannot be empty; the counts say 0
-    lights_ = uploadBuffer(app_.device, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    lights_ = uploadBuffer(submitter_, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     frameSets_ = allocateSets(device_, framePool_, frameLayout_, kFramesInFlight);
     for (uint32_t i = 0; i < kFramesInFlight; ++i)

@@ -108,8 +108,9 @@ class PbrRenderer {
     void recordFloatReadback(const Frame& frame);
     // All three, and how they leave the frame's image (chapter 11).
     ImageState record(const Frame& frame, const Hook& insideHdrPass = {});
-    // After the loop: the last frame's HDR image as linear RGB, when --output-float asked for it.
-    std::optional<FloatImage> hdrImage();
+    // After the loop: the last frame's HDR image, linear and before the tone map, as the file
+    // --output-float asked for (none when it did not).
+    std::vector<OutputFile> outputs();
     // After the loop: the last frame's fragment shader invocations in the HDR pass, when
     // --count-fragments asked for them.
     std::optional<uint64_t> fragmentInvocations();
@@ -143,6 +144,7 @@ class PbrRenderer {
     RenderApp& app_;
     FrameLoop& loop_;
     const VkDevice device_;
+    Submitter submitter_; // the uploads of meshes, textures and lights, and the environment's precompute
     Scene& scene_;
     const PbrSettings settings_;
     const std::string shaderDir_;

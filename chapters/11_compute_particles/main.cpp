@@ -139,8 +139,8 @@ void run(const vkt::Options& options) {
         const std::string text = dump.dump(1) + "\n";
         outputs.push_back({dumpPath, {text.begin(), text.end()}});
     }
-    const std::optional<vkt::FloatImage> linear = renderer.hdrImage();
-    app.finish(linear ? &*linear : nullptr, std::move(outputs));
+    for (vkt::OutputFile& f : renderer.outputs()) outputs.push_back(std::move(f));
+    app.finish(std::move(outputs));
 }
 //< main
 

@@ -63,10 +63,23 @@ constexpr uint32_t kComputePasses = 3; // timed on the compute queue: the update
 
 } // namespace
 
+//> full-barrier
+void fullBarrier(VkCommandBuffer cmd) {
+    const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                               .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
+                               .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+//< full-barrier
+
 ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                                const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
                                const PassTarget& hdrPass, VkSampleCountFlagBits samples)
-    : device_(device), scene_(scene), options_(options), tick_(options.startTick) {
+    : device_(device), submitter_(device), scene_(scene), options_(options), tick_(options.startTick) {
     const VkDevice vk = device.handle;
     const DeviceLimits& limits = device.info.limits;
     const bool onCompute = options.queue == UpdateQueue::Compute;
@@ -121,12 +134,12 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     }
     // All zero; the first update sets each particle's wait for its birth. Filled on the update's
     // queue, so that its family owns the buffers from the start.
-    submitAndWait(device, updateFamily_, updateQueue_, [&](VkCommandBuffer cmd) {
+    submitter_.submitAndWait(updateFamily_, [&](VkCommandBuffer cmd) {
         for (const Buffer& b : members_) vkCmdFillBuffer(cmd, b.handle, 0, VK_WHOLE_SIZE, 0);
         barrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, kUpdateAccess);
     });
     //< allocate
-    emitters_ = uploadBuffer(device, gpuEmitters(scene), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    emitters_ = uploadBuffer(submitter_, gpuEmitters(scene), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     handOver(emitters_, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
 
@@ -213,7 +226,7 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
         scratchSource_ = createBuffer(device, moved, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         scratchTarget_ = createBuffer(device, moved, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        submitAndWait(device, updateFamily_, updateQueue_, [&](VkCommandBuffer cmd) {
+        submitter_.submitAndWait(updateFamily_, [&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, scratchSource_.handle, 0, VK_WHOLE_SIZE, 0x3f800000u);
             bufferBarrier(cmd, scratchSource_.handle, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
                           {VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -257,7 +270,7 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
             c.drawn = Semaphore(vk);
             VK_CHECK(vkCreateSemaphore(vk, &semaphoreInfo, nullptr, &c.updated.handle));
             VK_CHECK(vkCreateSemaphore(vk, &semaphoreInfo, nullptr, &c.drawn.handle));
-            if (timed) c.timer = PassTimer(vk, kComputePasses);
+            if (timed) c.timer = PassTimer(device, updateFamily_, kComputePasses);
         }
     }
 }
@@ -267,10 +280,8 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
 void ParticleSystem::handOver(const Buffer& buffer, const BufferAccess& use) const {
     if (!transfer_) return;
     const uint32_t from = device_.families.graphics, to = updateFamily_;
-    submitAndWait(device_, from, device_.graphics,
-                  [&](VkCommandBuffer cmd) { bufferBarrier(cmd, buffer.handle, {}, {}, from, to); });
-    submitAndWait(device_, to, updateQueue_,
-                  [&](VkCommandBuffer cmd) { bufferBarrier(cmd, buffer.handle, {}, use, from, to); });
+    submitter_.submitAndWait(from, [&](VkCommandBuffer cmd) { bufferBarrier(cmd, buffer.handle, {}, {}, from, to); });
+    submitter_.submitAndWait(to, [&](VkCommandBuffer cmd) { bufferBarrier(cmd, buffer.handle, {}, use, from, to); });
 }
 
 std::string ParticleSystem::queueReport() const {
@@ -487,9 +498,8 @@ std::vector<ParticleState> ParticleSystem::unpack(const Buffer& host, uint32_t c
 void ParticleSystem::collect(FrameLoop& loop, uint32_t slot) {
     // The compute queue's timings: the slot's frame finished, and with it the update it waited for.
     if (!compute_.empty())
-        compute_[slot].timer.collect([&](uint64_t frame, const char* name, uint64_t begin, uint64_t end) {
-            loop.addPassTicks(frame, name, begin, end, updateFamily_);
-        });
+        compute_[slot].timer.collect(
+            [&](uint64_t frame, const char* name, double ms) { loop.addPassTime(frame, name, ms); });
     if (pending_.empty() || !pending_[slot].snapshot) return;
     Pending& p = pending_[slot];
     p.snapshot->particles = unpack(p.host, std::min(options_.snapshotCount, scene_.count));
@@ -513,7 +523,7 @@ std::vector<ParticleState> ParticleSystem::readBack(uint32_t count) {
     if (count == 0) return {};
     Buffer host = createBuffer(device_, VkDeviceSize(count) * sizeof(shared::Particle),
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-    submitAndWait(device_, updateFamily_, updateQueue_, [&](VkCommandBuffer cmd) {
+    submitter_.submitAndWait(updateFamily_, [&](VkCommandBuffer cmd) {
         acquireFromGraphics(cmd, kCopyReadAccess); // what the last frame's draw gave back
         barrier(cmd, {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT}, kCopyReadAccess);
         recordCopyOut(cmd, count, host.handle);

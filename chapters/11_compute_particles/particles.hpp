@@ -47,6 +47,11 @@ struct ParticleOptions {
     uint32_t snapshotCount = 64; // particles per snapshot
 };
 
+// Every earlier command finished and its writes visible to every later command: timed work that
+// must not overlap what comes before or after it (--compare-bandwidth, bench/bandwidth). Far too
+// coarse for ordinary synchronization.
+void fullBarrier(VkCommandBuffer cmd);
+
 class ParticleSystem {
   public:
     ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
@@ -94,6 +99,7 @@ class ParticleSystem {
     void recordBandwidthPasses(VkCommandBuffer cmd, PassTimer& timer);
 
     const Device& device_;
+    mutable Submitter submitter_; // uploads, ownership hand-overs and read-backs outside the frames
     const ParticleScene& scene_;
     const ParticleOptions options_;
     // The update's queue and family; `transfer_`: another family than the graphics one, so the

@@ -32,6 +32,7 @@
 #include "instance.hpp"
 #include "memory.hpp"
 #include "shader.hpp"
+#include "submitter.hpp"
 
 #include "../particles/physics_reference.hpp"
 #include "../tools/ggx_albedo.hpp"
@@ -702,7 +703,8 @@ Run runHarness(const vkt::Device& device, const vkt::SpirvShader& code, int mode
     constants.set(2, geometry);
     const vkt::Pipeline pipeline = vkt::createComputePipeline(dev, module, layout, &constants);
     const uint32_t count = static_cast<uint32_t>(inputs.size());
-    vkt::submitAndWait(device, [&](VkCommandBuffer cmd) {
+    vkt::Submitter submitter(device);
+    submitter.submitAndWait([&](VkCommandBuffer cmd) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
