@@ -7,9 +7,9 @@
 //   bandwidth [--mib N] [--repeats N] [--csv FILE.csv] [--validation MODE] [--device INDEX]
 #include "app.hpp"
 #include "barriers.hpp"
+#include "check.hpp"
 #include "descriptors.hpp"
 #include "device.hpp"
-#include "error.hpp"
 #include "frames.hpp"
 #include "image_io.hpp"
 #include "instance.hpp"

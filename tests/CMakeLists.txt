@@ -164,7 +164,7 @@ vkt_test(02_device_missing_value LABEL 02_device EXIT 2 CMD ${ch02} --device STD
 # ---- docs: the checks must be able to fail ----
 add_test(NAME docs_missing_tag_fails COMMAND ${CMAKE_COMMAND}
          "-DCMD=$<TARGET_FILE:docsnip>|SEMI|--root|SEMI|${PROJECT_SOURCE_DIR}|SEMI|--check|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/doc_with_missing_tag.md"
-         -DEXIT=1 "-DSTDERR_HAS=doc_with_missing_tag.md:3: tag 'no-such-tag' not found in common/error.hpp"
+         -DEXIT=1 "-DSTDERR_HAS=doc_with_missing_tag.md:3: tag 'no-such-tag' not found in chapters/01_instance/check.hpp"
          -P "${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake")
 add_test(NAME docs_stale_page_fails COMMAND ${CMAKE_COMMAND}
          "-DCMD=$<TARGET_FILE:docsnip>|SEMI|--root|SEMI|${PROJECT_SOURCE_DIR}|SEMI|--compare|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/docs_stale|SEMI|${CMAKE_CURRENT_SOURCE_DIR}/data/docs_stale/src/stale.md"

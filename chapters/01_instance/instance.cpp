@@ -1,8 +1,8 @@
 #include "instance.hpp"
 
 #include "app.hpp"
+#include "check.hpp"
 #include "enumerate.hpp"
-#include "error.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -184,7 +184,7 @@ Instance createInstance(const InstanceConfig& config) {
     // destruction: the layer keeps pUserData until vkDestroyInstance, so it points at the sink
     // the Instance owns, not at anything on this stack frame.
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
-    MessageSink& sink = *instance.sink_;
+    MessageSink& sink = *instance.sink;
     messengerInfo.pUserData = &sink;
     const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
     const VkValidationFeaturesEXT validationFeatures{
@@ -226,46 +226,23 @@ Instance createInstance(const InstanceConfig& config) {
             vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));
         if (!create)
             throw Error("vkCreateDebugUtilsMessengerEXT is not exported although VK_EXT_debug_utils is enabled");
-        VK_CHECK(create(instance.handle, &messengerInfo, nullptr, &instance.messenger));
+        instance.messenger = decltype(instance.messenger)(instance.handle);
+        VK_CHECK(create(instance.handle, &messengerInfo, nullptr, &instance.messenger.handle));
         instance.validationEnabled = true;
     }
     return instance;
 }
 //< create-instance
 
-Instance::Instance() : sink_(std::make_unique<MessageSink>()) {}
-Instance::Instance(Instance&& other) noexcept {
-    *this = std::move(other);
-}
+Instance::Instance() : MessageSinkOwner{std::make_unique<MessageSink>()} {}
+Instance::Instance(Instance&&) noexcept = default;
+Instance::~Instance() = default;
 
-Instance& Instance::operator=(Instance&& other) noexcept {
-    if (this != &other) {
-        reset();
-        sink_ = std::move(other.sink_);
-        handle = std::exchange(other.handle, VK_NULL_HANDLE);
-        messenger = std::exchange(other.messenger, VK_NULL_HANDLE);
-        apiVersion = other.apiVersion;
-        validationEnabled = other.validationEnabled;
-        enabledLayers = std::move(other.enabledLayers);
-        enabledExtensions = std::move(other.enabledExtensions);
-    }
-    return *this;
+void destroyDebugMessenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
+                           const VkAllocationCallbacks* allocator) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance, messenger, allocator);
 }
-
-void Instance::reset() {
-    if (handle == VK_NULL_HANDLE) return;
-    if (messenger != VK_NULL_HANDLE) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(handle, "vkDestroyDebugUtilsMessengerEXT"));
-        if (destroy) destroy(handle, messenger, nullptr);
-        messenger = VK_NULL_HANDLE;
-    }
-    vkDestroyInstance(handle, nullptr); // may still report (leaked objects) through the sink
-    handle = VK_NULL_HANDLE;
-}
-
-Instance::~Instance() {
-    reset();
-} // then sink_ goes, after the last message it could receive
 
 } // namespace vkt

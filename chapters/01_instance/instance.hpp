@@ -2,6 +2,7 @@
 #pragma once
 
 #include "options.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -25,19 +26,29 @@ struct InstanceConfig {
 // the owner, never the sink itself.
 struct MessageSink;
 
-// Owns a VkInstance, its debug messenger and their message sink. Move-only; destroys the
-// messenger, then the instance, then the sink.
-class Instance {
+// Destroys a debug messenger through the function the instance exports (an extension's
+// function is not a symbol of the loader library).
+void destroyDebugMessenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
+                           const VkAllocationCallbacks* allocator);
+
+// The sink, on the heap and owned, as the first base of Instance: bases are destroyed after the
+// members and in reverse order, so it outlives the instance and its messenger.
+struct MessageSinkOwner {
+    std::unique_ptr<MessageSink> sink;
+};
+
+//> instance-owner
+// The instance (its Owner base: `instance.handle` is the VkInstance) and its debug messenger,
+// destroyed messenger first, then the instance, then the sink. Movable, but not move-assigned:
+// an assignment would free the old sink before the old instance is destroyed.
+class Instance : private MessageSinkOwner, public Owner<std::nullptr_t, VkInstance, vkDestroyInstance> {
   public:
     Instance();
-    Instance(const Instance&) = delete;
-    Instance& operator=(const Instance&) = delete;
-    Instance(Instance&& other) noexcept;
-    Instance& operator=(Instance&& other) noexcept;
-    ~Instance();
+    Instance(Instance&&) noexcept;
+    Instance& operator=(Instance&&) = delete;
+    ~Instance(); // where MessageSink is complete
 
-    VkInstance handle = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    Owner<VkInstance, VkDebugUtilsMessengerEXT, destroyDebugMessenger> messenger;
     uint32_t apiVersion = 0;        // the version the instance was created for
     bool validationEnabled = false; // the layer is loaded and the messenger reports
     std::vector<std::string> enabledLayers;
@@ -45,9 +56,8 @@ class Instance {
 
   private:
     friend Instance createInstance(const InstanceConfig& config);
-    void reset();
-    std::unique_ptr<MessageSink> sink_; // outlives handle: reset() destroys the instance first
 };
+//< instance-owner
 
 // Creates the instance. With validation on or strict it loads the Khronos layer with
 // synchronization validation and a messenger that prints and counts warnings and errors.

@@ -6,7 +6,7 @@
 // This folder's calls: vkt::loaderVersion, vkt::availableLayers, vkt::availableInstanceExtensions,
 // vkt::createInstance (instance.hpp); common/'s: vkt::runChapter (app.hpp) and VK_CHECK (error.hpp).
 #include "app.hpp"
-#include "error.hpp"
+#include "check.hpp"
 #include "instance.hpp"
 
 #include <algorithm>

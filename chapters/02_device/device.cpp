@@ -1,7 +1,7 @@
 #include "device.hpp"
 
+#include "check.hpp"
 #include "enumerate.hpp"
-#include "error.hpp"
 
 #include <cstring>
 #include <set>
@@ -176,34 +176,6 @@ Device selectAndCreateDevice(VkInstance instance, VkSurfaceKHR surface, const De
     const size_t chosen = chooseDevice(infos, scores, requested);
     return createDevice(handles[chosen], infos[chosen], requirements,
                         *chooseQueues(infos[chosen], requirements.needPresent));
-}
-
-Device& Device::operator=(Device&& other) noexcept {
-    if (this != &other) {
-        reset();
-        handle = std::exchange(other.handle, VK_NULL_HANDLE);
-        physical = other.physical;
-        info = std::move(other.info);
-        families = other.families;
-        graphics = other.graphics;
-        present = other.present;
-        compute = other.compute;
-        transfer = other.transfer;
-        enabled = other.enabled;
-        enabledExtensions = std::move(other.enabledExtensions);
-    }
-    return *this;
-}
-
-void Device::reset() {
-    if (handle == VK_NULL_HANDLE) return;
-    vkDeviceWaitIdle(handle); // nothing may still run on the queues of a destroyed device
-    vkDestroyDevice(handle, nullptr);
-    handle = VK_NULL_HANDLE;
-}
-
-Device::~Device() {
-    reset();
 }
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "device_scoring.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -34,17 +35,10 @@ std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance);
 // Everything chapter 02 prints and scoreDevice decides on. `surface` may be VK_NULL_HANDLE.
 PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t index, VkSurfaceKHR surface);
 
-// Owns the logical device. Move-only; waits for idle and destroys it in its destructor.
-class Device {
+// The logical device (its Owner base: `device.handle` is the VkDevice, waited for and destroyed
+// when the Device goes) with what was chosen for it. Move-only.
+class Device : public Owner<std::nullptr_t, VkDevice, vkDestroyDevice> {
   public:
-    Device() = default;
-    Device(const Device&) = delete;
-    Device& operator=(const Device&) = delete;
-    Device(Device&& other) noexcept { *this = std::move(other); }
-    Device& operator=(Device&& other) noexcept;
-    ~Device();
-
-    VkDevice handle = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     PhysicalDeviceInfo info;
     QueueChoice families; // the family indices chosen by chooseQueues
@@ -58,9 +52,6 @@ class Device {
     bool has(Feature f) const { return enabled[static_cast<size_t>(f)]; }
     uint32_t computeFamily() const { return families.compute.value_or(families.graphics); }
     uint32_t transferFamily() const { return families.transfer.value_or(families.graphics); }
-
-  private:
-    void reset();
 };
 
 // Creates the logical device: one queue from each distinct chosen family, the required features

@@ -1,7 +1,7 @@
 #include "frames.hpp"
 
 #include "app.hpp"
-#include "error.hpp"
+#include "check.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -91,7 +91,9 @@ void FrameLoop::createTarget() {
                 createImage2D(device_, {config_.size.width, config_.size.height}, config_.headlessFormat, usage));
     } else {
         //> recreate-swapchain
-        // The old swapchain is handed over, and destroyed only after the new one exists.
+        // The old swapchain is handed over, and destroyed only after the new one exists; the
+        // views of its images go first (the GPU is idle).
+        swapchain_.views.clear();
         swapchain_ = createSwapchain({.physical = device_.physical,
                                       .device = device_.handle,
                                       .surface = window_->surface,
@@ -244,7 +246,7 @@ void PassTimer::collect(const std::function<void(uint64_t, const char*, double)>
     // Called only once the work has finished, so the results are available: no WAIT_BIT, which
     // could otherwise stall on a frame still in flight.
     const uint32_t count = uint32_t(2 * passes_.size());
-    const VkResult r = vkGetQueryPoolResults(pool_.device, pool_, 0, count, count * sizeof(uint64_t), ticks_.data(),
+    const VkResult r = vkGetQueryPoolResults(pool_.parent, pool_, 0, count, count * sizeof(uint64_t), ticks_.data(),
                                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
     if (r == VK_NOT_READY) return; // cannot happen after the fence; never block for it
     VK_CHECK(r);

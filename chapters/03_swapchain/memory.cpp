@@ -1,7 +1,7 @@
 #include "memory.hpp"
 
+#include "check.hpp"
 #include "device.hpp"
-#include "error.hpp"
 
 #include <utility>
 
@@ -29,16 +29,16 @@ uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_
 }
 
 namespace {
-VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags properties,
-                        VkMemoryPropertyFlags* actual, const char* what) {
+DeviceMemory allocate(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags properties,
+                      VkMemoryPropertyFlags* actual, const char* what) {
     VkPhysicalDeviceMemoryProperties props{};
     vkGetPhysicalDeviceMemoryProperties(device.physical, &props);
     const uint32_t type = chooseMemoryType(props, req.memoryTypeBits, properties, what);
     if (actual) *actual = props.memoryTypes[type].propertyFlags;
     const VkMemoryAllocateInfo info{
         .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type};
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(device.handle, &info, nullptr, &memory));
+    DeviceMemory memory(device.handle);
+    VK_CHECK(vkAllocateMemory(device.handle, &info, nullptr, &memory.handle));
     return memory;
 }
 } // namespace
@@ -46,7 +46,7 @@ VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& req, V
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkMemoryPropertyFlags properties) {
     Buffer b;
-    b.device = device.handle;
+    b.parent = device.handle;
     b.size = size;
     const VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO, .size = size, .usage = usage};
     VK_CHECK(vkCreateBuffer(device.handle, &info, nullptr, &b.handle));
@@ -65,38 +65,13 @@ void Buffer::invalidate() const {
     if (coherent || !mapped) return;
     const VkMappedMemoryRange range{
         .sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, .memory = memory, .offset = 0, .size = VK_WHOLE_SIZE};
-    VK_CHECK(vkInvalidateMappedMemoryRanges(device, 1, &range));
-}
-
-Buffer& Buffer::operator=(Buffer&& o) noexcept {
-    if (this != &o) {
-        reset();
-        device = o.device;
-        handle = std::exchange(o.handle, VK_NULL_HANDLE);
-        memory = std::exchange(o.memory, VK_NULL_HANDLE);
-        size = o.size;
-        mapped = std::exchange(o.mapped, nullptr);
-        coherent = o.coherent;
-    }
-    return *this;
-}
-
-void Buffer::reset() {
-    if (handle != VK_NULL_HANDLE) vkDestroyBuffer(device, handle, nullptr);
-    if (memory != VK_NULL_HANDLE) vkFreeMemory(device, memory, nullptr); // unmaps implicitly
-    handle = VK_NULL_HANDLE;
-    memory = VK_NULL_HANDLE;
-    mapped = nullptr;
-}
-
-Buffer::~Buffer() {
-    reset();
+    VK_CHECK(vkInvalidateMappedMemoryRanges(parent, 1, &range));
 }
 
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkSampleCountFlagBits samples, VkImageAspectFlags aspect, uint32_t mipLevels) {
     Image img;
-    img.device = device.handle;
+    img.parent = device.handle;
     img.format = format;
     img.extent = extent;
     img.mipLevels = mipLevels;
@@ -121,8 +96,8 @@ Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, Vk
     return img;
 }
 
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect,
-                            uint32_t mipLevels) {
+ImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect,
+                          uint32_t mipLevels) {
     const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = image,
@@ -130,36 +105,9 @@ VkImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkI
         .format = format,
         .subresourceRange = {aspect, 0, mipLevels, 0, 1},
     };
-    VkImageView view = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+    ImageView view(device);
+    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view.handle));
     return view;
-}
-
-Image& Image::operator=(Image&& o) noexcept {
-    if (this != &o) {
-        reset();
-        device = o.device;
-        handle = std::exchange(o.handle, VK_NULL_HANDLE);
-        memory = std::exchange(o.memory, VK_NULL_HANDLE);
-        view = std::exchange(o.view, VK_NULL_HANDLE);
-        format = o.format;
-        extent = o.extent;
-        mipLevels = o.mipLevels;
-    }
-    return *this;
-}
-
-void Image::reset() {
-    if (view != VK_NULL_HANDLE) vkDestroyImageView(device, view, nullptr);
-    if (handle != VK_NULL_HANDLE) vkDestroyImage(device, handle, nullptr);
-    if (memory != VK_NULL_HANDLE) vkFreeMemory(device, memory, nullptr);
-    view = VK_NULL_HANDLE;
-    handle = VK_NULL_HANDLE;
-    memory = VK_NULL_HANDLE;
-}
-
-Image::~Image() {
-    reset();
 }
 
 } // namespace vkt

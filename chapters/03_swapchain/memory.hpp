@@ -3,11 +3,12 @@
 // allocation, and image views are taught here. Chapter 07 builds device-local buffers on them.
 #pragma once
 
+#include "owner.hpp"
+
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
 #include <optional>
-#include <utility>
 
 namespace vkt {
 
@@ -21,54 +22,40 @@ std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& p
 uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                           VkMemoryPropertyFlags required, const char* what);
 
+using DeviceMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
+using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
+
 // A 2D view of the first `mipLevels` levels and the first layer of `image`: for swapchain and our
 // own images alike.
-VkImageView createImageView(VkDevice device, VkImage image, VkFormat format,
-                            VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
+ImageView createImageView(VkDevice device, VkImage image, VkFormat format,
+                          VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
-// A buffer and its memory, mapped when host-visible. Move-only.
-struct Buffer {
-    Buffer() = default;
-    Buffer(const Buffer&) = delete;
-    Buffer& operator=(const Buffer&) = delete;
-    Buffer(Buffer&& o) noexcept { *this = std::move(o); }
-    Buffer& operator=(Buffer&& o) noexcept;
-    ~Buffer();
-
-    VkDevice device = VK_NULL_HANDLE;
-    VkBuffer handle = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+//> buffer
+// A buffer (its owner base: `buffer.handle` is the VkBuffer) and its own memory, mapped when
+// host-visible. Move-only. The memory is freed just before the buffer is destroyed, which the
+// specification allows: memory may be freed while still bound, as long as the buffer is not
+// used again.
+struct Buffer : DeviceObject<VkBuffer, vkDestroyBuffer> {
+    DeviceMemory memory;
     VkDeviceSize size = 0;
-    void* mapped = nullptr;
+    void* mapped = nullptr; // unmapped implicitly when the memory is freed
     bool coherent = false;
 
     void invalidate() const; // make device writes visible to the host (no-op when coherent)
-  private:
-    void reset();
 };
+//< buffer
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
                     VkMemoryPropertyFlags properties);
 
-// A 2D image (one layer, `mipLevels` levels: 1 unless chapter 08 asks for a chain) and its
-// memory. Move-only.
-struct Image {
-    Image() = default;
-    Image(const Image&) = delete;
-    Image& operator=(const Image&) = delete;
-    Image(Image&& o) noexcept { *this = std::move(o); }
-    Image& operator=(Image&& o) noexcept;
-    ~Image();
-
-    VkDevice device = VK_NULL_HANDLE;
-    VkImage handle = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;
+// A 2D image (its owner base: `image.handle` is the VkImage) with one layer and `mipLevels`
+// levels, its own memory and a view. Move-only; the view goes first, then the memory, then the
+// image.
+struct Image : DeviceObject<VkImage, vkDestroyImage> {
+    DeviceMemory memory;
+    ImageView view;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
     uint32_t mipLevels = 1;
-
-  private:
-    void reset();
 };
 // The view covers every mip level.
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,

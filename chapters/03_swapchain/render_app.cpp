@@ -32,7 +32,7 @@ Device createAppDevice(const Instance& instance, const Window* window, DeviceReq
         requirements.needPresent = true;
         requirements.extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     }
-    return selectAndCreateDevice(instance.handle, window ? window->surface : VK_NULL_HANDLE, requirements,
+    return selectAndCreateDevice(instance.handle, window ? window->surface.handle : VK_NULL_HANDLE, requirements,
                                  options.device);
 }
 

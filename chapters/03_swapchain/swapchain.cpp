@@ -1,8 +1,8 @@
 #include "swapchain.hpp"
 
 #include "barriers.hpp"
+#include "check.hpp"
 #include "enumerate.hpp"
-#include "error.hpp"
 #include "memory.hpp"
 
 #include <algorithm>
@@ -138,7 +138,7 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
     SwapchainInfo chosen = swapchainInfo(r, querySurfaceSupport(r.physical, r.surface));
     if (chosen.info.queueFamilyIndexCount > 0) chosen.info.pQueueFamilyIndices = chosen.families.data();
     Swapchain s;
-    s.device = r.device;
+    s.parent = r.device;
     s.format = chosen.info.imageFormat;
     s.extent = chosen.info.imageExtent;
     s.presentMode = r.presentMode;
@@ -151,30 +151,5 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
     return s;
 }
 //< create-swapchain
-
-Swapchain& Swapchain::operator=(Swapchain&& o) noexcept {
-    if (this != &o) {
-        reset();
-        device = o.device;
-        handle = std::exchange(o.handle, VK_NULL_HANDLE);
-        format = o.format;
-        extent = o.extent;
-        presentMode = o.presentMode;
-        images = std::exchange(o.images, {});
-        views = std::exchange(o.views, {});
-    }
-    return *this;
-}
-
-void Swapchain::reset() {
-    for (VkImageView v : views) vkDestroyImageView(device, v, nullptr);
-    views.clear();
-    if (handle != VK_NULL_HANDLE) vkDestroySwapchainKHR(device, handle, nullptr);
-    handle = VK_NULL_HANDLE;
-}
-
-Swapchain::~Swapchain() {
-    reset();
-}
 
 } // namespace vkt

@@ -1,6 +1,7 @@
 // Chapter 03: the swapchain, and the pure choices behind it (format, present mode, extent, count).
 #pragma once
 
+#include "memory.hpp"
 #include "options.hpp"
 
 #include <vulkan/vulkan.h>
@@ -28,26 +29,14 @@ uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps);
 VkPresentModeKHR parsePresentMode(const std::string& name); // fifo | mailbox | immediate; UsageError else
 const char* presentModeName(VkPresentModeKHR mode);
 
-// Owns a swapchain and its image views. Move-only.
-class Swapchain {
-  public:
-    Swapchain() = default;
-    Swapchain(const Swapchain&) = delete;
-    Swapchain& operator=(const Swapchain&) = delete;
-    Swapchain(Swapchain&& other) noexcept { *this = std::move(other); }
-    Swapchain& operator=(Swapchain&& other) noexcept;
-    ~Swapchain();
-
-    VkDevice device = VK_NULL_HANDLE;
-    VkSwapchainKHR handle = VK_NULL_HANDLE;
+// A swapchain (its owner base: `swapchain.handle` is the VkSwapchainKHR), the images it owns
+// and a view of each. Move-only; the views go before the swapchain.
+struct Swapchain : DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR> {
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
     VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
-    std::vector<VkImage> images;
-    std::vector<VkImageView> views;
-
-  private:
-    void reset();
+    std::vector<VkImage> images; // the swapchain's, destroyed with it
+    std::vector<ImageView> views;
 };
 
 struct SwapchainRequest {

@@ -1,6 +1,6 @@
 #include "window.hpp"
 
-#include "error.hpp"
+#include "check.hpp"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -46,14 +46,15 @@ std::vector<std::string> windowInstanceExtensions() {
 }
 //< surface-extensions
 
-Window::Window(const std::string& title, Extent2D size, VkInstance instance) : instance_(instance) {
+Window::Window(const std::string& title, Extent2D size, VkInstance instance) : surface(instance) {
     if (!ensureGlfw()) throw Error("glfwInit failed: no window system");
     //> no-api
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API); // Vulkan draws; no OpenGL context
     //< no-api
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-    glfw =
-        glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
+    glfw_.reset(
+        glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr));
+    GLFWwindow* const glfw = glfw_.get();
     if (!glfw)
         throw Error("glfwCreateWindow failed for a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                     " window");
@@ -75,27 +76,23 @@ Window::Window(const std::string& title, Extent2D size, VkInstance instance) : i
         if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
     });
     //> create-surface
-    const VkResult result = glfwCreateWindowSurface(instance, glfw, nullptr, &surface);
-    if (result != VK_SUCCESS) {
-        glfwDestroyWindow(glfw);
-        throwVkError(result, "glfwCreateWindowSurface", __FILE__, __LINE__);
-    }
+    const VkResult result = glfwCreateWindowSurface(instance, glfw, nullptr, &surface.handle);
+    if (result != VK_SUCCESS) throwVkError(result, "glfwCreateWindowSurface", __FILE__, __LINE__);
     //< create-surface
 }
 
-Window::~Window() {
-    if (surface != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface, nullptr);
-    if (glfw) glfwDestroyWindow(glfw);
+void GlfwWindowDeleter::operator()(GLFWwindow* window) const {
+    glfwDestroyWindow(window);
 }
 
 Extent2D Window::framebufferSize() const {
     int w = 0, h = 0;
-    glfwGetFramebufferSize(glfw, &w, &h);
+    glfwGetFramebufferSize(glfw_.get(), &w, &h);
     return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
 }
 
 bool Window::shouldClose() const {
-    return glfwWindowShouldClose(glfw) == GLFW_TRUE;
+    return glfwWindowShouldClose(glfw_.get()) == GLFW_TRUE;
 }
 
 bool Window::takeResized() {

@@ -2,9 +2,11 @@
 #pragma once
 
 #include "options.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,17 +23,24 @@ std::vector<std::string> windowInstanceExtensions();
 // Decides the mode of a rendering chapter: --headless, or no display, means headless.
 bool useHeadless(const Options& options);
 
-// Owns the GLFW window and its surface; neither copied nor moved (the GLFW callbacks hold its
-// address). The surface must go before the instance.
+// Destroys a GLFW window (window.cpp, where GLFW's header is included).
+struct GlfwWindowDeleter {
+    void operator()(GLFWwindow* window) const;
+};
+
+// Owns the GLFW window and its surface, destroyed surface first; neither copied nor moved (the
+// GLFW callbacks hold its address). The surface must go before the instance.
 class Window {
   public:
     Window(const std::string& title, Extent2D size, VkInstance instance);
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
-    ~Window();
 
-    GLFWwindow* glfw = nullptr;
-    VkSurfaceKHR surface = VK_NULL_HANDLE;
+  private:
+    std::unique_ptr<GLFWwindow, GlfwWindowDeleter> glfw_;
+
+  public:
+    Owner<VkInstance, VkSurfaceKHR, vkDestroySurfaceKHR> surface;
 
     Extent2D framebufferSize() const; // asks the window system; 0x0 while minimized on some platforms
     // Iconified, or a zero-sized framebuffer: the state the callbacks last reported, so asking
@@ -43,7 +52,6 @@ class Window {
     void waitEvents() const; // blocks briefly; used while minimized
 
   private:
-    VkInstance instance_ = VK_NULL_HANDLE;
     bool resized_ = false;
     bool iconified_ = false;
     int width_ = 0, height_ = 0; // the framebuffer size, kept current by its callback

@@ -1,6 +1,6 @@
 #include "render_pass.hpp"
 
-#include "error.hpp"
+#include "check.hpp"
 #include "frames.hpp"
 
 #include <utility>
@@ -104,22 +104,12 @@ ImageState renderPassResult(VkImageLayout finalLayout) {
 FramebufferSet::FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize, Attachments attachments)
     : device_(device), pass_(pass), resize_(std::move(resize)), attachments_(std::move(attachments)) {}
 
-FramebufferSet::~FramebufferSet() {
-    waitIfUnwinding(device_);
-    destroy();
-}
-
-void FramebufferSet::destroy() {
-    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(device_, f, nullptr);
-    framebuffers_.clear();
-}
-
 //> framebuffer-get
 VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
     if (generation_ != loop.generation()) {
         // The loop waited for the device before it recreated its images, and nothing was submitted
         // since: no frame in flight uses the old framebuffers, and no wait is needed here.
-        destroy();
+        framebuffers_.clear();
         const VkExtent2D extent = loop.extent();
         if (resize_) resize_(extent);
         for (VkImageView target : loop.views()) {
@@ -134,8 +124,7 @@ VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
                 .height = extent.height,
                 .layers = 1,
             };
-            framebuffers_.push_back(VK_NULL_HANDLE);
-            VK_CHECK(vkCreateFramebuffer(device_, &info, nullptr, &framebuffers_.back()));
+            VK_CHECK(vkCreateFramebuffer(device_, &info, nullptr, &framebuffers_.emplace_back(device_).handle));
         }
         generation_ = loop.generation();
     }

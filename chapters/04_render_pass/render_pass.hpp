@@ -20,6 +20,7 @@ namespace vkt {
 class FrameLoop;
 
 using RenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
+using Framebuffer = DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
 
 // Attachment `index` of the render pass, used by the subpass in `layout`.
 inline VkAttachmentReference2 attachmentReference(uint32_t index, VkImageLayout layout) {
@@ -70,19 +71,15 @@ class FramebufferSet {
     using Resize = std::function<void(VkExtent2D)>;
     using Attachments = std::function<std::vector<VkImageView>(VkImageView target)>;
     FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize = {}, Attachments attachments = {});
-    FramebufferSet(const FramebufferSet&) = delete;
-    FramebufferSet& operator=(const FramebufferSet&) = delete;
-    ~FramebufferSet();
 
     VkFramebuffer get(const FrameLoop& loop, uint32_t imageIndex);
 
   private:
-    void destroy();
     VkDevice device_;
     VkRenderPass pass_;
     Resize resize_;
     Attachments attachments_;
-    std::vector<VkFramebuffer> framebuffers_;
+    std::vector<Framebuffer> framebuffers_; // one per target image
     uint64_t generation_ = ~0ull;
 };
 //< framebuffer-set

@@ -1,6 +1,6 @@
 #include "descriptors.hpp"
 
-#include "error.hpp"
+#include "check.hpp"
 
 namespace vkt {
 

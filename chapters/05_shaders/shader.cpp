@@ -1,7 +1,7 @@
 #include "shader.hpp"
 
 #include "app.hpp"
-#include "error.hpp"
+#include "check.hpp"
 
 #include <spirv-tools/libspirv.hpp>
 

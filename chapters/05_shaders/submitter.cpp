@@ -1,7 +1,7 @@
 #include "submitter.hpp"
 
+#include "check.hpp"
 #include "device.hpp"
-#include "error.hpp"
 
 namespace vkt {
 

@@ -2,8 +2,8 @@
 
 #include "checked_file.hpp"
 
+#include "check.hpp"
 #include "device.hpp"
-#include "error.hpp"
 #include "image_io.hpp"
 #include "pass_target.hpp"
 
@@ -187,7 +187,7 @@ const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysical
 }
 
 //> cache-header
-PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
+PipelineCache::PipelineCache(const Device& device) : handle(device.handle) {
     VkPhysicalDeviceProperties props{};
     vkGetPhysicalDeviceProperties(device.physical, &props);
     const std::string dir = userCacheDirectory();
@@ -208,18 +208,18 @@ PipelineCache::PipelineCache(const Device& device) : device_(device.handle) {
     const VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
                                          .initialDataSize = data.size(),
                                          .pInitialData = data.data()};
-    VK_CHECK(vkCreatePipelineCache(device_, &info, nullptr, &handle));
+    VK_CHECK(vkCreatePipelineCache(device.handle, &info, nullptr, &handle.handle));
 }
 //< cache-header
 
 PipelineCache::~PipelineCache() {
     size_t size = 0;
     std::vector<char> data;
-    if (!path.empty() && vkGetPipelineCacheData(device_, handle, &size, nullptr) == VK_SUCCESS && size > 0) {
+    if (!path.empty() && vkGetPipelineCacheData(handle.parent, handle, &size, nullptr) == VK_SUCCESS && size > 0) {
         data.resize(size);
-        if (vkGetPipelineCacheData(device_, handle, &size, data.data()) != VK_SUCCESS) data.clear();
+        if (vkGetPipelineCacheData(handle.parent, handle, &size, data.data()) != VK_SUCCESS) data.clear();
     }
-    vkDestroyPipelineCache(device_, handle, nullptr);
+    handle.reset();
     if (data.empty()) return;
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);

@@ -75,16 +75,11 @@ const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysical
 class PipelineCache {
   public:
     explicit PipelineCache(const Device& device);
-    PipelineCache(const PipelineCache&) = delete;
-    PipelineCache& operator=(const PipelineCache&) = delete;
-    ~PipelineCache(); // saves, then destroys
+    ~PipelineCache(); // saves; then the owner destroys the cache
 
-    VkPipelineCache handle = VK_NULL_HANDLE;
+    DeviceObject<VkPipelineCache, vkDestroyPipelineCache> handle;
     std::string path;
     bool loaded = false; // a valid cache file was used
-
-  private:
-    VkDevice device_;
 };
 
 } // namespace vkt

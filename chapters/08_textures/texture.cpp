@@ -1,7 +1,7 @@
 #include "texture.hpp"
 
+#include "check.hpp"
 #include "device.hpp"
-#include "error.hpp"
 #include "untrusted.hpp"
 
 #include <stb_image.h>

@@ -2,9 +2,9 @@
 
 #include "app.hpp"
 #include "barriers.hpp"
+#include "check.hpp"
 #include "descriptors.hpp"
 #include "device.hpp"
-#include "error.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "untrusted.hpp"
@@ -144,7 +144,6 @@ Image createEnvironment(const Device& device, const HdrImage& radiance, uint32_t
     return image;
 }
 
-using ImageViewOwner = DeviceObject<VkImageView, vkDestroyImageView>;
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
 } // namespace
@@ -187,7 +186,7 @@ Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& 
         createSampler(device, {.mipLevels = envLevels, .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
 
     Buffer staging;
-    std::vector<ImageViewOwner> views;
+    std::vector<ImageView> views;
     auto view = [&](VkImage image, uint32_t level, uint32_t count) {
         const VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                          .image = image,

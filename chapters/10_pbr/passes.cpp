@@ -1,7 +1,7 @@
 // Chapter 10: one frame's passes (renderer.hpp): the HDR pass, the tone map and the read-backs.
 #include "renderer.hpp"
 
-#include "error.hpp"
+#include "check.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>

@@ -5,7 +5,7 @@
 #include "renderer.hpp"
 
 #include "app.hpp"
-#include "error.hpp"
+#include "check.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>
@@ -238,7 +238,7 @@ void PbrRenderer::createDescriptors() {
         if (bindings.empty()) continue; // nothing to bind: the variant reads no texture
         materialSets_[i] = allocateSets(device_, materialPool_, it->second.handle, 1)[0];
         const MaterialTextures& t = scene_.materials[i].textures;
-        auto view = [&](int index, bool srgb, const Texture& fallback) {
+        auto view = [&](int index, bool srgb, const Texture& fallback) -> VkImageView {
             return index >= 0 ? textureFor(index, srgb).image.view : fallback.image.view;
         };
         const VkImageView views[5] = {view(t.baseColour, true, white_), view(t.metallicRoughness, false, white_),

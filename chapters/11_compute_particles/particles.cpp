@@ -1,8 +1,8 @@
 #include "particles.hpp"
 
 #include "barriers.hpp"
+#include "check.hpp"
 #include "effects.hpp"
-#include "error.hpp"
 #include "pipeline.hpp"
 #include "shared.h"
 

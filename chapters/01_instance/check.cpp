@@ -1,4 +1,4 @@
-#include "error.hpp"
+#include "check.hpp"
 
 #include <filesystem>
 

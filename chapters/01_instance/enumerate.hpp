@@ -2,7 +2,7 @@
 // list grew between the two calls the second returns VK_INCOMPLETE, and we ask again.
 #pragma once
 
-#include "error.hpp"
+#include "check.hpp"
 
 #include <cstdint>
 #include <type_traits>
