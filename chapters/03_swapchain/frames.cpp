@@ -129,7 +129,6 @@ void FrameLoop::recreate() {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
     renderDone_.clear();
     createTarget();
-    ++generation_;
     ++recreations_;
     needRecreate_ = false;
     std::printf("swapchain recreated: %ux%u\n", swapchain_.extent.width, swapchain_.extent.height);

@@ -122,12 +122,11 @@ class FrameLoop {
     VkImageLayout finalLayout() const;
     // finalLayout() with the stage and access of what follows: the presentation engine, or a copy.
     ImageState finalState() const;
-    // Changes whenever the target images were recreated: per-image objects (framebuffers) are stale.
-    uint64_t generation() const { return generation_; }
+    // How often the target images were recreated: per-image objects made before the last
+    // recreation (framebuffers) are stale.
     uint32_t recreations() const { return recreations_; }
     uint64_t framesRendered() const { return frameCounter_; }
     VkPresentModeKHR presentMode() const { return config_.presentMode; }
-    bool timed() const { return timestamps_; } // passes are timed (--timings, and the queue has timestamps)
 
     // Waits for the slot's previous frame, acquires an image (recreating the swapchain when it is
     // out of date, waiting while the window is minimized) and begins the command buffer. Empty
@@ -180,7 +179,6 @@ class FrameLoop {
     };
     std::vector<Slot> slots_;
     uint64_t frameCounter_ = 0;
-    uint64_t generation_ = 0;
     uint32_t recreations_ = 0;
     bool needRecreate_ = false;
     std::optional<uint32_t> lastReadbackSlot_;

@@ -62,9 +62,9 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
         beginRenderPass(cmd, pass_, framebuffers_->get(loop, imageIndex), extent, clears);
         return;
     }
-    if (generation_ != loop.generation()) { // the attachments that follow the target's size
+    if (recreations_ != loop.recreations()) { // the attachments that follow the target's size
         if (resize_) resize_(loop.extent());
-        generation_ = loop.generation();
+        recreations_ = loop.recreations();
     }
     current_ = attachments_ ? attachments_(target) : std::vector<PassImage>{target};
     // In: each attachment from its initial layout to the subpass's, after what the incoming

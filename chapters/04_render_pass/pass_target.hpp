@@ -64,8 +64,8 @@ class PassTarget {
     std::optional<FramebufferSet> framebuffers_; // render pass only
     FramebufferSet::Resize resize_;
     Attachments attachments_;
-    uint64_t generation_ = ~0ull;
-    std::vector<PassImage> current_; // dynamic rendering: this frame's attachments, for end()
+    std::optional<uint32_t> recreations_; // the loop's count when the objects were made
+    std::vector<PassImage> current_;      // dynamic rendering: this frame's attachments, for end()
 };
 //< pass-target-class
 

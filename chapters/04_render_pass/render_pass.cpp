@@ -106,7 +106,7 @@ FramebufferSet::FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize
 
 //> framebuffer-get
 VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
-    if (generation_ != loop.generation()) {
+    if (recreations_ != loop.recreations()) {
         // The loop waited for the device before it recreated its images, and nothing was submitted
         // since: no frame in flight uses the old framebuffers, and no wait is needed here.
         framebuffers_.clear();
@@ -126,7 +126,7 @@ VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
             };
             VK_CHECK(vkCreateFramebuffer(device_, &info, nullptr, &framebuffers_.emplace_back(device_).handle));
         }
-        generation_ = loop.generation();
+        recreations_ = loop.recreations();
     }
     return framebuffers_.at(imageIndex);
 }

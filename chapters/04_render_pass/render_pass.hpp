@@ -80,7 +80,7 @@ class FramebufferSet {
     Resize resize_;
     Attachments attachments_;
     std::vector<Framebuffer> framebuffers_; // one per target image
-    uint64_t generation_ = ~0ull;
+    std::optional<uint32_t> recreations_;   // the loop's count when the objects were made
 };
 //< framebuffer-set
 

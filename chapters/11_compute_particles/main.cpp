@@ -88,7 +88,7 @@ void run(const vkt::Options& options) {
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     std::optional<vkt::ParticleSystem> system;
     if (particles.count > 0) {
-        particleOptions.timed = app.loop.timed();
+        particleOptions.timed = !options.timings.empty(); // --timings: the compute queue's passes are timed too
         system.emplace(app.device, particles, plan, particleOptions, shaderDir, renderer.pipelineCache(),
                        renderer.hdrPass(), renderer.samples());
         std::printf("particle update: %u invocations per workgroup, %zu SPIR-V instructions, %.1f MiB of particles\n",
