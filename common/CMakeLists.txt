@@ -1,6 +1,8 @@
 # common/: what is not a lesson (the error types, options and exit codes, file safety and
-# writing, image files, the timings file). Every chapter's concept lives in its own
+# writing, image files, the timings file, SPIR-V files checked before use). Every chapter's concept lives in its own
 # folder under chapters/; README.md beside this file is the map.
-vkt_add_module(base CHAPTER 00 SOURCES options.cpp app.cpp image_io.cpp untrusted.cpp checked_file.cpp sample_stats.cpp stb_image_write.cpp
-               LIBS Vulkan::Vulkan vkt_stb_headers)
+# SPIRV-Tools' validator (Debian: spirv-tools), linked statically from its library.
+find_library(VKT_SPIRV_TOOLS NAMES SPIRV-Tools REQUIRED)
+vkt_add_module(base CHAPTER 00 SOURCES options.cpp app.cpp image_io.cpp untrusted.cpp checked_file.cpp sample_stats.cpp spirv_file.cpp
+               stb_image_write.cpp LIBS Vulkan::Vulkan vkt_stb_headers ${VKT_SPIRV_TOOLS})
 set_source_files_properties(stb_image_write.cpp PROPERTIES COMPILE_OPTIONS "-w") # a third-party header

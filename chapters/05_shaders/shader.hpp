@@ -1,8 +1,9 @@
-// Chapter 05: SPIR-V loaded and checked, shader modules, specialization constants.
+// Chapter 05: shader modules, specialization constants and compute pipelines, made from SPIR-V
+// that common/spirv_file.* has read and checked.
 #pragma once
 
-#include "options.hpp"
 #include "owner.hpp"
+#include "spirv_file.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -12,32 +13,6 @@
 #include <vector>
 
 namespace vkt {
-
-//> spirv-shader
-// A SPIR-V file, checked before any driver sees it, and the interface it declares.
-struct SpirvShader {
-    std::string path;
-    VkShaderStageFlagBits stage{};
-    std::vector<uint32_t> words;
-    std::vector<uint32_t> inputLocations;  // Location of each user-defined Input variable
-    std::vector<uint32_t> outputLocations; // ... and of each Output variable
-};
-
-// Reads a SPIR-V file and checks it: it exists, is not empty, its size is a multiple of 4, it
-// starts with the SPIR-V magic number and a version up to 1.6, no instruction runs past the end,
-// SPIRV-Tools' validator accepts it for Vulkan 1.3, and it has an entry point named "main" for
-// `stage`. Each failure is a vkt::Error naming the file and the problem.
-SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage);
-// The same checks of SPIR-V already in memory (a module a program transformed), named `path`.
-SpirvShader checkSpirv(const std::string& path, VkShaderStageFlagBits stage, std::vector<uint32_t> words);
-//< spirv-shader
-
-// The flag of every chapter that loads shaders; shaderDirectory() reads it.
-inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR",
-                                      "where to find the compiled .spv files (default: the build's shaders/)"};
-
-// Where the build put the compiled shaders: --shader-dir when given, else <exe>/../shaders.
-std::string shaderDirectory(const Options& options);
 
 //> owners
 // The objects a pipeline is made of, first created in this chapter (its compute pipeline) and

@@ -1,8 +1,8 @@
-// Fuzzes chapter 05's SPIR-V loading: the header and instruction walk, SPIRV-Tools' validator,
+// Fuzzes the SPIR-V file loading (common/spirv_file.*): the header and instruction walk, SPIRV-Tools' validator,
 // the entry-point check and the interface reflection, for each of the three stages.
 #include "error.hpp"
 #include "fuzz_input.hpp"
-#include "shader.hpp"
+#include "spirv_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string path = vkt::fuzz::writeInput(data, size, ".spv");
