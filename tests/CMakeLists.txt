@@ -581,6 +581,9 @@ set_tests_properties(accuracy_check_fails PROPERTIES PASS_REGULAR_EXPRESSION "8 
 add_test(NAME bench_timing_self_test COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/timing.py" --self-test)
 add_test(NAME accuracy_metrics_self_test COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/accuracy_cost.py" --self-test)
 set_tests_properties(accuracy_metrics_self_test PROPERTIES LABELS "bench" PASS_REGULAR_EXPRESSION "accuracy metrics self-test ok")
+# The pages as a reader meets them: size, prose share and specification links, within limits.
+add_test(NAME page_report COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/tests/tools/page_report.py" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(page_report PROPERTIES LABELS "docs")
 add_test(NAME figures_fresh COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/figures.py" --check)
 set_tests_properties(bench_timing_self_test PROPERTIES LABELS "bench" PASS_REGULAR_EXPRESSION "timing self-test ok")
 set_tests_properties(figures_fresh PROPERTIES LABELS "docs" PASS_REGULAR_EXPRESSION " 0 stale")

@@ -18,7 +18,6 @@ bool contains(const std::vector<VkExtensionProperties>& list, const std::string&
                        [&](const VkExtensionProperties& e) { return name == e.extensionName; });
 }
 
-//> debug-callback
 struct Message {
     VkDebugUtilsMessageSeverityFlagBitsEXT severity;
     const char* kind; // validation, performance, general, or loader
@@ -62,6 +61,7 @@ void report(const Message& m) {
     std::fprintf(stderr, "[%s %s] %s\n", m.kind, level, m.text.c_str());
 }
 
+//> debug-callback
 // It never aborts: the chapter goes on and runChapter decides the exit code (3 under strict)
 // once everything is torn down.
 VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -87,6 +87,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
 
 } // namespace
 
+//> messenger-info
 VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo() {
     // Verbose and info severities are left out: they describe normal operation and drown the rest.
     return VkDebugUtilsMessengerCreateInfoEXT{
@@ -98,6 +99,7 @@ VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo() {
         .pfnUserCallback = debugCallback,
     };
 }
+//< messenger-info
 
 uint32_t loaderVersion() {
     uint32_t version = VK_API_VERSION_1_0; // a 1.0 loader has no vkEnumerateInstanceVersion
@@ -122,7 +124,6 @@ std::string versionString(uint32_t version) {
            std::to_string(VK_API_VERSION_PATCH(version));
 }
 
-//> create-instance
 Instance createInstance(const InstanceConfig& config) {
     Instance instance;
     const std::vector<VkExtensionProperties> available = availableInstanceExtensions();
@@ -172,6 +173,7 @@ Instance createInstance(const InstanceConfig& config) {
         throw Error("the Vulkan loader is version " + versionString(loader) + "; these chapters need 1.3");
     instance.apiVersion = VK_API_VERSION_1_3;
 
+    //> app-info
     const VkApplicationInfo appInfo{
         .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
         .pApplicationName = config.appName.c_str(),
@@ -180,9 +182,12 @@ Instance createInstance(const InstanceConfig& config) {
         .engineVersion = VK_MAKE_API_VERSION(0, 1, 0, 0),
         .apiVersion = instance.apiVersion,
     };
+    //< app-info
+
     // Chained into vkCreateInstance, the messenger also reports on instance creation and
     // destruction: the layer keeps pUserData until vkDestroyInstance, so it points at the sink
     // the Instance owns, not at anything on this stack frame.
+    //> instance-chain
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
     MessageSink& sink = *instance.sink;
     messengerInfo.pUserData = &sink;
@@ -195,10 +200,12 @@ Instance createInstance(const InstanceConfig& config) {
     };
     const void* next = nullptr;
     if (useValidation) next = syncValidation ? static_cast<const void*>(&validationFeatures) : &messengerInfo;
+    //< instance-chain
 
     std::vector<const char*> layerNames, extensionNames;
     for (const auto& l : instance.enabledLayers) layerNames.push_back(l.c_str());
     for (const auto& e : instance.enabledExtensions) extensionNames.push_back(e.c_str());
+    //> instance-create-info
     const VkInstanceCreateInfo createInfo{
         .sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
         .pNext = next,
@@ -210,6 +217,8 @@ Instance createInstance(const InstanceConfig& config) {
         .ppEnabledExtensionNames = extensionNames.data(),
     };
     const VkResult result = vkCreateInstance(&createInfo, nullptr, &instance.handle);
+    //< instance-create-info
+
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
         const std::string said = sink.held.empty() ? "" : "; the loader said: " + sink.held.front().text;
         throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
@@ -221,6 +230,7 @@ Instance createInstance(const InstanceConfig& config) {
     sink.held.clear();
     VK_CHECK(result);
 
+    //> create-messenger
     if (useValidation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));
@@ -230,9 +240,10 @@ Instance createInstance(const InstanceConfig& config) {
         VK_CHECK(create(instance.handle, &messengerInfo, nullptr, &instance.messenger.handle));
         instance.validationEnabled = true;
     }
+    //< create-messenger
+
     return instance;
 }
-//< create-instance
 
 Instance::Instance() : MessageSinkOwner{std::make_unique<MessageSink>()} {}
 Instance::Instance(Instance&&) noexcept = default;

@@ -23,7 +23,6 @@ inline void waitIfUnwinding(VkDevice device) {
     if (device != VK_NULL_HANDLE && std::uncaught_exceptions() > 0) vkDeviceWaitIdle(device);
 }
 
-//> owner
 // `Parent` is what the handle was created from and what its vkDestroy* function takes first: the
 // VkInstance for a messenger or a surface, the VkDevice for what a device creates. The instance and
 // the device have none (std::nullptr_t): vkDestroyInstance and vkDestroyDevice take the handle only.
@@ -46,6 +45,7 @@ template <typename Parent, typename Handle, auto Destroy> class Owner {
     }
     ~Owner() { reset(); }
 
+    //> owner-reset
     void reset() noexcept {
         if (handle == VK_NULL_HANDLE) return;
         if constexpr (std::is_same_v<Parent, std::nullptr_t>) {
@@ -61,10 +61,12 @@ template <typename Parent, typename Handle, auto Destroy> class Owner {
 
     Parent parent{};
     Handle handle = VK_NULL_HANDLE;
+    //< owner-reset
 };
 
+//> device-object
 // The objects a device creates, which is nearly all of them.
 template <typename Handle, auto Destroy> using DeviceObject = Owner<VkDevice, Handle, Destroy>;
-//< owner
+//< device-object
 
 } // namespace vkt

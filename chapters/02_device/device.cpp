@@ -20,6 +20,7 @@ FeatureChain::FeatureChain(uint32_t deviceApiVersion) {
     }
     if (deviceApiVersion >= VK_API_VERSION_1_3) *tail = &v13_;
 }
+//< feature-chain
 
 VkBool32& FeatureChain::operator[](Feature feature) {
     unsupported_ = VK_FALSE;
@@ -35,7 +36,6 @@ VkBool32& FeatureChain::operator[](Feature feature) {
     }
     return unsupported_;
 }
-//< feature-chain
 
 std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance) {
     return enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices", [&](uint32_t* n, VkPhysicalDevice* d) {
@@ -110,7 +110,6 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
     return info;
 }
 
-//> create-device
 Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, const DeviceRequirements& requirements,
                     const QueueChoice& queues) {
     Device d;
@@ -118,6 +117,7 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
     d.info = info;
     d.families = queues;
 
+    //> queue-infos
     // One queue from each distinct family; Vulkan forbids naming a family twice.
     std::set<uint32_t> unique{queues.graphics};
     for (const auto& f : {queues.present, queues.compute, queues.transfer})
@@ -129,6 +129,7 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
                               .queueFamilyIndex = family,
                               .queueCount = 1,
                               .pQueuePriorities = &priority});
+    //< queue-infos
 
     // Turn on exactly what is required (scoring guaranteed support) and what is optional and present.
     FeatureChain enable(info.apiVersion);
@@ -146,6 +147,7 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
         extensions.push_back(e.c_str());
         d.enabledExtensions.push_back(e);
     }
+    //> device-create-info
     const VkDeviceCreateInfo createInfo{
         .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
         .pNext = enable.head(), // VkPhysicalDeviceFeatures2 replaces pEnabledFeatures
@@ -160,9 +162,9 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
     if (queues.present) vkGetDeviceQueue(d.handle, *queues.present, 0, &d.present);
     vkGetDeviceQueue(d.handle, d.computeFamily(), 0, &d.compute);
     vkGetDeviceQueue(d.handle, d.transferFamily(), 0, &d.transfer);
+    //< device-create-info
     return d;
 }
-//< create-device
 
 Device selectAndCreateDevice(VkInstance instance, VkSurfaceKHR surface, const DeviceRequirements& requirements,
                              std::optional<uint32_t> requested) {

@@ -15,7 +15,6 @@ const char* featureName(Feature feature) {
     return kNames[static_cast<size_t>(feature)];
 }
 
-//> choose-queues
 std::optional<QueueChoice> chooseQueues(const PhysicalDeviceInfo& device, bool needPresent) {
     const auto& families = device.queueFamilies;
     auto has = [&](uint32_t i, VkQueueFlags f) { return (families[i].flags & f) == f && families[i].queueCount > 0; };
@@ -42,6 +41,7 @@ std::optional<QueueChoice> chooseQueues(const PhysicalDeviceInfo& device, bool n
             if (families[i].canPresent && families[i].queueCount > 0) choice.present = i;
     if (needPresent && !choice.present) return std::nullopt;
 
+    //> most-dedicated
     // Dedicated families: the one with the fewest other capabilities is the most "dedicated".
     auto mostDedicated = [&](VkQueueFlags want, VkQueueFlags exclude) -> std::optional<uint32_t> {
         std::optional<uint32_t> best;
@@ -58,11 +58,10 @@ std::optional<QueueChoice> chooseQueues(const PhysicalDeviceInfo& device, bool n
     };
     choice.compute = mostDedicated(VK_QUEUE_COMPUTE_BIT, VK_QUEUE_GRAPHICS_BIT);
     choice.transfer = mostDedicated(VK_QUEUE_TRANSFER_BIT, VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT);
+    //< most-dedicated
     return choice;
 }
-//< choose-queues
 
-//> score-device
 DeviceScore scoreDevice(const PhysicalDeviceInfo& device, const DeviceRequirements& req) {
     DeviceScore s;
     auto versionText = [](uint32_t v) {
@@ -88,6 +87,7 @@ DeviceScore scoreDevice(const PhysicalDeviceInfo& device, const DeviceRequiremen
     s.suitable = s.rejections.empty();
     if (!s.suitable) return s;
 
+    //> score-points
     auto add = [&](int points, const std::string& why) {
         s.score += points;
         s.points.push_back("+" + std::to_string(points) + " " + why);
@@ -109,9 +109,9 @@ DeviceScore scoreDevice(const PhysicalDeviceInfo& device, const DeviceRequiremen
     if (optional > 0) add(10 * optional, "optional features supported (10 each)");
     if (queues->compute) add(20, "dedicated compute queue family");
     if (queues->transfer) add(20, "dedicated transfer queue family");
+    //< score-points
     return s;
 }
-//< score-device
 
 size_t chooseDevice(const std::vector<PhysicalDeviceInfo>& devices, const std::vector<DeviceScore>& scores,
                     std::optional<uint32_t> requested) {

@@ -45,9 +45,9 @@ void checkInterface(const GraphicsPipelineDesc& d) {
 }
 } // namespace
 
-//> create-pipeline
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
     checkInterface(d);
+    //> pipeline-stages
     const VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,
@@ -59,6 +59,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
          .pName = "main",
          .pSpecializationInfo = d.fragmentConstants},
     };
+    //< pipeline-stages
+    //> pipeline-input
     const VkPipelineVertexInputStateCreateInfo vertexInput{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
         .vertexBindingDescriptionCount = static_cast<uint32_t>(d.bindings.size()),
@@ -68,6 +70,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
     };
     const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO, .topology = d.topology};
+    //< pipeline-input
+    //> pipeline-raster
     // Viewport and scissor are dynamic: a resized window needs no new pipeline.
     const VkPipelineViewportStateCreateInfo viewport{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
@@ -78,6 +82,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
         .frontFace = d.frontFace,
         .lineWidth = 1.0f,
     };
+    //< pipeline-raster
+    //> pipeline-multisample
     // Sample shading runs the fragment shader for (at least) minSampleShading of the samples
     // instead of once per pixel (it needs the sampleRateShading feature). Only inputs decorated
     // Sample are certain to be interpolated at each sample's position: for the others the
@@ -87,6 +93,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
         .rasterizationSamples = d.samples,
         .sampleShadingEnable = d.minSampleShading > 0.0f ? VK_TRUE : VK_FALSE,
         .minSampleShading = d.minSampleShading};
+    //< pipeline-multisample
+    //> pipeline-blend
     const VkPipelineColorBlendStateCreateInfo blend{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                                     .attachmentCount = 1,
                                                     .pAttachments = &d.colourBlend};
@@ -94,6 +102,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
     const VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
                                                    .dynamicStateCount = 2,
                                                    .pDynamicStates = dynamics};
+    //< pipeline-blend
+    //> pipeline-rendering
     // Without a render pass (dynamic rendering), the pipeline names the formats it renders into.
     const RenderPassDesc* r = d.renderPass == VK_NULL_HANDLE ? d.rendering : nullptr;
     const VkFormat colourFormat = r ? r->attachments[r->colour.attachment].format : VK_FORMAT_UNDEFINED;
@@ -105,6 +115,8 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
                                                   .depthAttachmentFormat = depthFormat,
                                                   .stencilAttachmentFormat =
                                                       stencil ? depthFormat : VK_FORMAT_UNDEFINED};
+    //< pipeline-rendering
+    //> pipeline-info
     const VkGraphicsPipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
         .pNext = r ? &rendering : nullptr,
@@ -124,9 +136,9 @@ Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const Gr
     };
     Pipeline pipeline(device);
     VK_CHECK(vkCreateGraphicsPipelines(device, cache, 1, &info, nullptr, &pipeline.handle));
+    //< pipeline-info
     return pipeline;
 }
-//< create-pipeline
 
 //> add-multisampling-impl
 uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples) {
