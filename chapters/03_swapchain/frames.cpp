@@ -134,7 +134,6 @@ void FrameLoop::recreate() {
     std::printf("swapchain recreated: %ux%u\n", swapchain_.extent.width, swapchain_.extent.height);
 }
 
-//> begin-frame
 std::optional<Frame> FrameLoop::begin() {
     if (finished_) return std::nullopt;
     // SIGINT, SIGTERM or SIGHUP: this frame is the last one, rendered (and read back) in full.
@@ -151,9 +150,11 @@ std::optional<Frame> FrameLoop::begin() {
         finished_ = true;
         return std::nullopt;
     }
+    //> wait-slot
     Slot& slot = slots_[frameCounter_ % kFramesInFlight];
     VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight.handle, VK_TRUE, UINT64_MAX));
     collectTimestamps(static_cast<uint32_t>(frameCounter_ % kFramesInFlight)); // this slot's, just waited for
+    //< wait-slot
 
     const auto now = std::chrono::steady_clock::now();
     if (lastBegin_ && frameCounter_ > config_.warmup) // the time since the previous frame began
@@ -165,6 +166,7 @@ std::optional<Frame> FrameLoop::begin() {
             .seconds = config_.dt ? static_cast<double>(frameCounter_) * *config_.dt
                                   : std::chrono::duration<double>(now - *start_).count(),
             .slot = static_cast<uint32_t>(frameCounter_ % kFramesInFlight)};
+    //> acquire
     if (headless()) {
         f.imageIndex = f.slot; // the slot's fence also guards its offscreen image
     } else {
@@ -193,6 +195,7 @@ std::optional<Frame> FrameLoop::begin() {
     const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
     VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
+    //< acquire
     slot.timer.reset(slot.cmd, f.number);
 
     // A window can be closed at any frame, so windowed every frame may be the last: each is read
@@ -204,7 +207,6 @@ std::optional<Frame> FrameLoop::begin() {
     f.extent = extent();
     return f;
 }
-//< begin-frame
 
 PassTimer::PassTimer(const Device& device, uint32_t family, uint32_t maxPasses)
     : pool_(device.handle), maxPasses_(maxPasses), msPerTick_(double(device.info.limits.timestampPeriod) * 1e-6) {
@@ -282,7 +284,6 @@ void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, co
     copyToHostBarrier(cmd); // the host reads the buffer after the fence
 }
 
-//> end-frame
 void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores) {
     Slot& slot = slots_[frame.slot];
     if (last.layout != finalLayout())
@@ -299,6 +300,7 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
     }
     VK_CHECK(vkEndCommandBuffer(frame.cmd));
 
+    //> submit
     const VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
                                             .commandBuffer = frame.cmd};
     // Waits: the acquired image (windowed), then the chapter's; signals: the present's semaphore
@@ -322,9 +324,11 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
                                .signalSemaphoreInfoCount = uint32_t(all.signal.size()),
                                .pSignalSemaphoreInfos = all.signal.data()};
     VK_CHECK(vkQueueSubmit2(device_.graphics, 1, &submit, slot.inFlight));
+    //< submit
     ++frameCounter_;
     if (headless()) return;
 
+    //> present
     // The present waits on the semaphore of *this image*. A per-frame semaphore could still be
     // pending in an earlier present of another image when the next frame signals it again.
     const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
@@ -338,8 +342,8 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
         needRecreate_ = true;
     else
         VK_CHECK(r);
+    //< present
 }
-//< end-frame
 
 void FrameLoop::waitIdle() const {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));

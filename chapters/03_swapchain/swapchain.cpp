@@ -93,12 +93,12 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-//> create-swapchain
 SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& support) {
     const VkSurfaceFormatKHR format = chooseSurfaceFormat(support.formats);
     SwapchainInfo out;
     out.families = {r.graphicsFamily, r.presentFamily};
     const bool shared = r.graphicsFamily != r.presentFamily; // two families: let both use the images
+    //> swapchain-info
     out.info = {
         .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
         .surface = r.surface,
@@ -122,6 +122,7 @@ SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& sup
         .clipped = r.readback ? VK_FALSE : VK_TRUE,
         .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
     };
+    //< swapchain-info
     const VkImageUsageFlags missing = out.info.imageUsage & ~support.capabilities.supportedUsageFlags;
     if (missing & VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)
         throw Error("the surface does not support rendering to its images (COLOR_ATTACHMENT usage)");
@@ -142,14 +143,15 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
     s.format = chosen.info.imageFormat;
     s.extent = chosen.info.imageExtent;
     s.presentMode = r.presentMode;
+    //> swapchain-images
     VK_CHECK(vkCreateSwapchainKHR(r.device, &chosen.info, nullptr, &s.handle));
 
     s.images = enumerate<VkImage>("vkGetSwapchainImagesKHR", [&](uint32_t* n, VkImage* images) {
         return vkGetSwapchainImagesKHR(r.device, s.handle, n, images);
     });
     for (VkImage image : s.images) s.views.push_back(createImageView(r.device, image, s.format));
+    //< swapchain-images
     return s;
 }
-//< create-swapchain
 
 } // namespace vkt
