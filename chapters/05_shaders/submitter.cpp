@@ -9,7 +9,6 @@ void Submitter::submitAndWait(const std::function<void(VkCommandBuffer)>& record
     submitAndWait(device.families.graphics, record);
 }
 
-//> submit-and-wait
 void Submitter::submitAndWait(uint32_t family, const std::function<void(VkCommandBuffer)>& record) {
     PerQueue* q = nullptr;
     for (PerQueue& p : queues_)
@@ -35,6 +34,7 @@ void Submitter::submitAndWait(uint32_t family, const std::function<void(VkComman
         VK_CHECK(vkCreateFence(device.handle, &fenceInfo, nullptr, &p.done.handle));
         q = &p;
     }
+    //> submit-and-wait
     // The last submission was waited for, so the pool may be reset: that returns the command
     // buffer to the initial state, even if an exception left it half recorded.
     VK_CHECK(vkResetCommandPool(device.handle, q->pool, 0));
@@ -50,7 +50,7 @@ void Submitter::submitAndWait(uint32_t family, const std::function<void(VkComman
     VK_CHECK(vkQueueSubmit2(q->queue, 1, &submit, q->done));
     VK_CHECK(vkWaitForFences(device.handle, 1, &q->done.handle, VK_TRUE, UINT64_MAX));
     VK_CHECK(vkResetFences(device.handle, 1, &q->done.handle));
+    //< submit-and-wait
 }
-//< submit-and-wait
 
 } // namespace vkt
