@@ -6,7 +6,6 @@
 
 namespace vkt {
 
-//> pass-target-impl
 PassTarget::PassTarget(VkDevice device, RenderPassDesc desc, bool dynamic, FramebufferSet::Resize resize,
                        Attachments attachments)
     : desc_(std::move(desc)), resize_(std::move(resize)), attachments_(std::move(attachments)) {
@@ -67,6 +66,7 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
         recreations_ = loop.recreations();
     }
     current_ = attachments_ ? attachments_(target) : std::vector<PassImage>{target};
+    //> rendering-in
     // In: each attachment from its initial layout to the subpass's, after what the incoming
     // dependency waits for.
     for (uint32_t i = 0; i < current_.size(); ++i) {
@@ -75,6 +75,8 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
                      {desc_.attachments[i].initialLayout, desc_.in.srcStages, desc_.in.srcAccess}, use.state,
                      use.aspect);
     }
+    //< rendering-in
+    //> rendering-attachments
     auto attachment = [&](uint32_t i) {
         const VkAttachmentDescription2& a = desc_.attachments[i];
         return VkRenderingAttachmentInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
@@ -90,6 +92,7 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
         colour.resolveImageView = current_[desc_.resolve->attachment].view;
         colour.resolveImageLayout = desc_.resolve->layout;
     }
+    //< rendering-attachments
     const std::optional<VkRenderingAttachmentInfo> depth =
         desc_.depth ? std::optional(attachment(desc_.depth->attachment)) : std::nullopt;
     // A format with stencil: the same view and layout, with the description's stencil operations.
@@ -100,6 +103,7 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
         stencilInfo->loadOp = desc_.attachments[desc_.depth->attachment].stencilLoadOp;
         stencilInfo->storeOp = desc_.attachments[desc_.depth->attachment].stencilStoreOp;
     }
+    //> rendering-info
     const VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                     .renderArea = {{0, 0}, extent},
                                     .layerCount = 1,
@@ -108,6 +112,7 @@ void PassTarget::begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imag
                                     .pDepthAttachment = depth ? &*depth : nullptr,
                                     .pStencilAttachment = stencil ? &*stencilInfo : nullptr};
     vkCmdBeginRendering(cmd, &rendering);
+    //< rendering-info
 }
 
 void PassTarget::end(VkCommandBuffer cmd) {
@@ -115,6 +120,7 @@ void PassTarget::end(VkCommandBuffer cmd) {
         vkCmdEndRenderPass(cmd);
         return;
     }
+    //> rendering-out
     vkCmdEndRendering(cmd);
     // Out: each attachment the pass keeps (stored, or resolved into) to its final layout, before
     // what the outgoing dependency lets follow.
@@ -128,7 +134,7 @@ void PassTarget::end(VkCommandBuffer cmd) {
         imageBarrier(cmd, current_[i].image, written, {a.finalLayout, desc_.out.dstStages, desc_.out.dstAccess},
                      use.aspect);
     }
+    //< rendering-out
 }
-//< pass-target-impl
 
 } // namespace vkt

@@ -36,7 +36,6 @@ struct PassImage {
 };
 //< pass-target
 
-//> pass-target-class
 // One pass from one description, recorded either way: a render pass with its framebuffers, or
 // (dynamic) Vulkan 1.3's dynamic rendering, where the attachments are named when rendering begins
 // and what the render pass did around them (each attachment's layout transitions, the incoming and
@@ -49,6 +48,7 @@ class PassTarget {
     PassTarget(VkDevice device, RenderPassDesc desc, bool dynamic, FramebufferSet::Resize resize = {},
                Attachments attachments = {});
 
+    //> pass-target-api
     const RenderPassDesc& desc() const { return desc_; }
     // The render pass a pipeline is made for; VK_NULL_HANDLE with dynamic rendering, where the
     // pipeline names the formats instead (GraphicsPipelineDesc::rendering, chapter 06).
@@ -57,6 +57,7 @@ class PassTarget {
     void begin(const FrameLoop& loop, VkCommandBuffer cmd, uint32_t imageIndex, PassImage target, VkExtent2D extent,
                std::initializer_list<VkClearValue> clears);
     void end(VkCommandBuffer cmd);
+    //< pass-target-api
 
   private:
     RenderPassDesc desc_;
@@ -67,6 +68,5 @@ class PassTarget {
     std::optional<uint32_t> recreations_; // the loop's count when the objects were made
     std::vector<PassImage> current_;      // dynamic rendering: this frame's attachments, for end()
 };
-//< pass-target-class
 
 } // namespace vkt

@@ -39,8 +39,8 @@ RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
 }
 //< colour-pass
 
-//> create-render-pass
 RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
+    //> subpass
     const VkSubpassDescription2 subpass{
         .sType = VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2,
         .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
@@ -49,6 +49,7 @@ RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
         .pResolveAttachments = d.resolve ? &*d.resolve : nullptr, // chapter 06
         .pDepthStencilAttachment = d.depth ? &*d.depth : nullptr, // chapter 09
     };
+    //< subpass
     // Each dependency's scopes are a VkMemoryBarrier2 in its pNext: with one there, the
     // dependency's own (synchronization 1) stage and access masks are ignored.
     auto barrier = [](const PassDependency& p) {
@@ -59,6 +60,7 @@ RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
                                 .dstAccessMask = p.dstAccess};
     };
     const VkMemoryBarrier2 barriers[] = {barrier(d.in), barrier(d.out)};
+    //> dependencies
     const VkSubpassDependency2 dependencies[] = {
         {.sType = VK_STRUCTURE_TYPE_SUBPASS_DEPENDENCY_2,
          .pNext = &barriers[0],
@@ -80,9 +82,9 @@ RenderPass createRenderPass(VkDevice device, const RenderPassDesc& d) {
     };
     RenderPass pass(device);
     VK_CHECK(vkCreateRenderPass2(device, &info, nullptr, &pass.handle));
+    //< dependencies
     return pass;
 }
-//< create-render-pass
 
 //> begin-render-pass-impl
 void beginRenderPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
@@ -104,7 +106,6 @@ ImageState renderPassResult(VkImageLayout finalLayout) {
 FramebufferSet::FramebufferSet(VkDevice device, VkRenderPass pass, Resize resize, Attachments attachments)
     : device_(device), pass_(pass), resize_(std::move(resize)), attachments_(std::move(attachments)) {}
 
-//> framebuffer-get
 VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
     if (recreations_ != loop.recreations()) {
         // The loop waited for the device before it recreated its images, and nothing was submitted
@@ -115,6 +116,7 @@ VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
         for (VkImageView target : loop.views()) {
             const std::vector<VkImageView> views =
                 attachments_ ? attachments_(target) : std::vector<VkImageView>{target};
+            //> framebuffer-info
             const VkFramebufferCreateInfo info{
                 .sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO,
                 .renderPass = pass_,
@@ -125,11 +127,11 @@ VkFramebuffer FramebufferSet::get(const FrameLoop& loop, uint32_t imageIndex) {
                 .layers = 1,
             };
             VK_CHECK(vkCreateFramebuffer(device_, &info, nullptr, &framebuffers_.emplace_back(device_).handle));
+            //< framebuffer-info
         }
         recreations_ = loop.recreations();
     }
     return framebuffers_.at(imageIndex);
 }
-//< framebuffer-get
 
 } // namespace vkt
