@@ -43,6 +43,7 @@ struct DrawPush {
     float pad2;
     float pad3;
 };
+//< push-constants
 
 // Chapter 09's: the same fields, and a switch for the diffuse lighting its model shaders add.
 struct ModelPush {
@@ -52,7 +53,6 @@ struct ModelPush {
     float pad1;
     float pad2;
 };
-//< push-constants
 
 //> pbr-layouts
 // Chapter 10. Set 0, binding 0, one per frame in flight: the camera and what the scene holds.
@@ -182,6 +182,7 @@ struct DepthPairPush {
 static_assert(sizeof(FrameUniforms) == 192 && offsetof(FrameUniforms, view) == 64 &&
               offsetof(FrameUniforms, projection) == 128);
 static_assert(sizeof(DrawPush) == 32 && offsetof(DrawPush, tint) == 0 && offsetof(DrawPush, exposure) == 16);
+//< layout-checks
 static_assert(sizeof(DepthPairPush) == 96 && offsetof(DepthPairPush, colour) == 64 &&
               offsetof(DepthPairPush, distance) == 80);
 static_assert(sizeof(PbrFrame) == 192 && offsetof(PbrFrame, cameraPosition) == 128 &&
@@ -196,7 +197,6 @@ static_assert(sizeof(GpuEmitter) == 80 && offsetof(GpuEmitter, range) == 64);
 static_assert(offsetof(ParticlePush, gravity) == 16 && offsetof(ParticlePush, drag) == 28 &&
               offsetof(ParticlePush, attractor) == 32 && offsetof(ParticlePush, strength) == 44 &&
               offsetof(ParticlePush, substeps) == 60 && sizeof(ParticlePush) == 80);
-//< layout-checks
 } // namespace vkt::shared
 #endif
 

@@ -34,7 +34,6 @@ const vkt::ChapterInfo kChapter{
 
 constexpr VkClearColorValue kBackground{{0.1f, 0.1f, 0.1f, 1.0f}};
 
-//> cube
 // Six faces, four vertices each (a face has its own normal and colour), wound counter-clockwise
 // as seen from outside. 24 vertices, 36 indices instead of 36 vertices.
 std::vector<vkt::Vertex> cubeVertices() {
@@ -52,13 +51,14 @@ std::vector<vkt::Vertex> cubeVertices() {
             vertices.push_back({0.5f * (f.normal + c.x * f.u + c.y * f.v), f.normal, 0.5f * (c + 1.0f), f.colour});
     return vertices;
 }
+//> cube-indices
 std::vector<uint16_t> cubeIndices() {
     std::vector<uint16_t> indices;
     for (uint16_t f = 0; f < 6; ++f)
         for (uint16_t i : {0, 1, 2, 2, 3, 0}) indices.push_back(static_cast<uint16_t>(4 * f + i));
     return indices;
 }
-//< cube
+//< cube-indices
 
 //> transforms
 // The tests compute the same transforms independently: they are the chapter's specification.
