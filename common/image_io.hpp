@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,12 @@ std::vector<float> decodeToLinear(const Image8& image);
 
 double srgbToLinear(double encoded); // encoded in [0, 1]
 double linearToSrgb(double linear);  // linear in [0, 1]
+
+// Reads a PNG, JPEG, BMP, TGA, ... file into RGBA8 with stb_image. vkt::Error naming the file and
+// the problem when it is missing, not an image, truncated or corrupt, or has no pixels.
+Image8 loadImageFile(const std::string& path);
+// The same for a file's bytes already in memory (an image inside a glTF buffer); `name` is what
+// the error names.
+Image8 decodeImage(const std::string& name, std::span<const uint8_t> bytes);
 
 } // namespace vkt

@@ -4,8 +4,6 @@
 #include "device.hpp"
 #include "untrusted.hpp"
 
-#include <stb_image.h>
-
 #include <algorithm>
 #include <bit>
 #include <cstdio>
@@ -13,76 +11,6 @@
 #include <filesystem>
 
 namespace vkt {
-
-//> load-image
-namespace {
-// What the first bytes say the file is, for a failure stb_image gives no usable reason for.
-std::string whatItLooksLike(std::span<const uint8_t> b) {
-    auto starts = [&](std::initializer_list<uint8_t> magic) {
-        return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
-    };
-    const char* kind = starts({0x89, 'P', 'N', 'G'}) ? "PNG"
-                       : starts({0xff, 0xd8, 0xff})  ? "JPEG"
-                       : starts({'B', 'M'})          ? "BMP"
-                                                     : nullptr;
-    return std::to_string(b.size()) + " bytes" + (kind ? std::string(" that start as a ") + kind + " file does" : "");
-}
-
-// stb_image's reasons are terse, and may be missing: say what they mean. For a PNG chunk it does
-// not know, the reason is the chunk's type; in a truncated or damaged file that type is whatever
-// bytes were there, which may be nothing at all or control characters.
-std::string explainFailure(const char* stbReason, std::span<const uint8_t> bytes) {
-    const std::string reason = stbReason ? stbReason : "";
-    if (reason.size() < 4 || reason.find("PNG chunk not known") != std::string::npos)
-        return "the file is truncated or corrupt: the decoder stopped at a chunk it cannot read" +
-               (reason.size() < 4 ? std::string() : " (type " + quote(reason.substr(0, 4)) + ")") + "; it is " +
-               whatItLooksLike(bytes);
-    if (reason == "unknown image type") return "not an image in a format stb_image reads here (PNG, JPEG, BMP, TGA)";
-    if (reason == "outofdata" || reason == "bad zlib header" || reason == "no IDAT" || reason == "bad huffman code")
-        return "the file is truncated or corrupt (" + reason + ")";
-    if (reason == "0-pixel image" || reason == "0-sized image") return "it has no pixels (" + reason + ")";
-    if (reason == "too large") return "it is larger than 16384 pixels on a side";
-    return "cannot decode it (" + reason + ")";
-}
-constexpr uint64_t kMaxPixels = uint64_t(1) << 26;    // 64 Mpixel: 256 MiB of RGBA8
-constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30; // no image format here needs more for 64 Mpixel
-} // namespace
-
-Image8 decodeImage(const std::string& name, std::span<const uint8_t> span) {
-    const uint8_t* bytes = span.data();
-    const size_t size = span.size();
-    if (size == 0) throw Error("image " + name + ": the file is empty");
-    if (size > size_t(INT32_MAX)) throw Error("image " + name + ": larger than 2 GiB");
-    const int length = static_cast<int>(size);
-    // The header first: a few bytes can declare billions of pixels, and decoding before checking
-    // would spend minutes and gigabytes finding out.
-    int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes, length, &w, &h, &channels)) {
-        // No decoder accepted the header. stbi_info then reports only "unknown image type"; the
-        // decoder's own attempt (bounded by STBI_MAX_DIMENSIONS) gives the precise reason.
-        stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha);
-        stbi_image_free(data);
-        throw Error("image " + name + ": " + explainFailure(data ? "unknown image type" : stbi_failure_reason(), span));
-    }
-    if (w <= 0 || h <= 0)
-        throw Error("image " + name + ": it has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
-    if (w > 16384 || h > 16384 || uint64_t(w) * uint64_t(h) > kMaxPixels)
-        throw Error("image " + name + ": " + std::to_string(w) + "x" + std::to_string(h) +
-                    " pixels is more than the chapters load (at most 16384 on a side and 64 Mpixel)");
-    stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &channels, STBI_rgb_alpha); // always 4 channels
-    if (!data)
-        throw Error("image " + name + ": " + explainFailure(stbi_failure_reason(), span) + "; its header declares " +
-                    std::to_string(w) + "x" + std::to_string(h) + " pixels");
-    Image8 image{static_cast<uint32_t>(w), static_cast<uint32_t>(h), {}};
-    image.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
-    stbi_image_free(data);
-    return image;
-}
-
-Image8 loadImageFile(const std::string& path) {
-    return decodeImage(path, readFileBytes(path, "image", kMaxFileBytes));
-}
-//< load-image
 
 uint32_t mipLevelCount(VkExtent2D e) {
     return static_cast<uint32_t>(std::bit_width(std::max(e.width, e.height)));
@@ -96,7 +24,6 @@ VkImageSubresourceRange levels(uint32_t first, uint32_t count) {
 }
 } // namespace
 
-//> create-texture
 Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureOptions& options) {
     const Device& device = submitter.device;
     const VkFormat format = options.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
@@ -106,6 +33,7 @@ Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureO
                     " texture exceeds the device's " + std::to_string(device.info.limits.maxImageDimension2D) +
                     " pixel limit");
 
+    //> blit-support
     // Blitting between levels with a linear filter must be supported for this format and tiling.
     VkFormatProperties props{};
     vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
@@ -118,6 +46,7 @@ Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureO
         mipmaps = false;
     }
     const uint32_t mipLevels = mipmaps ? mipLevelCount(extent) : 1;
+    //< blit-support
 
     Texture t;
     t.mipmapsGenerated = mipmaps;
@@ -135,11 +64,13 @@ Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureO
                                      VK_ACCESS_2_TRANSFER_WRITE_BIT};
         const ImageState transferSrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                                      VK_ACCESS_2_TRANSFER_READ_BIT};
+        //> copy-to-image
         imageBarrier(cmd, image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE}, transferDst,
                      levels(0, mipLevels));
         const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                                        .imageExtent = {extent.width, extent.height, 1}};
         vkCmdCopyBufferToImage(cmd, staging.handle, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        //< copy-to-image
 
         //> mip-chain
         // Level i-1 becomes a blit source once written; level i is its half-size destination.
@@ -165,7 +96,6 @@ Texture createTexture(Submitter& submitter, const Image8& pixels, const TextureO
     });
     return t;
 }
-//< create-texture
 
 //> sampler
 Sampler createSampler(const Device& device, const SamplerOptions& o) {

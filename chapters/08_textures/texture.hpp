@@ -18,13 +18,6 @@ namespace vkt {
 
 class Device;
 
-// Reads a PNG, JPEG, BMP, TGA, ... file into RGBA8 with stb_image. vkt::Error naming the file and
-// the problem when it is missing, not an image, truncated or corrupt, or has no pixels.
-Image8 loadImageFile(const std::string& path);
-// The same for a file's bytes already in memory (an image inside a glTF buffer); `name` is what
-// the error names.
-Image8 decodeImage(const std::string& name, std::span<const uint8_t> bytes);
-
 struct TextureOptions {
     bool srgb = true;    // colour data: the sampler decodes sRGB to linear exactly, per texel
     bool mipmaps = true; // generate the full chain with vkCmdBlitImage, if the format can be blitted
