@@ -111,11 +111,13 @@ uint32_t addDepth(RenderPassDesc& desc, VkFormat format) {
 }
 //< add-depth-impl
 
+//> depth-state
 VkPipelineDepthStencilStateCreateInfo depthState(DepthMode mode) {
     return {.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
             .depthTestEnable = VK_TRUE,
             .depthWriteEnable = VK_TRUE,
             .depthCompareOp = mode.compare()};
 }
+//< depth-state
 
 } // namespace vkt

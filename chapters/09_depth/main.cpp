@@ -193,7 +193,6 @@ void run(const vkt::Options& options) {
             vkt::createBuffer(app.device, 12 * sizeof(vkt::Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT));
 
-    //> record
     // One frame: clear colour and depth, then either the model (one draw per material) or the
     // quads written this frame, nearest first, so that only the depth test can hide the far one.
     auto record = [&](const vkt::Frame& frame, const vkt::shared::FrameUniforms& transforms,
@@ -216,6 +215,7 @@ void run(const vkt::Options& options) {
             vkCmdBindVertexBuffers(frame.cmd, 0, 1, &quadVertices[frame.slot].handle, &offset);
             vkCmdDraw(frame.cmd, static_cast<uint32_t>(quadList.size()), 1, 0, 0);
         } else {
+            //> draw-materials
             gpuModel.bind(frame.cmd);
             for (const vkt::Submesh& part : model.mesh.submeshes) {
                 const bool single = options.has("--texture");
@@ -227,12 +227,12 @@ void run(const vkt::Options& options) {
                                         &materialSets[texture], 0, nullptr);
                 vkCmdDrawIndexed(frame.cmd, part.indexCount, 1, part.firstIndex, 0, 0);
             }
+            //< draw-materials
         }
         pass.end(frame.cmd);
         loop.endPass(frame);
         return vkt::renderPassResult(loop.finalLayout());
     };
-    //< record
 
     auto quadProjection = [&](VkExtent2D e, bool reverse, float zFar) {
         return vkt::shared::FrameUniforms{

@@ -114,12 +114,12 @@ void checkObjText(const std::string& path, const std::string& text) {
 
 } // namespace
 
-//> load-obj
 Mesh loadObj(const std::string& path) {
     const std::vector<uint8_t> bytes = readFileBytes(path, "model", kMaxObjBytes);
     const std::string text(bytes.begin(), bytes.end());
     checkObjText(path, text); // what the parser would accept silently, or take minutes over
 
+    //> obj-parse
     tinyobj::ObjReaderConfig config;
     config.triangulate = true; // quads and polygons become triangles
     config.mtl_search_path = std::filesystem::path(path).parent_path().string();
@@ -127,6 +127,7 @@ Mesh loadObj(const std::string& path) {
     if (!reader.ParseFromFile(path, config))
         throw Error("model " + path + ": " + (reader.Error().empty() ? "cannot parse it" : firstLine(reader.Error())));
     if (!reader.Warning().empty()) std::printf("model %s: %s\n", path.c_str(), firstLine(reader.Warning()).c_str());
+    //< obj-parse
 
     const tinyobj::attrib_t& a = reader.GetAttrib();
     const size_t positions = a.vertices.size() / 3, normals = a.normals.size() / 3, uvs = a.texcoords.size() / 2;
@@ -204,6 +205,7 @@ Mesh loadObj(const std::string& path) {
                 v.normal =
                     glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0); // degenerate: any unit vector
             }
+            //> obj-vertex
             // OBJ puts v = 0 at the bottom of the image; images are stored top row first.
             if (i.texcoord_index >= 0)
                 v.uv = glm::vec2(a.texcoords[2 * i.texcoord_index], 1.0f - a.texcoords[2 * i.texcoord_index + 1]);
@@ -214,6 +216,7 @@ Mesh loadObj(const std::string& path) {
             const auto [it, inserted] = unique.try_emplace(v, static_cast<uint32_t>(mesh.vertices.size()));
             if (inserted) mesh.vertices.push_back(v);
             byMaterial[material < int(mesh.materials.size()) ? material : -1].push_back(it->second);
+            //< obj-vertex
             ++mesh.faceCorners;
         }
     if (mesh.faceCorners == 0) throw Error("model " + path + ": it has no faces");
@@ -230,6 +233,5 @@ Mesh loadObj(const std::string& path) {
     }
     return mesh;
 }
-//< load-obj
 
 } // namespace vkt
