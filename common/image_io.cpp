@@ -245,4 +245,105 @@ Image8 loadImageFile(const std::string& path) {
 }
 //< load-image
 
+//> radiance-hdr
+namespace {
+constexpr uint64_t kMaxHdrBytes = uint64_t(512) << 20;
+constexpr uint32_t kMaxHdrSide = 16384;
+// 8192x4096: the upload needs 16 bytes a texel (512 MiB of staging) and the mip chain a third more.
+constexpr uint64_t kMaxHdrPixels = uint64_t(1) << 25;
+
+// One RGBE pixel: a shared exponent scales three 8-bit mantissas (Ward's format).
+void rgbeToFloat(const uint8_t* p, float* out) {
+    if (p[3] == 0) {
+        out[0] = out[1] = out[2] = 0.0f;
+        return;
+    }
+    const float scale = std::ldexp(1.0f, int(p[3]) - (128 + 8));
+    for (int c = 0; c < 3; ++c) out[c] = (float(p[c]) + 0.5f) * scale;
+}
+} // namespace
+
+HdrImage decodeRadianceHdr(const std::string& name, const std::vector<uint8_t>& bytes) {
+    auto fail = [&](const std::string& what) -> void { throw Error("environment " + name + ": " + what); };
+    size_t pos = 0;
+    uint32_t lines = 0;
+    auto line = [&]() {
+        std::string s;
+        while (pos < bytes.size() && bytes[pos] != '\n' && s.size() < 4096) s += char(bytes[pos++]);
+        if (pos >= bytes.size()) fail("the header never ends (no resolution line)");
+        ++pos;
+        ++lines;
+        if (s.find('\0') != std::string::npos)
+            fail("header line " + std::to_string(lines) + " contains a NUL byte: " + quote(s, 60));
+        return s;
+    };
+    const std::string magic = line();
+    if (magic != "#?RADIANCE" && magic != "#?RGBE") fail("not a Radiance HDR file (it does not start with #?RADIANCE)");
+    bool rgbe = false;
+    for (std::string l = line(); !l.empty(); l = line())
+        if (l.rfind("FORMAT=", 0) == 0) {
+            if (l != "FORMAT=32-bit_rle_rgbe") fail("unsupported " + quote(l, 60) + " (only 32-bit_rle_rgbe)");
+            rgbe = true;
+        }
+    if (!rgbe) fail("the header has no FORMAT=32-bit_rle_rgbe line");
+    std::istringstream res(line());
+    std::string ySign, xSign;
+    long h = 0, w = 0;
+    if (!(res >> ySign >> h >> xSign >> w) || ySign != "-Y" || xSign != "+X")
+        fail("the resolution line is not \"-Y <height> +X <width>\" (other orientations are not read)");
+    if (w <= 0 || h <= 0 || w > long(kMaxHdrSide) || h > long(kMaxHdrSide))
+        fail(std::to_string(w) + "x" + std::to_string(h) + " is not a size from 1 to 16384 on a side");
+    if (uint64_t(w) * uint64_t(h) > kMaxHdrPixels)
+        fail(std::to_string(w) + "x" + std::to_string(h) + " is more than the " + std::to_string(kMaxHdrPixels >> 20) +
+             " Mpixel read here");
+    // Before allocating what the header asks for: even run-length encoded, a scanline takes at
+    // least its 4-byte start and 2 bytes per 128 pixels in each of 4 channels.
+    const uint64_t leastScanline = std::min<uint64_t>(4 * uint64_t(w), 4 + 8 * ((uint64_t(w) + 127) / 128));
+    if (uint64_t(h) * leastScanline > bytes.size() - pos)
+        fail("truncated: the header declares " + std::to_string(w) + "x" + std::to_string(h) +
+             ", which needs at least " + std::to_string(uint64_t(h) * leastScanline) +
+             " bytes of pixels, and the file has " + std::to_string(bytes.size() - pos));
+    HdrImage image{uint32_t(w), uint32_t(h), {}};
+    image.rgb.reserve(size_t(w) * size_t(h) * 3); // filled row by row: touching it all at once takes a while
+    std::vector<uint8_t> scan(size_t(w) * 4);
+    for (uint32_t y = 0; y < image.height; ++y) {
+        if (y % 64 == 0) throwIfStopRequested();
+        if (pos + 4 > bytes.size()) fail("truncated at scanline " + std::to_string(y));
+        const uint8_t* p = &bytes[pos];
+        const bool rle = w >= 8 && w < 32768 && p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0;
+        if (rle) { // each of the 4 channels run-length encoded separately
+            if ((uint32_t(p[2]) << 8 | p[3]) != uint32_t(w))
+                fail("scanline " + std::to_string(y) + " has the wrong width");
+            pos += 4;
+            for (int c = 0; c < 4; ++c)
+                for (size_t x = 0; x < size_t(w);) {
+                    if (pos >= bytes.size()) fail("truncated in scanline " + std::to_string(y));
+                    uint32_t count = bytes[pos++];
+                    const bool run = count > 128;
+                    if (run) count -= 128;
+                    if (count == 0 || x + count > size_t(w)) fail("a run overflows scanline " + std::to_string(y));
+                    if (pos + (run ? 1 : count) > bytes.size()) fail("truncated in scanline " + std::to_string(y));
+                    for (uint32_t k = 0; k < count; ++k, ++x) scan[x * 4 + size_t(c)] = bytes[run ? pos : pos + k];
+                    pos += run ? 1 : count;
+                }
+        } else { // flat pixels (the old run-length scheme is not read)
+            if (pos + scan.size() > bytes.size()) fail("truncated at scanline " + std::to_string(y));
+            std::memcpy(scan.data(), &bytes[pos], scan.size());
+            pos += scan.size();
+        }
+        image.rgb.resize((size_t(y) + 1) * size_t(w) * 3);
+        for (size_t x = 0; x < size_t(w); ++x) rgbeToFloat(&scan[x * 4], &image.rgb[(size_t(y) * size_t(w) + x) * 3]);
+    }
+    return image;
+}
+
+HdrImage loadRadianceHdr(const std::string& path) {
+    try {
+        return decodeRadianceHdr(printable(path, 300), readFileBytes(path, "environment", kMaxHdrBytes));
+    } catch (const std::bad_alloc&) {
+        throw Error("environment " + printable(path, 300) + ": not enough memory to decode it");
+    }
+}
+//< radiance-hdr
+
 } // namespace vkt

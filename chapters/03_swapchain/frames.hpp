@@ -11,6 +11,7 @@
 #include "image_io.hpp"
 #include "memory.hpp"
 #include "owner.hpp"
+#include "pass_timer.hpp"
 #include "sample_stats.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
@@ -67,36 +68,6 @@ struct Frame {
 // host, which reads it after the frame's fence. The image is left in TRANSFER_SRC_OPTIMAL.
 void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, const ImageState& from, VkExtent2D extent,
                     VkDeviceSize texelBytes, Buffer& buffer);
-
-using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
-
-// GPU timestamps around named passes in one command buffer, read back once it has finished. The
-// frame loop keeps one per frame in flight; work submitted to another queue keeps its own, made
-// for that queue's family. Empty (records nothing) unless created.
-class PassTimer {
-  public:
-    PassTimer() = default;
-    PassTimer(const Device& device, uint32_t family, uint32_t maxPasses);
-    // At the start of the command buffer, for the frame it belongs to.
-    void reset(VkCommandBuffer cmd, uint64_t frameNumber);
-    // A pass's two timestamps (`name` must outlive the timer, a literal say); passes beyond
-    // maxPasses are not timed.
-    void begin(VkCommandBuffer cmd, const char* name);
-    void end(VkCommandBuffer cmd);
-    // Once the command buffer's work has finished: each pass's frame, name and duration in
-    // milliseconds, once. Never blocks.
-    void collect(const std::function<void(uint64_t frame, const char* name, double ms)>& each);
-
-  private:
-    QueryPool pool_;
-    uint32_t maxPasses_ = 0;
-    uint64_t mask_ = 0;               // the bits of a timestamp that count (the family's timestampValidBits)
-    double msPerTick_ = 0;            // timestampPeriod, in milliseconds
-    std::vector<const char*> passes_; // names of the passes timed in the last command buffer
-    std::vector<uint64_t> ticks_;     // their timestamps
-    uint64_t frameNumber_ = 0;
-    bool pending_ = false;
-};
 
 // Semaphores a frame's submission waits on and signals besides the loop's own: the frame loop
 // builds its acquire and present semaphores this way, and a chapter adds work on another queue.

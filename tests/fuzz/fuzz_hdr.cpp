@@ -1,6 +1,6 @@
-// Fuzzes chapter 10's Radiance HDR decoder (flat and run-length-encoded scanlines).
-#include "environment.hpp"
+// Fuzzes the Radiance HDR decoder (common/image_io.*: flat and run-length-encoded scanlines).
 #include "error.hpp"
+#include "image_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
