@@ -4,7 +4,6 @@
 // precision. Included only by brdf.glsl, once per precision (see there); no include guard, and
 // the macros it was given are undefined at the end, for the next precision to define again.
 
-//> brdf
 // v normalized, or `fallback` when v is zero (normalize(0) is NaN), has no component above a
 // denormal (which a device may flush to zero), or has a NaN or infinite component. v is first
 // scaled by a power of two, which is exact, so that its largest component lies in [0.5, 1]: its
@@ -22,6 +21,7 @@ real3 safeNormalize(real3 v, real3 fallback) {
     return u * inversesqrt(dot(u, u));
 }
 
+//> brdf-d
 // The GGX (Trowbridge-Reitz) normal distribution; alpha = perceptual roughness squared. It needs
 // d = N.H^2 (a2 - 1) + 1 = a2 N.H^2 + (1 - N.H^2), in [a2, 1], and near the peak (N.H -> 1) at low
 // roughness that is where precision goes: written the first way it cancels catastrophically, and
@@ -42,7 +42,9 @@ real distributionGgxSine(real NdotH, real sinSquared, real alpha) {
 real distributionGgx(real NdotH, real alpha) {
     return distributionGgxSine(NdotH, (real(1.0) - NdotH) * (real(1.0) + NdotH), alpha);
 }
+//< brdf-d
 
+//> brdf-g
 // Smith's separable geometry term with Schlick's GGX approximation for a given k.
 real geometrySmithK(real NdotV, real NdotL, real k) {
     return (NdotV / (NdotV * (real(1.0) - k) + k)) * (NdotL / (NdotL * (real(1.0) - k) + k));
@@ -52,7 +54,9 @@ real geometrySmithK(real NdotV, real NdotL, real k) {
 real geometrySmith(real NdotV, real NdotL, real roughness) {
     return geometrySmithK(NdotV, NdotL, (roughness + real(1.0)) * (roughness + real(1.0)) / real(8.0));
 }
+//< brdf-g
 
+//> brdf-f
 // Schlick's Fresnel. The base of the fifth power is clamped: V.H can exceed 1 by rounding, and a
 // negative base to the power 5 is negative reflectance.
 real3 fresnelSchlick(real3 F0, real VdotH) {
@@ -60,6 +64,7 @@ real3 fresnelSchlick(real3 F0, real VdotH) {
     const real b2 = base * base;
     return F0 + (real(1.0) - F0) * (b2 * b2 * base);
 }
+//< brdf-f
 
 //> brdf-variants
 // The visibility term V = G / (4 N.V N.L), which is what the specular lobe multiplies D by.
@@ -125,6 +130,7 @@ real specularGgx(real NdotV, real NdotL, real NdotH, real perceptualRoughness) {
     return specularGgxSine(NdotV, NdotL, NdotH, (real(1.0) - NdotH) * (real(1.0) + NdotH), perceptualRoughness);
 }
 
+//> brdf-shade
 // The reflected radiance per unit incoming radiance from direction L: (diffuse + specular) * N.L.
 // N, V, L need not be normalized, and a zero vector gives a defined result. The base colour and
 // metallic are clamped to [0, 1], the roughness to [floor, 1]. Any NaN or infinite input gives
@@ -149,7 +155,7 @@ real3 cookTorrance(real3 N, real3 V, real3 L, real3 baseColour, real metallic, r
     const real3 diffuse = (real(1.0) - F) * (real(1.0) - metal) * base / real(kPi);
     return (diffuse + specular) * NdotL;
 }
-//< brdf
+//< brdf-shade
 
 #undef real
 #undef real3
