@@ -109,6 +109,7 @@ real3 fresnelVariant(real3 F0, real VdotH) {
 }
 //< brdf-variants
 
+//> brdf-guarded
 // Inverse-square falloff with a distance floor. A NaN or infinite distance gives 0: a light that
 // is nowhere, or infinitely far, lights nothing.
 real inverseSquare(real distance) {
@@ -129,6 +130,7 @@ real specularGgxSine(real NdotV, real NdotL, real NdotH, real sinSquared, real p
 real specularGgx(real NdotV, real NdotL, real NdotH, real perceptualRoughness) {
     return specularGgxSine(NdotV, NdotL, NdotH, (real(1.0) - NdotH) * (real(1.0) + NdotH), perceptualRoughness);
 }
+//< brdf-guarded
 
 //> brdf-shade
 // The reflected radiance per unit incoming radiance from direction L: (diffuse + specular) * N.L.
