@@ -173,7 +173,6 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     update_ = createComputePipeline(vk, updateModule, updateLayout_);
     //< update-pipeline
 
-    //> draw-pipeline
     // The draw reads the particle members as per-instance vertex attributes: one binding with a
     // 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time).
     const SpirvShader vertexCode = loadSpirv(shaderDir + "/particle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
@@ -184,6 +183,7 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     const ShaderModule fragmentModule = createShaderModule(vk, fragmentCode);
     drawLayout_ =
         createPipelineLayout(vk, {}, {{VK_SHADER_STAGE_VERTEX_BIT, 0, uint32_t(sizeof(shared::ParticleDrawPush))}});
+    //> draw-pipeline
     GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
                               .fragment = fragmentModule.handle,
                               .vertexCode = &vertexVariant,
@@ -298,12 +298,12 @@ std::string ParticleSystem::queueReport() const {
            ") by two semaphores, with the buffers' ownership released and acquired on each side\n";
 }
 
-//> record-update
 void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const StepPlan& steps) {
     if (compute_.empty()) {
         recordUpdateCommands(frame.cmd, loop.timer(frame), frame, steps); // into the frame: one queue, barriers only
         return;
     }
+    //> update-on-compute
     ComputeSlot& c = compute_[frame.slot];
     VK_CHECK(vkResetCommandBuffer(c.cmd, 0)); // its last submission finished: FrameLoop::begin waited for the slot
     const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
@@ -319,6 +319,7 @@ void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const Ste
     if (transfer_)
         barrier(frame.cmd, {kDrawAccess.stage, VK_ACCESS_2_NONE}, kDrawAccess, updateFamily_,
                 device_.families.graphics);
+    //< update-on-compute
 }
 
 void ParticleSystem::recordUpdateCommands(VkCommandBuffer cmd, PassTimer& timer, const Frame& frame,
@@ -346,6 +347,7 @@ void ParticleSystem::recordUpdateCommands(VkCommandBuffer cmd, PassTimer& timer,
         // The barriers are inside the timed pass. lavapipe writes a timestamp's value at its next
         // flush, which a barrier causes, and runs a dispatch when it meets it: a barrier on each
         // side of the dispatch keeps the dispatch between the pass's two timestamps.
+        //> update-barriers
         timer.begin(cmd, "particle update");
         // Write-after-read: the previous frame's draw (and copies) read the buffer, and this
         // update overwrites it. Barriers order work across submissions on one queue, too. On the
@@ -361,6 +363,7 @@ void ParticleSystem::recordUpdateCommands(VkCommandBuffer cmd, PassTimer& timer,
         // writes through the semaphore (and the ownership transfer).
         barrier(cmd, kUpdateAccess, onCompute ? kCopyReadAccess : kReadersAccess);
         timer.end(cmd);
+        //< update-barriers
         tick_ += steps.steps;
         simulated_ += double(steps.steps) * double(steps.step);
     }
@@ -387,7 +390,6 @@ void ParticleSystem::acquireFromGraphics(VkCommandBuffer cmd, const BufferAccess
     barrier(cmd, {use.stage, VK_ACCESS_2_NONE}, use, device_.families.graphics, updateFamily_);
     releasedToCompute_ = false;
 }
-//< record-update
 
 //> compute-queue
 // The update's submission: it waits for the previous frame's draw to have read the buffers
