@@ -60,7 +60,6 @@ float birthRandom(uint key, uint k) {
 }
 //< hash
 
-//> respawn
 // A point of the unit ball: the first of eight candidates from the cube [-1, 1]^3 that falls
 // inside (each does with probability pi/6), else the last one halved. No sine or root: the
 // float arithmetic here is exact or correctly rounded, so the C++ reference gets the same point.
@@ -84,6 +83,7 @@ uint emitterOf(uint i) {
     return e;
 }
 
+//> respawn
 void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out vec4 colour) {
     const GpuEmitter em = emitters[emitterOf(i)];
     const uint key = pcgHash(i ^ pcgHash(tick));
@@ -94,7 +94,6 @@ void respawn(uint i, uint tick, out vec4 positionLife, out vec4 velocity, out ve
 }
 //< respawn
 
-//> update
 void main() {
     // Groups beyond maxComputeWorkGroupCount[0] continue in y: the index counts along rows.
     const uint i = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * gl_WorkGroupSize.x +
@@ -110,6 +109,7 @@ void main() {
     }
     bool reborn = false;
     vec4 colour;
+    //> update-loop
     for (uint s = 0; s < push.substeps; ++s) {
         if (!(positionLife.w > 0.0) && allFinite(positionLife) && positionLife.w + push.dt <= 0.0) {
             positionLife.w += push.dt; // not born yet: waiting, not moving
@@ -127,6 +127,7 @@ void main() {
         positionLife = vec4(x, positionLife.w - push.dt);
         velocity.xyz = v;
     }
+    //< update-loop
     // The buffer never holds a broken particle: one that the last step made non-finite is born
     // now, at the step the next dispatch starts with (the vertex shader never sees a NaN).
     if (!allFinite(positionLife) || !allFinite(velocity)) {
@@ -137,4 +138,3 @@ void main() {
     store(i, 1u, velocity);
     if (reborn) store(i, 2u, colour); // the colour is written only at a birth, and never read here
 }
-//< update

@@ -209,7 +209,6 @@ void applyParticleFlags(const Options& options, ParticleScene& s) {
                          "closed form");
 }
 
-//> make-particle-plan
 ParticlePlan makeParticlePlan(const ParticleScene& s) {
     ParticlePlan plan;
     const Forces& f = s.forces;
@@ -226,7 +225,6 @@ ParticlePlan makeParticlePlan(const ParticleScene& s) {
     say(plan.ground, "ground", plan.ground ? "forces.ground" : "no forces.ground");
     return plan;
 }
-//< make-particle-plan
 
 namespace {
 std::string seconds(float s) {

@@ -153,7 +153,6 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
         writeBufferDescriptor(vk, set_, m, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, members_[soa ? m : 0].handle);
     writeBufferDescriptor(vk, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
 
-    //> update-pipeline
     // The update, specialized like chapter 10's fragment shaders: the plan's forces, the
     // integrator, the layout and the workgroup size frozen, and the code they make dead removed.
     const SpirvShader updateCode = loadSpirv(shaderDir + "/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
@@ -171,7 +170,6 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     updateLayout_ = createPipelineLayout(vk, {setLayout_},
                                          {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(shared::ParticlePush))}});
     update_ = createComputePipeline(vk, updateModule, updateLayout_);
-    //< update-pipeline
 
     // The draw reads the particle members as per-instance vertex attributes: one binding with a
     // 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time).
