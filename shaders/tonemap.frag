@@ -16,6 +16,7 @@ layout(constant_id = 0) const uint kToneMap = 2u;
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColour;
 
+//> tonemap-main
 void main() {
     // One texel per pixel: texelFetch, no filtering.
     const vec3 linear = texelFetch(hdr, ivec2(gl_FragCoord.xy), 0).rgb * push.exposure;
@@ -35,4 +36,5 @@ void main() {
     if (push.encodeSrgb == 1u) mapped = vec3(srgbEncode(mapped.r), srgbEncode(mapped.g), srgbEncode(mapped.b));
     outColour = vec4(mapped, 1.0);
 }
+//< tonemap-main
 //< shader

@@ -36,13 +36,14 @@ shared::PbrFrame PbrRenderer::camera(VkExtent2D extent) const {
             .counts = {plan_.scene.pointLights, plan_.scene.spotLights, plan_.scene.directionalLights, 0u}};
 }
 
-//> record
+//> record-frame
 ImageState PbrRenderer::record(const Frame& frame, const Hook& insideHdrPass) {
     recordHdrPass(frame, insideHdrPass);
     recordTonemapPass(frame);
     recordFloatReadback(frame);
     return renderPassResult(loop_.finalLayout());
 }
+//< record-frame
 
 void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
     const shared::PbrFrame frameData = camera(frame.extent);
@@ -69,6 +70,7 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
     // The environment behind the scene, after the opaque draws (where they cover the screen the
     // depth test then skips it) and before the blended ones (which must blend over it).
     bool background = backgroundPipeline_.handle != VK_NULL_HANDLE;
+    //> draw-loop
     for (const Draw& draw : draws_) {
         if (background && scene_.materials[size_t(draw.material)].alphaMode == AlphaMode::Blend) {
             recordBackground(frame, frameData);
@@ -90,6 +92,7 @@ void PbrRenderer::recordHdrPass(const Frame& frame, const Hook& inside) {
                                     &materialSets_[size_t(draw.material)], 0, nullptr);
         vkCmdDrawIndexed(frame.cmd, draw.part->indexCount, 1, draw.part->firstIndex, 0, 0);
     }
+    //< draw-loop
     if (background) recordBackground(frame, frameData);
     if (inside) inside({frame.cmd, samples_, frameData, frame.extent});
     hdr_->end(frame.cmd);
@@ -119,6 +122,7 @@ void PbrRenderer::recordBackground(const Frame& frame, const shared::PbrFrame& c
 }
 //< record-background
 
+//> tonemap-pass
 void PbrRenderer::recordTonemapPass(const Frame& frame) {
     loop_.beginPass(frame, "tone-map pass");
     tonemap_->begin(loop_, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent,
@@ -133,6 +137,7 @@ void PbrRenderer::recordTonemapPass(const Frame& frame) {
     tonemap_->end(frame.cmd);
     loop_.endPass(frame);
 }
+//< tonemap-pass
 
 // --output-float: the HDR image as rendered, before exposure and tone mapping.
 void PbrRenderer::recordFloatReadback(const Frame& frame) {
@@ -144,7 +149,6 @@ void PbrRenderer::recordFloatReadback(const Frame& frame) {
     floatExtent_[frame.slot] = frame.extent;
     lastFloatSlot_ = frame.slot;
 }
-//< record
 
 // After the loop: the last frame's fragment shader invocations in the HDR pass (--count-fragments).
 std::optional<uint64_t> PbrRenderer::fragmentInvocations() {

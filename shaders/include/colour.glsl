@@ -8,6 +8,7 @@
 #include "finite.glsl"
 
 //> colour
+//> srgb
 // IEC 61966-2-1: linear [0, 1] to the sRGB encoding.
 float srgbEncode(float linear) {
     const float c = clamp(finiteOr(linear, 0.0), 0.0, 1.0);
@@ -21,7 +22,9 @@ float srgbDecode(float encoded) {
     const float c = clamp(finiteOr(encoded, 0.0), 0.0, 1.0);
     return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
 }
+//< srgb
 
+//> reinhard-aces
 // Reinhard: x / (1 + x), never above 1. Negative input (none is physical) maps to 0. The input is
 // capped at 1e30: the precision rules bound x / y only for |y| up to 2^126, and an implementation
 // that divides by multiplying with 1/y gets 0 for y = 3.4e38 (the H100 does).
@@ -36,6 +39,7 @@ float acesFilmic(float x) {
     const float c = clamp(finiteOr(x, 0.0), 0.0, 64.0);
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 }
+//< reinhard-aces
 
 // The input of both ACES operators below: divided by 0.6, the exposure acesFilmic states it has
 // built in, so that a scene's exposure means about the same with each (acesFilmic runs a little
