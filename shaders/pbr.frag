@@ -121,6 +121,7 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
 
 //> main
 void main() {
+    //> main-material
     vec4 base = push.baseColour;
     if (has(kTexBaseColour)) base *= texture(baseColourMap, uv);
     if (alphaMask() && base.a < push.material.y) discard;
@@ -133,6 +134,7 @@ void main() {
     const float occlusion = has(kTexOcclusion) ? mix(1.0, texture(occlusionMap, uv).r, push.material.w) : 1.0;
     vec3 emitted = emissive() ? push.emissiveMetallic.rgb : vec3(0.0);
     if (has(kTexEmissive)) emitted *= texture(emissiveMap, uv).rgb;
+    //< main-material
 
     if (GUIDE_BRDF) { // the guide's code: no roughness floor, no guard on a normalization (brdf_guide.glsl)
         vec3 c = emitted + frame.ambient.rgb * base.rgb * occlusion;

@@ -66,6 +66,7 @@ struct PbrFrame {
     uvec4 counts;        // lights: x point, y spot, z directional (in that order in the buffer)
 };
 
+//> gpu-light
 // Set 0, binding 1 (std430): every light. position.w is the type: 0 point, 1 spot, 2 directional.
 struct GpuLight {
     vec4 position;  // xyz: world position (point, spot)
@@ -73,6 +74,7 @@ struct GpuLight {
     vec4 radiance;  // rgb: colour x intensity (point, spot: at 1 m; directional: at the surface)
     vec4 cone;      // x: cos(outer angle), y: 1 / (cos(inner) - cos(outer)) (spot)
 };
+//< gpu-light
 
 // Push constants of one draw: where the object is and its material (128 bytes, the guaranteed limit).
 struct PbrPush {

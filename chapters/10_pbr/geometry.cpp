@@ -92,7 +92,6 @@ void computeBounds(PbrMesh& mesh) {
     }
 }
 
-//> tangents
 void computeTangents(PbrMesh& mesh) {
     std::vector<glm::dvec3> tan(mesh.vertices.size(), glm::dvec3(0)), bitan(mesh.vertices.size(), glm::dvec3(0));
     for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
@@ -102,8 +101,10 @@ void computeTangents(PbrMesh& mesh) {
         const glm::dvec2 d1 = glm::dvec2(b.uv - a.uv), d2 = glm::dvec2(c.uv - a.uv);
         const double det = d1.x * d2.y - d2.x * d1.y;
         if (!(std::abs(det) > 1e-20)) continue; // collapsed UVs: no direction of u on this triangle
+        //> tangent-solve
         // Solve e = T du + B dv for both edges; the sums weight each triangle by its UV area.
         const glm::dvec3 t = (e1 * d2.y - e2 * d1.y) / det, bt = (e2 * d1.x - e1 * d2.x) / det;
+        //< tangent-solve
         for (uint32_t v : {ia, ib, ic}) {
             tan[v] += t;
             bitan[v] += bt;
@@ -125,7 +126,6 @@ void computeTangents(PbrMesh& mesh) {
     }
     mesh.tangentsComputed = true;
 }
-//< tangents
 
 //> obj-model
 // Chapter 09's OBJ mesh, with its materials mapped to metallic-roughness: Kd is the base colour,

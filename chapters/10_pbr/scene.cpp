@@ -45,17 +45,18 @@ class ImageFiles {
     std::map<std::string, int> index_;
 };
 
-//> parse-material
 PbrMaterial parseMaterial(Field f, const std::string& name, ImageFiles& images) {
     f.expect(Json::value_t::object, "an object");
     PbrMaterial m;
     m.name = name;
+    //> parse-material
     m.baseColour = glm::vec4(f.vec3("baseColor", glm::vec3(1.0f), 0.0, 1.0), float(f.number("alpha", 1.0, 0.0, 1.0)));
     m.metallic = float(f.number("metallic", 0.0, 0.0, 1.0));
     m.roughness = float(f.number("roughness", 0.5, 0.0, 1.0));
     m.emissive = f.vec3("emissive", glm::vec3(0.0f), 0.0, 1e6);
     m.normalScale = float(f.number("normalScale", 1.0, -10.0, 10.0));
     m.occlusionStrength = float(f.number("occlusionStrength", 1.0, 0.0, 1.0));
+    //< parse-material
     const std::string mode = f.string("alphaMode", "opaque");
     if (mode == "opaque")
         m.alphaMode = AlphaMode::Opaque;
@@ -75,7 +76,6 @@ PbrMaterial parseMaterial(Field f, const std::string& name, ImageFiles& images) 
     f.checkKeys();
     return m;
 }
-//< parse-material
 
 glm::mat4 parseTransform(Field& f) {
     const glm::vec3 position = f.vec3("position", glm::vec3(0.0f), -1e6, 1e6);
