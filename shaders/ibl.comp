@@ -1,6 +1,5 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-//> shader
 // Chapter 10's environment-light precomputation, run once at load time. MODE (a specialization
 // constant) picks the output:
 //   0  irradiance: for each normal, the cosine-weighted mean radiance of the hemisphere around it
@@ -51,12 +50,15 @@ vec3 radiance(vec3 d, float lod) {
 
 // The mip level whose texel solid angle matches a sample of probability density `pdf` (per
 // steradian): log4 of their ratio. An equirect texel covers about 4 pi / (w h) at the equator.
+//> ibl-lod
 float sampleLod(float pdf) {
     const float texel = 4.0 * kPi / float(push.environmentWidth * push.environmentHeight);
     const float perSample = 1.0 / (float(push.samples) * max(pdf, 1e-8));
     return clamp(0.5 * log2(perSample / texel) + 1.0, 0.0, float(push.environmentLevels - 1u));
 }
+//< ibl-lod
 
+//> ibl-irradiance
 vec4 irradiance(vec3 n) {
     const mat3 tbn = frameAround(n);
     vec3 sum = vec3(0.0);
@@ -68,7 +70,9 @@ vec4 irradiance(vec3 n) {
     }
     return vec4(sum / float(push.samples), 1.0);
 }
+//< ibl-irradiance
 
+//> ibl-prefiltered
 vec4 prefiltered(vec3 n) {
     // The split sum's assumption: view = normal = reflection direction.
     const float r = clamp(push.roughness, kMinPerceptualRoughness, 1.0);
@@ -87,6 +91,7 @@ vec4 prefiltered(vec3 n) {
     }
     return vec4(weight > 0.0 ? sum / weight : radiance(n, 0.0), 1.0);
 }
+//< ibl-prefiltered
 
 vec4 brdfTable(float NdotV, float roughness) {
     const float r = clamp(roughness, kMinPerceptualRoughness, 1.0), alpha = r * r;
@@ -124,4 +129,3 @@ void main() {
     }
     imageStore(result, ivec2(texel), value);
 }
-//< shader

@@ -46,7 +46,6 @@ Image createEnvironment(const Device& device, const HdrImage& radiance, uint32_t
 
 } // namespace
 
-//> build-ibl
 Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& settings,
              const std::string& shaderDir) {
     const Device& device = submitter.device;
@@ -96,6 +95,7 @@ Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& 
         return views.back().handle;
     };
     uint32_t nextSet = 0;
+    //> ibl-set
     // A set for one use of ibl.comp: `source` (GENERAL) is read, `target` written.
     auto setFor = [&](VkImageView source, VkImageView target) {
         const VkDescriptorSet set = sets[nextSet++];
@@ -116,6 +116,7 @@ Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& 
         vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
         return set;
     };
+    //< ibl-set
     // One dispatch of ibl.comp's `mode` with `set`, over the rows [firstRow, firstRow + rows) of
     // an `extent` output.
     auto dispatch = [&](VkCommandBuffer cmd, int mode, VkDescriptorSet set, VkExtent2D extent, uint32_t samples,
@@ -249,7 +250,6 @@ Ibl buildIbl(Submitter& submitter, const HdrImage& radiance, const IblSettings& 
     }
     return ibl;
 }
-//< build-ibl
 
 Ibl placeholderIbl(Submitter& submitter) {
     const Device& device = submitter.device;

@@ -142,7 +142,6 @@ void PbrRenderer::createPipelines() {
 }
 //< pipelines
 
-//> background-pipeline
 // The environment behind the scene: the HDR pass's samples and formats, the environment's base
 // level as its one binding, the view rays as push constants. Its depth test passes only where the
 // depth is still the clear value, the far plane of reverse-Z (0): where nothing was drawn. It
@@ -158,9 +157,11 @@ void PbrRenderer::createBackgroundPipeline() {
                                     sizeof(shared::BackgroundPush)};
     backgroundLayout_ = createPipelineLayout(device_, {backgroundSetLayout_}, {range});
     static_assert(kPbrDepth.reverseZ, "the background sits at depth 0, the far plane of reverse-Z");
+    //> background-depth
     VkPipelineDepthStencilStateCreateInfo depth = depthState(kPbrDepth);
     depth.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL; // 0 >= 0 where the clear value is left
     depth.depthWriteEnable = VK_FALSE;
+    //< background-depth
     const ShaderModule vertex = createShaderModule(device_, backgroundVertexCode_);
     const ShaderModule fragment = createShaderModule(device_, backgroundFragmentCode_);
     backgroundPipeline_ = createGraphicsPipeline(device_, cache_.handle,
@@ -175,6 +176,5 @@ void PbrRenderer::createBackgroundPipeline() {
                                                   .renderPass = hdr_->renderPass(),
                                                   .rendering = &hdr_->desc()});
 }
-//< background-pipeline
 
 } // namespace vkt
