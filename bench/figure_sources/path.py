@@ -34,6 +34,8 @@ def collect(data):
                "are committed.</sub>\n\n" + "\n".join(rows))
     every = {name: n for c in chapters for name, n in files[c].items()}
     largest = max(every, key=every.get)
+    for c in chapters:
+        data.fig(f"path.adds.{c[:2]}", f"{sum(files[c].values()):,}")
     data.fig("path.first-six", f"{sum(sum(files[c].values()) for c in chapters if int(c[:2]) <= 6):,}")
     data.fig("path.ch03", f"{sum(files['03_swapchain'].values()):,}")
     data.fig("path.largest", f"{every[largest]:,}")
