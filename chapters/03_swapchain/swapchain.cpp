@@ -120,7 +120,7 @@ SwapchainInfo swapchainInfo(const SwapchainRequest& r, const SurfaceSupport& sup
         .presentMode = r.presentMode,
         // VK_TRUE lets the driver skip pixels another window hides; a read-back needs them all.
         .clipped = r.readback ? VK_FALSE : VK_TRUE,
-        .oldSwapchain = r.oldSwapchain, // lets the driver hand resources over and finish old presents
+        .oldSwapchain = r.oldSwapchain, // may let the implementation reuse resources
     };
     //< swapchain-info
     const VkImageUsageFlags missing = out.info.imageUsage & ~support.capabilities.supportedUsageFlags;

@@ -22,9 +22,10 @@ RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
                              .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
                              .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
                              .finalLayout = finalLayout});
-    // In: the layout transition and our writes wait for (a) the acquire semaphore, whose wait
-    // stage is COLOR_ATTACHMENT_OUTPUT, (b) the previous frame's colour writes to the same image
-    // (write-after-write) and (c) a previous read-back copy of it (write-after-read).
+    // In: the layout transition and our writes wait for (a) the acquire semaphore, waited on in
+    // COLOR_ATTACHMENT_OUTPUT and ALL_TRANSFER (kAcquireWaitStages), (b) the previous frame's colour
+    // writes to the same image (write-after-write) and (c) a previous read-back copy of it
+    // (write-after-read).
     // A write-after-read needs only the execution dependency: no access of the copy to make visible.
     d.in = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
             .dstStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -33,8 +33,8 @@ float reinhard(float x) {
     return c / (1.0 + c);
 }
 
-// Narkowicz's fit of the ACES filmic curve. It reaches 1 at about 11 and the input is clamped at
-// 64 first: at 1e30 its x^2 terms overflow and inf / inf is NaN.
+// Narkowicz's fit of the ACES filmic curve. It reaches 1 at about 7.25 (and is clamped there); the
+// input is clamped at 64 first: at 1e30 its x^2 terms overflow and inf / inf is NaN.
 float acesFilmic(float x) {
     const float c = clamp(finiteOr(x, 0.0), 0.0, 64.0);
     return clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
