@@ -42,8 +42,9 @@ struct Result {
 
 // Records `op` `repeats` times between timestamps on the queue of `family`, with a full barrier between
 // repetitions so they do not overlap, and returns the durations in ms.
-std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, uint32_t repeats,
+std::vector<double> timeRepeated(vkt::Submitter& submitter, uint32_t family, uint32_t repeats,
                                  const std::function<void(VkCommandBuffer)>& op) {
+    const vkt::Device& device = submitter.device;
     const VkQueryPoolCreateInfo qi{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                    .queryType = VK_QUERY_TYPE_TIMESTAMP,
                                    .queryCount = 2 * repeats};
@@ -51,7 +52,6 @@ std::vector<double> timeRepeated(const vkt::Device& device, uint32_t family, uin
     VK_CHECK(vkCreateQueryPool(device.handle, &qi, nullptr, &pool.handle));
     // Queries are reset on the graphics queue: vkCmdResetQueryPool needs a graphics or compute
     // queue, and a transfer-only family has neither.
-    vkt::Submitter submitter(device);
     submitter.submitAndWait([&](VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool, 0, 2 * repeats); });
     submitter.submitAndWait(family, [&](VkCommandBuffer cmd) {
         for (uint32_t r = 0; r < repeats; ++r) {
@@ -128,20 +128,22 @@ void run(const vkt::Options& options) {
     auto copyBuffer = [&](VkCommandBuffer cmd) { vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region); };
     const double b = double(bytes);
 
+    // One command buffer and fence per queue family, reused by every timed operation.
+    vkt::Submitter submitter(device);
     std::vector<Result> results;
     // Warm-up: one of each, untimed in the results (clocks ramp up, pages get mapped).
-    timeRepeated(device, device.families.graphics, 3, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
+    timeRepeated(submitter, device.families.graphics, 3, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); });
     results.push_back(summarize("vkCmdCopyBuffer", "graphics", 2 * b,
-                                timeRepeated(device, device.families.graphics, repeats, copyBuffer)));
+                                timeRepeated(submitter, device.families.graphics, repeats, copyBuffer)));
     if (device.families.transfer)
         results.push_back(summarize("vkCmdCopyBuffer", "transfer", 2 * b,
-                                    timeRepeated(device, *device.families.transfer, repeats, copyBuffer)));
+                                    timeRepeated(submitter, *device.families.transfer, repeats, copyBuffer)));
     results.push_back(summarize(
         "compute write", "graphics", b,
-        timeRepeated(device, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
+        timeRepeated(submitter, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, fill); })));
     results.push_back(summarize(
         "compute copy", "graphics", 2 * b,
-        timeRepeated(device, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, copy); })));
+        timeRepeated(submitter, device.families.graphics, repeats, [&](VkCommandBuffer cmd) { dispatch(cmd, copy); })));
 
     std::string csv = "device,operation,queue,bytes_moved,median_ms,min_ms,gb_per_s\n";
     for (const Result& r : results) {

@@ -20,8 +20,7 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
                                            .queueFamilyIndex = device_.families.graphics};
     pool_ = CommandPool(device_.handle);
     VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_.handle));
-    const QueueFamilyInfo& family = device_.info.queueFamilies[device_.families.graphics];
-    timestamps_ = config.timestamps && family.timestampValidBits > 0 && device_.info.limits.timestampPeriod > 0;
+    timestamps_ = config.timestamps && PassTimer::available(device_, device_.families.graphics);
 
     //> frames-in-flight
     // Per frame in flight: a command buffer, a fence the CPU waits on before reusing them, and the
@@ -322,7 +321,7 @@ std::string FrameLoop::timingsJson() {
     std::snprintf(period, sizeof period, "%g", double(device_.info.limits.timestampPeriod));
     return timings_.json({{"device", jsonString(device_.info.name)},
                           {"driver", jsonString(device_.info.driverName + " " + device_.info.driverInfo)},
-                          {"mode", headless() ? "\"headless\"" : "\"windowed\""},
+                          {"mode", jsonString(headless() ? "headless" : "windowed")},
                           {"size", "[" + std::to_string(extent().width) + ", " + std::to_string(extent().height) + "]"},
                           {"frames", std::to_string(frameCounter_)},
                           {"warmup_frames", std::to_string(config_.warmup)},

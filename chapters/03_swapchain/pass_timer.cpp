@@ -5,6 +5,10 @@
 
 namespace vkt {
 
+bool PassTimer::available(const Device& device, uint32_t family) {
+    return device.info.queueFamilies[family].timestampValidBits > 0 && device.info.limits.timestampPeriod > 0;
+}
+
 PassTimer::PassTimer(const Device& device, uint32_t family, uint32_t maxPasses)
     : pool_(device.handle), maxPasses_(maxPasses), msPerTick_(double(device.info.limits.timestampPeriod) * 1e-6) {
     const uint32_t bits = device.info.queueFamilies[family].timestampValidBits;

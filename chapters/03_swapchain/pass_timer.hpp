@@ -22,6 +22,9 @@ class PassTimer {
   public:
     PassTimer() = default;
     PassTimer(const Device& device, uint32_t family, uint32_t maxPasses);
+    // Whether queues of `family` write timestamps that can be read as times: valid bits, and a
+    // period to turn ticks into nanoseconds.
+    static bool available(const Device& device, uint32_t family);
     // At the start of the command buffer, for the frame it belongs to.
     void reset(VkCommandBuffer cmd, uint64_t frameNumber);
     // A pass's two timestamps (`name` must outlive the timer, a literal say); passes beyond

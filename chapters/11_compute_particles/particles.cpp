@@ -248,8 +248,7 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
         VK_CHECK(vkCreateCommandPool(vk, &poolInfo, nullptr, &computePool_.handle));
         compute_.resize(kFramesInFlight);
         const VkSemaphoreCreateInfo semaphoreInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        const bool timed = options.timed && device.info.queueFamilies[updateFamily_].timestampValidBits > 0 &&
-                           device.info.limits.timestampPeriod > 0;
+        const bool timed = options.timed && PassTimer::available(device, updateFamily_);
         for (ComputeSlot& c : compute_) {
             const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
                                                     .commandPool = computePool_,
