@@ -69,6 +69,8 @@ def main(argv):
     timing.steady_lavapipe()
     os.makedirs(os.path.join(out, "json"), exist_ok=True)
     exe = os.path.join(build, "bin", "10_pbr")
+    # The image comparer: a test program of the build (build/tests), or of a packed build (bin/).
+    imgcheck = next(p for p in (os.path.join(build, d, "imgcheck") for d in ("tests", "bin")) if os.path.exists(p))
     assets = os.path.join(build, "assets", "scenes")
     tmp = tempfile.mkdtemp()
     dirs = {"guarded": os.path.join(build, "shaders"), "unguarded": unguarded_shaders(build, glslang, tmp)}
@@ -98,7 +100,7 @@ def main(argv):
     for scene, _ in SCENES:
         g = timing.Summary(values[settings.index((scene, "guarded"))])
         u = timing.Summary(values[settings.index((scene, "unguarded"))])
-        step = largest_code_step(os.path.join(build, "tests", "imgcheck"), os.path.join(tmp, f"{scene}-guarded.png"),
+        step = largest_code_step(imgcheck, os.path.join(tmp, f"{scene}-guarded.png"),
                                  os.path.join(tmp, f"{scene}-unguarded.png"))
         ratio = g.median / u.median
         within = ratio <= MAX_RATIO

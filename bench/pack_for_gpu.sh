@@ -17,6 +17,9 @@ cp -r "$build/bin" "$build/shaders" "$build/assets" "$dest/"
 [ -x "$build/tests/ibl_reference" ] && cp "$build/tests/ibl_reference" "$dest/bin/"
 # Chapter 10's tone maps in double (the accuracy benchmark's tone-map knob).
 [ -x "$build/tests/tonemap_reference" ] && cp "$build/tests/tonemap_reference" "$dest/bin/"
+# The image comparer, and the shader compiler bench/guard_cost.py builds its unguarded shaders with.
+[ -x "$build/tests/imgcheck" ] && cp "$build/tests/imgcheck" "$dest/bin/"
+cp "$(command -v glslangValidator)" "$dest/bin/"
 mkdir -p "$dest/assets/test_particles" && cp "$root"/tests/data/particles/*.json "$dest/assets/test_particles/"
 strip --strip-unneeded "$dest"/bin/* # with -g, or even with symbols, it would not fit what travels to the machine
 rm -f "$dest"/shaders/*.d

@@ -86,8 +86,10 @@ bool doubleSided() { return UBER ? push.flags.z != 0u : DOUBLE_SIDED; }
 // The shading normal: the interpolated one (flipped for the back of a double-sided surface), or
 // the normal map's, rotated from tangent space by the tangent frame. Each step guards the zero
 // vector a degenerate triangle or a collapsed UV mapping produces. The vertex shader hands over
-// unit vectors, so what arrives here is finite and at most 1 long: normalizeFinite is enough,
-// except for the map's normal, whose scale is the material's.
+// unit vectors, so what arrives here is finite and at most 1 long: normalizeFinite is enough.
+// So it is for the map's normal: a texel in [-1, 1] with x and y scaled by the material's normal
+// scale (at most 10 in size, kNormalScaleRange), turned by a frame of unit vectors, is at most
+// 10 + 10 + 1 long.
 vec3 shadingNormal() {
     vec3 n = normalizeFinite(normal, vec3(0.0, 1.0, 0.0));
     if (doubleSided() && !gl_FrontFacing) n = -n;
@@ -98,7 +100,7 @@ vec3 shadingNormal() {
     const vec3 t = normalizeFinite(tangent.xyz - n * dot(n, tangent.xyz), vec3(0.0));
     if (dot(t, t) == 0.0) return n; // no usable tangent (collapsed UVs): the map cannot be applied
     const vec3 b = cross(n, t) * (tangent.w < 0.0 ? -1.0 : 1.0);
-    return safeNormalize(mat3(t, b, n) * mapped, n);
+    return normalizeFinite(mat3(t, b, n) * mapped, n);
 }
 //< normal
 

@@ -94,18 +94,27 @@ endif()
 # No reach-forward: the public names a chapter folder declares that its own chapter never uses,
 # each on tests/data/public_name_exceptions.txt with its reason, or the test fails; proven able to
 # fail on a fixture whose chapter declares a name for a later one.
+# Each test's PASS_REGULAR_EXPRESSION is one pattern: CTest passes a test on any pattern of the list,
+# and a ';' inside a quoted pattern makes it two. Proven able to fail on a saved test list.
+add_test(NAME pass_patterns COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/pass_patterns.py"
+         "${CMAKE_CTEST_COMMAND}" "${PROJECT_BINARY_DIR}")
+set_tests_properties(pass_patterns PROPERTIES LABELS "build")
+vkt_test(pass_patterns_can_fail LABEL build EXIT 1
+         CMD ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/pass_patterns.py" --json
+             "${CMAKE_CURRENT_SOURCE_DIR}/data/pass_patterns_bad.json"
+         STDOUT_HAS "FAIL split: PASS_REGULAR_EXPRESSION is 2 patterns" "3 tests, 1 with more than one pass pattern")
 add_test(NAME public_names COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/public_names.py" "${PROJECT_SOURCE_DIR}")
 vkt_test(public_names_can_fail LABEL build EXIT 1
          CMD ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/public_names.py" "${CMAKE_CURRENT_SOURCE_DIR}/data/public_names_bad"
          STDOUT_HAS "01_first:forALaterChapter: declared in chapters/01_first/first.hpp")
-set_tests_properties(public_names PROPERTIES LABELS "build" PASS_REGULAR_EXPRESSION "0 not excepted; 0 stale exceptions")
+set_tests_properties(public_names PROPERTIES LABELS "build" PASS_REGULAR_EXPRESSION " 0 not excepted. 0 stale exceptions")
 # Every printed name escaped: each operand a message prints (printf's strings, the text of an
 # error, a warning or a note) is a literal, a number, or goes through vkt::printable or vkt::quote,
 # or is on tests/data/printed_name_exceptions.txt with why it cannot hold what a user wrote; proven
 # able to fail on a fixture that prints a path and a material name raw.
 add_test(NAME printed_names COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/printed_names.py" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(printed_names PROPERTIES LABELS "build"
-                     PASS_REGULAR_EXPRESSION " 0 not escaped and not excepted; 0 stale exceptions")
+                     PASS_REGULAR_EXPRESSION " 0 not escaped and not excepted. 0 stale exceptions")
 vkt_test(printed_names_can_fail LABEL build EXIT 1
          CMD ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/printed_names.py" "${CMAKE_CURRENT_SOURCE_DIR}/data/printed_names_bad"
              --exceptions "${CMAKE_CURRENT_SOURCE_DIR}/data/printed_names_bad/exceptions.txt"
@@ -735,7 +744,7 @@ vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validatio
 add_test(NAME numerics_planted_bugs COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/numerics_planted.py"
          $<TARGET_FILE:numerics> "${PROJECT_SOURCE_DIR}/shaders" "${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE}")
 set_tests_properties(numerics_planted_bugs PROPERTIES LABELS "numerics" TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "9 of 9 planted bugs caught; the copy without one passes"
+  PASS_REGULAR_EXPRESSION "\n10 of 10 planted bugs caught. the copy without one passes. 1 of 1 conformant rewrites pass"
   ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 # No reliance on undefined NaN behaviour: every min, max, clamp, step and smoothstep in the shaders
@@ -748,7 +757,7 @@ add_test(NAME nan_guard_can_fail COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_S
                                          "${PROJECT_SOURCE_DIR}" --self-test)
 set_tests_properties(nan_guard PROPERTIES LABELS "numerics" PASS_REGULAR_EXPRESSION "\n0 unguarded, 0 stale, 0 malformed: PASS")
 set_tests_properties(nan_guard_can_fail PROPERTIES LABELS "numerics"
-  PASS_REGULAR_EXPRESSION "nan guard self-test: 19 of 19 planted cases caught; the copy without one passes")
+  PASS_REGULAR_EXPRESSION "nan guard self-test: 19 of 19 planted cases caught. the copy without one passes")
 
 
 # ---- Chapter 10 ----

@@ -14,6 +14,8 @@ PAGE = "docs/src/numerics.md"
 # The harness's run on lavapipe through bench/numerics_gpu.sh: numerics.txt is its stdout,
 # numerics.md its report, albedo.csv its albedo grid.
 LAVAPIPE = "bench/results/2026-12-18-lavapipe/numerics"
+# The planted bugs, run again once the harness had more of them (same machine and Mesa).
+PLANTED = "bench/results/2026-12-24-lavapipe/numerics"
 # One run on the H100 of an older version of the harness: it printed no float controls and no fp16
 # line, and stopped at the colour checks.
 H100 = "bench/results/2026-12-14-h100/numerics.txt"
@@ -268,15 +270,19 @@ def harness(data):
     data.fig("num.schlick-grazing", sig(a["schlick_lowest_nv"], 2))
 
     # The planted bugs.
-    planted = data.text(f"{LAVAPIPE}/planted.txt")
+    planted = data.text(f"{PLANTED}/planted.txt")
     lines = ["| bug planted in a copy of the shaders | what the harness reports |", "| --- | --- |"]
     caught = re.findall(r"^ok   (.+?): exit 1; (.+)$", planted, re.M)
-    claim(re.search(r"^(\d+) of \1 planted bugs caught; the copy without one passes$", planted, re.M) is not None,
-          "every planted bug is caught", f"{LAVAPIPE}/planted.txt")
+    claim(re.search(r"^(\d+) of \1 planted bugs caught; the copy without one passes; (\d+) of \2 conformant "
+                    r"rewrites pass$", planted, re.M) is not None,
+          "every planted bug is caught and every conformant rewrite passes", f"{PLANTED}/planted.txt")
     for name, what in caught:
         lines.append(f"| {name} | {what} |")
-    data.table("numerics/planted.md", caption(device, driver, date, "one run of tests/tools/numerics_planted.py",
-                                              f"{LAVAPIPE}/planted.txt") + "\n".join(lines))
+    for name in re.findall(r"^ok   (.+?): exit 0$", planted, re.M):
+        if name != "nothing planted":
+            lines.append(f"| (must pass) {name} | passes |")
+    data.table("numerics/planted.md", caption(device, driver, "2026-12-24", "one run of tests/tools/numerics_planted.py",
+                                              f"{PLANTED}/planted.txt") + "\n".join(lines))
 
     # The integrators' orders against the true motion.
     orders = data.text(f"{LAVAPIPE}/orders.txt")

@@ -128,8 +128,13 @@ vec3 acesReference(vec3 colour) {
     const float gain = 0.05 * (1.0 + sign(sx) * (1.0 - st * st)) * 0.5;
     aces *= 1.0 + (yc <= 0.08 * 2.0 / 3.0 ? gain : yc >= 0.16 ? 0.0 : gain * (0.08 / yc - 0.5));
     // Red modifier: saturated reds (hue within 67.5 degrees of red) pulled toward 0.03, by 18% at most.
-    if (!(aces.r == aces.g && aces.g == aces.b)) {
-        const float hue = degrees(atan(1.7320508 * (aces.g - aces.b), 2.0 * aces.r - aces.g - aces.b));
+    // atan(y, x) is undefined where both are 0: for grey, and where a device flushes denormals,
+    // for channels that differ only below 2^-126. The test is on y and x themselves, not on the
+    // channels, so that it holds however they round; with no hue there is no saturation to pull.
+    const float hueY = 1.7320508 * (aces.g - aces.b), hueX = 2.0 * aces.r - aces.g - aces.b;
+    if (hueY != 0.0 || hueX != 0.0) {
+        // nan-safe in [-181, 181]: atan of a y and an x that are not both 0 (the test above), in degrees
+        const float hue = degrees(atan(hueY, hueX));
         if (abs(hue) < 67.5) { // a uniform cubic B-spline over five knots 33.75 degrees apart, peak 1
             const float coord = (hue + 67.5) / 33.75;
             const int j = min(int(coord), 3);

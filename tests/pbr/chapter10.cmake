@@ -53,7 +53,7 @@ add_test(NAME 10_pbr_reference_planted COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CUR
          ${VKT_SCENES}/default.json "${PROJECT_SOURCE_DIR}/shaders" "${PROJECT_BINARY_DIR}/shaders"
          "${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE}" ${pbr_reference_fp32})
 set_tests_properties(10_pbr_reference_planted PROPERTIES LABELS "10_pbr" TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "1 of 1 planted bugs caught; the copy without one passes"
+  PASS_REGULAR_EXPRESSION "\n1 of 1 planted bugs caught. the copy without one passes"
   ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 

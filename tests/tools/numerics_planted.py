@@ -2,7 +2,8 @@
 """The numerics harness catches bugs: each case plants one plausible bug in a copy of the shaders
 (shaders/include/brdf_functions.glsl, colour.glsl or numerics.comp), compiles the harness's shaders from the copy
 as the build does, and runs the harness on it, which must fail with the named check. A copy with
-nothing planted must pass the same sections.
+nothing planted must pass the same sections, and so must each copy in CONFORMANT, which does what a
+conformant device may do in place of the shaders' arithmetic.
 
   numerics_planted.py NUMERICS_BINARY SHADER_SOURCE_DIR GLSLANG_VALIDATOR
 """
@@ -28,10 +29,11 @@ CASES = [
      "const real3 diffuse = (real(1.0) - F) * (real(1.0) - metal) * base / real(kPi);",
      "const real3 diffuse = (real(1.0) - metal) * base / real(kPi);", "shading", "outside the precision bound"),
     ("a constant error of 0.05%", "include/brdf_functions.glsl",
-     "    return (diffuse + specular) * NdotL;\n}\n//< brdf",
-     "    return (diffuse + specular) * NdotL * real(1.0005);\n}\n//< brdf", "shading", "outside the precision bound"),
+     "    return (diffuse + specular) * NdotL;\n}\n",
+     "    return (diffuse + specular) * NdotL * real(1.0005);\n}\n", "shading", "outside the precision bound"),
     ("no guard against a NaN input", "include/brdf_functions.glsl",
-     "        return real3(0.0);\n    const real3 base", "        {}\n    const real3 base", "shading",
+     "        return real3(0.0);\n#endif\n    const real3 n = safeNormalize(N",
+     "        {}\n#endif\n    const real3 n = safeNormalize(N", "shading",
      "NaN or infinite input"),
     # What the NVIDIA H200's compiler did to fp16's D where it was not `precise`: the two divisions
     # reassociated into a2 / (pi d d), and d d, below fp16's smallest normal, flushed to zero.
@@ -47,9 +49,26 @@ CASES = [
      "                                        vec3(f16vec3(base)), float(float16_t(s.params.y)), "
      "float(float16_t(s.params.x)));",
      "fp16", "not fp16 values"),
+    # What the H200 did to Reinhard's quotient, and what it returned where nothing capped it:
+    # 1.00000012 for x from 2e8 up. See DIVIDE_AS_DEVICE below.
+    ("Reinhard without its cap, on a device that divides through the reciprocal", "include/colour.glsl",
+     "return min(c / (1.0 + c), 1.0);", "return c * DIVIDE_AS_DEVICE(1.0 + c);", "colour",
+     "the colour functions failed"),
     ("a NaN leaking through srgbEncode", "include/colour.glsl",
      "const float c = clamp(finiteOr(linear, 0.0), 0.0, 1.0);", "const float c = linear;", "colour",
      "the colour functions failed"),
+]
+
+# x / y as a conformant device may compute it: x times 1 / y, the reciprocal one ULP above its
+# rounded value. The precision rules allow a division 2.5 ULP (for |y| in [2^-126, 2^126]); this
+# is within that (0.5 + 1 for the reciprocal, 0.5 for the product), and lavapipe, which divides
+# exactly, never shows what such a device does. DIVIDE_AS_DEVICE(y) is that reciprocal.
+DIVIDE_AS_DEVICE = "#define DIVIDE_AS_DEVICE(y) uintBitsToFloat(floatBitsToUint(1.0 / (y)) + 1u)\n"
+
+# Copies with what a conformant device may do in place of the shaders' arithmetic: each must pass.
+CONFORMANT = [
+    ("Reinhard divided through the reciprocal, one ULP above", "include/colour.glsl",
+     "return min(c / (1.0 + c), 1.0);", "return min(c * DIVIDE_AS_DEVICE(1.0 + c), 1.0);", "colour", None),
 ]
 
 
@@ -73,6 +92,8 @@ def run_case(binary, glslang, source, name, rel, text, replacement, sections, ex
             if body.count(text) != 1:
                 print(f"FAIL {name}: the text to replace occurs {body.count(text)} times in {rel}")
                 return False
+            if "DIVIDE_AS_DEVICE" in replacement:
+                body = body.replace("#include \"finite.glsl\"\n", "#include \"finite.glsl\"\n" + DIVIDE_AS_DEVICE, 1)
             open(path, "w", encoding="utf-8").write(body.replace(text, replacement))
         spv = os.path.join(tmp, "spv")
         os.mkdir(spv)
@@ -80,9 +101,9 @@ def run_case(binary, glslang, source, name, rel, text, replacement, sections, ex
         r = subprocess.run([binary, "--validation", "strict", "--shader-dir", spv, "--only", sections],
                            capture_output=True, text=True)
         out = r.stdout + r.stderr
-        if text is None:
+        if text is None or expect is None:
             ok = r.returncode == 0
-            print(("ok  " if ok else "FAIL") + f" nothing planted: exit {r.returncode}")
+            print(("ok  " if ok else "FAIL") + f" {'nothing planted' if text is None else name}: exit {r.returncode}")
         else:
             ok = r.returncode == 1 and expect in out
             error = next((line for line in out.splitlines() if line.startswith("numerics: error: ")), "")
@@ -99,8 +120,10 @@ def main(argv):
     binary, source, glslang = argv
     caught = sum(run_case(binary, glslang, source, *case) for case in CASES)
     control = run_case(binary, glslang, source, "control", "numerics.comp", None, None, "shading,fp16,colour", None)
-    print(f"{caught} of {len(CASES)} planted bugs caught; the copy without one {'passes' if control else 'FAILS'}")
-    return 0 if caught == len(CASES) and control else 1
+    conformant = sum(run_case(binary, glslang, source, *case) for case in CONFORMANT)
+    print(f"{caught} of {len(CASES)} planted bugs caught; the copy without one {'passes' if control else 'FAILS'}; "
+          f"{conformant} of {len(CONFORMANT)} conformant rewrites pass")
+    return 0 if caught == len(CASES) and control and conformant == len(CONFORMANT) else 1
 
 
 if __name__ == "__main__":
