@@ -1,3 +1,5 @@
+// support: safe to skip on a first read. The entry point every chapter shares: flags parsed,
+// errors mapped to exit codes (app.hpp).
 #include "app.hpp"
 
 #include "address_space.hpp"

@@ -2,6 +2,8 @@
 //
 //   0 success, 1 runtime error (one line naming what failed), 2 bad command line (with the usage),
 //   3 validation messages were reported under --validation strict.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include "options.hpp"

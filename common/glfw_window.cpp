@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. The window system's side of a window (glfw_window.hpp).
 #include "glfw_window.hpp"
 
 #include "error.hpp"

@@ -1,5 +1,7 @@
 // Support: a GLFW window without a client API, its events and its state. Chapter 03 makes the
 // window's Vulkan surface (window.hpp there); everything here is the window system's side.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include "options.hpp"

@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. Image files read and written, all or nothing (image_io.hpp).
 #include "image_io.hpp"
 
 #include "app.hpp"

@@ -3,6 +3,8 @@
 // the disk (fsync), and only then renamed over the target. A run that writes several files
 // renames them only once all are on disk. A target that exists and is not a regular file (a
 // device such as /dev/null, a FIFO, a symbolic link, a folder) is refused, never replaced.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include <cstdint>

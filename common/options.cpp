@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. The command line of the chapter contract (options.hpp).
 #include "options.hpp"
 
 #include "error.hpp"

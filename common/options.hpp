@@ -2,6 +2,8 @@
 //
 // A chapter says which groups of the shared flags it accepts and adds its own flags; anything
 // else, a missing value or a malformed one, is a vkt::UsageError (exit code 2, with the usage).
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include <cstdint>

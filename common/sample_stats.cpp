@@ -1,3 +1,4 @@
+// harness: safe to skip on a first read. The timings file: samples, percentiles, JSON (sample_stats.hpp).
 #include "sample_stats.hpp"
 
 #include <algorithm>

@@ -2,6 +2,8 @@
 // median, 5th and 95th percentiles, and the file of CPU frame times and GPU pass times.
 //
 // Support, not a Vulkan lesson: chapter 03's frame loop calls it for --timings.
+//
+// harness: safe to skip on a first read.
 #pragma once
 
 #include <cstddef>

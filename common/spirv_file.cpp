@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. SPIR-V files read and checked before a driver sees them (spirv_file.hpp).
 #include "spirv_file.hpp"
 
 #include "app.hpp"

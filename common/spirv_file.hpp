@@ -1,6 +1,8 @@
 // SPIR-V files read and checked before any driver sees them, and where the build put them.
 //
 // Support, not a Vulkan lesson: chapter 05 and every later chapter load their shaders in one call.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include "options.hpp"

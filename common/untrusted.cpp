@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. The checks on every file a user hands a chapter (untrusted.hpp).
 #include "untrusted.hpp"
 
 #include <sys/stat.h>

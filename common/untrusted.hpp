@@ -3,6 +3,8 @@
 //
 // These are support, not a Vulkan lesson: each chapter that reads a file calls them in one line.
 // docs/reliability.md lists every limit with its reason.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include <cstdint>

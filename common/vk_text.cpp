@@ -1,3 +1,4 @@
+// support: safe to skip on a first read. Vulkan's codes and flags as text (vk_text.hpp).
 #include "vk_text.hpp"
 
 #include "error.hpp"

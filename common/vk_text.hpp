@@ -1,4 +1,6 @@
 // Support: Vulkan's codes and flags as text, for messages and for chapter 02's report.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include <vulkan/vulkan.h>
