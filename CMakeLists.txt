@@ -49,6 +49,7 @@ endif()
 add_subdirectory(shaders)
 add_subdirectory(common)
 add_subdirectory(chapters)
+add_subdirectory(harness)
 add_subdirectory(bench)
 add_subdirectory(docs)
 

@@ -1,4 +1,6 @@
-# Chapter 03: the concept's library target (this folder's files) and the chapter program.
-vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp swapchain.cpp memory.cpp barriers.cpp frames.cpp pass_timer.cpp render_app.cpp
-               DEPS device window)
-vkt_add_chapter(03_swapchain MODULES swapchain)
+# Chapter 03: the concept's library targets (this folder's files) and the chapter program. The
+# window, swapchain, memory and barriers come first; the frame loop builds on them and on the test
+# harness (harness/), which builds on them too.
+vkt_add_module(swapchain CHAPTER 03 SOURCES window.cpp swapchain.cpp memory.cpp barriers.cpp DEPS device window)
+vkt_add_module(frames CHAPTER 03 SOURCES frames.cpp render_app.cpp DEPS swapchain harness)
+vkt_add_chapter(03_swapchain MODULES frames)

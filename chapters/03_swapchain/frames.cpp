@@ -8,19 +8,16 @@
 
 namespace vkt {
 
-namespace {
-constexpr uint32_t kMaxPasses = 8; // timed passes per frame
-
-} // namespace
-
-FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), window_(config.window), config_(config) {
+FrameLoop::FrameLoop(const FrameLoopConfig& config)
+    : device_(*config.device), window_(config.window), config_(config),
+      harness_(device_, {.readback = config.readback, .timestamps = config.timestamps, .warmup = config.warmup},
+               kFramesInFlight) {
     if (config.frames != 0) lastFrame_ = config.frames - 1;
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                            .queueFamilyIndex = device_.families.graphics};
     pool_ = CommandPool(device_.handle);
     VK_CHECK(vkCreateCommandPool(device_.handle, &poolInfo, nullptr, &pool_.handle));
-    timestamps_ = config.timestamps && PassTimer::available(device_, device_.families.graphics);
 
     //> frames-in-flight
     // Per frame in flight: a command buffer, a fence the CPU waits on before reusing them, and the
@@ -39,7 +36,6 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
         const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         s.imageAvailable = Semaphore(device_.handle);
         VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &s.imageAvailable.handle));
-        if (timestamps_) s.timer = PassTimer(device_, device_.families.graphics, kMaxPasses);
     }
     //< frames-in-flight
     createTarget();
@@ -48,7 +44,7 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config) : device_(*config.device), w
 FrameLoop::~FrameLoop() {
     vkDeviceWaitIdle(device_.handle);
     destroyTarget();
-    slots_.clear(); // the fences, semaphores, read-back buffers and query pools; then the pool goes
+    slots_.clear(); // the fences and semaphores; then the pool goes, and the harness's buffers
 }
 
 VkFormat FrameLoop::format() const {
@@ -146,14 +142,11 @@ std::optional<Frame> FrameLoop::begin() {
     const uint32_t slotIndex = static_cast<uint32_t>(frameCounter_ % kFramesInFlight);
     Slot& slot = slots_[slotIndex];
     VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight.handle, VK_TRUE, UINT64_MAX));
-    collectTimestamps(slotIndex); // this slot's, just waited for
     //< wait-slot
-    if (stopRequested()) return finish(); // the wait can be as long as a frame: a signal during it
+    if (stopRequested()) return finish();        // the wait can be as long as a frame: a signal during it
+    harness_.slotFree(slotIndex, frameCounter_); // --timings: the slot's timestamps, the CPU's frame time
 
     const auto now = std::chrono::steady_clock::now();
-    if (lastBegin_ && frameCounter_ > config_.warmup) // the time since the previous frame began
-        timings_.addCpuFrame(std::chrono::duration<double, std::milli>(now - *lastBegin_).count());
-    lastBegin_ = now;
     if (!start_) start_ = now;
 
     Frame f{.number = frameCounter_,
@@ -187,7 +180,7 @@ std::optional<Frame> FrameLoop::begin() {
                                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
     VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
     //< acquire
-    slot.timer.reset(slot.cmd, f.number);
+    harness_.commandsBegun(f.slot, slot.cmd, f.number);
 
     // A window's close or a signal can make any frame the last: each is read back.
     f.readBack = config_.readback;
@@ -198,46 +191,11 @@ std::optional<Frame> FrameLoop::begin() {
     return f;
 }
 
-void FrameLoop::beginPass(const Frame& frame, const char* name) {
-    slots_[frame.slot].timer.begin(frame.cmd, name);
-}
-
-void FrameLoop::endPass(const Frame& frame) {
-    slots_[frame.slot].timer.end(frame.cmd);
-}
-
-void FrameLoop::collectTimestamps(uint32_t slot) {
-    slots_[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { addPassTime(frame, name, ms); });
-}
-
-void FrameLoop::addPassTime(uint64_t frameNumber, const char* name, double ms) {
-    if (frameNumber >= config_.warmup) timings_.addGpuPass(name, ms); // warm-up frames are read, not counted
-}
-
-void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, const ImageState& from, VkExtent2D extent,
-                    VkDeviceSize texelBytes, Buffer& buffer) {
-    const VkDeviceSize bytes = VkDeviceSize(extent.width) * extent.height * texelBytes;
-    if (buffer.size < bytes)
-        buffer = createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
-    imageBarrier(cmd, image, from,
-                 {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-    copyImageToBuffer(cmd, image, extent, buffer.handle);
-    copyToHostBarrier(cmd); // the host reads the buffer after the fence
-}
-
 void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores) {
     Slot& slot = slots_[frame.slot];
     if (last.layout != finalLayout())
         throw Error("a frame's image must end in the target's final layout before FrameLoop::end");
-    if (frame.readBack) {
-        recordReadback(device_, frame.cmd, frame.image, last, frame.extent, 4, slot.readback);
-        if (last.layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) // back to PRESENT_SRC for the presentation engine
-            imageBarrier(frame.cmd, frame.image,
-                         {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE},
-                         {last.layout, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, VK_ACCESS_2_NONE});
-        slot.readbackExtent = frame.extent;
-        lastReadbackSlot_ = frame.slot;
-    }
+    if (frame.readBack) harness_.readBack(frame.slot, frame.cmd, frame.image, frame.extent, last); // --output
     VK_CHECK(vkEndCommandBuffer(frame.cmd));
 
     //> submit
@@ -287,35 +245,6 @@ void FrameLoop::end(const Frame& frame, const ImageState& last, const FrameSemap
 
 void FrameLoop::waitIdle() const {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
-}
-
-Image8 FrameLoop::lastImage() {
-    waitIdle();
-    if (!lastReadbackSlot_) throw Error("no frame was read back");
-    const Slot& slot = slots_[*lastReadbackSlot_];
-    slot.readback.invalidate();
-    Image8 img{slot.readbackExtent.width, slot.readbackExtent.height, {}};
-    const auto* src = static_cast<const uint8_t*>(slot.readback.mapped);
-    img.rgba.assign(src, src + size_t(img.width) * img.height * 4);
-    const VkFormat f = format();
-    if (f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM)
-        for (size_t i = 0; i < img.rgba.size(); i += 4) std::swap(img.rgba[i], img.rgba[i + 2]);
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255; // the window shows opaque colour
-    return img;
-}
-
-std::string FrameLoop::timingsJson() {
-    waitIdle();
-    for (uint32_t s = 0; s < slots_.size(); ++s) collectTimestamps(s);
-    char period[32];
-    std::snprintf(period, sizeof period, "%g", double(device_.info.limits.timestampPeriod));
-    return timings_.json({{"device", jsonString(device_.info.name)},
-                          {"driver", jsonString(device_.info.driverName + " " + device_.info.driverInfo)},
-                          {"mode", jsonString(headless() ? "headless" : "windowed")},
-                          {"size", "[" + std::to_string(extent().width) + ", " + std::to_string(extent().height) + "]"},
-                          {"frames", std::to_string(frameCounter_)},
-                          {"warmup_frames", std::to_string(config_.warmup)},
-                          {"timestamp_period_ns", period}});
 }
 
 } // namespace vkt

@@ -1,5 +1,6 @@
-// Chapter 03: the frame loop. Frames in flight, acquisition, submission, presentation, swapchain
-// recreation, GPU timestamps and the read-back of the last frame — for a window and headless alike.
+// Chapter 03: the frame loop. Frames in flight, acquisition, submission, presentation and swapchain
+// recreation, for a window and headless alike. What --timings and --output need from a frame (GPU
+// timestamps, the read-back) is the test harness's, reached through frame_harness.hpp.
 //
 // Headless, a ring of offscreen images of the swapchain's format stands in for the swapchain:
 // begin() hands out an image, end() submits; only "acquire" and "present" differ, so everything a
@@ -8,11 +9,9 @@
 
 #include "barriers.hpp"
 #include "device.hpp"
-#include "image_io.hpp"
+#include "frame_harness.hpp"
 #include "memory.hpp"
 #include "owner.hpp"
-#include "pass_timer.hpp"
-#include "sample_stats.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
 
@@ -61,12 +60,6 @@ struct Frame {
                            // images of its own to read back copies them in the same frames
 };
 
-// Records the read-back of a colour image into a host-visible buffer (grown to fit): a barrier
-// from `from` to TRANSFER_SRC_OPTIMAL, the copy, and the barrier that makes the copy visible to the
-// host, which reads it after the frame's fence. The image is left in TRANSFER_SRC_OPTIMAL.
-void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, const ImageState& from, VkExtent2D extent,
-                    VkDeviceSize texelBytes, Buffer& buffer);
-
 // Semaphores a frame's submission waits on and signals besides the loop's own: the frame loop
 // builds its acquire and present semaphores this way, and a chapter adds work on another queue.
 struct FrameSemaphores {
@@ -102,32 +95,23 @@ class FrameLoop {
     // checked again after the wait); then the GPU is idle, so whatever the frames used can be
     // destroyed. A signal before the first frame throws StopRequested: there is nothing to write.
     std::optional<Frame> begin();
-    // GPU timestamps around a named pass (a string that outlives the loop, such as a literal);
-    // their durations go into timingsJson(). Nothing is recorded unless config.timestamps.
-    void beginPass(const Frame& frame, const char* name);
-    void endPass(const Frame& frame);
-    // The frame's timer, for a chapter that records timed passes in its own functions.
-    PassTimer& timer(const Frame& frame) { return slots_[frame.slot].timer; }
-    // A pass's GPU time, in the statistics of timingsJson() unless its frame is a warm-up frame:
-    // how the loop's own timers report, and how work timed on another queue joins them.
-    void addPassTime(uint64_t frameNumber, const char* name, double ms);
+    // GPU timestamps around a named pass, for --timings (the harness's; nothing is recorded
+    // unless config.timestamps).
+    void beginPass(const Frame& frame, const char* name) { harness_.beginPass(frame.slot, frame.cmd, name); }
+    void endPass(const Frame& frame) { harness_.endPass(frame.slot, frame.cmd); }
+    // The test harness's side of the loop: the timings and the frame read back, after the loop.
+    FrameHarness& harness() { return harness_; }
     // `last` says how the chapter left the image (its layout must be finalLayout()). The image is
     // copied to a host buffer when config.readback asks for it (every frame, since a window's close
     // or a signal can make any frame the last). Submits and presents.
     void end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores = {});
 
-    // Waits for the GPU and returns the last read-back frame as sRGB RGBA8.
-    Image8 lastImage();
-    // Waits for the GPU; the GPU pass times and CPU frame times as JSON (median, p95, samples),
-    // with the device and driver named.
-    std::string timingsJson();
     void waitIdle() const;
 
   private:
     void createTarget();
     void destroyTarget();
     void recreate();
-    void collectTimestamps(uint32_t slot);
     std::optional<Frame> finish(); // the loop is over
 
     const Device& device_;
@@ -142,21 +126,16 @@ class FrameLoop {
         VkCommandBuffer cmd = VK_NULL_HANDLE;
         Fence inFlight;
         Semaphore imageAvailable;
-        PassTimer timer; // the passes of this slot's last frame, read back after its fence
-        Buffer readback;
-        VkExtent2D readbackExtent{};
     };
     std::vector<Slot> slots_;
     uint64_t frameCounter_ = 0;
     uint32_t recreations_ = 0;
     bool needRecreate_ = false;
-    std::optional<uint32_t> lastReadbackSlot_;
     std::optional<uint64_t> lastFrame_; // the number of the frame that ends the loop
     bool finished_ = false;
 
-    bool timestamps_ = false; // asked for, and the queue supports them
-    FrameTimings timings_;
-    std::optional<std::chrono::steady_clock::time_point> start_, lastBegin_;
+    FrameHarness harness_;
+    std::optional<std::chrono::steady_clock::time_point> start_;
 };
 
 } // namespace vkt

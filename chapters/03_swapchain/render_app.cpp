@@ -2,10 +2,8 @@
 
 #include "error.hpp"
 #include "outputs.hpp"
-#include "untrusted.hpp"
 #include "vk_text.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -85,24 +83,15 @@ VkClearColorValue animatedClearColour(double seconds) {
 
 //> finish
 void RenderApp::finish(std::vector<OutputFile> more) {
-    // The loop waited for the GPU when it ended; lastImage() and timingsJson() wait again anyway.
-    // Every output is encoded first and written all or nothing: a failure leaves none of them.
-    std::vector<OutputFile> files = std::move(more);
-    if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty())) {
-        const Image8 image = loop.lastImage();
-        if (!options.output.empty()) files.push_back({options.output, encodePng(image)});
-        // The 8-bit sRGB target decoded to linear, unless the chapter has an image of its own.
-        const bool own =
-            std::any_of(files.begin(), files.end(), [&](const OutputFile& f) { return f.path == options.outputFloat; });
-        if (!options.outputFloat.empty() && !own)
-            files.push_back({options.outputFloat, encodePfm(image.width, image.height, decodeToLinear(image))});
-    }
-    if (!options.timings.empty()) {
-        const std::string json = loop.timingsJson();
-        files.push_back({options.timings, {json.begin(), json.end()}});
-    }
-    writeFiles(files);
-    for (const OutputFile& f : files) std::printf("wrote %s\n", printable(f.path, 300).c_str());
+    // The harness reads what the frames wrote once the GPU is idle (as it is when the loop ends).
+    loop.waitIdle();
+    std::optional<Image8> image;
+    if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty()))
+        image = loop.harness().lastImage(loop.format());
+    std::optional<std::string> timings;
+    if (!options.timings.empty())
+        timings = loop.harness().timingsJson(headless ? "headless" : "windowed", loop.extent(), loop.framesRendered());
+    writeRunOutputs(options, image ? &*image : nullptr, timings ? &*timings : nullptr, std::move(more));
     std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(loop.framesRendered()));
     if (window) std::printf("swapchain recreations: %u\n", loop.recreations());
 }

@@ -36,7 +36,8 @@ std::string ParticleSystem::queueReport() const {
 
 void ParticleSystem::recordUpdate(FrameLoop& loop, const Frame& frame, const StepPlan& steps) {
     if (compute_.empty()) {
-        recordUpdateCommands(frame.cmd, loop.timer(frame), frame, steps); // into the frame: one queue, barriers only
+        recordUpdateCommands(frame.cmd, loop.harness().timer(frame.slot), frame,
+                             steps); // into the frame: one queue, barriers only
         return;
     }
     //> update-on-compute
@@ -240,7 +241,7 @@ void ParticleSystem::collect(FrameLoop& loop, uint32_t slot) {
     // The compute queue's timings: the slot's frame finished, and with it the update it waited for.
     if (!compute_.empty())
         compute_[slot].timer.collect(
-            [&](uint64_t frame, const char* name, double ms) { loop.addPassTime(frame, name, ms); });
+            [&](uint64_t frame, const char* name, double ms) { loop.harness().addPassTime(frame, name, ms); });
     if (pending_.empty() || !pending_[slot].snapshot) return;
     Pending& p = pending_[slot];
     p.snapshot->particles = unpack(p.host, std::min(options_.snapshotCount, scene_.count));

@@ -4,7 +4,7 @@
 A chapter's reading path is the include closure of its main.cpp, minus the files tagged harness or
 support. The closure follows every quoted `#include "..."` (angle includes are the system's and the
 libraries', not this project's), resolved as the build resolves it: the including file's folder
-first, then every chapter folder, common/ and shaders/ (the include directories of the targets);
+first, then every chapter folder, common/, harness/ and shaders/ (the include directories of the targets);
 each header it reaches brings its .cpp beside it, where there is one, and that .cpp's includes. A
 .cpp with no header of its own (chapter 10's passes.cpp, which defines what renderer.hpp declares)
 comes with the first header of its own folder that it includes, when the closure reaches that
@@ -198,7 +198,7 @@ class Measure:
     def __init__(self, root, plant=None):
         self.tree = Tree(root, plant)
         self.chapters = sorted(d for d in os.listdir(os.path.join(root, "chapters")) if re.match(r"^\d\d_", d))
-        self.folders = [f"chapters/{c}" for c in self.chapters] + ["common", "shaders"]
+        self.folders = [f"chapters/{c}" for c in self.chapters] + ["common", "harness", "shaders"]
         self.sources = {}
         for folder in self.folders:
             for name in self.tree.listdir(folder):
@@ -360,7 +360,7 @@ def main():
             failures.append(f"{name}: listed in {listing} but no such budget or lesson file")
     for including, name in m.unresolved:
         failures.append(f'{including}: #include "{name}" is in none of the include directories '
-                        "(its own folder, every chapter folder, common/, shaders/)")
+                        "(its own folder, every chapter folder, common/, harness/, shaders/)")
     for rel, number, tag, what in m.lesson_calls():
         failures.append(f"{rel}:{number}: tagged {tag}, {what}: a lesson call of chapters 01-06")
     for f in failures:

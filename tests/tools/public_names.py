@@ -2,7 +2,8 @@
 """No reach-forward: the public names each chapter folder declares that its own chapter never uses.
 
 A chapter's folder should hold what its own program uses; a later chapter adds what it needs in its
-own folder. This lists, for every chapters/NN_*/ folder, the names its headers declare at namespace
+own folder. This lists, for every chapters/NN_*/ folder (chapter 03's with harness/, which counts as
+chapter 03), the names its headers declare at namespace
 scope (functions, types, aliases, constants) that no code of that folder uses apart from their
 declaration and definition, and fails on any that tests/data/public_name_exceptions.txt does not
 list with a reason.
@@ -113,7 +114,13 @@ def main(argv):
     for c in chapters:
         folder = os.path.join(root, "chapters", c)
         files = sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith((".cpp", ".hpp")))
-        for header in (f for f in files if f.endswith(".hpp")):
+        headers = [f for f in files if f.endswith(".hpp")]
+        # harness/ builds on chapter 03 and chapter 03's frame loop on it (the layering counts it as
+        # chapter 03): what it uses of chapter 03 is used by chapter 03's program.
+        harness = os.path.join(root, "harness")
+        if c.startswith("03_") and os.path.isdir(harness):
+            files += sorted(os.path.join(harness, f) for f in os.listdir(harness) if f.endswith((".cpp", ".hpp")))
+        for header in headers:
             for name, decl in sorted(declared(header).items()):
                 if uses(name, files) > 0:
                     continue

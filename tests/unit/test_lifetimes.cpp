@@ -1,6 +1,7 @@
 // Ownership that the type system proves: objects that others refer to cannot be moved away.
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "sample_stats.hpp"
 #include "shader.hpp"
 
 #include <gtest/gtest.h>

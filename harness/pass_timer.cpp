@@ -1,3 +1,4 @@
+// harness: safe to skip on a first read. GPU timestamps around named passes (pass_timer.hpp).
 #include "pass_timer.hpp"
 
 #include "check.hpp"

@@ -1,4 +1,7 @@
-// Chapter 03: GPU timestamps around named passes, the measurement behind --timings.
+// GPU timestamps around named passes, the measurement behind --timings.
+//
+// harness: safe to skip on a first read. The frame loop keeps one per frame in flight through
+// frame_harness.hpp; chapters 10 and 11 time work of their own with one.
 #pragma once
 
 #include "owner.hpp"

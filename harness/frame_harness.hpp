@@ -1,0 +1,70 @@
+// The test harness as the frame loop meets it: what --timings, --output and --output-float need
+// from each frame. The loop calls these at fixed points of a frame; none of them changes what the
+// frame renders, and with none of those flags given they record nothing.
+//
+// This header is the lesson's side, and short. What is behind it (frame_harness.cpp, the pass
+// timer, the timings file, the image files) is harness: safe to skip on a first read.
+#pragma once
+
+#include "barriers.hpp"
+#include "image_io.hpp"
+#include "options.hpp"
+#include "pass_timer.hpp"
+#include "readback.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+class Device;
+
+struct HarnessConfig {
+    bool readback = false;   // keep the last frame's image (--output, --output-float)
+    bool timestamps = false; // GPU timestamps around passes (--timings)
+    uint64_t warmup = 0;     // the first frames, left out of the timings
+};
+
+class FrameHarness {
+  public:
+    FrameHarness(const Device& device, const HarnessConfig& config, uint32_t framesInFlight);
+    FrameHarness(const FrameHarness&) = delete;
+    FrameHarness& operator=(const FrameHarness&) = delete;
+    ~FrameHarness();
+
+    // Once a slot's fence has signalled, before frame `frame` reuses it: the slot's last
+    // timestamps are read and the time since the previous frame began is counted.
+    void slotFree(uint32_t slot, uint64_t frame);
+    // Once the frame's command buffer has begun.
+    void commandsBegun(uint32_t slot, VkCommandBuffer cmd, uint64_t frame);
+    // Timestamps around a named pass (a string that outlives the loop, such as a literal).
+    void beginPass(uint32_t slot, VkCommandBuffer cmd, const char* name);
+    void endPass(uint32_t slot, VkCommandBuffer cmd);
+    PassTimer& timer(uint32_t slot);
+    // A pass timed elsewhere (another queue), counted unless its frame is a warm-up frame.
+    void addPassTime(uint64_t frame, const char* name, double ms);
+    // Last in a frame's command buffer, when the frame is to be read back: copies `image` (in
+    // state `last`) to a host buffer, and leaves it in `last`'s layout again.
+    void readBack(uint32_t slot, VkCommandBuffer cmd, VkImage image, VkExtent2D extent, const ImageState& last);
+
+    // After the loop, with the GPU idle: the last frame read back (as sRGB RGBA8, from `format`),
+    // and the timings file of a run in `mode` ("headless" or "windowed") at `extent`.
+    Image8 lastImage(VkFormat format) const;
+    std::string timingsJson(const char* mode, VkExtent2D extent, uint64_t frames);
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+// The outputs a run was asked for, written all or nothing after the loop: --output (the last
+// frame as PNG), --output-float (the same, decoded to linear, unless `more` holds a file of the
+// chapter's own at that path), --timings, and the chapter's own files `more`.
+void writeRunOutputs(const Options& options, const Image8* lastFrame, const std::string* timings,
+                     std::vector<OutputFile> more);
+
+} // namespace vkt
