@@ -162,7 +162,8 @@ vkt_test(path_budget_planted_can_fail LABEL docs EXIT 1
 find_program(VKT_CLANG_FORMAT clang-format)
 if(VKT_CLANG_FORMAT)
   file(GLOB_RECURSE VKT_FORMATTED CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/chapters/*.cpp" "${PROJECT_SOURCE_DIR}/chapters/*.hpp"
-       "${PROJECT_SOURCE_DIR}/common/*.cpp" "${PROJECT_SOURCE_DIR}/common/*.hpp" "${PROJECT_SOURCE_DIR}/tests/*.cpp"
+       "${PROJECT_SOURCE_DIR}/common/*.cpp" "${PROJECT_SOURCE_DIR}/common/*.hpp" "${PROJECT_SOURCE_DIR}/harness/*.cpp"
+       "${PROJECT_SOURCE_DIR}/harness/*.hpp" "${PROJECT_SOURCE_DIR}/tests/*.cpp"
        "${PROJECT_SOURCE_DIR}/bench/*.cpp" "${PROJECT_SOURCE_DIR}/scripts/*.cpp" "${PROJECT_SOURCE_DIR}/shaders/*.h")
   list(FILTER VKT_FORMATTED EXCLUDE REGEX "/tests/data/")
   add_test(NAME clang_format COMMAND ${VKT_CLANG_FORMAT} --dry-run --Werror ${VKT_FORMATTED})

@@ -1,6 +1,6 @@
 # cmake -DROOT=<source dir> -P check_placement.cmake
 # Each Vulkan call that a chapter teaches appears in that chapter's folder and in no other folder
-# of chapters/ or common/: the learner who opens the folder sees it, and nobody else writes it again.
+# of chapters/, common/ or harness/: the learner who opens the folder sees it, and nobody else writes it again.
 set(calls
   "vkCreateInstance=01_instance"
   "vkCreateSwapchainKHR=03_swapchain" "vkAcquireNextImageKHR=03_swapchain" "vkQueuePresentKHR=03_swapchain"
@@ -9,7 +9,8 @@ set(calls
   "vkCreateGraphicsPipelines=06_pipeline" "vkCreatePipelineCache=06_pipeline"
   "vkCreateDescriptorPool=05_shaders" "vkCreateDescriptorSetLayout=05_shaders" "vkCreatePipelineLayout=05_shaders"
   "vkCreateSampler=08_textures")
-file(GLOB_RECURSE files "${ROOT}/chapters/*.cpp" "${ROOT}/chapters/*.hpp" "${ROOT}/common/*.cpp" "${ROOT}/common/*.hpp")
+file(GLOB_RECURSE files "${ROOT}/chapters/*.cpp" "${ROOT}/chapters/*.hpp" "${ROOT}/common/*.cpp" "${ROOT}/common/*.hpp"
+     "${ROOT}/harness/*.cpp" "${ROOT}/harness/*.hpp")
 set(failures 0)
 foreach(entry IN LISTS calls)
   string(REPLACE "=" ";" pair "${entry}")
