@@ -47,19 +47,6 @@ FrameLoop::~FrameLoop() {
     slots_.clear(); // the fences and semaphores; then the pool goes, and the harness's buffers
 }
 
-VkFormat FrameLoop::format() const {
-    return headless() ? config_.headlessFormat : swapchain_.format;
-}
-VkExtent2D FrameLoop::extent() const {
-    return headless() ? offscreen_.front().extent : swapchain_.extent;
-}
-uint32_t FrameLoop::imageCount() const {
-    return static_cast<uint32_t>(headless() ? offscreen_.size() : swapchain_.images.size());
-}
-VkImageView FrameLoop::view(uint32_t image) const {
-    return headless() ? offscreen_[image].view : swapchain_.views[image];
-}
-
 ImageState FrameLoop::finalState() const {
     if (headless())
         return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
@@ -69,34 +56,37 @@ ImageState FrameLoop::finalState() const {
 }
 
 void FrameLoop::createTarget() {
-    // TRANSFER_SRC so that a headless image can be read back (--output, --output-float).
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | config_.extraUsage;
-    if (headless()) {
-        for (uint32_t i = 0; i < kFramesInFlight; ++i)
-            offscreen_.push_back(
-                createImage2D(device_, {config_.size.width, config_.size.height}, config_.headlessFormat, usage));
-    } else {
-        //> recreate-swapchain
-        // The old swapchain is handed over, and destroyed (its views first) only after the new one
-        // exists, when the assignment replaces it; the GPU is idle.
-        swapchain_ = createSwapchain({.physical = device_.physical,
-                                      .device = device_.handle,
-                                      .surface = window_->surface,
-                                      .framebuffer = window_->glfw.framebufferSize(),
-                                      .presentMode = config_.presentMode,
-                                      .graphicsFamily = device_.families.graphics,
-                                      .presentFamily = *device_.families.present,
-                                      .oldSwapchain = swapchain_.handle,
-                                      .readback = config_.readback,
-                                      .extraUsage = config_.extraUsage});
-        //< recreate-swapchain
-        if (config_.readback && !readableFormat(swapchain_.format))
-            throw Error("--output needs an 8-bit RGBA or BGRA swapchain format, and this surface offers format " +
-                        std::to_string(int(swapchain_.format)));
+    if (headless()) { // the harness's images, one per frame in flight
+        offscreen_ = createOffscreenImages(device_, {config_.size.width, config_.size.height}, config_.headlessFormat,
+                                           config_.extraUsage, kFramesInFlight);
+        target_ = {.format = config_.headlessFormat, .extent = offscreen_.front().extent};
+        for (const Image& image : offscreen_) {
+            target_.images.push_back(image.handle);
+            target_.views.push_back(image.view);
+        }
+        return; // nothing is presented: no render-finished semaphores
     }
+    //> recreate-swapchain
+    // The old swapchain is handed over, and destroyed (its views first) only after the new one
+    // exists, when the assignment replaces it; the GPU is idle.
+    swapchain_ = createSwapchain({.physical = device_.physical,
+                                  .device = device_.handle,
+                                  .surface = window_->surface,
+                                  .framebuffer = window_->glfw.framebufferSize(),
+                                  .presentMode = config_.presentMode,
+                                  .graphicsFamily = device_.families.graphics,
+                                  .presentFamily = *device_.families.present,
+                                  .oldSwapchain = swapchain_.handle,
+                                  .readback = config_.readback,
+                                  .extraUsage = config_.extraUsage});
+    //< recreate-swapchain
+    if (config_.readback && !readableFormat(swapchain_.format))
+        throw Error("--output needs an 8-bit RGBA or BGRA swapchain format, and this surface offers format " +
+                    std::to_string(int(swapchain_.format)));
+    target_ = {.format = swapchain_.format, .extent = swapchain_.extent, .images = swapchain_.images};
+    for (const ImageView& view : swapchain_.views) target_.views.push_back(view);
     const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    for (uint32_t i = 0; i < (headless() ? 0 : imageCount()); ++i) {
+    for (uint32_t i = 0; i < imageCount(); ++i) {
         renderDone_.emplace_back(device_.handle);
         VK_CHECK(vkCreateSemaphore(device_.handle, &semInfo, nullptr, &renderDone_.back().handle));
     }
@@ -185,7 +175,7 @@ std::optional<Frame> FrameLoop::begin() {
     // A window's close or a signal can make any frame the last: each is read back.
     f.readBack = config_.readback;
     f.cmd = slot.cmd;
-    f.image = headless() ? offscreen_[f.imageIndex].handle : swapchain_.images[f.imageIndex];
+    f.image = target_.images[f.imageIndex];
     f.view = view(f.imageIndex);
     f.extent = extent();
     return f;

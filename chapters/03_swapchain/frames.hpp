@@ -11,6 +11,7 @@
 #include "device.hpp"
 #include "frame_harness.hpp"
 #include "memory.hpp"
+#include "offscreen.hpp"
 #include "owner.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
@@ -31,6 +32,15 @@ inline constexpr uint32_t kFramesInFlight = 2;
 inline constexpr VkPipelineStageFlags2 kAcquireWaitStages =
     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
 //< acquire-stage
+
+// The images frames render into, whoever made them: the swapchain's, or (headless) the harness's
+// offscreen images. Everything after acquisition reads them from here, the same in both modes.
+struct TargetImages {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    std::vector<VkImage> images;
+    std::vector<VkImageView> views;
+};
 
 struct FrameLoopConfig {
     const Device* device = nullptr;
@@ -74,10 +84,10 @@ class FrameLoop {
     ~FrameLoop();
 
     bool headless() const { return window_ == nullptr; }
-    VkFormat format() const;
-    VkExtent2D extent() const;
-    uint32_t imageCount() const;
-    VkImageView view(uint32_t image) const;
+    VkFormat format() const { return target_.format; }
+    VkExtent2D extent() const { return target_.extent; }
+    uint32_t imageCount() const { return static_cast<uint32_t>(target_.images.size()); }
+    VkImageView view(uint32_t image) const { return target_.views[image]; }
     // The layout a frame's image must be in when end() is called: PRESENT_SRC_KHR for a swapchain,
     // TRANSFER_SRC_OPTIMAL for an offscreen image (ready to be read back).
     VkImageLayout finalLayout() const { return finalState().layout; }
@@ -119,7 +129,8 @@ class FrameLoop {
     FrameLoopConfig config_;
 
     Swapchain swapchain_;               // windowed
-    std::vector<Image> offscreen_;      // headless
+    std::vector<Image> offscreen_;      // headless: the harness's stand-ins for the swapchain's images
+    TargetImages target_;               // the images of either, which everything after acquisition uses
     std::vector<Semaphore> renderDone_; // one per target image: a present waits on its own
     CommandPool pool_;
     struct Slot {
