@@ -2,6 +2,7 @@
 // each frame (frame_harness.hpp).
 #include "frame_harness.hpp"
 
+#include "app.hpp"
 #include "device.hpp"
 #include "error.hpp"
 #include "memory.hpp"
@@ -32,7 +33,7 @@ struct FrameHarness::State {
     std::vector<Slot> slots;
     std::optional<uint32_t> lastReadbackSlot;
     FrameTimings timings;
-    std::optional<std::chrono::steady_clock::time_point> lastBegin;
+    std::optional<std::chrono::steady_clock::time_point> lastBegin, start;
 
     void collect(uint32_t slot, FrameHarness& h) {
         slots[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { h.addPassTime(frame, name, ms); });
@@ -49,6 +50,18 @@ FrameHarness::FrameHarness(const Device& device, const HarnessConfig& config, ui
 }
 
 FrameHarness::~FrameHarness() = default;
+
+bool FrameHarness::runOver(uint64_t begun) const {
+    return (state_->config.frames != 0 && begun >= state_->config.frames) || stopRequested();
+}
+
+double FrameHarness::animationSeconds(uint64_t frame) {
+    State& s = *state_;
+    const auto now = std::chrono::steady_clock::now();
+    if (!s.start) s.start = now;
+    return s.config.dt ? static_cast<double>(frame) * *s.config.dt
+                       : std::chrono::duration<double>(now - *s.start).count();
+}
 
 void FrameHarness::slotFree(uint32_t slot, uint64_t frame) {
     State& s = *state_;

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,11 @@ namespace vkt {
 class Device;
 
 struct HarnessConfig {
-    bool readback = false;   // keep the last frame's image (--output, --output-float)
-    bool timestamps = false; // GPU timestamps around passes (--timings)
-    uint64_t warmup = 0;     // the first frames, left out of the timings
+    uint64_t frames = 0;      // the run is over after this many frames (--frames); 0: when the window closes
+    std::optional<double> dt; // animation time per frame (--dt); without it, the time since the first frame
+    bool readback = false;    // keep the last frame's image (--output, --output-float)
+    bool timestamps = false;  // GPU timestamps around passes (--timings)
+    uint64_t warmup = 0;      // the first frames, left out of the timings
 };
 
 class FrameHarness {
@@ -36,6 +39,10 @@ class FrameHarness {
     FrameHarness& operator=(const FrameHarness&) = delete;
     ~FrameHarness();
 
+    // Run control: whether no new frame may begin once `begun` frames have (the frame count is
+    // reached, or SIGINT, SIGTERM or SIGHUP arrived), and the animation time of frame `frame`.
+    bool runOver(uint64_t begun) const;
+    double animationSeconds(uint64_t frame);
     // Once a slot's fence has signalled, before frame `frame` reuses it: the slot's last
     // timestamps are read and the time since the previous frame began is counted.
     void slotFree(uint32_t slot, uint64_t frame);

@@ -9,10 +9,13 @@
 namespace vkt {
 
 FrameLoop::FrameLoop(const FrameLoopConfig& config)
-    : device_(*config.device), window_(config.window), config_(config),
-      harness_(device_, {.readback = config.readback, .timestamps = config.timestamps, .warmup = config.warmup},
-               kFramesInFlight) {
-    if (config.frames != 0) lastFrame_ = config.frames - 1;
+    : device_(*config.device), window_(config.window), config_(config), harness_(device_,
+                                                                                 {.frames = config.frames,
+                                                                                  .dt = config.dt,
+                                                                                  .readback = config.readback,
+                                                                                  .timestamps = config.timestamps,
+                                                                                  .warmup = config.warmup},
+                                                                                 kFramesInFlight) {
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                            .queueFamilyIndex = device_.families.graphics};
@@ -119,30 +122,24 @@ std::optional<Frame> FrameLoop::finish() {
 
 std::optional<Frame> FrameLoop::begin() {
     if (finished_) return std::nullopt;
-    const bool countReached = lastFrame_ && frameCounter_ > *lastFrame_;
+    // --frames reached, or a signal: no new frame begins. The frames already submitted finish, and
+    // the last of them, read back like every frame when an output is asked for, is the output.
+    const bool runOver = harness_.runOver(frameCounter_);
     if (window_) {
         window_->glfw.pollEvents(); // the size and iconify callbacks run here: no window-system round trip
         if (window_->glfw.takeResized() || window_->glfw.minimized()) needRecreate_ = true;
-        if (needRecreate_ && !countReached && !stopRequested()) recreate();
+        if (needRecreate_ && !runOver) recreate();
     }
-    // SIGINT, SIGTERM or SIGHUP: no new frame begins. The frames already submitted finish, and
-    // the last of them, read back like every frame when an output is asked for, is the output.
-    if (countReached || stopRequested() || (window_ && window_->glfw.shouldClose())) return finish();
+    if (runOver || (window_ && window_->glfw.shouldClose())) return finish();
     //> wait-slot
     const uint32_t slotIndex = static_cast<uint32_t>(frameCounter_ % kFramesInFlight);
     Slot& slot = slots_[slotIndex];
     VK_CHECK(vkWaitForFences(device_.handle, 1, &slot.inFlight.handle, VK_TRUE, UINT64_MAX));
     //< wait-slot
-    if (stopRequested()) return finish();        // the wait can be as long as a frame: a signal during it
-    harness_.slotFree(slotIndex, frameCounter_); // --timings: the slot's timestamps, the CPU's frame time
+    if (harness_.runOver(frameCounter_)) return finish(); // the wait can be as long as a frame: a signal during it
+    harness_.slotFree(slotIndex, frameCounter_);          // --timings: the slot's timestamps, the CPU's frame time
 
-    const auto now = std::chrono::steady_clock::now();
-    if (!start_) start_ = now;
-
-    Frame f{.number = frameCounter_,
-            .seconds = config_.dt ? static_cast<double>(frameCounter_) * *config_.dt
-                                  : std::chrono::duration<double>(now - *start_).count(),
-            .slot = slotIndex};
+    Frame f{.number = frameCounter_, .seconds = harness_.animationSeconds(frameCounter_), .slot = slotIndex};
     //> acquire
     if (headless()) {
         f.imageIndex = f.slot; // the slot's fence also guards its offscreen image

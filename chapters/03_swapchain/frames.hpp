@@ -16,7 +16,6 @@
 #include "swapchain.hpp"
 #include "window.hpp"
 
-#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -142,11 +141,9 @@ class FrameLoop {
     uint64_t frameCounter_ = 0;
     uint32_t recreations_ = 0;
     bool needRecreate_ = false;
-    std::optional<uint64_t> lastFrame_; // the number of the frame that ends the loop
     bool finished_ = false;
 
     FrameHarness harness_;
-    std::optional<std::chrono::steady_clock::time_point> start_;
 };
 
 } // namespace vkt
