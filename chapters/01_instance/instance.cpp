@@ -4,6 +4,7 @@
 #include "check.hpp"
 #include "enumerate.hpp"
 #include "untrusted.hpp"
+#include "validation_messages.hpp"
 #include "vk_text.hpp"
 
 #include <algorithm>
@@ -38,29 +39,10 @@ struct MessageSink {
 
 namespace {
 
-// Prints one message as "[<kind> <level>] text" and counts it by severity. The loader's own
-// messages (a layer named in VK_INSTANCE_LAYERS, a driver manifest it skipped) say something
-// about the machine, not about the program: printed with their source, but not counted, so they
-// cannot fail a strict run.
+// Each message is printed and counted by the harness's reportValidationMessage, which is what
+// lets --validation strict fail a run (exit code 3) that any validation message reached.
 void report(const Message& m) {
-    ValidationCounters& counts = validationCounters();
-    if (std::strcmp(m.kind, "loader") == 0) {
-        std::fprintf(stderr, "[loader %s] %s\n",
-                     (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning",
-                     printable(m.text, 4000, false).c_str()); // it may quote the environment
-        return;
-    }
-    const char* level = "info";
-    if (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
-        level = "error";
-        ++counts.errors;
-    } else if (m.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
-        level = "warning";
-        ++counts.warnings;
-    } else {
-        ++counts.infos;
-    }
-    std::fprintf(stderr, "[%s %s] %s\n", m.kind, level, printable(m.text, 4000, false).c_str());
+    reportValidationMessage(m.severity, m.kind, m.text);
 }
 
 //> debug-callback
@@ -85,8 +67,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
         else
             report(m);
     } catch (...) { // out of memory to copy or print it: the message still counts
-        if (!fromLoader) ++validationCounters().errors;
-        std::fputs("[general error] a validation message was lost: out of memory\n", stderr);
+        countLostValidationMessage(fromLoader ? "loader" : "general");
     }
     return VK_FALSE; // never make the call itself fail
 }
