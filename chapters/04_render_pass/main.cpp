@@ -48,21 +48,18 @@ void run(const vkt::Options& options) {
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         //> record
         const VkClearValue clear{.color = vkt::animatedClearColour(frame->seconds)};
+        loop.beginPass(*frame, dynamic ? "dynamic rendering" : "render pass");
         if (dynamic) {
-            loop.beginPass(*frame, "dynamic rendering");
             dynamicPass->begin(loop, frame->cmd, frame->imageIndex, {frame->image, frame->view}, frame->extent,
                                {clear});
             dynamicPass->end(frame->cmd); // the clear is the load operation, as in the render pass
-            loop.endPass(*frame);
-            loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
-            continue;
+        } else {
+            vkt::beginRenderPass(frame->cmd, renderPass, framebuffers->get(loop, frame->imageIndex), frame->extent,
+                                 {clear});
+            vkCmdEndRenderPass(frame->cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
         }
-        loop.beginPass(*frame, "render pass");
-        vkt::beginRenderPass(frame->cmd, renderPass, framebuffers->get(loop, frame->imageIndex), frame->extent,
-                             {clear});
-        vkCmdEndRenderPass(frame->cmd); // loadOp CLEAR did the work; storeOp STORE keeps it
         loop.endPass(*frame);
-        // The pass left the image in finalLayout, last touched by colour-attachment writes.
+        // Either way the pass left the image in finalLayout, last touched by colour-attachment writes.
         loop.end(*frame, vkt::renderPassResult(loop.finalLayout()));
         //< record
     }
