@@ -55,6 +55,9 @@ void run(const vkt::Options& options) {
     //> msaa-target
     // With MSAA the pass draws into a multisampled image of the target's size (recreated with the
     // swapchain) and resolves it into the target: attachment 0 multisampled, attachment 1 the target.
+    // The pass calls the two functions below whenever the target's images are made again: the first
+    // with their new size, the second for each image's attachments. Both refer to msaaTarget (the
+    // [&]), which is declared before the pass and so outlives it.
     vkt::Image msaaTarget;
     vkt::PassTarget pass(
         device, passDesc, dynamic,
@@ -71,21 +74,22 @@ void run(const vkt::Options& options) {
     //< msaa-target
     //> pipeline
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device); // no descriptors or push constants yet
-    // The shader modules are needed only while the pipeline is created (it keeps what it needs of
-    // them), so they live in this lambda and are destroyed as soon as the pipeline exists.
-    const vkt::Pipeline pipeline = [&] {
+    vkt::Pipeline pipeline;
+    {
+        // The shader modules are needed only while the pipeline is created (it keeps what it needs
+        // of them), so they live in this block and are destroyed as soon as the pipeline exists.
         const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
         const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-        return vkt::createGraphicsPipeline(device, cache.handle,
-                                           {.vertex = vertex,
-                                            .fragment = fragment,
-                                            .vertexCode = &vertexCode,
-                                            .fragmentCode = &fragmentCode,
-                                            .samples = samples,
-                                            .layout = layout,
-                                            .renderPass = pass.renderPass(),
-                                            .rendering = &pass.desc()});
-    }();
+        pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+                                               {.vertex = vertex,
+                                                .fragment = fragment,
+                                                .vertexCode = &vertexCode,
+                                                .fragmentCode = &fragmentCode,
+                                                .samples = samples,
+                                                .layout = layout,
+                                                .renderPass = pass.renderPass(),
+                                                .rendering = &pass.desc()});
+    }
     //< pipeline
 
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
