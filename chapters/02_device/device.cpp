@@ -21,19 +21,18 @@ FeatureChain::FeatureChain(uint32_t deviceApiVersion) {
 }
 //< feature-chain
 
-VkBool32& FeatureChain::operator[](Feature feature) {
-    unsupported_ = VK_FALSE;
+VkBool32* FeatureChain::field(Feature feature) {
     const bool has12 = core_.pNext != nullptr, has13 = v12_.pNext != nullptr;
     switch (feature) {
-    case Feature::SamplerAnisotropy: return core_.features.samplerAnisotropy;
-    case Feature::SampleRateShading: return core_.features.sampleRateShading;
-    case Feature::ShaderFloat16: return has12 ? v12_.shaderFloat16 : unsupported_;
-    case Feature::Synchronization2: return has13 ? v13_.synchronization2 : unsupported_;
-    case Feature::PipelineStatisticsQuery: return core_.features.pipelineStatisticsQuery;
-    case Feature::DynamicRendering: return has13 ? v13_.dynamicRendering : unsupported_;
+    case Feature::SamplerAnisotropy: return &core_.features.samplerAnisotropy;
+    case Feature::SampleRateShading: return &core_.features.sampleRateShading;
+    case Feature::ShaderFloat16: return has12 ? &v12_.shaderFloat16 : nullptr;
+    case Feature::Synchronization2: return has13 ? &v13_.synchronization2 : nullptr;
+    case Feature::PipelineStatisticsQuery: return &core_.features.pipelineStatisticsQuery;
+    case Feature::DynamicRendering: return has13 ? &v13_.dynamicRendering : nullptr;
     case Feature::Count: break;
     }
-    return unsupported_;
+    return nullptr;
 }
 
 std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance) {
@@ -65,7 +64,10 @@ PhysicalDeviceInfo describePhysicalDevice(VkPhysicalDevice device, uint32_t inde
 
     FeatureChain chain(props.apiVersion);
     vkGetPhysicalDeviceFeatures2(device, chain.head());
-    for (size_t f = 0; f < kFeatureCount; ++f) info.features[f] = chain[static_cast<Feature>(f)] == VK_TRUE;
+    for (size_t f = 0; f < kFeatureCount; ++f) {
+        const VkBool32* value = chain.field(static_cast<Feature>(f));
+        info.features[f] = value && *value == VK_TRUE; // a struct the device's version lacks: not supported
+    }
 
     const auto families = enumerate<VkQueueFamilyProperties>(
         "vkGetPhysicalDeviceQueueFamilyProperties",
@@ -116,11 +118,14 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
     for (Feature f : requirements.requiredFeatures) {
         if (!info.features[static_cast<size_t>(f)])
             throw Error(info.name + " lacks the required feature " + featureName(f));
-        enable[f] = VK_TRUE;
+        *enable.field(f) = VK_TRUE; // supported, so its struct is in the chain
     }
     for (Feature f : requirements.optionalFeatures)
-        if (info.features[static_cast<size_t>(f)]) enable[f] = VK_TRUE;
-    for (size_t f = 0; f < kFeatureCount; ++f) d.enabled[f] = enable[static_cast<Feature>(f)] == VK_TRUE;
+        if (info.features[static_cast<size_t>(f)]) *enable.field(f) = VK_TRUE;
+    for (size_t f = 0; f < kFeatureCount; ++f) {
+        const VkBool32* value = enable.field(static_cast<Feature>(f));
+        d.enabled[f] = value && *value == VK_TRUE;
+    }
 
     std::vector<const char*> extensions;
     for (const std::string& e : requirements.extensions) {

@@ -19,7 +19,8 @@ class FeatureChain {
     FeatureChain(const FeatureChain&) = delete;
     FeatureChain& operator=(const FeatureChain&) = delete;
 
-    VkBool32& operator[](Feature feature);
+    // The member that holds `feature`, or nullptr where the device's version lacks its struct.
+    VkBool32* field(Feature feature);
     VkPhysicalDeviceFeatures2* head() { return &core_; }
 
   private:
@@ -27,7 +28,6 @@ class FeatureChain {
     VkPhysicalDeviceVulkan11Features v11_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
     VkPhysicalDeviceVulkan12Features v12_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     VkPhysicalDeviceVulkan13Features v13_{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkBool32 unsupported_ = VK_FALSE; // what operator[] returns for a struct the device's version lacks
 };
 
 std::vector<VkPhysicalDevice> enumeratePhysicalDevices(VkInstance instance);
