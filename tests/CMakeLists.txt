@@ -584,6 +584,14 @@ vkt_test(09_depth_bad_texture LABEL 09_depth EXIT 1 CMD ${ch09} --headless --val
 vkt_test(09_depth_infinite_without_reverse LABEL 09_depth EXIT 2 CMD ${ch09} --infinite-far STDERR_HAS "--infinite-far needs --reverse-z")
 vkt_test(09_depth_bad_demo LABEL 09_depth EXIT 2 CMD ${ch09} --demo stack STDERR_HAS "--demo expects overlap or overlap-swapped")
 vkt_windowed_test(03_swapchain_windowed_mailbox LABEL 03_swapchain PROGRAM 03_swapchain SIZE 320x240 ARGS --present-mode mailbox)
+# The lessons without the test harness: chapters 01-06 built with VKT_LESSON_ONLY (the harness
+# replaced by no-ops) and run windowed under strict validation; chapter 06's window and chapter
+# 05's image equal the full build's, and a headless run is refused.
+vkt_test(lesson_only_build LABEL "lesson_only;windowed" WINDOWED
+         CMD "${CMAKE_CURRENT_SOURCE_DIR}/lesson_only.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/lesson_only"
+             $<TARGET_FILE:xshot> $<TARGET_FILE:imgcheck> "${PROJECT_BINARY_DIR}/bin" "${VKT_TEST_OUT}/lesson_only"
+         STDOUT_HAS "lesson-only build ok")
+set_tests_properties(lesson_only_build PROPERTIES TIMEOUT 900)
 # Every windowed chapter takes --present-mode (a device without the mode falls back to FIFO).
 vkt_windowed_test(06_pipeline_windowed_immediate LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240 ARGS --present-mode immediate)
 vkt_windowed_test(09_depth_windowed_mailbox LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ARGS --present-mode mailbox)

@@ -114,14 +114,18 @@ Device createDevice(VkPhysicalDevice physical, const PhysicalDeviceInfo& info, c
     //< queue-infos
 
     // Turn on exactly what is required (scoring guaranteed support) and what is optional and present.
+    // A supported feature's struct is in the chain, so field() finds its member.
     FeatureChain enable(info.apiVersion);
+    const auto turnOn = [&](Feature f) {
+        if (VkBool32* value = enable.field(f)) *value = VK_TRUE;
+    };
     for (Feature f : requirements.requiredFeatures) {
         if (!info.features[static_cast<size_t>(f)])
             throw Error(info.name + " lacks the required feature " + featureName(f));
-        *enable.field(f) = VK_TRUE; // supported, so its struct is in the chain
+        turnOn(f);
     }
     for (Feature f : requirements.optionalFeatures)
-        if (info.features[static_cast<size_t>(f)]) *enable.field(f) = VK_TRUE;
+        if (info.features[static_cast<size_t>(f)]) turnOn(f);
     for (size_t f = 0; f < kFeatureCount; ++f) {
         const VkBool32* value = enable.field(static_cast<Feature>(f));
         d.enabled[f] = value && *value == VK_TRUE;
