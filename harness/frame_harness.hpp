@@ -1,6 +1,6 @@
 // The test harness as the frame loop meets it: what --timings, --output and --output-float need
 // from each frame. The loop calls these at fixed points of a frame; none of them changes what the
-// frame renders, and with none of those flags given they record nothing.
+// frame renders, and with none of those flags given they write nothing.
 //
 // This header is the lesson's side, and short. What is behind it (frame_harness.cpp, the pass
 // timer, the timings file, the image files) is harness: safe to skip on a first read.

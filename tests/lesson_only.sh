@@ -7,7 +7,7 @@
 # close button does; each must exit 0 with no validation message. Chapter 06's window must show
 # what the full build renders headless, and chapter 05 (headless by design: a compute shader and
 # its own read-back, no frame loop) must write the same image as the full build. A headless run
-# of chapter 06 must be refused: the offscreen images are the harness's.
+# of chapter 06, and --output, must be refused: those are the harness's.
 set -euo pipefail
 src=$1 build=$2 xshot=$3 imgcheck=$4 full=$5 out=$6
 mkdir -p "$out"
@@ -58,4 +58,10 @@ rc=0
 DISPLAY= "$build/bin/06_pipeline" --headless --validation strict >"$out/headless.log" 2>&1 || rc=$?
 grep -q "this build has none (VKT_LESSON_ONLY)" "$out/headless.log" && [ "$rc" -eq 1 ] \
   || { cat "$out/headless.log"; echo "a headless lesson-only run was not refused (exit $rc)"; exit 1; }
-echo "lesson-only build ok: chapters 03, 04 and 06 windowed, 05 as the full build, headless refused"
+# An output flag is refused before the first frame, and nothing is written.
+rc=0
+"$build/bin/06_pipeline" --validation strict --output "$out/refused.png" >"$out/refused.log" 2>&1 || rc=$?
+grep -q "^06_pipeline: error: --output, --output-float and --timings: the test harness does that" "$out/refused.log" \
+  && [ "$rc" -eq 1 ] && [ ! -e "$out/refused.png" ] \
+  || { cat "$out/refused.log"; echo "--output in a lesson-only run was not refused (exit $rc)"; exit 1; }
+echo "lesson-only build ok: chapters 03, 04 and 06 windowed, 05 as the full build, headless and --output refused"

@@ -47,7 +47,7 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config)
 FrameLoop::~FrameLoop() {
     vkDeviceWaitIdle(device_.handle);
     destroyTarget();
-    slots_.clear(); // the fences and semaphores; then the pool goes, and the harness's buffers
+    slots_.clear(); // the fences and semaphores; the members then go: the harness (its timers and buffers), the pool
 }
 
 ImageState FrameLoop::finalState() const {
@@ -124,13 +124,12 @@ std::optional<Frame> FrameLoop::begin() {
     if (finished_) return std::nullopt;
     // --frames reached, or a signal: no new frame begins. The frames already submitted finish, and
     // the last of them, read back like every frame when an output is asked for, is the output.
-    const bool runOver = harness_.runOver(frameCounter_);
     if (window_) {
         window_->glfw.pollEvents(); // the size and iconify callbacks run here: no window-system round trip
         if (window_->glfw.takeResized() || window_->glfw.minimized()) needRecreate_ = true;
-        if (needRecreate_ && !runOver) recreate();
+        if (needRecreate_ && !harness_.runOver(frameCounter_)) recreate();
     }
-    if (runOver || (window_ && window_->glfw.shouldClose())) return finish();
+    if (harness_.runOver(frameCounter_) || (window_ && window_->glfw.shouldClose())) return finish();
     //> wait-slot
     const uint32_t slotIndex = static_cast<uint32_t>(frameCounter_ % kFramesInFlight);
     Slot& slot = slots_[slotIndex];

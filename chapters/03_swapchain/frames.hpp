@@ -49,9 +49,9 @@ struct FrameLoopConfig {
     VkFormat headlessFormat = VK_FORMAT_B8G8R8A8_SRGB;
     uint64_t frames = 0;              // begin() ends the loop after this many frames; 0: when the window closes
     std::optional<double> dt;         // animation time per frame; without it, the time since the first frame
-    bool readback = false;            // keep the last frame for lastImage() (--output, --output-float)
+    bool readback = false;            // keep the last frame for the harness (--output, --output-float)
     bool timestamps = false;          // GPU timestamps around passes: only when something reads them (--timings)
-    uint64_t warmup = 0;              // the first frames, left out of timingsJson()
+    uint64_t warmup = 0;              // the first frames, left out of the timings file
     VkImageUsageFlags extraUsage = 0; // what the chapter does to a frame's image besides rendering to it
 };
 
@@ -65,7 +65,7 @@ struct Frame {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     VkExtent2D extent{};
-    bool readBack = false; // end() copies this frame's image for lastImage(): a chapter with
+    bool readBack = false; // end() has the harness copy this frame's image: a chapter with
                            // images of its own to read back copies them in the same frames
 };
 
