@@ -61,20 +61,19 @@ TEST(Limits, RadianceHeaderLineOf4096Bytes) {
               "environment e.hdr: header line 2 is longer than the 4096 bytes read here");
 }
 
+namespace {
+// What decoding a header of w x h pixels with none of them throws.
+std::string radianceError(long w, long h) {
+    return thrown([&] { vkt::decodeRadianceHdr("e.hdr", bytesOf(hdr(8, w, h, false))); });
+}
+} // namespace
+
 TEST(Limits, RadianceSideAndPixels) {
     // At the limits the size is taken, and the file's missing pixels are what is refused.
-    EXPECT_NE(thrown([] { vkt::decodeRadianceHdr("e.hdr", bytesOf(hdr(8, 16384, 1, false))); }).find("truncated"),
-              std::string::npos);
-    EXPECT_NE(thrown([] {
-                  vkt::decodeRadianceHdr("e.hdr", bytesOf(hdr(8, 16385, 1, false)));
-              }).find("16385x1 is not a size from 1 to 16384 on a side"),
-              std::string::npos);
-    EXPECT_NE(thrown([] { vkt::decodeRadianceHdr("e.hdr", bytesOf(hdr(8, 8192, 4096, false))); }).find("truncated"),
-              std::string::npos);
-    EXPECT_NE(thrown([] {
-                  vkt::decodeRadianceHdr("e.hdr", bytesOf(hdr(8, 8192, 4097, false)));
-              }).find("8192x4097 is more than the 32 Mpixel read here"),
-              std::string::npos);
+    EXPECT_NE(radianceError(16384, 1).find("truncated"), std::string::npos);
+    EXPECT_NE(radianceError(16385, 1).find("16385x1 is not a size from 1 to 16384 on a side"), std::string::npos);
+    EXPECT_NE(radianceError(8192, 4096).find("truncated"), std::string::npos);
+    EXPECT_NE(radianceError(8192, 4097).find("8192x4097 is more than the 32 Mpixel read here"), std::string::npos);
 }
 
 // A 24-bit BMP header declaring w x h pixels and holding none of them.
