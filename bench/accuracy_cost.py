@@ -302,13 +302,8 @@ class Bench:
         self.failures, self.notes = [], []
         self.pending = []  # the knobs' generators (add, run_all)
         self.scenes = os.path.join(build, "assets", "scenes")
-        self.tool = self.find_tool("tonemap_reference")
+        self.tool = timing.build_tool(self.build, "tonemap_reference")
         self.truths = {}  # (scene, size) -> what ibl_truth returns
-
-    def find_tool(self, name):
-        """A test program of the build (build/tests), or of a packed build (bin/)."""
-        return next((os.path.join(self.build, d, name) for d in ("tests", "bin")
-                     if os.path.exists(os.path.join(self.build, d, name))), None)
 
     def ibl_truth(self, scene):
         """Chapter 10's environment light in double for `scene` at the benchmark's size, by
@@ -316,7 +311,7 @@ class Bench:
         line). NaN where it does not compute (edges, textured surfaces)."""
         key = (scene, self.w, self.h)
         if key not in self.truths:
-            tool = self.find_tool("ibl_reference")
+            tool = timing.build_tool(self.build, "ibl_reference")
             if tool is None:
                 raise Failed("ibl_reference is not built")
             grid = 64 if self.quick else 128

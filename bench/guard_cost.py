@@ -69,8 +69,7 @@ def main(argv):
     timing.steady_lavapipe()
     os.makedirs(os.path.join(out, "json"), exist_ok=True)
     exe = os.path.join(build, "bin", "10_pbr")
-    # The image comparer: a test program of the build (build/tests), or of a packed build (bin/).
-    imgcheck = next(p for p in (os.path.join(build, d, "imgcheck") for d in ("tests", "bin")) if os.path.exists(p))
+    imgcheck = timing.build_tool(build, "imgcheck")
     assets = os.path.join(build, "assets", "scenes")
     tmp = tempfile.mkdtemp()
     dirs = {"guarded": os.path.join(build, "shaders"), "unguarded": unguarded_shaders(build, glslang, tmp)}

@@ -21,6 +21,7 @@ samples, and one run's median says little about the next run's. So:
   python3 bench/timing.py --self-test     the interval's coverage and the helpers, checked
 """
 import math
+import os
 import statistics
 
 
@@ -121,6 +122,12 @@ def pareto(points, key_time, key_error, same):
         if not beaten and not duplicate:
             front.append(p)
     return front
+
+
+def build_tool(build, name):
+    """A test program of a build (BUILD/tests/NAME), or of a packed one (BUILD/bin/NAME); None if neither."""
+    return next((os.path.join(build, d, name) for d in ("tests", "bin")
+                 if os.path.exists(os.path.join(build, d, name))), None)
 
 
 def steady_lavapipe(publishes_times=True):

@@ -99,26 +99,28 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
     }
     installStopHandlers();
     try {
-        body(options);
+        // Whichever way the body ends, the count of warnings it did not show comes first.
+        try {
+            body(options);
+        } catch (...) {
+            sayWarningsNotShown();
+            throw;
+        }
         sayWarningsNotShown();
     } catch (const UsageError& e) { // a chapter flag whose value the chapter itself rejected
-        sayWarningsNotShown();
         std::fprintf(stderr, "%s: error: %s\n\n%s", chapter.name.c_str(), printableMessage(e.what()).c_str(),
                      usage(chapter).c_str());
         return 2;
     } catch (const StopRequested&) { // a signal during loading: the owners have released everything
-        sayWarningsNotShown();
         std::fflush(stdout);
         std::fprintf(stderr, "%s: stopped by signal %d before the first frame, after a clean teardown\n",
                      chapter.name.c_str(), int(stopSignal));
         return 128 + int(stopSignal);
     } catch (const std::bad_alloc&) { // the loaders name their file; this is the last resort
-        sayWarningsNotShown();
         std::fflush(stdout);
         std::fprintf(stderr, "%s: error: out of memory\n", chapter.name.c_str());
         return 1;
     } catch (const std::exception& e) {
-        sayWarningsNotShown();
         std::fflush(stdout);
         std::fprintf(stderr, "%s: error: %s\n", chapter.name.c_str(), printableMessage(e.what()).c_str());
         return 1;

@@ -24,7 +24,6 @@ constexpr uint32_t kMaxPasses = 8; // timed passes per frame
 struct FrameHarness::State {
     const Device& device;
     HarnessConfig config;
-    bool timestamps = false; // asked for, and the queue supports them
     struct Slot {
         PassTimer timer; // the passes of this slot's last frame, read back after its fence
         Buffer readback;
@@ -35,18 +34,20 @@ struct FrameHarness::State {
     FrameTimings timings;
     std::optional<std::chrono::steady_clock::time_point> lastBegin, start;
 
-    void collect(uint32_t slot, FrameHarness& h) {
-        slots[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { h.addPassTime(frame, name, ms); });
+    void addPassTime(uint64_t frame, const char* name, double ms) {
+        if (frame >= config.warmup) timings.addGpuPass(name, ms); // warm-up frames are read, not counted
+    }
+    void collect(uint32_t slot) {
+        slots[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { addPassTime(frame, name, ms); });
     }
 };
 
 FrameHarness::FrameHarness(const Device& device, const HarnessConfig& config, uint32_t framesInFlight)
     : state_(std::make_unique<State>(State{.device = device, .config = config})) {
-    State& s = *state_;
-    s.timestamps = config.timestamps && PassTimer::available(device, device.families.graphics);
-    s.slots.resize(framesInFlight);
-    if (s.timestamps)
-        for (State::Slot& slot : s.slots) slot.timer = PassTimer(device, device.families.graphics, kMaxPasses);
+    state_->slots.resize(framesInFlight);
+    // Timestamps only when asked for, and where the queue family writes them.
+    if (config.timestamps && PassTimer::available(device, device.families.graphics))
+        for (State::Slot& slot : state_->slots) slot.timer = PassTimer(device, device.families.graphics, kMaxPasses);
 }
 
 FrameHarness::~FrameHarness() = default;
@@ -65,7 +66,7 @@ double FrameHarness::animationSeconds(uint64_t frame) {
 
 void FrameHarness::slotFree(uint32_t slot, uint64_t frame) {
     State& s = *state_;
-    s.collect(slot, *this); // this slot's, just waited for
+    s.collect(slot); // this slot's, just waited for
     const auto now = std::chrono::steady_clock::now();
     if (s.lastBegin && frame > s.config.warmup) // the time since the previous frame began
         s.timings.addCpuFrame(std::chrono::duration<double, std::milli>(now - *s.lastBegin).count());
@@ -89,7 +90,7 @@ PassTimer& FrameHarness::timer(uint32_t slot) {
 }
 
 void FrameHarness::addPassTime(uint64_t frame, const char* name, double ms) {
-    if (frame >= state_->config.warmup) state_->timings.addGpuPass(name, ms); // warm-up frames are read, not counted
+    state_->addPassTime(frame, name, ms);
 }
 
 void recordReadback(const Device& device, VkCommandBuffer cmd, VkImage image, const ImageState& from, VkExtent2D extent,
@@ -130,7 +131,7 @@ Image8 FrameHarness::lastImage(VkFormat format) const {
 
 std::string FrameHarness::timingsJson(const char* mode, VkExtent2D extent, uint64_t frames) {
     State& s = *state_;
-    for (uint32_t slot = 0; slot < s.slots.size(); ++slot) s.collect(slot, *this);
+    for (uint32_t slot = 0; slot < s.slots.size(); ++slot) s.collect(slot);
     char period[32];
     std::snprintf(period, sizeof period, "%g", double(s.device.info.limits.timestampPeriod));
     return s.timings.json({{"device", jsonString(s.device.info.name)},

@@ -7,17 +7,13 @@
 
 #include <unistd.h>
 
-#include <cstdio>
+#include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const std::string obj = [] { // beside the library writeInput makes, naming it
-        const std::string path = "/tmp/vkt-fuzz-" + std::to_string(getpid()) + "-model.obj";
         const std::string text = "mtllib vkt-fuzz-" + std::to_string(getpid()) +
                                  ".mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 1 3 2\n";
-        FILE* f = std::fopen(path.c_str(), "wb");
-        if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size()) __builtin_trap();
-        std::fclose(f);
-        return path;
+        return vkt::fuzz::writeInput(reinterpret_cast<const uint8_t*>(text.data()), text.size(), "-model.obj");
     }();
     vkt::fuzz::writeInput(data, size, ".mtl");
     try {

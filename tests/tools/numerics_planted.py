@@ -13,6 +13,15 @@ import subprocess
 import sys
 import tempfile
 
+# x / y as a conformant device may compute it: x times 1 / y, the reciprocal one ULP above its
+# rounded value. The precision rules allow a division 2.5 ULP (for |y| in [2^-126, 2^126]); this
+# is within that (0.5 + 1 for the reciprocal, 0.5 for the product), and lavapipe, which divides
+# exactly, never shows what such a device does. The statement is given the macro
+# DIVIDE_AS_DEVICE(y), that reciprocal, on the line before it.
+def divided_as_device(statement):
+    return "\n#define DIVIDE_AS_DEVICE(y) uintBitsToFloat(floatBitsToUint(1.0 / (y)) + 1u)\n    " + statement
+
+
 # (name, file, text, replacement, harness sections, what the failure must say)
 CASES = [
     ("k = r^2 / 2 (the image-based k) for analytic lights", "include/brdf_functions.glsl",
@@ -50,25 +59,20 @@ CASES = [
      "float(float16_t(s.params.x)));",
      "fp16", "not fp16 values"),
     # What the H200 did to Reinhard's quotient, and what it returned where nothing capped it:
-    # 1.00000012 for x from 2e8 up. See DIVIDE_AS_DEVICE below.
+    # 1.00000012 for x from 2e8 up.
     ("Reinhard without its cap, on a device that divides through the reciprocal", "include/colour.glsl",
-     "return min(c / (1.0 + c), 1.0);", "return c * DIVIDE_AS_DEVICE(1.0 + c);", "colour",
+     "return min(c / (1.0 + c), 1.0);", divided_as_device("return c * DIVIDE_AS_DEVICE(1.0 + c);"), "colour",
      "the colour functions failed"),
     ("a NaN leaking through srgbEncode", "include/colour.glsl",
      "const float c = clamp(finiteOr(linear, 0.0), 0.0, 1.0);", "const float c = linear;", "colour",
      "the colour functions failed"),
 ]
 
-# x / y as a conformant device may compute it: x times 1 / y, the reciprocal one ULP above its
-# rounded value. The precision rules allow a division 2.5 ULP (for |y| in [2^-126, 2^126]); this
-# is within that (0.5 + 1 for the reciprocal, 0.5 for the product), and lavapipe, which divides
-# exactly, never shows what such a device does. DIVIDE_AS_DEVICE(y) is that reciprocal.
-DIVIDE_AS_DEVICE = "#define DIVIDE_AS_DEVICE(y) uintBitsToFloat(floatBitsToUint(1.0 / (y)) + 1u)\n"
-
 # Copies with what a conformant device may do in place of the shaders' arithmetic: each must pass.
 CONFORMANT = [
     ("Reinhard divided through the reciprocal, one ULP above", "include/colour.glsl",
-     "return min(c / (1.0 + c), 1.0);", "return min(c * DIVIDE_AS_DEVICE(1.0 + c), 1.0);", "colour", None),
+     "return min(c / (1.0 + c), 1.0);",
+     divided_as_device("return min(c * DIVIDE_AS_DEVICE(1.0 + c), 1.0);"), "colour", None),
 ]
 
 
@@ -92,8 +96,6 @@ def run_case(binary, glslang, source, name, rel, text, replacement, sections, ex
             if body.count(text) != 1:
                 print(f"FAIL {name}: the text to replace occurs {body.count(text)} times in {rel}")
                 return False
-            if "DIVIDE_AS_DEVICE" in replacement:
-                body = body.replace("#include \"finite.glsl\"\n", "#include \"finite.glsl\"\n" + DIVIDE_AS_DEVICE, 1)
             open(path, "w", encoding="utf-8").write(body.replace(text, replacement))
         spv = os.path.join(tmp, "spv")
         os.mkdir(spv)
