@@ -7,6 +7,7 @@
 #include "depth.hpp"
 #include "error.hpp"
 #include "pipeline.hpp"
+#include "readback.hpp"
 #include "render_app.hpp"
 #include "shared.h"
 

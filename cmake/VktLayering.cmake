@@ -6,9 +6,13 @@
 
 set_property(GLOBAL PROPERTY VKT_LAYERING_LINES "")
 
-# vkt_add_module(NAME CHAPTER <nn> SOURCES ... [DEPS module...] [LIBS other-targets...])
+# vkt_add_module(NAME CHAPTER <nn> SOURCES ... [DEPS module...] [LIBS other-targets...] [HOOK])
+# HOOK: the module compiles against the test harness's hook header (harness/frame_harness.hpp)
+# and nothing else of it, and every program that links the module links the harness too (or, in
+# the lesson-only build, its no-ops). The harness is no dependency of the lesson: it builds on
+# chapter 05's memory to make its images, and the lesson-only build runs chapters 03-06 without it.
 function(vkt_add_module name)
-  cmake_parse_arguments(M "" "CHAPTER" "SOURCES;DEPS;LIBS" ${ARGN})
+  cmake_parse_arguments(M "HOOK" "CHAPTER" "SOURCES;DEPS;LIBS" ${ARGN})
   add_library(vkt_${name} STATIC ${M_SOURCES})
   add_library(vkt::${name} ALIAS vkt_${name})
   target_include_directories(vkt_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -17,6 +21,11 @@ function(vkt_add_module name)
     list(APPEND deps vkt::${dep})
   endforeach()
   target_link_libraries(vkt_${name} PUBLIC ${deps} ${M_LIBS} PRIVATE vkt_warnings)
+  if(M_HOOK)
+    target_include_directories(vkt_${name} PUBLIC "${PROJECT_SOURCE_DIR}/harness")
+    target_link_libraries(vkt_${name} INTERFACE vkt::harness)
+    set_property(GLOBAL APPEND PROPERTY VKT_LAYERING_LINES "hook ${name}")
+  endif()
   set_property(GLOBAL PROPERTY VKT_CHAPTER_OF_${name} ${M_CHAPTER})
   set_property(GLOBAL APPEND PROPERTY VKT_LAYERING_LINES "module ${name} ${M_CHAPTER} ${M_DEPS}")
 endfunction()

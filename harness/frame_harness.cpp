@@ -7,6 +7,8 @@
 #include "error.hpp"
 #include "memory.hpp"
 #include "outputs.hpp"
+#include "pass_timer.hpp"
+#include "readback.hpp"
 #include "sample_stats.hpp"
 #include "untrusted.hpp"
 
@@ -33,6 +35,7 @@ struct FrameHarness::State {
     std::optional<uint32_t> lastReadbackSlot;
     FrameTimings timings;
     std::optional<std::chrono::steady_clock::time_point> lastBegin, start;
+    std::vector<Image> offscreen; // headless: the images that stand in for a swapchain's
 
     void addPassTime(uint64_t frame, const char* name, double ms) {
         if (frame >= config.warmup) timings.addGpuPass(name, ms); // warm-up frames are read, not counted
@@ -54,6 +57,19 @@ FrameHarness::~FrameHarness() = default;
 
 bool FrameHarness::runOver(uint64_t begun) const {
     return (state_->config.frames != 0 && begun >= state_->config.frames) || stopRequested();
+}
+
+TargetImages FrameHarness::offscreenImages(VkExtent2D extent, VkFormat format, VkImageUsageFlags extraUsage,
+                                           uint32_t count) {
+    // TRANSFER_SRC so that an image can be read back (--output, --output-float).
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | extraUsage;
+    TargetImages target{.format = format, .extent = extent};
+    for (uint32_t i = 0; i < count; ++i) {
+        state_->offscreen.push_back(createImage2D(state_->device, extent, format, usage));
+        target.images.push_back(state_->offscreen.back().handle);
+        target.views.push_back(state_->offscreen.back().view);
+    }
+    return target;
 }
 
 double FrameHarness::animationSeconds(uint64_t frame) {

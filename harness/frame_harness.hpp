@@ -9,8 +9,6 @@
 #include "barriers.hpp"
 #include "image_io.hpp"
 #include "options.hpp"
-#include "pass_timer.hpp"
-#include "readback.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -23,6 +21,16 @@
 namespace vkt {
 
 class Device;
+class PassTimer;
+
+// The images frames render into, whoever made them: the swapchain's, or (headless) the harness's
+// offscreen images. Everything after acquisition reads them from here, the same in both modes.
+struct TargetImages {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    std::vector<VkImage> images;
+    std::vector<VkImageView> views;
+};
 
 struct HarnessConfig {
     uint64_t frames = 0;      // the run is over after this many frames (--frames); 0: when the window closes
@@ -42,6 +50,10 @@ class FrameHarness {
     // Run control: whether no new frame may begin once `begun` frames have (the frame count is
     // reached, or SIGINT, SIGTERM or SIGHUP arrived), and the animation time of frame `frame`.
     bool runOver(uint64_t begun) const;
+    // Headless, where there is no swapchain: `count` images that stand in for its images, each
+    // with its own memory and view, owned by the harness until it goes. They are usable as colour
+    // attachments, as the read-back's source and as whatever `extraUsage` adds.
+    TargetImages offscreenImages(VkExtent2D extent, VkFormat format, VkImageUsageFlags extraUsage, uint32_t count);
     double animationSeconds(uint64_t frame);
     // Once a slot's fence has signalled, before frame `frame` reuses it: the slot's last
     // timestamps are read and the time since the previous frame began is counted.

@@ -6,7 +6,7 @@
 
 #include "app.hpp"
 #include "error.hpp"
-#include "offscreen.hpp"
+#include "pass_timer.hpp"
 
 #include <chrono>
 
@@ -64,7 +64,7 @@ void writeRunOutputs(const Options&, const Image8*, const std::string*, std::vec
     if (!more.empty()) throw needsHarness("a chapter's own output files");
 }
 
-std::vector<Image> createOffscreenImages(const Device&, VkExtent2D, VkFormat, VkImageUsageFlags, uint32_t) {
+TargetImages FrameHarness::offscreenImages(VkExtent2D, VkFormat, VkImageUsageFlags, uint32_t) {
     throw needsHarness("a headless run (no display, or --headless)");
 }
 

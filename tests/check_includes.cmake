@@ -1,6 +1,8 @@
 # cmake -DROOT=<source dir> -P check_includes.cmake
 # Fails when a file includes a header of a later chapter, or common/ includes any chapter's header.
-# Chapter NN's folder is chapters/NN_*; common/ counts as chapter 00, harness/ as 03, bench/ and tests/ as 99;
+# Chapter NN's folder is chapters/NN_*; common/ counts as chapter 00, harness/ as 05 (it makes its
+# images with chapter 05's memory) except its hook header frame_harness.hpp, which chapter 03's frame
+# loop includes and which counts as 03; bench/ and tests/ as 99;
 # shaders/shared.h belongs to chapter 07, which puts shaders/ on the include path.
 file(GLOB chapter_dirs LIST_DIRECTORIES true "${ROOT}/chapters/[0-9][0-9]_*")
 set(owner_shared.h 07)
@@ -13,12 +15,12 @@ foreach(dir IN LISTS chapter_dirs)
     set(owner_${base} ${number})
   endforeach()
 endforeach()
-# harness/ builds on chapter 03 and is built on by its frame loop: it counts as chapter 03.
 file(GLOB harness_headers "${ROOT}/harness/*.hpp")
 foreach(h IN LISTS harness_headers)
   get_filename_component(base "${h}" NAME)
-  set(owner_${base} 03)
+  set(owner_${base} 05)
 endforeach()
+set(owner_frame_harness.hpp 03)
 file(GLOB common_headers "${ROOT}/common/*.hpp")
 foreach(h IN LISTS common_headers)
   get_filename_component(base "${h}" NAME)
@@ -47,7 +49,12 @@ foreach(dir IN LISTS chapter_dirs)
 endforeach()
 file(GLOB harness_sources "${ROOT}/harness/*.cpp" "${ROOT}/harness/*.hpp")
 foreach(f IN LISTS harness_sources)
-  check_file("${f}" 03)
+  get_filename_component(base "${f}" NAME)
+  if(base STREQUAL "frame_harness.hpp")
+    check_file("${f}" 03)
+  else()
+    check_file("${f}" 05)
+  endif()
 endforeach()
 file(GLOB common_sources "${ROOT}/common/*.cpp" "${ROOT}/common/*.hpp")
 foreach(f IN LISTS common_sources)

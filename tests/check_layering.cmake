@@ -1,5 +1,7 @@
 # cmake -DREPORT=<build>/layering.txt -P check_layering.cmake
-# Fails when a module links a module of a later chapter, or a chapter links a later chapter's module.
+# Fails when a module links a module of a later chapter, or a chapter links a later chapter's module,
+# or when anything but a module's HOOK (the frame loop's, vkt_add_module) reaches the test harness:
+# the harness builds on chapter 05, and the lessons before it meet it only through its hook header.
 file(STRINGS "${REPORT}" lines)
 foreach(line IN LISTS lines)
   if(line MATCHES "^chapter-of ([a-z_0-9]+) ([0-9]+)$")
@@ -15,7 +17,10 @@ foreach(line IN LISTS lines)
     string(STRIP "${CMAKE_MATCH_4}" deps)
     string(REPLACE " " ";" deps "${deps}")
     foreach(dep IN LISTS deps)
-      if(NOT DEFINED num_${dep})
+      if(dep STREQUAL "harness")
+        message(SEND_ERROR "${kind} ${name} links vkt::harness: the lessons reach the harness only through a HOOK")
+        math(EXPR failures "${failures} + 1")
+      elseif(NOT DEFINED num_${dep})
         message(SEND_ERROR "${kind} ${name} links unknown module ${dep}")
         math(EXPR failures "${failures} + 1")
       elseif(num_${dep} GREATER own)
@@ -24,6 +29,8 @@ foreach(line IN LISTS lines)
       endif()
     endforeach()
     message(STATUS "${kind} ${name} (chapter ${own}): ${deps}")
+  elseif(line MATCHES "^hook ([a-z_0-9]+)$")
+    message(STATUS "module ${CMAKE_MATCH_1} compiles against the harness's hook header; its programs link the harness")
   endif()
 endforeach()
 if(failures GREATER 0)

@@ -8,7 +8,7 @@ set(calls
   "vkCreateShaderModule=05_shaders" "vkCreateComputePipelines=05_shaders"
   "vkCreateGraphicsPipelines=06_pipeline" "vkCreatePipelineCache=06_pipeline"
   "vkCreateDescriptorPool=05_shaders" "vkCreateDescriptorSetLayout=05_shaders" "vkCreatePipelineLayout=05_shaders"
-  "vkCreateSampler=08_textures")
+  "vkCreateSampler=08_textures" "vkAllocateMemory=05_shaders" "vkCreateBuffer=05_shaders")
 file(GLOB_RECURSE files "${ROOT}/chapters/*.cpp" "${ROOT}/chapters/*.hpp" "${ROOT}/common/*.cpp" "${ROOT}/common/*.hpp"
      "${ROOT}/harness/*.cpp" "${ROOT}/harness/*.hpp")
 set(failures 0)

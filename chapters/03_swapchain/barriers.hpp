@@ -1,5 +1,5 @@
 // Chapter 03: synchronization2 image barriers (layout transitions with the stages and accesses
-// they order) and the copy of an image into a host-visible buffer.
+// they order).
 #pragma once
 
 #include "owner.hpp"
@@ -31,11 +31,5 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, co
 void imageBarrier(VkCommandBuffer cmd, VkImage image, const ImageState& from, const ImageState& to,
                   const VkImageSubresourceRange& range);
 //< image-barrier
-
-// Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
-void copyToHostBarrier(VkCommandBuffer cmd);
-
-// Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
-void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
 
 } // namespace vkt

@@ -59,15 +59,10 @@ ImageState FrameLoop::finalState() const {
 }
 
 void FrameLoop::createTarget() {
-    if (headless()) { // the harness's images, one per frame in flight
-        offscreen_ = createOffscreenImages(device_, {config_.size.width, config_.size.height}, config_.headlessFormat,
+    if (headless()) { // the harness's images, one per frame in flight; nothing is presented
+        target_ = harness_.offscreenImages({config_.size.width, config_.size.height}, config_.headlessFormat,
                                            config_.extraUsage, kFramesInFlight);
-        target_ = {.format = config_.headlessFormat, .extent = offscreen_.front().extent};
-        for (const Image& image : offscreen_) {
-            target_.images.push_back(image.handle);
-            target_.views.push_back(image.view);
-        }
-        return; // nothing is presented: no render-finished semaphores
+        return;
     }
     //> recreate-swapchain
     // The old swapchain is handed over, and destroyed (its views first) only after the new one
@@ -97,7 +92,6 @@ void FrameLoop::createTarget() {
 
 void FrameLoop::destroyTarget() {
     renderDone_.clear();
-    offscreen_.clear();
 }
 
 void FrameLoop::recreate() {

@@ -10,8 +10,6 @@
 #include "barriers.hpp"
 #include "device.hpp"
 #include "frame_harness.hpp"
-#include "memory.hpp"
-#include "offscreen.hpp"
 #include "owner.hpp"
 #include "swapchain.hpp"
 #include "window.hpp"
@@ -31,15 +29,6 @@ inline constexpr uint32_t kFramesInFlight = 2;
 inline constexpr VkPipelineStageFlags2 kAcquireWaitStages =
     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
 //< acquire-stage
-
-// The images frames render into, whoever made them: the swapchain's, or (headless) the harness's
-// offscreen images. Everything after acquisition reads them from here, the same in both modes.
-struct TargetImages {
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    VkExtent2D extent{};
-    std::vector<VkImage> images;
-    std::vector<VkImageView> views;
-};
 
 struct FrameLoopConfig {
     const Device* device = nullptr;
@@ -127,9 +116,8 @@ class FrameLoop {
     Window* window_;
     FrameLoopConfig config_;
 
-    Swapchain swapchain_;               // windowed
-    std::vector<Image> offscreen_;      // headless: the harness's stand-ins for the swapchain's images
-    TargetImages target_;               // the images of either, which everything after acquisition uses
+    Swapchain swapchain_; // windowed
+    TargetImages target_; // its images, or the harness's (headless), which everything after acquisition uses
     std::vector<Semaphore> renderDone_; // one per target image: a present waits on its own
     CommandPool pool_;
     struct Slot {

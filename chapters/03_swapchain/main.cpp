@@ -3,8 +3,8 @@
 // Adds: a window's surface (window.*; the GLFW window is support), a swapchain whose format, present mode, extent
 // and image count are chosen from what the surface supports (swapchain.*), and the frame loop
 // (frames.*): two frames in flight, acquire, submit, present, recreation when the window changes,
-// and offscreen images that stand in for the swapchain when there is no display. Images, memory
-// and the synchronization2 barriers the clear needs are taught here too (memory.*, barriers.*),
+// and offscreen images that stand in for the swapchain when there is no display. Image views and
+// the synchronization2 barriers the clear needs are taught here too (swapchain.*, barriers.*),
 // and render_app.* bundles the set-up every later chapter repeats. Builds on chapters 01-02.
 #include "app.hpp"
 #include "render_app.hpp"

@@ -3,7 +3,6 @@
 #include "barriers.hpp"
 #include "check.hpp"
 #include "enumerate.hpp"
-#include "memory.hpp"
 #include "vk_text.hpp"
 
 #include <algorithm>
@@ -136,6 +135,20 @@ Swapchain createSwapchain(const SwapchainRequest& r) {
     for (VkImage image : s.images) s.views.push_back(createImageView(r.device, image, s.format));
     //< swapchain-images
     return s;
+}
+
+ImageView createImageView(VkDevice device, VkImage image, VkFormat format, VkImageAspectFlags aspect,
+                          uint32_t mipLevels) {
+    const VkImageViewCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+        .image = image,
+        .viewType = VK_IMAGE_VIEW_TYPE_2D,
+        .format = format,
+        .subresourceRange = {aspect, 0, mipLevels, 0, 1},
+    };
+    ImageView view(device);
+    VK_CHECK(vkCreateImageView(device, &info, nullptr, &view.handle));
+    return view;
 }
 
 } // namespace vkt

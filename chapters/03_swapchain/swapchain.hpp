@@ -1,18 +1,37 @@
 // Chapter 03: the swapchain, and the pure choices behind it (format, present mode, extent, count).
 #pragma once
 
-#include "memory.hpp"
 #include "options.hpp"
+#include "owner.hpp"
 
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace vkt {
+
+// Move-assignment for an owner that holds owners of its own (a swapchain with its views):
+// what `self` held goes as its destructor takes it, the members first and its own handle last,
+// and then `other` moves in. A defaulted assignment would replace the base's handle first.
+template <typename T> T& replaceOwner(T& self, T&& other) noexcept {
+    if (&self != &other) {
+        self.~T();
+        std::construct_at(&self, std::move(other));
+    }
+    return self;
+}
+
+using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
+
+// A 2D view of the first `mipLevels` levels and the first layer of `image`: for swapchain and our
+// own images alike.
+ImageView createImageView(VkDevice device, VkImage image, VkFormat format,
+                          VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
 struct SurfaceSupport {
     VkSurfaceCapabilitiesKHR capabilities{};

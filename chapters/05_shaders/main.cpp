@@ -6,7 +6,8 @@
 // end to end before graphics pipelines arrive. Always headless; it needs no window or frame loop,
 // so it takes only --size and --output of the rendering flags. New here (shader.*): SPIR-V
 // loading, shader modules, specialization constants, the owners of the objects a pipeline is
-// made of, and one-off submission (submitter.*). Builds on chapters 01-04.
+// made of, one-off submission (submitter.*), and device memory: the image and the buffer it is
+// copied into, each with an allocation of its own (memory.*). Builds on chapters 01-04.
 #include "app.hpp"
 #include "barriers.hpp"
 #include "descriptors.hpp"

@@ -7,6 +7,7 @@
 // pass, pipeline layouts, the pipeline cache file. Builds on chapters 01-05.
 #include "app.hpp"
 #include "error.hpp"
+#include "memory.hpp"
 #include "pass_target.hpp"
 #include "pipeline.hpp"
 #include "render_app.hpp"

@@ -2,6 +2,7 @@
 #include "renderer.hpp"
 
 #include "check.hpp"
+#include "readback.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>

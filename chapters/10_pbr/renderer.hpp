@@ -10,6 +10,7 @@
 #include "effects.hpp"
 #include "environment.hpp"
 #include "pass_target.hpp"
+#include "pass_timer.hpp"
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"

@@ -1,9 +1,9 @@
-// Chapter 03: device memory. The headless target is the first image this project creates itself
-// and the read-back the first buffer, so memory type choice, a buffer or image bound to its own
-// allocation, and image views are taught here.
+// Chapter 05: device memory. The storage image the compute shader writes is the first image this
+// project creates itself, and the buffer it is copied into the first buffer, so memory type choice,
+// a buffer or image bound to its own allocation, and the copy the host reads are taught here.
 #pragma once
 
-#include "owner.hpp"
+#include "swapchain.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -24,24 +24,7 @@ std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& p
 uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeBits,
                           VkMemoryPropertyFlags required, const char* what);
 
-// Move-assignment for an owner that holds owners of its own (an image with its memory and view):
-// what `self` held goes as its destructor takes it, the members first and its own handle last,
-// and then `other` moves in. A defaulted assignment would replace the base's handle first.
-template <typename T> T& replaceOwner(T& self, T&& other) noexcept {
-    if (&self != &other) {
-        self.~T();
-        std::construct_at(&self, std::move(other));
-    }
-    return self;
-}
-
 using DeviceMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
-using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
-
-// A 2D view of the first `mipLevels` levels and the first layer of `image`: for swapchain and our
-// own images alike.
-ImageView createImageView(VkDevice device, VkImage image, VkFormat format,
-                          VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
 
 //> buffer
 // A buffer (its owner base: `buffer.handle` is the VkBuffer) and its own memory, mapped when
@@ -82,5 +65,11 @@ struct Image : DeviceObject<VkImage, vkDestroyImage> {
 Image createImage2D(const Device& device, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
                     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t mipLevels = 1);
+
+// Makes a copy's writes visible to the host, which reads the buffer after waiting for a fence.
+void copyToHostBarrier(VkCommandBuffer cmd);
+
+// Copies a colour image (in TRANSFER_SRC_OPTIMAL) into a buffer, tightly packed.
+void copyImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer, uint32_t mipLevel = 0);
 
 } // namespace vkt
