@@ -8,6 +8,7 @@
 
 #include <spirv-tools/libspirv.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -131,6 +132,33 @@ SpirvShader checkSpirv(const std::string& path, VkShaderStageFlagBits stage, std
 std::string shaderDirectory(const Options& options) {
     if (options.has("--shader-dir")) return options.value("--shader-dir", "");
     return buildDirectory() + "/shaders";
+}
+
+void checkShaderInterface(const SpirvShader* vertex, const std::vector<VkVertexInputAttributeDescription>& attributes,
+                          const SpirvShader* fragment) {
+    if (vertex) {
+        if (vertex->stage != VK_SHADER_STAGE_VERTEX_BIT)
+            throw Error("shader " + printable(vertex->path, 300) +
+                        ": loaded for another stage, used as the vertex shader");
+        for (uint32_t location : vertex->inputLocations) {
+            const bool fed =
+                std::any_of(attributes.begin(), attributes.end(),
+                            [&](const VkVertexInputAttributeDescription& a) { return a.location == location; });
+            if (!fed)
+                throw Error("shader " + printable(vertex->path, 300) + ": the vertex shader reads location " +
+                            std::to_string(location) + ", which the pipeline's vertex input does not provide (" +
+                            std::to_string(attributes.size()) + " attribute(s))");
+        }
+    }
+    if (fragment) {
+        if (fragment->stage != VK_SHADER_STAGE_FRAGMENT_BIT)
+            throw Error("shader " + printable(fragment->path, 300) +
+                        ": loaded for another stage, used as the fragment shader");
+        for (uint32_t location : fragment->outputLocations)
+            if (location != 0)
+                throw Error("shader " + printable(fragment->path, 300) + ": the fragment shader writes location " +
+                            std::to_string(location) + ", but the render pass has one colour attachment");
+    }
 }
 
 } // namespace vkt

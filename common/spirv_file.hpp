@@ -34,6 +34,13 @@ SpirvShader loadSpirv(const std::string& path, VkShaderStageFlagBits stage);
 SpirvShader checkSpirv(const std::string& path, VkShaderStageFlagBits stage, std::vector<uint32_t> words);
 //< spirv-shader
 
+// The shaders' interface against a graphics pipeline, before the driver sees it: every location
+// the vertex shader reads must be fed by one of `attributes`, and the fragment shader may write
+// only the one colour attachment (location 0). A mismatch is undefined behaviour that some drivers
+// turn into a crash. Either shader may be null (not checked); a vkt::Error names the file.
+void checkShaderInterface(const SpirvShader* vertex, const std::vector<VkVertexInputAttributeDescription>& attributes,
+                          const SpirvShader* fragment);
+
 // The flag of every chapter that loads shaders; shaderDirectory() reads it.
 inline const ExtraFlag kShaderDirFlag{"--shader-dir", "DIR",
                                       "where to find the compiled .spv files (default: the build's shaders/)"};

@@ -75,6 +75,13 @@ endif()
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_BINARY_DIR}/layering.txt
                                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake")
 set_tests_properties(layering PROPERTIES LABELS "build")
+# Proven able to fail on a report whose chapter 04 module lists the harness and whose chapter 04
+# program links chapter 05's memory.
+vkt_test(layering_can_fail LABEL build EXIT 1
+         CMD ${CMAKE_COMMAND} -DREPORT=${CMAKE_CURRENT_SOURCE_DIR}/data/layering_bad_report.txt
+             -P "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake"
+         STDERR_HAS "module render_pass links vkt::harness"
+                    "04_render_pass .chapter 04. links vkt::memory")
 # The same for #include, proven able to fail on a fixture tree whose chapter 01 includes chapter 02.
 add_test(NAME layering_includes COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake")
 vkt_test(layering_includes_can_fail LABEL build EXIT 1
@@ -383,15 +390,16 @@ vkt_dynamic_equals(06_pipeline_dynamic_msaa4 06_pipeline 06_pipeline_triangle_ms
 vkt_windowed_test(06_pipeline_dynamic_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240
                   ARGS --msaa 4 --dynamic-rendering)
 
+# The pipeline cache is chapter 07's.
 # A relative XDG_CACHE_HOME is ignored, as the XDG specification says: the cache goes under
 # $HOME/.cache, and no folder is made where the program runs (the test's working folder).
-vkt_test(06_pipeline_cache_relative_xdg LABEL 06_pipeline CMD ${ch06} --headless --validation strict --size 16x16
+vkt_test(07_buffers_cache_relative_xdg LABEL 07_buffers CMD $<TARGET_FILE:07_buffers> --headless --validation strict --size 16x16
          ENV "XDG_CACHE_HOME=relative-cache" "HOME=${CMAKE_CURRENT_BINARY_DIR}/home-for-relative-xdg"
          STDOUT_HAS "pipeline cache ${CMAKE_CURRENT_BINARY_DIR}/home-for-relative-xdg/.cache/vulkan-chapters/"
          ABSENT "${CMAKE_CURRENT_BINARY_DIR}/relative-cache")
 # The pipeline cache: a corrupt file and a foreign one are ignored with a warning; a good one is used.
-add_test(NAME 06_pipeline_cache_files COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.sh" ${ch06} "${CMAKE_CURRENT_BINARY_DIR}/cache-test")
-set_tests_properties(06_pipeline_cache_files PROPERTIES LABELS 06_pipeline ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR}"
+add_test(NAME 07_buffers_cache_files COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache.sh" $<TARGET_FILE:07_buffers> "${CMAKE_CURRENT_BINARY_DIR}/cache-test")
+set_tests_properties(07_buffers_cache_files PROPERTIES LABELS 07_buffers ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR}"
                      ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
 make_directory("${VKT_BAD_SPV}")
@@ -625,14 +633,14 @@ foreach(c "--output;x.jpg;.png" "--output-float;x.png;.pfm" "--timings;x.txt;.js
            STDERR_HAS "${flag} writes \\${ext} files; got '${file}'")
 endforeach()
 # The pipeline cache on a full disk: a warning with the reason, and the run still succeeds.
-vkt_test(06_pipeline_cache_full_disk LABEL 06_pipeline CMD ${ch06} --headless --validation strict --size 32x24
+vkt_test(07_buffers_cache_full_disk LABEL 07_buffers CMD $<TARGET_FILE:07_buffers> --headless --validation strict --size 32x24
          ENV "LD_PRELOAD=$<TARGET_FILE:enospc>" "VKT_FULL_DISK_PATH=${CMAKE_CURRENT_BINARY_DIR}/cache-full"
              "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache-full"
          STDERR_HAS "warning: the pipeline cache was not saved: cannot write .*: No space left on device")
 
-add_test(NAME 06_pipeline_cache_parallel COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache_parallel.sh" ${ch06}
+add_test(NAME 07_buffers_cache_parallel COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_cache_parallel.sh" $<TARGET_FILE:07_buffers>
                                                  "${CMAKE_CURRENT_BINARY_DIR}/cache-parallel")
-set_tests_properties(06_pipeline_cache_parallel PROPERTIES LABELS 06_pipeline
+set_tests_properties(07_buffers_cache_parallel PROPERTIES LABELS 07_buffers
   ENVIRONMENT "XDG_RUNTIME_DIR=${VKT_TEST_RUNTIME_DIR};MESA_SHADER_CACHE_DISABLE=true;VK_DRIVER_FILES=${VKT_LAVAPIPE_ICD}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:" PASS_REGULAR_EXPRESSION "parallel cache ok")
 # The depth sweep's CSV and chapter 08's mip dump on a full disk: exit 1, the reason, no file.
@@ -658,7 +666,7 @@ vkt_test(06_pipeline_windowed_signal_TERM LABEL "06_pipeline;windowed" WINDOWED 
 
 # The X server killed during a windowed run: the run ends as if its window had been closed (one
 # warning, teardown, --output written, exit 0), not by Xlib's exit(1) with nothing written.
-foreach(c IN ITEMS "03_swapchain; on .*fifo" "06_pipeline;pipeline cache" "10_pbr;pipeline(s) built"
+foreach(c IN ITEMS "03_swapchain; on .*fifo" "06_pipeline; on .*fifo" "10_pbr;pipeline(s) built"
                    "11_compute_particles;particle update: on")
   list(GET c 0 ch)
   list(GET c 1 line)

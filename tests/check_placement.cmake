@@ -6,7 +6,7 @@ set(calls
   "vkCreateSwapchainKHR=03_swapchain" "vkAcquireNextImageKHR=03_swapchain" "vkQueuePresentKHR=03_swapchain"
   "vkCreateRenderPass2=04_render_pass" "vkCreateFramebuffer=04_render_pass" "vkCmdBeginRendering=04_render_pass"
   "vkCreateShaderModule=05_shaders" "vkCreateComputePipelines=05_shaders"
-  "vkCreateGraphicsPipelines=06_pipeline" "vkCreatePipelineCache=06_pipeline"
+  "vkCreateGraphicsPipelines=06_pipeline" "vkCreatePipelineCache=07_buffers"
   "vkCreateDescriptorPool=05_shaders" "vkCreateDescriptorSetLayout=05_shaders" "vkCreatePipelineLayout=05_shaders"
   "vkCreateSampler=08_textures" "vkAllocateMemory=05_shaders" "vkCreateBuffer=05_shaders")
 file(GLOB_RECURSE files "${ROOT}/chapters/*.cpp" "${ROOT}/chapters/*.hpp" "${ROOT}/common/*.cpp" "${ROOT}/common/*.hpp"

@@ -2,9 +2,8 @@
 //
 // Adds: a complete graphics pipeline (shader stages, input assembly, dynamic viewport and scissor,
 // rasterization with back-face culling, multisampling with a resolve, colour blending, pipeline
-// layout) created through a pipeline cache stored in the user's cache folder, and one draw.
-// New here (pipeline.*): the pipeline description and creation, MSAA added to chapter 04's render
-// pass, pipeline layouts, the pipeline cache file. Builds on chapters 01-05.
+// layout), and one draw. New here (pipeline.*): the pipeline description and creation, MSAA added
+// to chapter 04's render pass. Builds on chapters 01-05.
 #include "app.hpp"
 #include "error.hpp"
 #include "memory.hpp"
@@ -13,10 +12,7 @@
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
-#include "untrusted.hpp"
 #include "vk_text.hpp"
-
-#include <cstdio>
 
 namespace {
 
@@ -49,8 +45,6 @@ void run(const vkt::Options& options) {
         throw vkt::Error("--msaa " + std::to_string(msaa) + ": " + app.device.info.name + " offers " +
                          vkt::sampleCountsString(app.device.info.limits.framebufferColorSampleCounts) + " samples");
 
-    vkt::PipelineCache cache(app.device);
-    std::printf("pipeline cache %s: %s\n", vkt::printable(cache.path, 300).c_str(), cache.loaded ? "loaded" : "new");
     vkt::RenderPassDesc passDesc = vkt::colourPass(loop.format(), loop.finalLayout());
     if (msaa > 1) vkt::addMultisampling(passDesc, samples);
     //> msaa-target
@@ -81,7 +75,7 @@ void run(const vkt::Options& options) {
         // of them), so they live in this block and are destroyed as soon as the pipeline exists.
         const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);
         const vkt::ShaderModule fragment = vkt::createShaderModule(device, fragmentCode);
-        pipeline = vkt::createGraphicsPipeline(device, cache.handle,
+        pipeline = vkt::createGraphicsPipeline(device, VK_NULL_HANDLE, // no pipeline cache yet
                                                {.vertex = vertex,
                                                 .fragment = fragment,
                                                 .vertexCode = &vertexCode,

@@ -1,55 +1,14 @@
 #include "pipeline.hpp"
 
-#include "checked_file.hpp"
-
 #include "check.hpp"
 #include "device.hpp"
 #include "pass_target.hpp"
-#include "untrusted.hpp"
-
-#include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <new>
 
 namespace vkt {
 
-namespace {
-// The shaders' interface against the pipeline: every location the vertex shader reads must be
-// fed by a vertex attribute, and the fragment shader may write only the one colour attachment.
-// A mismatch is undefined behaviour that some drivers turn into a crash.
-void checkInterface(const GraphicsPipelineDesc& d) {
-    if (d.vertexCode) {
-        if (d.vertexCode->stage != VK_SHADER_STAGE_VERTEX_BIT)
-            throw Error("shader " + printable(d.vertexCode->path, 300) +
-                        ": loaded for another stage, used as the vertex shader");
-        for (uint32_t location : d.vertexCode->inputLocations) {
-            const bool fed =
-                std::any_of(d.attributes.begin(), d.attributes.end(),
-                            [&](const VkVertexInputAttributeDescription& a) { return a.location == location; });
-            if (!fed)
-                throw Error("shader " + printable(d.vertexCode->path, 300) + ": the vertex shader reads location " +
-                            std::to_string(location) + ", which the pipeline's vertex input does not provide (" +
-                            std::to_string(d.attributes.size()) + " attribute(s))");
-        }
-    }
-    if (d.fragmentCode) {
-        if (d.fragmentCode->stage != VK_SHADER_STAGE_FRAGMENT_BIT)
-            throw Error("shader " + printable(d.fragmentCode->path, 300) +
-                        ": loaded for another stage, used as the fragment shader");
-        for (uint32_t location : d.fragmentCode->outputLocations)
-            if (location != 0)
-                throw Error("shader " + printable(d.fragmentCode->path, 300) +
-                            ": the fragment shader writes location " + std::to_string(location) +
-                            ", but the render pass has one colour attachment");
-    }
-}
-} // namespace
-
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
-    checkInterface(d);
+    // What the shaders read and write against this description (support: common/spirv_file.hpp).
+    checkShaderInterface(d.vertexCode, d.attributes, d.fragmentCode);
     //> pipeline-stages
     const VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
@@ -174,59 +133,6 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
     const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
-
-const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props) {
-    // The header (VkPipelineCacheHeaderVersionOne) says whose cache it is. A driver must reject a
-    // foreign cache itself, but checking first gives a clear warning instead of silent slowness.
-    VkPipelineCacheHeaderVersionOne header{};
-    if (data.size() < sizeof header) return "shorter than its header";
-    std::memcpy(&header, data.data(), sizeof header);
-    if (header.headerSize < sizeof header || header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
-        return "corrupt header";
-    if (header.vendorID != props.vendorID || header.deviceID != props.deviceID) return "made for another device";
-    if (std::memcmp(header.pipelineCacheUUID, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
-        return "made by another driver version";
-    return nullptr;
-}
-
-//> cache-header
-PipelineCache::PipelineCache(const Device& device) : handle(device.handle) {
-    VkPhysicalDeviceProperties props{};
-    vkGetPhysicalDeviceProperties(device.physical, &props);
-    path = pipelineCachePath(props.vendorID, props.deviceID); // support: common/checked_file.hpp
-    std::vector<char> data;
-    const char* problem = nullptr;
-    if (!path.empty()) data = readPipelineCacheFile(path, problem);
-    if (!data.empty()) problem = pipelineCacheProblem(data, props);
-    if (problem) {
-        std::fprintf(stderr, "warning: pipeline cache %s ignored: %s\n", printable(path, 300).c_str(), problem);
-        data.clear();
-    }
-    loaded = !data.empty();
-    const VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
-                                         .initialDataSize = data.size(),
-                                         .pInitialData = data.data()};
-    VK_CHECK(vkCreatePipelineCache(device.handle, &info, nullptr, &handle.handle));
-}
-//< cache-header
-
-PipelineCache::~PipelineCache() {
-    size_t size = 0;
-    std::vector<char> data;
-    try { // out of memory in a destructor would end the process: the cache is then not saved
-        if (!path.empty() && vkGetPipelineCacheData(handle.parent, handle, &size, nullptr) == VK_SUCCESS && size > 0) {
-            data.resize(size);
-            // On VK_SUCCESS the second call may write fewer bytes than the first call's maximum;
-            // anything else (VK_INCOMPLETE, should the cache have grown in between) saves nothing.
-            if (vkGetPipelineCacheData(handle.parent, handle, &size, data.data()) != VK_SUCCESS) size = 0;
-            data.resize(size);
-        }
-    } catch (const std::bad_alloc&) {
-        data.clear();
-    }
-    handle.reset();
-    if (!data.empty()) savePipelineCacheFile(path, data);
 }
 
 } // namespace vkt

@@ -1,6 +1,5 @@
-// Chapter 06: the graphics pipeline (one description for the giant create-info), multisampling
-// with a resolve (added to chapter 04's render pass), and a pipeline cache kept in the user's
-// cache folder.
+// Chapter 06: the graphics pipeline (one description for the giant create-info), and multisampling
+// with a resolve (added to chapter 04's render pass).
 #pragma once
 
 #include "descriptors.hpp"
@@ -61,20 +60,5 @@ uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
 
 // Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
-
-// Why Vulkan's own header of cache `data` says it is not for this device and driver, or nullptr.
-const char* pipelineCacheProblem(const std::vector<char>& data, const VkPhysicalDeviceProperties& props);
-
-// A VkPipelineCache loaded from and saved to <cache dir>/vulkan-chapters/pipeline-<vendor>-<device>.bin.
-// A file whose header belongs to another device or driver, or is corrupt, is ignored with a warning.
-class PipelineCache {
-  public:
-    explicit PipelineCache(const Device& device);
-    ~PipelineCache(); // takes the cache's data, destroys the cache, then saves the data to the file
-
-    DeviceObject<VkPipelineCache, vkDestroyPipelineCache> handle;
-    std::string path;
-    bool loaded = false; // a valid cache file was used
-};
 
 } // namespace vkt

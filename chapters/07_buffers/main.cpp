@@ -1,4 +1,5 @@
-// Chapter 07: vertex, index and uniform buffers, staging, descriptors, push constants.
+// Chapter 07: vertex, index and uniform buffers, staging, descriptors, push constants, and the
+// pipeline cache kept between runs.
 //
 // Adds: a cube as an indexed mesh in device-local vertex and index buffers, uploaded through a
 // staging buffer (on the dedicated transfer queue, with an ownership transfer, where one exists);
@@ -6,19 +7,23 @@
 // set per frame pointing at it; push constants for a per-draw tint and exposure. --dt makes the
 // spin deterministic. New here (buffers.*): the vertex layout, staging uploads, meshes, uniform
 // buffers, descriptor set layouts, pools and sets, and the Vulkan projection; shaders/shared.h
-// holds the layouts GLSL and C++ share. Builds on chapters 01-06.
+// holds the layouts GLSL and C++ share; the pipeline cache file (pipeline_cache.*). Builds on
+// chapters 01-06.
 #include "app.hpp"
 #include "buffers.hpp"
 #include "error.hpp"
 #include "options.hpp"
 #include "pipeline.hpp"
+#include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
 #include "shared.h"
+#include "untrusted.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdio>
 #include <cstring>
 
 namespace {
@@ -111,7 +116,11 @@ void run(const vkt::Options& options) {
     const vkt::PipelineLayout layout = vkt::createPipelineLayout(device, {setLayout}, {pushRange});
     //< descriptors
 
+    //> pipeline-cache
+    // The pipeline is made through a cache that outlives the run (pipeline_cache.*, this folder).
     vkt::PipelineCache cache(app.device);
+    std::printf("pipeline cache %s: %s\n", vkt::printable(cache.path, 300).c_str(), cache.loaded ? "loaded" : "new");
+    //< pipeline-cache
     vkt::PassTarget pass(device, vkt::colourPass(loop.format(), loop.finalLayout()), dynamic);
     const vkt::Pipeline pipeline = [&] { // the modules live only while the pipeline is made (chapter 06)
         const vkt::ShaderModule vertex = vkt::createShaderModule(device, vertexCode);

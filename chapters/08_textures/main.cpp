@@ -11,6 +11,7 @@
 #include "buffers.hpp"
 #include "error.hpp"
 #include "pipeline.hpp"
+#include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"

@@ -15,6 +15,7 @@
 #include "error.hpp"
 #include "model.hpp"
 #include "pipeline.hpp"
+#include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"

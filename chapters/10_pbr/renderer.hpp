@@ -12,6 +12,7 @@
 #include "pass_target.hpp"
 #include "pass_timer.hpp"
 #include "pipeline.hpp"
+#include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "scene.hpp"

@@ -1,8 +1,8 @@
-// Fuzzes chapter 06's pipeline cache file: the project's header and checksum, then Vulkan's header.
+// Fuzzes chapter 07's pipeline cache file: the project's header and checksum, then Vulkan's header.
 #include "checked_file.hpp"
 #include "error.hpp"
 #include "fuzz_input.hpp"
-#include "pipeline.hpp"
+#include "pipeline_cache.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const char* problem = nullptr;
