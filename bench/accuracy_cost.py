@@ -639,8 +639,6 @@ def monotone_failures(name, rows):
 
 def chapter_knobs(b):
     scenes = b.scenes
-    b.knob("msaa", "06_pipeline", [("1x", ["--msaa", "1"], 0), ("4x", ["--msaa", "4"], 1), ("8x", ["--msaa", "8"], 2)],
-           ["--msaa", "4"], edges, "chapter 06's triangle; region: edge pixels", "supersampled")
     aniso = [("nearest, no mips", ["--filter", "nearest", "--no-mipmaps", "--anisotropy", "1"], 0),
              ("linear, no mips", ["--no-mipmaps", "--anisotropy", "1"], 1), ("mips, aniso 1", ["--anisotropy", "1"], 2)]
     aniso += [(f"mips, aniso {a}", ["--anisotropy", str(a)], 2 + i) for i, a in enumerate([2, 4, 8, 16], start=1)]

@@ -12,8 +12,8 @@ H=(--validation strict --headless --size 1920x1080 --frames 300 --dt 0.01)
 t() { local name=$1; shift; "$bin/$1" "${@:2}" --timings "$out/json/$name.json" >/dev/null || return 1; echo "$name done"; }
 t 03_clear 03_swapchain "${H[@]}"
 t 04_render_pass 04_render_pass "${H[@]}"
-for m in 1 4 8; do t 06_msaa$m 06_pipeline "${H[@]}" --msaa $m || echo "06_msaa$m: not supported here"; done
-t 06_msaa4_novalidation 06_pipeline --validation off --headless --size 1920x1080 --frames 300 --msaa 4
+t 06_triangle 06_pipeline "${H[@]}"
+t 06_triangle_novalidation 06_pipeline --validation off --headless --size 1920x1080 --frames 300
 t 07_cube 07_buffers "${H[@]}"
 t 08_nomips_aniso1 08_textures "${H[@]}" --no-mipmaps --anisotropy 1
 t 08_mips_aniso1 08_textures "${H[@]}" --anisotropy 1

@@ -6,7 +6,7 @@
 # VKT_LESSON_ONLY replaces it with no-ops (frame_harness_none.cpp): no timing, no read-back, no
 # offscreen images, and a run that ends when its window is closed or a signal arrives.
 if(VKT_LESSON_ONLY)
-  vkt_add_module(harness CHAPTER 05 SOURCES pass_timer.cpp frame_harness_none.cpp DEPS swapchain)
+  vkt_add_module(harness CHAPTER 05 SOURCES pass_timer.cpp harness_config.cpp frame_harness_none.cpp DEPS swapchain)
 else()
-  vkt_add_module(harness CHAPTER 05 SOURCES pass_timer.cpp frame_harness.cpp DEPS memory)
+  vkt_add_module(harness CHAPTER 05 SOURCES pass_timer.cpp harness_config.cpp frame_harness.cpp DEPS memory)
 endif()

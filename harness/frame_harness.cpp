@@ -40,6 +40,8 @@ struct FrameHarness::State {
     void addPassTime(uint64_t frame, const char* name, double ms) {
         if (frame >= config.warmup) timings.addGpuPass(name, ms); // warm-up frames are read, not counted
     }
+    Image8 lastImage(VkFormat format) const; // the last frame read back, as sRGB RGBA8
+    std::string timingsJson(const char* mode, VkExtent2D extent, uint64_t frames);
     void collect(uint32_t slot) {
         slots[slot].timer.collect([&](uint64_t frame, const char* name, double ms) { addPassTime(frame, name, ms); });
     }
@@ -131,10 +133,9 @@ void FrameHarness::readBack(uint32_t slot, VkCommandBuffer cmd, VkImage image, V
     s.lastReadbackSlot = slot;
 }
 
-Image8 FrameHarness::lastImage(VkFormat format) const {
-    const State& s = *state_;
-    if (!s.lastReadbackSlot) throw Error("no frame was read back");
-    const State::Slot& slot = s.slots[*s.lastReadbackSlot];
+Image8 FrameHarness::State::lastImage(VkFormat format) const {
+    if (!lastReadbackSlot) throw Error("no frame was read back");
+    const Slot& slot = slots[*lastReadbackSlot];
     slot.readback.invalidate();
     Image8 img{slot.readbackExtent.width, slot.readbackExtent.height, {}};
     const auto* src = static_cast<const uint8_t*>(slot.readback.mapped);
@@ -145,22 +146,25 @@ Image8 FrameHarness::lastImage(VkFormat format) const {
     return img;
 }
 
-std::string FrameHarness::timingsJson(const char* mode, VkExtent2D extent, uint64_t frames) {
-    State& s = *state_;
-    for (uint32_t slot = 0; slot < s.slots.size(); ++slot) s.collect(slot);
+std::string FrameHarness::State::timingsJson(const char* mode, VkExtent2D extent, uint64_t frames) {
+    for (uint32_t slot = 0; slot < slots.size(); ++slot) collect(slot);
     char period[32];
-    std::snprintf(period, sizeof period, "%g", double(s.device.info.limits.timestampPeriod));
-    return s.timings.json({{"device", jsonString(s.device.info.name)},
-                           {"driver", jsonString(s.device.info.driverName + " " + s.device.info.driverInfo)},
-                           {"mode", jsonString(mode)},
-                           {"size", "[" + std::to_string(extent.width) + ", " + std::to_string(extent.height) + "]"},
-                           {"frames", std::to_string(frames)},
-                           {"warmup_frames", std::to_string(s.config.warmup)},
-                           {"timestamp_period_ns", period}});
+    std::snprintf(period, sizeof period, "%g", double(device.info.limits.timestampPeriod));
+    return timings.json({{"device", jsonString(device.info.name)},
+                         {"driver", jsonString(device.info.driverName + " " + device.info.driverInfo)},
+                         {"mode", jsonString(mode)},
+                         {"size", "[" + std::to_string(extent.width) + ", " + std::to_string(extent.height) + "]"},
+                         {"frames", std::to_string(frames)},
+                         {"warmup_frames", std::to_string(config.warmup)},
+                         {"timestamp_period_ns", period}});
 }
 
-void writeRunOutputs(const Options& options, const Image8* lastFrame, const std::string* timings,
-                     std::vector<OutputFile> more) {
+void FrameHarness::writeOutputs(const Options& options, VkFormat format, const char* mode, VkExtent2D extent,
+                                uint64_t frames, std::vector<OutputFile> more) {
+    std::optional<Image8> lastFrame;
+    if (frames > 0 && (!options.output.empty() || !options.outputFloat.empty())) lastFrame = state_->lastImage(format);
+    std::optional<std::string> timings;
+    if (!options.timings.empty()) timings = state_->timingsJson(mode, extent, frames);
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files = std::move(more);
     if (lastFrame) {

@@ -39,6 +39,10 @@ struct HarnessConfig {
     bool timestamps = false;  // GPU timestamps around passes (--timings)
     uint64_t warmup = 0;      // the first frames, left out of the timings
 };
+// The harness's part of a run, from the command line: a headless run renders one frame unless
+// --frames says more, a windowed one runs until its window is closed. A usage error (exit 2) for a
+// --warmup that leaves no frame to time.
+HarnessConfig harnessConfig(const Options& options, bool windowed);
 
 class FrameHarness {
   public:
@@ -70,20 +74,17 @@ class FrameHarness {
     // state `last`) to a host buffer, and leaves it in `last`'s layout again.
     void readBack(uint32_t slot, VkCommandBuffer cmd, VkImage image, VkExtent2D extent, const ImageState& last);
 
-    // After the loop, with the GPU idle: the last frame read back (as sRGB RGBA8, from `format`),
-    // and the timings file of a run in `mode` ("headless" or "windowed") at `extent`.
-    Image8 lastImage(VkFormat format) const;
-    std::string timingsJson(const char* mode, VkExtent2D extent, uint64_t frames);
+    // After the loop, with the GPU idle: writes what `options` asked for, all or nothing. That is
+    // --output (the last frame read back, as sRGB RGBA8 from `format`), --output-float (the same,
+    // decoded to linear, unless `more` holds a file of the chapter's own at that path), --timings
+    // (of `frames` frames in `mode`, "headless" or "windowed", at `extent`), and the chapter's own
+    // files `more`.
+    void writeOutputs(const Options& options, VkFormat format, const char* mode, VkExtent2D extent, uint64_t frames,
+                      std::vector<OutputFile> more);
 
   private:
     struct State;
     std::unique_ptr<State> state_;
 };
-
-// The outputs a run was asked for, written all or nothing after the loop: --output (the last
-// frame as PNG), --output-float (the same, decoded to linear, unless `more` holds a file of the
-// chapter's own at that path), --timings, and the chapter's own files `more`.
-void writeRunOutputs(const Options& options, const Image8* lastFrame, const std::string* timings,
-                     std::vector<OutputFile> more);
 
 } // namespace vkt

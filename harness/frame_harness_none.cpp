@@ -52,15 +52,11 @@ PassTimer& FrameHarness::timer(uint32_t) {
 void FrameHarness::addPassTime(uint64_t, const char*, double) {}
 void FrameHarness::readBack(uint32_t, VkCommandBuffer, VkImage, VkExtent2D, const ImageState&) {}
 
-Image8 FrameHarness::lastImage(VkFormat) const {
-    throw needsHarness("--output and --output-float (the read-back)");
-}
-
-std::string FrameHarness::timingsJson(const char*, VkExtent2D, uint64_t) {
-    throw needsHarness("--timings");
-}
-
-void writeRunOutputs(const Options&, const Image8*, const std::string*, std::vector<OutputFile> more) {
+void FrameHarness::writeOutputs(const Options& options, VkFormat, const char*, VkExtent2D, uint64_t,
+                                std::vector<OutputFile> more) {
+    if (!options.output.empty() || !options.outputFloat.empty())
+        throw needsHarness("--output and --output-float (the read-back)");
+    if (!options.timings.empty()) throw needsHarness("--timings");
     if (!more.empty()) throw needsHarness("a chapter's own output files");
 }
 

@@ -367,17 +367,11 @@ set(ch06 $<TARGET_FILE:06_pipeline>)
 set(VKT_CACHE_ENV "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
 vkt_render_test(06_pipeline_triangle LABEL 06_pipeline CMD ${ch06} --size 320x240 --output ${VKT_TEST_OUT}/06_1x.png
                 CHECK triangle ${VKT_TEST_OUT}/06_1x.png)
-vkt_render_test(06_pipeline_triangle_msaa4 LABEL 06_pipeline CMD ${ch06} --size 320x240 --msaa 4 --output ${VKT_TEST_OUT}/06_4x.png
-                CHECK msaa ${VKT_TEST_OUT}/06_1x.png ${VKT_TEST_OUT}/06_4x.png)
-set_tests_properties(06_pipeline_triangle_msaa4 PROPERTIES DEPENDS 06_pipeline_triangle)
 vkt_render_test(06_pipeline_triangle_odd_size LABEL 06_pipeline CMD ${ch06} --size 201x157 --output ${VKT_TEST_OUT}/06_odd.png
                 CHECK triangle ${VKT_TEST_OUT}/06_odd.png)
-vkt_test(06_pipeline_msaa_unsupported LABEL 06_pipeline EXIT 1 CMD ${ch06} --headless --validation strict --msaa 16
-         STDERR_HAS "--msaa 16: .* offers" STDERR_LINES_MAX 1)
-vkt_test(06_pipeline_msaa_not_power_of_two LABEL 06_pipeline EXIT 2 CMD ${ch06} --msaa 3 STDERR_HAS "power of two")
 vkt_windowed_test(06_pipeline_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240)
 # Dynamic rendering (chapter 04's PassTarget) draws the same images as the render pass, bit for bit,
-# in chapters 06-09: with and without MSAA's resolve, and with chapter 09's depth attachment.
+# in chapters 06-10: with chapter 09's depth attachment, and with chapter 10's MSAA resolve.
 # vkt_dynamic_equals(NAME LABEL REFERENCE_TEST REFERENCE.png PROGRAM ARGS...)
 function(vkt_dynamic_equals name label reference_test reference)
   vkt_render_test(${name} LABEL ${label} CMD ${ARGN} --dynamic-rendering --output ${VKT_TEST_OUT}/${name}.png
@@ -385,10 +379,8 @@ function(vkt_dynamic_equals name label reference_test reference)
   set_tests_properties(${name} PROPERTIES DEPENDS ${reference_test})
 endfunction()
 vkt_dynamic_equals(06_pipeline_dynamic 06_pipeline 06_pipeline_triangle 06_1x.png ${ch06} --size 320x240)
-vkt_dynamic_equals(06_pipeline_dynamic_msaa4 06_pipeline 06_pipeline_triangle_msaa4 06_4x.png ${ch06} --size 320x240
-                   --msaa 4)
 vkt_windowed_test(06_pipeline_dynamic_windowed LABEL 06_pipeline PROGRAM 06_pipeline SIZE 320x240
-                  ARGS --msaa 4 --dynamic-rendering)
+                  ARGS --dynamic-rendering)
 
 # The pipeline cache is chapter 07's.
 # A relative XDG_CACHE_HOME is ignored, as the XDG specification says: the cache goes under
@@ -739,7 +731,7 @@ set_tests_properties(figures_fresh PROPERTIES LABELS "docs" PASS_REGULAR_EXPRESS
 
 # ---- numerics: chapter 10's shading functions over hard inputs, against a double reference ----
 add_executable(numerics numerics/numerics.cpp)
-target_link_libraries(numerics PRIVATE vkt::shaders vkt_warnings)
+target_link_libraries(numerics PRIVATE vkt::buffers vkt_warnings)
 set_target_properties(numerics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 add_dependencies(numerics spirv)
 vkt_test(numerics_harness LABEL numerics CMD $<TARGET_FILE:numerics> --validation strict

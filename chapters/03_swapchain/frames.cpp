@@ -9,13 +9,8 @@
 namespace vkt {
 
 FrameLoop::FrameLoop(const FrameLoopConfig& config)
-    : device_(*config.device), window_(config.window), config_(config), harness_(device_,
-                                                                                 {.frames = config.frames,
-                                                                                  .dt = config.dt,
-                                                                                  .readback = config.readback,
-                                                                                  .timestamps = config.timestamps,
-                                                                                  .warmup = config.warmup},
-                                                                                 kFramesInFlight) {
+    : device_(*config.device), window_(config.window), config_(config),
+      harness_(device_, config.harness, kFramesInFlight) {
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                            .queueFamilyIndex = device_.families.graphics};
@@ -75,10 +70,10 @@ void FrameLoop::createTarget() {
                                   .graphicsFamily = device_.families.graphics,
                                   .presentFamily = *device_.families.present,
                                   .oldSwapchain = swapchain_.handle,
-                                  .readback = config_.readback,
+                                  .readback = config_.harness.readback,
                                   .extraUsage = config_.extraUsage});
     //< recreate-swapchain
-    if (config_.readback && !readableFormat(swapchain_.format))
+    if (config_.harness.readback && !readableFormat(swapchain_.format))
         throw Error("--output needs an 8-bit RGBA or BGRA swapchain format, and this surface offers format " +
                     std::to_string(int(swapchain_.format)));
     target_ = {.format = swapchain_.format, .extent = swapchain_.extent, .images = swapchain_.images};
@@ -163,7 +158,7 @@ std::optional<Frame> FrameLoop::begin() {
     harness_.commandsBegun(f.slot, slot.cmd, f.number);
 
     // A window's close or a signal can make any frame the last: each is read back.
-    f.readBack = config_.readback;
+    f.readBack = config_.harness.readback;
     f.cmd = slot.cmd;
     f.image = target_.images[f.imageIndex];
     f.view = view(f.imageIndex);

@@ -36,11 +36,7 @@ struct FrameLoopConfig {
     Extent2D size{800, 600};  // headless image size (a window has its own)
     VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
     VkFormat headlessFormat = VK_FORMAT_B8G8R8A8_SRGB;
-    uint64_t frames = 0;              // begin() ends the loop after this many frames; 0: when the window closes
-    std::optional<double> dt;         // animation time per frame; without it, the time since the first frame
-    bool readback = false;            // keep the last frame for the harness (--output, --output-float)
-    bool timestamps = false;          // GPU timestamps around passes: only when something reads them (--timings)
-    uint64_t warmup = 0;              // the first frames, left out of the timings file
+    HarnessConfig harness;            // --frames, --dt, --output, --timings, --warmup: the test harness's
     VkImageUsageFlags extraUsage = 0; // what the chapter does to a frame's image besides rendering to it
 };
 

@@ -38,9 +38,6 @@ Device createAppDevice(const Instance& instance, const Window* window, DeviceReq
 }
 
 FrameLoopConfig loopConfig(const Options& options, const Device& device, Window* window, VkImageUsageFlags usage) {
-    if (!window && !options.frames && options.warmup > 0) // headless renders one frame: nothing left to time
-        throw UsageError("--warmup " + std::to_string(options.warmup) +
-                         " leaves no frame to time: a headless run renders 1 frame unless --frames says more");
     VkPresentModeKHR presentMode = parsePresentMode(options.presentMode);
     if (window) {
         std::string note;
@@ -52,12 +49,7 @@ FrameLoopConfig loopConfig(const Options& options, const Device& device, Window*
             .window = window,
             .size = requestedSize(options),
             .presentMode = presentMode,
-            // Headless renders one frame unless told otherwise; a window runs until it is closed.
-            .frames = options.frames.value_or(window ? 0 : 1),
-            .dt = options.dt,
-            .readback = !options.output.empty() || !options.outputFloat.empty(),
-            .timestamps = !options.timings.empty(),
-            .warmup = options.warmup,
+            .harness = harnessConfig(options, window != nullptr),
             .extraUsage = usage};
 }
 
@@ -83,15 +75,9 @@ VkClearColorValue animatedClearColour(double seconds) {
 
 //> finish
 void RenderApp::finish(std::vector<OutputFile> more) {
-    // The harness reads what the frames wrote once the GPU is idle (as it is when the loop ends).
-    loop.waitIdle();
-    std::optional<Image8> image;
-    if (loop.framesRendered() > 0 && (!options.output.empty() || !options.outputFloat.empty()))
-        image = loop.harness().lastImage(loop.format());
-    std::optional<std::string> timings;
-    if (!options.timings.empty())
-        timings = loop.harness().timingsJson(headless ? "headless" : "windowed", loop.extent(), loop.framesRendered());
-    writeRunOutputs(options, image ? &*image : nullptr, timings ? &*timings : nullptr, std::move(more));
+    loop.waitIdle(); // the harness reads what the frames wrote once the GPU is idle
+    loop.harness().writeOutputs(options, loop.format(), headless ? "headless" : "windowed", loop.extent(),
+                                loop.framesRendered(), std::move(more));
     std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(loop.framesRendered()));
     if (window) std::printf("swapchain recreations: %u\n", loop.recreations());
 }

@@ -39,28 +39,6 @@ std::vector<VkDescriptorSet> allocateSets(VkDevice device, VkDescriptorPool pool
     return sets;
 }
 
-PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
-                                    const std::vector<VkPushConstantRange>& pushRanges) {
-    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                          .setLayoutCount = static_cast<uint32_t>(setLayouts.size()),
-                                          .pSetLayouts = setLayouts.data(),
-                                          .pushConstantRangeCount = static_cast<uint32_t>(pushRanges.size()),
-                                          .pPushConstantRanges = pushRanges.data()};
-    PipelineLayout layout(device);
-    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout.handle));
-    return layout;
-}
-void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                           VkBuffer buffer) {
-    const VkDescriptorBufferInfo info{buffer, 0, VK_WHOLE_SIZE};
-    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                     .dstSet = set,
-                                     .dstBinding = binding,
-                                     .descriptorCount = 1,
-                                     .descriptorType = type,
-                                     .pBufferInfo = &info};
-    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-}
 //< descriptor-impl
 
 } // namespace vkt

@@ -62,8 +62,8 @@ void run(const vkt::Options& options) {
 
     //> pipeline
     // The shader sees one storage image at binding 0. descriptors.cpp (this folder) creates the
-    // set layout, the pool and the pipeline layout; each call returns an owner that destroys its
-    // object when it goes.
+    // set layout and the pool, shader.cpp the pipeline layout; each call returns an owner that
+    // destroys its object when it goes.
     const std::vector<VkDescriptorSetLayoutBinding> bindings = {
         {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
     const vkt::DescriptorSetLayout setLayout = vkt::createSetLayout(dev, bindings);

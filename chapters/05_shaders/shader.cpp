@@ -14,6 +14,17 @@ ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader) {
 }
 
 //> compute-pipeline
+PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts,
+                                    const std::vector<VkPushConstantRange>& pushRanges) {
+    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                          .setLayoutCount = static_cast<uint32_t>(setLayouts.size()),
+                                          .pSetLayouts = setLayouts.data(),
+                                          .pushConstantRangeCount = static_cast<uint32_t>(pushRanges.size()),
+                                          .pPushConstantRanges = pushRanges.data()};
+    PipelineLayout layout(device);
+    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout.handle));
+    return layout;
+}
 Pipeline createComputePipeline(VkDevice device, const ShaderModule& module, VkPipelineLayout layout,
                                const Specialization* constants) {
     const VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,

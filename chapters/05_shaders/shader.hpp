@@ -26,6 +26,12 @@ using Pipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
 
 ShaderModule createShaderModule(VkDevice device, const SpirvShader& shader);
 
+//> pipeline-layout
+// What a pipeline's shaders may access: descriptor set layouts and push-constant ranges.
+PipelineLayout createPipelineLayout(VkDevice device, const std::vector<VkDescriptorSetLayout>& setLayouts = {},
+                                    const std::vector<VkPushConstantRange>& pushRanges = {});
+//< pipeline-layout
+
 // A compute pipeline of `module`'s "main" with `layout` and optional specialization constants.
 class Specialization;
 Pipeline createComputePipeline(VkDevice device, const ShaderModule& module, VkPipelineLayout layout,

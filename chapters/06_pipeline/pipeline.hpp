@@ -1,8 +1,6 @@
-// Chapter 06: the graphics pipeline (one description for the giant create-info), and multisampling
-// with a resolve (added to chapter 04's render pass).
+// Chapter 06: the graphics pipeline, with one description for the giant create-info.
 #pragma once
 
-#include "descriptors.hpp"
 #include "render_pass.hpp"
 #include "shader.hpp"
 
@@ -50,13 +48,6 @@ struct GraphicsPipelineDesc {
 };
 //< builder
 Pipeline createGraphicsPipeline(VkDevice device, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
-
-//> add-multisampling
-// Makes attachment 0 of chapter 04's pass multisampled and adds a single-sample resolve target
-// after the attachments already there: the framebuffer then lists the multisampled image first
-// and the target image at the returned index.
-uint32_t addMultisampling(RenderPassDesc& desc, VkSampleCountFlagBits samples);
-//< add-multisampling
 
 // Viewport and scissor are dynamic state in these pipelines: set them to the whole image.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);

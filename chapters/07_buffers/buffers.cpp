@@ -78,6 +78,17 @@ std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size
     return buffers;
 }
 
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                           VkBuffer buffer) {
+    const VkDescriptorBufferInfo info{buffer, 0, VK_WHOLE_SIZE};
+    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                     .dstSet = set,
+                                     .dstBinding = binding,
+                                     .descriptorCount = 1,
+                                     .descriptorType = type,
+                                     .pBufferInfo = &info};
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer) {
     writeBufferDescriptor(device, set, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer.handle);
 }

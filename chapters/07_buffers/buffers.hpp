@@ -101,6 +101,9 @@ void drawMesh(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline, VkPip
 // Host-visible, coherent, mapped uniform buffers: one per frame in flight, so that the CPU writes
 // frame N+1's while the GPU still reads frame N's.
 std::vector<Buffer> createUniformBuffers(const Device& device, VkDeviceSize size, uint32_t count);
+// Points `binding` of `set` at the whole of `buffer`, as a descriptor of `type` (uniform or storage).
+void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                           VkBuffer buffer);
 // Points `binding` of `set` at the whole of `buffer`, a uniform buffer.
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer);
 

@@ -6,6 +6,7 @@
 
 #include "app.hpp"
 #include "check.hpp"
+#include "multisample.hpp"
 #include "vk_text.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>

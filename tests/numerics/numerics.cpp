@@ -28,6 +28,7 @@
 //   the weak white furnace holds.
 #include "app.hpp"
 #include "barriers.hpp"
+#include "buffers.hpp"
 #include "descriptors.hpp"
 #include "device.hpp"
 #include "error.hpp"

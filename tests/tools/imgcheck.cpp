@@ -6,7 +6,6 @@
 //   imgcheck clearpfm IMG.pfm SECONDS           the same for --output-float: linear floats, finite
 //   imgcheck pattern IMG.png PATTERN CELL       chapter 05: every pixel is the compute pattern
 //   imgcheck triangle IMG.png                   chapter 06: interior, outside and area of the triangle
-//   imgcheck msaa ONE.png FOUR.png              chapter 06: 4x differs from 1x only on edge pixels
 //   imgcheck differ A.png B.png TOL FRACTION    at least FRACTION of pixels differ by more than TOL
 //   imgcheck mips DIR LEVELS                    chapter 08: each DIR/mipN.png is the 2x2 average of mipN-1
 //   imgcheck coverage IMG.png FRACTION          at least FRACTION of pixels are not the background
@@ -223,24 +222,6 @@ int triangle(const Img& img) {
     if (insideChecked == 0 || insideBad || outsideBad)
         return fail("triangle pixels differ from the barycentric interpolation");
     return areaError <= 0.01 ? 0 : fail("covered area differs from the analytic area by more than 1%");
-}
-
-int msaa(const Img& one, const Img& four) {
-    if (one.w != four.w || one.h != four.h) return fail("sizes differ");
-    const Tri t(one.w, one.h);
-    size_t interiorDiff = 0, edgeDiff = 0;
-    for (int y = 0; y < one.h; ++y)
-        for (int x = 0; x < one.w; ++x) {
-            int diff = 0;
-            for (int c = 0; c < 3; ++c) diff = std::max(diff, std::abs(one.at(x, y)[c] - four.at(x, y)[c]));
-            double l[3], d;
-            t.at(x + 0.5, y + 0.5, l, d);
-            if (d >= 1.5 && diff > 2) ++interiorDiff;
-            if (d < 1.5 && diff > 2) ++edgeDiff;
-        }
-    std::printf("msaa: %zu edge pixels differ, %zu pixels away from edges differ\n", edgeDiff, interiorDiff);
-    if (interiorDiff) return fail("4x differs from 1x away from the edges");
-    return edgeDiff > 0 ? 0 : fail("4x does not differ from 1x at the edges: no multisampling happened");
 }
 
 // ---- chapter 07: the cube's transforms as its doc specifies them, in double precision ----
@@ -462,7 +443,6 @@ int main(int argc, char** argv) {
     if (cmd == "clear" && argc == 4) return clear(load(argv[2]), std::atof(argv[3]));
     if (cmd == "pattern" && argc == 5) return pattern(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
     if (cmd == "triangle" && argc == 3) return triangle(load(argv[2]));
-    if (cmd == "msaa" && argc == 4) return msaa(load(argv[2]), load(argv[3]));
     if (cmd == "differ" && argc == 6)
         return differ(load(argv[2]), load(argv[3]), std::atoi(argv[4]), std::atof(argv[5]));
     if (cmd == "mips" && argc == 4) return mips(argv[2], std::atoi(argv[3]));

@@ -2,7 +2,10 @@
 """The learner's path against its budgets, measured by what a chapter's main.cpp pulls in.
 
 A chapter's reading path is the include closure of its main.cpp, minus the files tagged harness or
-support. The closure follows every quoted `#include "..."` (angle includes are the system's and the
+support. A reader skips a tagged file, so the closure does not go on through it: a lesson that
+only the harness includes (chapter 05's memory, with which the harness makes its images) is on its
+own chapter's path, not on every path whose frame loop reaches the harness. The report lists such
+lessons for each chapter as "behind tagged files". The closure follows every quoted `#include "..."` (angle includes are the system's and the
 libraries', not this project's), resolved as the build resolves it: the including file's folder
 first, then every chapter folder, common/, harness/ and shaders/ (the include directories of the targets);
 each header it reaches brings its .cpp beside it, where there is one, and that .cpp's includes. A
@@ -219,6 +222,7 @@ class Measure:
                         break
         self.closure = {c: self.close(f"chapters/{c}/main.cpp") for c in self.chapters
                         if f"chapters/{c}/main.cpp" in self.sources}
+        self.built = {c: self.close(f"chapters/{c}/main.cpp", through_tagged=True) for c in self.closure}
 
     def resolve(self, including, name, quiet=False):
         for folder in [os.path.dirname(including)] + self.folders:
@@ -232,12 +236,15 @@ class Measure:
             self.unresolved.append((including, name))
         return None
 
-    def close(self, main):
-        """The files reached from main, in the order a reader meets them."""
+    def close(self, main, through_tagged=False):
+        """The files reached from main, in the order a reader meets them; `through_tagged`: the
+        build's closure, which goes on through tagged files too."""
         order, seen, todo = [], {main}, [main]
         while todo:
             rel = todo.pop(0)
             order.append(rel)
+            if self.sources[rel].tag and not through_tagged:  # skipped by the reader, and what it includes
+                continue
             reached = [self.resolve(rel, name) for name in self.sources[rel].includes]
             stem, ext = os.path.splitext(rel)
             if ext in (".hpp", ".h"):
@@ -251,6 +258,10 @@ class Measure:
 
     def path(self, chapter):
         return [f for f in self.closure[chapter] if not self.sources[f].tag]
+
+    def behind_tagged(self, chapter):
+        """Lesson files the chapter's program is built with that only tagged files include."""
+        return [f for f in self.built[chapter] if not self.sources[f].tag and f not in self.closure[chapter]]
 
     def totals(self, files):
         return sum(self.sources[f].code for f in files), sum(self.sources[f].lines for f in files)
@@ -332,6 +343,8 @@ def main():
         skipped = [f for f in m.closure[c] if m.sources[f].tag]
         for f in skipped:
             print(f"  skipped ({m.sources[f].tag}): {f}")
+        for f in m.behind_tagged(c):
+            print(f"  behind tagged files (on its own chapter's path): {f}")
     print()
 
     path_code, path_lines = m.totals(m.path(PATH_CHAPTER)) if PATH_CHAPTER in m.closure else (0, 0)
