@@ -1,7 +1,7 @@
 """Figures of docs/src/10_pbr_brdf.md's guard-cost paragraph: the PBR pass with the numerical
 guards against the same shaders with BRDF_GUARDS 0, from committed runs of bench/guard_cost.py on
-lavapipe and on the H200 (the H200's run is of the code before the vertex shader took over the
-normals' guards: its README says so)."""
+lavapipe and on the H200 (twice: this code, and the code before the normal map's normal went
+through normalizeFinite; each run's README says which commit it measured)."""
 import os
 import sys
 
@@ -10,7 +10,8 @@ from figures import fixed  # noqa: E402
 
 PAGE = "docs/src/10_pbr_brdf.md"
 RUNS = [("lavapipe", "bench/results/2026-12-24-lavapipe/guard_cost", "this code"),
-        ("H200", "bench/results/2026-12-24-h200-fixes/guard_cost",
+        ("H200", "bench/results/2026-12-24-h200-guards/guard_cost", "this code"),
+        ("H200 before", "bench/results/2026-12-24-h200-fixes/guard_cost",
          "877a689, before the normals' guards moved to the vertex shader")]
 
 
@@ -35,7 +36,7 @@ def collect(data):
         within = all(s["ratio"] <= 1.05 for s in report["scenes"])
         lines.append("")
         separated = all(s["separated"] for s in report["scenes"])
-        lines.append(f"On {name}, the guarded pass's median is {'within' if within else 'not within'} the 1.05 times "
+        lines.append(f"On {name.replace(' before', ', at 877a689')}, the guarded pass's median is {'within' if within else 'not within'} the 1.05 times "
                      "the unguarded one that the design allows"
                      + ("" if within else f" (at most {fixed(max(s['ratio'] for s in report['scenes']), 2)}x)")
                      + ("." if separated else "; these repeats do not separate the two builds, so the machine "
