@@ -109,15 +109,17 @@ std::string printable(std::string_view text, size_t maxChars, bool escapeBacksla
 std::string outOfRange(const std::string& name, double value, ValueRange range) {
     if (value >= range.lo && value <= range.hi) return ""; // false for a NaN
     if (std::isnan(value)) return name + " is not a number";
-    auto shortest = [](double d) { // the fewest digits that read back as `d`: 1.0000001 is not "1"
-        char text[32];
-        for (int digits = 6; digits <= 17; ++digits) {
-            std::snprintf(text, sizeof text, "%.*g", digits, d);
-            if (std::strtod(text, nullptr) == d) break;
-        }
-        return std::string(text);
-    };
-    return name + " " + shortest(value) + " is outside [" + shortest(range.lo) + ", " + shortest(range.hi) + "]";
+    return name + " " + shortestDecimal(value) + " is outside [" + shortestDecimal(range.lo) + ", " +
+           shortestDecimal(range.hi) + "]";
+}
+
+std::string shortestDecimal(double d) {
+    char text[32];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, d);
+        if (std::strtod(text, nullptr) == d) break;
+    }
+    return text;
 }
 
 std::string firstOutOfRange(const std::vector<NamedValues>& values) {

@@ -41,6 +41,9 @@ struct ValueRange {
     double lo, hi;
 };
 std::string outOfRange(const std::string& name, double value, ValueRange range);
+// The fewest digits (at least 6) that read back as `d`: 1.0000001 is not "1", and 268435457 stays
+// 268435457.
+std::string shortestDecimal(double d);
 // The first of several values outside its range, each named NAME, or NAME[i] in a list of more
 // than one ("Kd[0] -5 is outside [0, 1]"), or "".
 struct NamedValues {

@@ -9,8 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <span>
 #include <string>
@@ -56,7 +54,8 @@ class Field {
         expect(Json::value_t::number_float, "a number");
         const double d = v_.get<double>();
         if (!std::isfinite(d)) fail("the number is not finite");
-        if (d < lo || d > hi) fail("must be in [" + format(lo) + ", " + format(hi) + "], got " + format(d));
+        if (d < lo || d > hi)
+            fail("must be in [" + shortestDecimal(lo) + ", " + shortestDecimal(hi) + "], got " + shortestDecimal(d));
         return d;
     }
     glm::vec3 vec3(double lo, double hi) const {
@@ -103,15 +102,6 @@ class Field {
         if (v_.is_string()) return "the string " + quote(v_.get_ref<const std::string&>(), 40);
         if (v_.is_null() || v_.is_boolean()) return v_.dump(); // "null", "true": not "null null"
         return std::string(v_.type_name()) + " " + v_.dump();
-    }
-    // The shortest text that reads back as the same double: 268435457 stays 268435457.
-    static std::string format(double d) {
-        char buf[32];
-        for (int digits = 6; digits <= 17; ++digits) {
-            std::snprintf(buf, sizeof buf, "%.*g", digits, d);
-            if (std::strtod(buf, nullptr) == d) break;
-        }
-        return buf;
     }
     const std::string& file_;
     const Json& v_;
