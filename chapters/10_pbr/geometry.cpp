@@ -202,9 +202,11 @@ std::string materialProblem(const PbrMaterial& m) {
 Model loadModel(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".obj") return loadObjModel(path);
-    if (ext == ".gltf" || ext == ".glb") return loadGltf(path);
-    throw Error("model " + printable(path, 300) + ": expected a .obj, .gltf or .glb file");
+    if (ext != ".obj" && ext != ".gltf" && ext != ".glb")
+        throw Error("model " + printable(path, 300) + ": expected a .obj, .gltf or .glb file");
+    Model model = ext == ".obj" ? loadObjModel(path) : loadGltf(path);
+    for (const std::string& note : model.notes) warn("model " + printable(path, 300) + ": " + note);
+    return model;
 }
 
 Scene modelScene(const std::string& defaultScene, const std::string& modelPath) {
@@ -215,7 +217,6 @@ Scene modelScene(const std::string& defaultScene, const std::string& modelPath) 
     scene.materials.clear();
     scene.images.clear();
     Model model = loadModel(modelPath);
-    for (const std::string& note : model.notes) warn("model " + printable(modelPath, 300) + ": " + note);
     scene.meshes = std::move(model.meshes);
     scene.materials = std::move(model.materials);
     scene.images = std::move(model.images);

@@ -120,7 +120,8 @@ struct Model {
 
 // By extension: .obj (chapter 09's loader, with the MTL PBR extension Pr/Pm/Ke/norm), .gltf or
 // .glb. vkt::Error naming the file and the problem (a missing buffer, an index out of range, a
-// feature the chapter does not draw: skins, morph targets, a required extension).
+// feature the chapter does not draw: skins, morph targets, a required extension). Its notes are
+// printed as warnings naming the file.
 Model loadModel(const std::string& path);
 Model loadGltf(const std::string& path);
 Model loadObjModel(const std::string& path);

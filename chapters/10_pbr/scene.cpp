@@ -137,7 +137,6 @@ void addModel(Scene& scene, Field& f, const std::string& file, int material, con
     } catch (const Error& e) {
         f.at("model").fail(e.what());
     }
-    for (const std::string& note : model.notes) warn("model " + printable(file, 300) + ": " + note);
     const int meshBase = int(scene.meshes.size()), materialBase = int(scene.materials.size());
     const int imageBase = int(scene.images.size());
     for (ModelImage& image : model.images) scene.images.push_back(std::move(image));
