@@ -31,7 +31,9 @@ RenderPassDesc colourPass(VkFormat format, VkImageLayout finalLayout) {
             .dstStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
             .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
             .dstAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-    // Out: a read-back copy after the pass sees the finished colour.
+    // Out: a read-back copy after the pass sees the finished colour. Only a copy needs this one
+    // (the test harness's read-back, or a chapter's own): presentation is ordered by the frame's
+    // semaphore instead. A pass whose result a shader reads next names that read here instead.
     d.out = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
              .dstStages = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
              .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
