@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 namespace vkt {
 
@@ -34,6 +35,50 @@ void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, co
 void countLostValidationMessage(const char* kind) {
     if (std::strcmp(kind, "loader") != 0) ++validationCounters().errors;
     std::fputs("[general error] a validation message was lost: out of memory\n", stderr);
+}
+
+namespace {
+struct Held {
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
+    const char* kind;
+    std::string text;
+};
+struct Holding {
+    bool on = false;
+    std::vector<Held> messages;
+};
+Holding& holding() {
+    static Holding h; // outlives every instance: the layer may report from inside vkDestroyInstance
+    return h;
+}
+} // namespace
+
+void holdValidationMessages() {
+    holding().on = true;
+}
+
+std::string firstHeldValidationMessage() {
+    return holding().messages.empty() ? "" : holding().messages.front().text;
+}
+
+void releaseValidationMessages() {
+    Holding& h = holding();
+    h.on = false;
+    for (const Held& m : h.messages) reportValidationMessage(m.severity, m.kind, m.text);
+    h.messages.clear();
+}
+
+void dropValidationMessages() {
+    holding().on = false;
+    holding().messages.clear();
+}
+
+void deliverValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind, std::string text) {
+    Holding& h = holding();
+    if (h.on)
+        h.messages.push_back({severity, kind, std::move(text)});
+    else
+        reportValidationMessage(severity, kind, text);
 }
 
 } // namespace vkt

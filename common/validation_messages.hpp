@@ -1,12 +1,14 @@
 // How a validation message is reported: printed as "[<kind> <level>] text" and counted by its
 // severity, so that runChapter (app.hpp) ends a --validation strict run with exit code 3.
 //
-// harness: safe to skip on a first read. Chapter 01's debug callback hands each message here.
+// harness: safe to skip on a first read. Chapter 01's debug callback hands each message here, and
+// holds them back while the instance is being created.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 namespace vkt {
 
@@ -18,5 +20,18 @@ void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, co
 
 // A message that could not be reported (out of memory to copy or print it): it still counts.
 void countLostValidationMessage(const char* kind);
+
+// Messages that arrive while the instance is being created are held back: if creation fails, one error
+// line names the cause and quotes the loader's first message instead of a cascade of lines. The
+// state is the process's, not an instance's, so the debug callback needs no user data that must
+// outlive the instance. holdValidationMessages() starts holding; releaseValidationMessages()
+// reports what was held, and from then on every message as it comes; dropValidationMessages()
+// forgets them (creation failed, and its one error says why).
+void holdValidationMessages();
+std::string firstHeldValidationMessage(); // "" when none was held
+void releaseValidationMessages();
+void dropValidationMessages();
+// A message from the debug callback: held, or reported at once.
+void deliverValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind, std::string text);
 
 } // namespace vkt

@@ -21,51 +21,24 @@ bool contains(const std::vector<VkExtensionProperties>& list, const std::string&
                        [&](const VkExtensionProperties& e) { return name == e.extensionName; });
 }
 
-struct Message {
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity;
-    const char* kind; // validation, performance, general, or loader
-    std::string text;
-};
-
-} // namespace
-
-// Messages that arrive while vkCreateInstance runs are held back: if creation fails, one error
-// line names the cause and quotes the loader's first message instead of a cascade of lines. From
-// then on, until vkDestroyInstance has returned, every message is printed and counted as it comes.
-struct MessageSink {
-    bool holding = true;
-    std::vector<Message> held;
-};
-
-namespace {
-
-// Each message is printed and counted by the harness's reportValidationMessage, which is what
-// lets --validation strict fail a run (exit code 3) that any validation message reached.
-void report(const Message& m) {
-    reportValidationMessage(m.severity, m.kind, m.text);
-}
-
 //> debug-callback
 // It never aborts: the chapter goes on and runChapter decides the exit code (3 under strict)
 // once everything is torn down.
 VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                              VkDebugUtilsMessageTypeFlagsEXT types,
-                                             const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+                                             const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
     // The loader names its messages "Loader Message"; the validation layer's carry a VUID or its
     // own names.
     const bool fromLoader = data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0;
     try { // no exception may unwind into the layer and the loader that called us
-        Message m{severity,
-                  (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)    ? "validation"
-                  : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
-                  : fromLoader                                                ? "loader"
-                                                                              : "general",
-                  data->pMessage ? data->pMessage : "(no message)"};
-        auto* sink = static_cast<MessageSink*>(user);
-        if (sink && sink->holding)
-            sink->held.push_back(std::move(m));
-        else
-            report(m);
+        // Printed and counted (or, while the instance is being created, held back) by the
+        // harness's message counting: what lets --validation strict fail a run (exit code 3).
+        deliverValidationMessage(severity,
+                                 (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)    ? "validation"
+                                 : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
+                                 : fromLoader                                                ? "loader"
+                                                                                             : "general",
+                                 data->pMessage ? data->pMessage : "(no message)");
     } catch (...) { // out of memory to copy or print it: the message still counts
         countLostValidationMessage(fromLoader ? "loader" : "general");
     }
@@ -168,12 +141,9 @@ Instance createInstance(const InstanceConfig& config) {
     //< app-info
 
     // Chained into vkCreateInstance, the messenger also reports on instance creation and
-    // destruction: the layer keeps pUserData until vkDestroyInstance, so it points at the sink
-    // the Instance owns, not at anything on this stack frame.
+    // destruction. It needs no user data: where messages go is the process's (the harness's).
     //> instance-chain
-    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
-    MessageSink& sink = *instance.sink;
-    messengerInfo.pUserData = &sink;
+    const VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo();
     const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
     const VkValidationFeaturesEXT validationFeatures{
         .sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
@@ -199,19 +169,18 @@ Instance createInstance(const InstanceConfig& config) {
         .enabledExtensionCount = static_cast<uint32_t>(extensionNames.size()),
         .ppEnabledExtensionNames = extensionNames.data(),
     };
+    holdValidationMessages(); // until creation has succeeded or failed
     const VkResult result = vkCreateInstance(&createInfo, nullptr, &instance.handle);
     //< instance-create-info
 
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
-        const std::string said =
-            sink.held.empty() ? "" : "; the loader said: " + printable(sink.held.front().text, 4000, false);
+        const std::string first = firstHeldValidationMessage();
+        dropValidationMessages();
         throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
                     "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" +
-                    said);
+                    (first.empty() ? "" : "; the loader said: " + printable(first, 4000, false)));
     }
-    sink.holding = false; // from now on messages are printed as they arrive
-    for (const Message& m : sink.held) report(m);
-    sink.held.clear();
+    releaseValidationMessages(); // from now on messages are printed as they arrive
     VK_CHECK(result);
 
     //> create-messenger
@@ -228,10 +197,6 @@ Instance createInstance(const InstanceConfig& config) {
 
     return instance;
 }
-
-Instance::Instance() : MessageSinkOwner{std::make_unique<MessageSink>()} {}
-Instance::Instance(Instance&&) noexcept = default;
-Instance::~Instance() = default;
 
 void destroyDebugMessenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
                            const VkAllocationCallbacks* allocator) {
