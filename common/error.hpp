@@ -4,6 +4,8 @@
 // line: which call or which file failed and why. vkt::UsageError is the same for a bad command
 // line. vkt::runChapter (app.hpp) turns them into exit codes 1 and 2. Chapter 01's check.hpp
 // turns a failed Vulkan call into a vkt::Error.
+//
+// support: safe to skip on a first read.
 #pragma once
 
 #include <stdexcept>
