@@ -3,7 +3,9 @@ main.cpp, each header with its .cpp, minus the files tagged harness or support),
 sources themselves (the committed data here is the code) by tests/tools/path_budget.py, the
 path_budget test's own measure, so the table counts what the budgets hold. Lines are every line,
 blank and comment lines included (a reader sees them); code lines are neither blank nor comment
-only. The folder counts ("lines it adds") are every .cpp and .hpp file of the chapter's folder."""
+only. The whole closure is what the program is built from: the closure that goes on through the
+tagged files too. The folder counts ("lines it adds") are every .cpp and .hpp file of the
+chapter's folder."""
 import os
 import sys
 
@@ -37,10 +39,10 @@ def collect(data):
     for c in m.chapters:
         path = m.path(c)
         code, lines = m.totals(path)
-        whole = m.totals(m.closure[c])[1]
+        whole = m.totals(m.built[c])[1]
         reached = first[c]
         common = f"{stems(reached)} ({m.totals(reached)[0]:,} code lines)" if reached else "none"
-        rows.append(f"| {c} | {len(path)} | {code:,} | {lines:,} | {len(m.closure[c])}, {whole:,} | {common} |")
+        rows.append(f"| {c} | {len(path)} | {code:,} | {lines:,} | {len(m.built[c])}, {whole:,} | {common} |")
     data.table("readme/path.md", "<sub>Counted by tests/tools/path_budget.py (through bench/figure_sources/"
                "path.py) from the sources as they are committed.</sub>\n\n" + "\n".join(rows))
 
