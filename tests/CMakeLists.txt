@@ -133,7 +133,8 @@ vkt_class("escaped names" printed_names printed_names_can_fail)
 # unit tests' suites): it must name what the tests hold now.
 add_test(NAME reliability_classes_fresh COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/tools/reliability_classes.py"
          "${PROJECT_BINARY_DIR}" --check "${PROJECT_SOURCE_DIR}/docs/data/reliability_classes.md")
-set_tests_properties(reliability_classes_fresh PROPERTIES LABELS "docs" PASS_REGULAR_EXPRESSION "reliability classes fresh")
+set_tests_properties(reliability_classes_fresh PROPERTIES LABELS "docs" PASS_REGULAR_EXPRESSION "reliability classes fresh"
+                     ENVIRONMENT "VKT_CTEST=${CMAKE_CTEST_COMMAND}")
 # The learner's path against its budgets, measured by what a chapter's main.cpp includes: chapter
 # 06's reading path (the include closure of its main.cpp, each header with its .cpp, minus the
 # files tagged harness or support) at most 1,800 code lines and 2,400 lines, chapter 03's folder at

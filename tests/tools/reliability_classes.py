@@ -33,8 +33,9 @@ SUITES = {"Printable": "escaped names", "MaterialValues": "material values", "Im
 
 
 def tests_by_class(build):
-    shown = subprocess.run(["ctest", "--test-dir", build, "--show-only=json-v1"], capture_output=True, text=True,
-                           check=True).stdout
+    # The CTest of the build that lists its tests (VKT_CTEST, as the test sets it), else the first on PATH.
+    shown = subprocess.run([os.environ.get("VKT_CTEST", "ctest"), "--test-dir", build, "--show-only=json-v1"],
+                           capture_output=True, text=True, check=True).stdout
     found = {name: [] for name, _ in CLASSES}
     suites = {name: set() for name, _ in CLASSES}
     for test in json.loads(shown)["tests"]:
