@@ -13,11 +13,9 @@ dir=$(mktemp -d)
 xpid=
 pid=
 trap 'kill $pid $xpid 2>/dev/null; rm -rf "$dir"' EXIT
-Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>"$dir/display" >"$dir/xvfb.log" 2>&1 &
-xpid=$!
-for _ in $(seq 1 100); do [ -s "$dir/display" ] && break; sleep 0.1; done
-[ -s "$dir/display" ] || { echo "FAIL: Xvfb did not start"; cat "$dir/xvfb.log"; exit 1; }
-export DISPLAY=:$(cat "$dir/display")
+"$(dirname "$0")/xvfb.sh" start "$dir/x" >/dev/null || { echo "FAIL: Xvfb did not start"; exit 1; }
+xpid=$(cat "$dir/x/xvfb.pid")
+export DISPLAY=:$(cat "$dir/x/display")
 # Line by line (stdbuf), so that the loop's start is seen as it is printed.
 stdbuf -oL "$prog" --validation strict --frames 1000000 --output "$output" "$@" >"$dir/out" 2>"$dir/err" &
 pid=$!
@@ -25,7 +23,7 @@ for _ in $(seq 1 300); do grep -q "$line" "$dir/out" && break; sleep 0.1; done
 grep -q "$line" "$dir/out" || { echo "FAIL: stdout never showed /$line/"; cat "$dir/out" "$dir/err"; exit 1; }
 sleep 0.5
 kill -9 "$xpid"
-wait "$xpid" 2>/dev/null
+for _ in $(seq 1 50); do kill -0 "$xpid" 2>/dev/null || break; sleep 0.1; done
 for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
 if kill -0 "$pid" 2>/dev/null; then echo "FAIL: still running 10 s after its display was lost"; exit 1; fi
 wait "$pid"
