@@ -18,32 +18,21 @@ cmake --build "$build" --target 03_swapchain 04_render_pass 05_shaders 06_pipeli
 # Nothing of the real harness is linked in.
 if nm -C "$build/bin/06_pipeline" | grep -q "recordReadback"; then echo "the lesson-only build links the read-back"; exit 1; fi
 
+. "$(dirname "$0")/window_run.sh"
 windowed() { # windowed CHAPTER [SHOT]: open, resize, (screenshot), close
-  local name=$1 shot=${2:-} pid wid rc=0
+  local name=$1 shot=${2:-} pid wid
   "$build/bin/$name" --validation strict --size 160x120 >"$out/$name.log" 2>"$out/$name.err" &
   pid=$!
-  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$name\$" | head -1 || true)
-  [ -n "$wid" ] || { kill $pid 2>/dev/null || true; echo "$name: no window appeared"; exit 1; }
+  wid=$(window_of "$name") || { kill $pid 2>/dev/null || true; cat <<<"$wid"; exit 1; }
   sleep 0.5
   xdotool windowsize "$wid" 200 150
   sleep 0.5
   xdotool windowsize "$wid" 160 120
   sleep 1
   [ -z "$shot" ] || "$xshot" "$wid" "$shot"
-  "$xshot" --close "$wid"
-  for _ in $(seq 1 150); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $pid 2>/dev/null; then kill $pid 2>/dev/null || true; echo "$name: did not close when asked"; exit 1; fi
-  wait $pid || rc=$?
-  cat "$out/$name.log"
-  cat "$out/$name.err" >&2
-  [ "$rc" -eq 0 ] || { echo "$name: exited $rc"; exit 1; }
-  if grep -qE '\[(validation|general|performance) (error|warning)\]' "$out/$name.err"; then
-    echo "$name: validation messages"
-    exit 1
-  fi
-  n=$(sed -n 's/^swapchain recreations: //p' "$out/$name.log")
-  [ "${n:-0}" -ge 1 ] || { echo "$name: no swapchain recreation"; exit 1; }
-  echo "$name: windowed, lesson only, $n recreation(s), clean"
+  close_window "$xshot" $pid "$wid"
+  clean_run "$name" "$exit_code" "$out/$name.log" "$out/$name.err"
+  echo "$name: windowed, lesson only, $recreations recreation(s), clean"
 }
 windowed 03_swapchain
 windowed 04_render_pass

@@ -19,8 +19,8 @@ w=${size%x*} h=${size#*x}
 "$prog" --validation strict --size "$size" --dt 0 --frames 100000 --output "$out/window-readback.png" "$@" >"$out/window.log" 2>"$out/window.err" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$name\$" | head -1)
-[ -n "$wid" ] || { echo "no window appeared"; exit 1; }
+. "$(dirname "$0")/window_run.sh"
+wid=$(window_of "$name") || { cat <<<"$wid"; exit 1; }
 sleep 1
 for s in 400x300 640x480 300x200 "$w"x"$h"; do
   xdotool windowsize "$wid" "${s%x*}" "${s#*x}"
@@ -35,19 +35,10 @@ sleep 0.4
 xdotool windowsize "$wid" "$w" "$h"
 sleep 1.5
 "$xshot" "$wid" "$out/window.png"
-"$xshot" --close "$wid"
-for _ in $(seq 1 150); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-if kill -0 $pid 2>/dev/null; then echo "the program did not close when asked"; exit 1; fi
+close_window "$xshot" $pid "$wid"
 trap - EXIT
-rc=0
-wait $pid || rc=$?
-cat "$out/window.log"
-cat "$out/window.err" >&2
-[ "$rc" -eq 0 ] || { echo "windowed run exited $rc"; exit 1; }
-if grep -qE '\[(validation|general|performance) (error|warning)\]' "$out/window.err"; then echo "validation messages"; exit 1; fi
-n=$(sed -n 's/^swapchain recreations: //p' "$out/window.log")
-[ "${n:-0}" -ge 1 ] || { echo "no swapchain recreation was logged"; exit 1; }
+clean_run "windowed run" "$exit_code" "$out/window.log" "$out/window.err"
 "$imgcheck" compare "$out/window.png" "$out/headless.png" 2 0.001
 # The frame read back from the swapchain (--output, windowed) is the same image too.
 "$imgcheck" compare "$out/window-readback.png" "$out/headless.png" 2 0.001
-echo "windowed run ok: $n recreation(s), screenshot and read-back match the headless image"
+echo "windowed run ok: $recreations recreation(s), screenshot and read-back match the headless image"

@@ -1,0 +1,35 @@
+# Sourced by the tests that drive a chapter's window under the Xvfb fixture's display (windowed.sh,
+# lesson_only.sh): finding the window, closing it as a close button does, and judging the run.
+# Each function prints what failed and exits 1.
+
+# window_of NAME: the id of the visible window titled NAME, waited for up to 30 s.
+window_of() {
+  local wid
+  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$1\$" | head -1 || true)
+  [ -n "$wid" ] || { echo "$1: no window appeared"; exit 1; }
+  echo "$wid"
+}
+
+# close_window XSHOT PID WID: WM_DELETE_WINDOW (xshot --close), then up to 30 s for PID (a child
+# of the calling shell: call this directly, not in $(...)) to end; sets exit_code to its exit code.
+close_window() {
+  local xshot=$1 pid=$2 wid=$3
+  "$xshot" --close "$wid"
+  for _ in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+  if kill -0 "$pid" 2>/dev/null; then kill "$pid" 2>/dev/null || true; echo "the program did not close when asked"; exit 1; fi
+  exit_code=0
+  wait "$pid" || exit_code=$?
+}
+
+# clean_run WHAT RC LOG ERR: exit code 0, no validation message in ERR, and at least one
+# swapchain recreation in LOG (the run was resized); sets recreations to their number.
+clean_run() {
+  local what=$1 rc=$2 log=$3 err=$4 n
+  cat "$log"
+  cat "$err" >&2
+  [ "$rc" -eq 0 ] || { echo "$what: exited $rc"; exit 1; }
+  if grep -qE '\[(validation|general|performance) (error|warning)\]' "$err"; then echo "$what: validation messages"; exit 1; fi
+  n=$(sed -n 's/^swapchain recreations: //p' "$log")
+  [ "${n:-0}" -ge 1 ] || { echo "$what: no swapchain recreation was logged"; exit 1; }
+  recreations=$n
+}
