@@ -34,17 +34,6 @@ const vkt::ChapterInfo kChapter{
     .extraFlags = chapterFlags(),
 };
 
-nlohmann::json stateJson(const std::vector<vkt::ParticleState>& particles) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const vkt::ParticleState& p : particles) {
-        nlohmann::json row = nlohmann::json::array();
-        for (const glm::vec4& v : {p.positionLife, p.velocity, p.colour})
-            for (int c = 0; c < 4; ++c) row.push_back(v[c]);
-        out.push_back(std::move(row));
-    }
-    return out;
-}
-
 // Every particle's state as rows of JSON numbers, written as text: as a JSON value of the library,
 // a million particles would take gigabytes. A number is the float's shortest exact decimal; a
 // value that is not finite is null, as the library writes it.
@@ -154,22 +143,28 @@ void run(const vkt::Options& options) {
         // The state as the GPU left it, with what the reference needs to repeat the run (its
         // frames all have --dt's steps).
         const vkt::StepPlan frameSteps = clock.nominal();
-        nlohmann::json dump{{"integrator", vkt::integratorName(particles.integrator)},
-                            {"count", particles.count},
-                            {"steps", system ? system->steps() - particleOptions.startTick : 0},
-                            {"start_tick", particleOptions.startTick},
-                            {"frame_steps", particles.count ? frameSteps.steps : 0u},
-                            {"step", particles.count ? frameSteps.step : 0.0f}};
-        dump["particles"] = "@particles@"; // spliced in below: every particle, as text
-        nlohmann::json snaps = nlohmann::json::array();
+        const nlohmann::json head{{"integrator", vkt::integratorName(particles.integrator)},
+                                  {"count", particles.count},
+                                  {"steps", system ? system->steps() - particleOptions.startTick : 0},
+                                  {"start_tick", particleOptions.startTick},
+                                  {"frame_steps", particles.count ? frameSteps.steps : 0u},
+                                  {"step", particles.count ? frameSteps.step : 0.0f}};
+        // The snapshots (taken before the final read-back), each written as text, as the particles
+        // are: particlesText's rows, not a JSON value of the library.
+        std::string snapshots;
         if (system)
             for (const vkt::ParticleSnapshot& s : system->takeSnapshots(app.loop))
-                snaps.push_back(
-                    {{"frame", s.frame}, {"steps", s.steps}, {"step", s.step}, {"particles", stateJson(s.particles)}});
-        dump["snapshots"] = std::move(snaps);
-        std::string text = dump.dump(1) + "\n";
-        text.replace(text.find("\"@particles@\""), 13,
-                     particlesText(system ? system->readBack(particles.count) : std::vector<vkt::ParticleState>{}));
+                snapshots += std::string(snapshots.empty() ? "\n  " : ",\n  ") +
+                             "{\"frame\": " + nlohmann::json(s.frame).dump() +
+                             ", \"steps\": " + nlohmann::json(s.steps).dump() +
+                             ", \"step\": " + nlohmann::json(s.step).dump() +
+                             ", \"particles\": " + particlesText(s.particles) + "}";
+        // The fields above as the library writes them, without the closing brace, then the rest.
+        std::string text = head.dump(1);
+        text.erase(text.rfind('\n'));
+        text += ",\n \"particles\": " +
+                particlesText(system ? system->readBack(particles.count) : std::vector<vkt::ParticleState>{}) +
+                ",\n \"snapshots\": [" + snapshots + "]\n}\n";
         outputs.push_back({dumpPath, {text.begin(), text.end()}});
     }
     for (vkt::OutputFile& f : renderer.outputs()) outputs.push_back(std::move(f));
