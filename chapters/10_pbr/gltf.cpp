@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <functional>
 #include <span>
+#include <string_view>
 
 namespace vkt {
 
@@ -147,10 +148,14 @@ Model loadGltf(const std::string& path) {
     if (!ok)
         throw Error("model " + printable(path, 300) + ": " +
                     (err.empty() ? "cannot parse it" : printable(firstLine(err), 300)));
-    Model model; // each warning of tinygltf a note
-    for (size_t at = 0; at < warn.size(); at = std::min(warn.find('\n', at), warn.size()) + 1)
-        if (const std::string line = firstLine(warn.substr(at)); !line.empty())
-            model.notes.push_back(printable(line, 300));
+    Model model; // each line of tinygltf's warnings a note, read once (not copied again per line)
+    for (size_t at = 0; at < warn.size();) {
+        const size_t end = std::min(warn.find('\n', at), warn.size());
+        std::string_view line(warn.data() + at, end - at);
+        while (!line.empty() && line.back() == ' ') line.remove_suffix(1);
+        if (!line.empty()) model.notes.push_back(printable(line, 300));
+        at = end + 1;
+    }
 
     // What this chapter does not draw is named, never ignored.
     for (const std::string& ext : g.extensionsRequired)
