@@ -1,8 +1,8 @@
-// A file of the program's own that must come back exactly as it was written (chapter 06's pipeline
+// A file of the program's own that must come back exactly as it was written (chapter 07's pipeline
 // cache): before the body, a tag, the body's size and an FNV-1a hash of it. A file that is not a
 // regular one, too large, truncated, damaged or somebody else's is refused with the reason.
 //
-// support: safe to skip on a first read. Chapter 06 calls it in one line.
+// support: safe to skip on a first read. Chapter 07 calls it in one line.
 #pragma once
 
 #include <cstddef>
@@ -26,7 +26,7 @@ std::vector<char> readChecked(const std::string& path, const char (&tag)[8], uin
 // The user's cache folder: $XDG_CACHE_HOME, else $HOME/.cache ("" when neither is set).
 std::string userCacheDirectory();
 
-// Chapter 06's pipeline-cache file: <cache folder>/vulkan-chapters/pipeline-<vendor>-<device>.bin,
+// Chapter 07's pipeline-cache file: <cache folder>/vulkan-chapters/pipeline-<vendor>-<device>.bin,
 // "" when there is no cache folder.
 std::string pipelineCachePath(uint32_t vendorID, uint32_t deviceID);
 // The Vulkan data of such a file, or nothing with `problem` set (readChecked's reasons).

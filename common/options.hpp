@@ -29,7 +29,7 @@ enum FlagGroup : unsigned {
     kImageFlags = 1u << 3,  // --size --output only: a chapter that writes one image without a frame loop
 };
 
-// A flag of a chapter's own, such as chapter 06's "--msaa".
+// A flag of a chapter's own, such as chapter 10's "--msaa".
 struct ExtraFlag {
     std::string name;      // with the leading "--"
     std::string valueName; // empty for a switch that takes no value

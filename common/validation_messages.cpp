@@ -57,20 +57,26 @@ void holdValidationMessages() {
     holding().on = true;
 }
 
-std::string firstHeldValidationMessage() {
-    return holding().messages.empty() ? "" : holding().messages.front().text;
-}
-
 void releaseValidationMessages() {
     Holding& h = holding();
     h.on = false;
-    for (const Held& m : h.messages) reportValidationMessage(m.severity, m.kind, m.text);
-    h.messages.clear();
+    std::vector<Held> held;
+    held.swap(h.messages); // no allocation: nothing below can leave the state half released
+    for (const Held& m : held) {
+        try {
+            reportValidationMessage(m.severity, m.kind, m.text);
+        } catch (...) { // out of memory to print it: it still counts
+            countLostValidationMessage(m.kind);
+        }
+    }
 }
 
-void dropValidationMessages() {
-    holding().on = false;
-    holding().messages.clear();
+std::string dropValidationMessages() {
+    Holding& h = holding();
+    h.on = false;
+    std::string first = h.messages.empty() ? std::string() : std::move(h.messages.front().text); // no allocation
+    h.messages.clear();
+    return first;
 }
 
 void deliverValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind, std::string text) {

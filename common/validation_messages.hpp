@@ -21,16 +21,16 @@ void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, co
 // A message that could not be reported (out of memory to copy or print it): it still counts.
 void countLostValidationMessage(const char* kind);
 
-// Messages that arrive while the instance is being created are held back: if creation fails, one error
-// line names the cause and quotes the loader's first message instead of a cascade of lines. The
-// state is the process's, not an instance's, so the debug callback needs no user data that must
-// outlive the instance. holdValidationMessages() starts holding; releaseValidationMessages()
+// Messages that arrive while the instance is being created are held back: if creation fails, one
+// error line names the cause and quotes the loader's first message instead of a cascade of lines.
+// The state is the process's, not an instance's, so the debug callback needs no user data that
+// must outlive the instance. holdValidationMessages() starts holding; releaseValidationMessages()
 // reports what was held, and from then on every message as it comes; dropValidationMessages()
-// forgets them (creation failed, and its one error says why).
+// forgets them (creation failed, and its one error says why) and hands back the first one's text
+// ("" when none). Neither allocates before the holding has stopped, so neither can leave it on.
 void holdValidationMessages();
-std::string firstHeldValidationMessage(); // "" when none was held
 void releaseValidationMessages();
-void dropValidationMessages();
+std::string dropValidationMessages();
 // A message from the debug callback: held, or reported at once.
 void deliverValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind, std::string text);
 

@@ -25,7 +25,7 @@ struct FrameHarness::State {
 
 FrameHarness::FrameHarness(const Device&, const HarnessConfig& config, uint32_t) : state_(std::make_unique<State>()) {
     // Refused before the first frame, not after a run the user had to close: what only the
-    // harness does. A headless run asks for one frame unless told otherwise (render_app.cpp).
+    // harness does. A headless run asks for one frame unless told otherwise (harness_config.cpp).
     if (config.readback || config.timestamps) throw needsHarness("--output, --output-float and --timings");
     if (config.dt || config.warmup != 0) throw needsHarness("--dt and --warmup");
     if (config.frames != 0) throw needsHarness("a headless run (no display, or --headless), or --frames");

@@ -12,7 +12,7 @@ rm -f "$output"
 dir=$(mktemp -d)
 xpid=
 pid=
-trap 'kill $pid $xpid 2>/dev/null; rm -rf "$dir"' EXIT
+trap 'kill $pid $xpid 2>/dev/null; rm -rf "$dir"' EXIT # xvfb.sh stops a server that did not start
 "$(dirname "$0")/xvfb.sh" start "$dir/x" >/dev/null || { echo "FAIL: Xvfb did not start"; exit 1; }
 xpid=$(cat "$dir/x/xvfb.pid")
 export DISPLAY=:$(cat "$dir/x/display")

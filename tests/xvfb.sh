@@ -26,6 +26,8 @@ start)
   done
   echo "Xvfb did not start; its log:" >&2
   cat "$dir/xvfb.log" >&2 || true
+  kill "$(cat "$dir/xvfb.pid")" 2>/dev/null || true # one that is still starting is not left behind
+  rm -f "$dir/xvfb.pid"
   exit 1
   ;;
 stop)

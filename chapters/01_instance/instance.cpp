@@ -174,8 +174,7 @@ Instance createInstance(const InstanceConfig& config) {
     //< instance-create-info
 
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
-        const std::string first = firstHeldValidationMessage();
-        dropValidationMessages();
+        const std::string first = dropValidationMessages(); // the loader's first word on it, if any
         throw Error("no Vulkan driver found: vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER (install "
                     "mesa-vulkan-drivers or a GPU driver; check VK_DRIVER_FILES and VK_ICD_FILENAMES)" +
                     (first.empty() ? "" : "; the loader said: " + printable(first, 4000, false)));

@@ -49,8 +49,8 @@ void makeDeliberateInvalidCall(const vkt::Instance& instance) {
 //> demo-leak
 // A second messenger that is never destroyed; it listens to verbose messages only, so it does not
 // hear the error itself. The layer reports the leak while vkDestroyInstance runs, after our own
-// messenger is gone: only the messenger chained into vkCreateInstance hears it, through the sink
-// the Instance still owns at that moment, so strict mode counts it.
+// messenger is gone: only the messenger chained into vkCreateInstance hears it, and hands it to
+// the harness's message counting, which outlives every instance, so strict mode counts it.
 void leakOneObject(const vkt::Instance& instance) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance.handle, "vkCreateDebugUtilsMessengerEXT"));

@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <functional>
 #include <span>
-#include <string_view>
 
 namespace vkt {
 
@@ -149,12 +148,10 @@ Model loadGltf(const std::string& path) {
         throw Error("model " + printable(path, 300) + ": " +
                     (err.empty() ? "cannot parse it" : printable(firstLine(err), 300)));
     Model model; // each line of tinygltf's warnings a note, read once (not copied again per line)
-    for (size_t at = 0; at < warn.size();) {
-        const size_t end = std::min(warn.find('\n', at), warn.size());
-        std::string_view line(warn.data() + at, end - at);
-        while (!line.empty() && line.back() == ' ') line.remove_suffix(1);
-        if (!line.empty()) model.notes.push_back(printable(line, 300));
-        at = end + 1;
+    for (size_t at = 0, end; at < warn.size(); at = end + 1) {
+        end = std::min(warn.find('\n', at), warn.size());
+        if (const std::string line = firstLine(warn.substr(at, end - at)); !line.empty())
+            model.notes.push_back(printable(line, 300));
     }
 
     // What this chapter does not draw is named, never ignored.

@@ -374,6 +374,9 @@ def main():
     for including, name in m.unresolved:
         failures.append(f'{including}: #include "{name}" is in none of the include directories '
                         "(its own folder, every chapter folder, common/, harness/, shaders/)")
+    on_a_path = {f for c in m.closure for f in m.path(c)}
+    for f in sorted({f for c in m.closure for f in m.behind_tagged(c)} - on_a_path):
+        failures.append(f"{f}: only tagged files include it, so no chapter's reading path counts it")
     for rel, number, tag, what in m.lesson_calls():
         failures.append(f"{rel}:{number}: tagged {tag}, {what}: a lesson call of chapters 01-06")
     for f in failures:

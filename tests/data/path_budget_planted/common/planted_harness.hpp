@@ -9,3 +9,5 @@
 inline const char* plantedName = "the vkCreateDevice call";
 
 inline void plantedDraw(VkCommandBuffer commandBuffer) { vkCmdDraw(commandBuffer, 3, 1, 0, 0); }
+// It also includes a lesson file that nothing else includes: no reading path would count it.
+#include "planted_lesson.hpp"
