@@ -14,14 +14,15 @@
 
 namespace vkt {
 
-// The device features the chapters ask for, by name, each with the chapter that uses it.
+// The device features the chapters ask for, by name; chapter 02's report lists each as the device
+// offers it, and a chapter asks for the ones it uses (its page says which).
 enum class Feature : uint32_t {
-    SamplerAnisotropy,       // chapter 08: anisotropic filtering (chapters 10 and 11 too)
-    SampleRateShading,       // chapter 10: --sample-shading and --sample-inputs with MSAA
-    ShaderFloat16,           // chapter 10: --shading-precision fp16 (and the numerics harness)
-    Synchronization2,        // every chapter from 03: the barriers, submissions and render passes
-    PipelineStatisticsQuery, // chapter 10: --count-fragments
-    DynamicRendering,        // chapter 04: --dynamic-rendering
+    SamplerAnisotropy,       // anisotropic texture filtering
+    SampleRateShading,       // running the fragment shader per sample (sample shading)
+    ShaderFloat16,           // 16-bit floats in shaders
+    Synchronization2,        // vkCmdPipelineBarrier2, vkQueueSubmit2: the barriers and submissions
+    PipelineStatisticsQuery, // counting what a pipeline did (fragment shader invocations)
+    DynamicRendering,        // rendering without a render pass object (dynamic rendering)
     Count
 };
 inline constexpr size_t kFeatureCount = static_cast<size_t>(Feature::Count);
