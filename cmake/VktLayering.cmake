@@ -10,8 +10,9 @@ set_property(GLOBAL PROPERTY VKT_LAYERING_LINES "")
 # HOOK: the module compiles against the test harness's hook header (harness/frame_harness.hpp;
 # harness/ goes on the include path, and tests/check_includes.cmake keeps the harness's other
 # headers, which count as chapter 05, out of chapters 03 and 04), and every program that links the
-# module links the harness too (or, in the lesson-only build, its no-ops). The harness is no dependency of the lesson: it builds on
-# chapter 05's memory to make its images, and the lesson-only build runs chapters 03-06 without it.
+# module links the harness too (or, in the lesson-only build, its no-ops). The harness is no
+# dependency of the lesson: it builds on chapter 05's memory to make its images, and the
+# lesson-only build runs chapters 03-06 without it.
 function(vkt_add_module name)
   cmake_parse_arguments(M "HOOK" "CHAPTER" "SOURCES;DEPS;LIBS" ${ARGN})
   add_library(vkt_${name} STATIC ${M_SOURCES})

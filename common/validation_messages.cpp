@@ -10,6 +10,9 @@
 
 namespace vkt {
 
+namespace {
+// Prints one message as "[<kind> <level>] text" and counts it by its severity, a loader's message
+// uncounted (deliverValidationMessage).
 void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind,
                              const std::string& text) {
     ValidationCounters& counts = validationCounters();
@@ -31,6 +34,8 @@ void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, co
     }
     std::fprintf(stderr, "[%s %s] %s\n", kind, level, printable(text, 4000, false).c_str());
 }
+
+} // namespace
 
 void countLostValidationMessage(const char* kind) {
     if (std::strcmp(kind, "loader") != 0) ++validationCounters().errors;

@@ -12,12 +12,6 @@
 
 namespace vkt {
 
-// `kind`: "validation", "performance", "general" or "loader". The loader's own messages (a layer
-// named in VK_INSTANCE_LAYERS, a driver manifest it skipped) say something about the machine, not
-// about the program: printed with their source, but not counted, so they cannot fail a strict run.
-void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind,
-                             const std::string& text);
-
 // A message that could not be reported (out of memory to copy or print it): it still counts.
 void countLostValidationMessage(const char* kind);
 
@@ -31,7 +25,10 @@ void countLostValidationMessage(const char* kind);
 void holdValidationMessages();
 void releaseValidationMessages();
 std::string dropValidationMessages();
-// A message from the debug callback: held, or reported at once.
+// A message from the debug callback: held, or reported at once. `kind`: "validation",
+// "performance", "general" or "loader". The loader's own messages (a layer named in
+// VK_INSTANCE_LAYERS, a driver manifest it skipped) say something about the machine, not about the
+// program: printed with their source, but not counted, so they cannot fail a strict run.
 void deliverValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* kind, std::string text);
 
 } // namespace vkt

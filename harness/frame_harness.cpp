@@ -161,10 +161,11 @@ std::string FrameHarness::State::timingsJson(const char* mode, VkExtent2D extent
 
 void FrameHarness::writeOutputs(const Options& options, VkFormat format, const char* mode, VkExtent2D extent,
                                 uint64_t frames, std::vector<OutputFile> more) {
+    // What was asked for is the configuration's (harnessConfig): the frames were read back and timed for it.
     std::optional<Image8> lastFrame;
-    if (frames > 0 && (!options.output.empty() || !options.outputFloat.empty())) lastFrame = state_->lastImage(format);
+    if (frames > 0 && state_->config.readback) lastFrame = state_->lastImage(format);
     std::optional<std::string> timings;
-    if (!options.timings.empty()) timings = state_->timingsJson(mode, extent, frames);
+    if (state_->config.timestamps) timings = state_->timingsJson(mode, extent, frames);
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files = std::move(more);
     if (lastFrame) {

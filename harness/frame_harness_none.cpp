@@ -52,11 +52,9 @@ PassTimer& FrameHarness::timer(uint32_t) {
 void FrameHarness::addPassTime(uint64_t, const char*, double) {}
 void FrameHarness::readBack(uint32_t, VkCommandBuffer, VkImage, VkExtent2D, const ImageState&) {}
 
-void FrameHarness::writeOutputs(const Options& options, VkFormat, const char*, VkExtent2D, uint64_t,
+// --output, --output-float and --timings were refused when the harness was made.
+void FrameHarness::writeOutputs(const Options&, VkFormat, const char*, VkExtent2D, uint64_t,
                                 std::vector<OutputFile> more) {
-    if (!options.output.empty() || !options.outputFloat.empty())
-        throw needsHarness("--output and --output-float (the read-back)");
-    if (!options.timings.empty()) throw needsHarness("--timings");
     if (!more.empty()) throw needsHarness("a chapter's own output files");
 }
 

@@ -164,7 +164,7 @@ vkt_test(path_budget_planted_can_fail LABEL docs EXIT 1
                     "FAIL 06_pipeline:path:lines: [0-9]+ lines, over (the ceiling of [0-9]+ in path_budget_exceptions.txt|its budget of 2400)"
                     "  [0-9]+ / +[0-9]+  chapters/10_pbr/renderer.hpp"
                     "skipped \\(harness\\): common/planted_harness.hpp" "skipped \\(support\\): common/planted_support.hpp"
-                    "FAIL common/planted_harness.hpp:11: tagged harness, calls vkCmdDraw: a lesson call"
+                    "FAIL common/planted_harness.hpp:12: tagged harness, calls vkCmdDraw: a lesson call"
                     "FAIL common/planted_support.hpp:7: tagged support, looks up \"vkCmdBeginRenderingKHR\""
                     "FAIL chapters/05_shaders/planted_lesson.hpp: only tagged files include it")
 # The committed .clang-format is applied to every C++ file and GLSL-shared header.

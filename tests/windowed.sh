@@ -7,6 +7,7 @@
 # swapchain recreation, and both the screenshot and the frame read back from the swapchain
 # (--output) match the headless image.
 set -euo pipefail
+. "$(dirname "$0")/window_run.sh" # window_of, close_window, clean_run
 prog=$1 xshot=$2 imgcheck=$3 out=$4 size=$5
 shift 5
 name=$(basename "$prog")
@@ -19,7 +20,6 @@ w=${size%x*} h=${size#*x}
 "$prog" --validation strict --size "$size" --dt 0 --frames 100000 --output "$out/window-readback.png" "$@" >"$out/window.log" 2>"$out/window.err" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
-. "$(dirname "$0")/window_run.sh"
 wid=$(window_of "$name") || { cat <<<"$wid"; exit 1; }
 sleep 1
 for s in 400x300 640x480 300x200 "$w"x"$h"; do

@@ -42,7 +42,9 @@ FrameLoop::FrameLoop(const FrameLoopConfig& config)
 FrameLoop::~FrameLoop() {
     vkDeviceWaitIdle(device_.handle);
     destroyTarget();
-    slots_.clear(); // the fences and semaphores; the members then go: the harness (its timers and buffers), the pool
+    // The fences and semaphores; the members then go: the harness (its timers, buffers and
+    // offscreen images), the pool.
+    slots_.clear();
 }
 
 ImageState FrameLoop::finalState() const {

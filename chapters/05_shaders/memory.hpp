@@ -8,7 +8,6 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <utility>
 

@@ -89,6 +89,7 @@ void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t bindin
                                      .pBufferInfo = &info};
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
+
 void writeUniformDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, const Buffer& buffer) {
     writeBufferDescriptor(device, set, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer.handle);
 }

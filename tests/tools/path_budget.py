@@ -5,7 +5,8 @@ A chapter's reading path is the include closure of its main.cpp, minus the files
 support. A reader skips a tagged file, so the closure does not go on through it: a lesson that
 only the harness includes (chapter 05's memory, with which the harness makes its images) is on its
 own chapter's path, not on every path whose frame loop reaches the harness. The report lists such
-lessons for each chapter as "behind tagged files". The closure follows every quoted `#include "..."` (angle includes are the system's and the
+lessons for each chapter as "behind tagged files", and fails on one that no chapter's path counts.
+The closure follows every quoted `#include "..."` (angle includes are the system's and the
 libraries', not this project's), resolved as the build resolves it: the including file's folder
 first, then every chapter folder, common/, harness/ and shaders/ (the include directories of the targets);
 each header it reaches brings its .cpp beside it, where there is one, and that .cpp's includes. A
