@@ -6,7 +6,8 @@
 # Stages: device (the device report and the bandwidth check of the timestamp method), numerics
 # (bench/numerics_gpu.sh), particles (bench/particles_gpu.sh to 2^26), accuracy10 and accuracy11
 # (accuracy_cost.py on chapter 10's knobs and on chapter 11's and the depth format's), guard_cost
-# (bench/guard_cost.py at 1920x1080, 9 repeats), ctest
+# (bench/guard_cost.py at 1920x1080, 9 repeats), guard_attribution (the same, 7 repeats, with the
+# variants of VKT_GUARD_VARIANTS, default bench/guard_attribution.json: where the cost lies), ctest
 # (bench/gpu_ctest.sh: CTest itself over the test tree bench/pack_ctest_for_gpu.sh packed, the
 # labels in VKT_GPU_CTEST_LABELS, default numerics|10_pbr|11_compute_particles).
 set -uo pipefail
@@ -33,6 +34,7 @@ stage() {
   ctest) bash "$root/bench/gpu_ctest.sh" "$out/ctest" -L "${VKT_GPU_CTEST_LABELS:-numerics|10_pbr|11_compute_particles}" -LE "xvfb|windowed" ;;
   particles) bash "$root/bench/particles_gpu.sh" "$g/bin" "$g/assets" "$out/particles" 26 24 ;;
   guard_cost) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_cost" --repeats=9 --width=1920 --height=1080 ;;
+  guard_attribution) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_attribution" --repeats=7 --width=1920 --height=1080 "--variants=${VKT_GUARD_VARIANTS:-$root/bench/guard_attribution.json}" ;;
   accuracy10) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy10" --only=$ten ;;
   accuracy11) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy11" --only=particle_integrators,depth ;;
   *) echo "unknown stage $1" ;;

@@ -113,10 +113,14 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
         return light.emission.rgb;
     }
     // Finite and shorter than 2^63: the scene holds lights within 10^6 of the origin, and main
-    // shades only surface points within 10^18 of it. A light on the surface: any direction.
+    // shades only surface points within 10^18 of it. The offset's inverse length is taken of at
+    // least 1e-30, so that an offset too short to have a direction (a light on the surface) gives an
+    // L shorter than 1 (zero for a light exactly there), whose N.L makes a light that lights next
+    // to nothing: one max, where a fallback direction would cost a test and a select per light.
     const vec3 toLight = light.position.xyz - position;
-    L = normalizeFinite(toLight, vec3(0.0, 1.0, 0.0)); // nan-safe in [-1, 1]: that finite offset's direction
-    vec3 irradiance = light.emission.rgb * inverseSquare(length(toLight));
+    const float squared = dot(toLight, toLight);
+    L = toLight * inversesqrt(max(squared, 1e-30)); // nan-safe in [-1, 1]: that finite offset over at least its length
+    vec3 irradiance = light.emission.rgb * inverseSquare(sqrt(squared));
     if (type == 1u) { // spot: full inside the inner cone, smoothly to 0 at the outer
         // nan-safe: the scene's unit direction, and cone = (cos outer, 1 / max(cos inner - cos outer, 1e-4))
         const float t = clamp((dot(-L, light.direction.xyz) - light.cone.x) * light.cone.y, 0.0, 1.0);
@@ -172,11 +176,17 @@ void main() {
 #else
     const bool shadeable = true;
 #endif
-    const vec3 albedo = shadeable ? clamp(base.rgb, vec3(0.0), vec3(1.0)) : vec3(0.0);
-    const float metal = shadeable ? clamp(metallic, 0.0, 1.0) : 0.0;
+    // What the lights see is made safe instead of branched around: a fragment that is not
+    // shadeable is shaded as a black, rough point at the origin, and its result replaced by what
+    // it emits (below). So every fragment runs the same code, and the textures the environment
+    // light reads stay in uniform control flow.
+    const vec3 position = shadeable ? worldPosition : vec3(0.0);
+    const vec3 albedo = clamp(shadeable ? base.rgb : vec3(0.0), vec3(0.0), vec3(1.0));
+    const float metal = clamp(shadeable ? metallic : 0.0, 0.0, 1.0);
+    const float rough = shadeable ? roughness : 1.0;
     // The camera is within 10^6 of the origin (the scene parser), the point within 10^18.
     // nan-safe in [-1, 1]: a unit vector of normalizeFinite, or N
-    const vec3 V = shadeable ? normalizeFinite(frame.cameraPosition.xyz - worldPosition, N) : N;
+    const vec3 V = normalizeFinite(frame.cameraPosition.xyz - position, N);
     //< guards-once
     if (VIEW == 1u || VIEW == 2u || VIEW == 3u) {
         outColour = vec4(VIEW == 1u ? base.rgb : VIEW == 2u ? N * 0.5 + 0.5 : vec3(0.0, roughness, metallic), 1.0);
@@ -192,16 +202,15 @@ void main() {
     //> light-loop
     const uint points = pointLights(), spots = spotLights(), lightCount = points + spots + directionalLights();
     for (uint i = 0u; i < lightCount; ++i) {
-        if (!shadeable) continue; // in every view: incoming() is for a finite surface point
         vec3 L;
         // E_i of the sum: the irradiance light i delivers to a surface facing it (not a radiance).
-        const vec3 irradiance = incoming(lights[i], i < points ? 0u : i < points + spots ? 1u : 2u, worldPosition, L);
+        const vec3 irradiance = incoming(lights[i], i < points ? 0u : i < points + spots ? 1u : 2u, position, L);
         if (VIEW == 0u) {
 #ifdef PBR_HALF
             colour += vec3(cookTorranceUnit(f16vec3(N), f16vec3(V), f16vec3(L), f16vec3(albedo), float16_t(metal),
-                                            float16_t(roughness))) * irradiance;
+                                            float16_t(rough))) * irradiance;
 #else
-            colour += cookTorranceUnit(N, V, L, albedo, metal, roughness) * irradiance;
+            colour += cookTorranceUnit(N, V, L, albedo, metal, rough) * irradiance;
 #endif
             continue;
         }
@@ -209,27 +218,25 @@ void main() {
         // One term alone, from the same functions cookTorrance uses.
         const vec3 h = safeNormalize(V + L, N), nxh = cross(N, h); // nan-safe in [-1, 1]: as N
         const float NdotL = clamp(dot(N, L), 0.0, 1.0), VdotH = clamp(dot(V, h), 0.0, 1.0);
-        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0);
-        const vec3 F = fresnelSchlick(mix(vec3(0.04), base.rgb, metallic), VdotH);
-        if (VIEW == 4u) colour += (1.0 - F) * (1.0 - metallic) * base.rgb / kPi * NdotL * irradiance;
+        const float r = clamp(rough, kMinPerceptualRoughness, 1.0);
+        const vec3 F = fresnelSchlick(mix(vec3(0.04), albedo, metal), VdotH);
+        if (VIEW == 4u) colour += (1.0 - F) * (1.0 - metal) * albedo / kPi * NdotL * irradiance;
         if (VIEW == 5u)
-            colour += F * specularGgxSine(dot(N, V), NdotL, dot(N, h), dot(nxh, nxh), roughness) * NdotL * irradiance;
+            colour += F * specularGgxSine(dot(N, V), NdotL, dot(N, h), dot(nxh, nxh), rough) * NdotL * irradiance;
         if (i == 0u && VIEW == 6u) colour = vec3(distributionGgxSine(dot(N, h), dot(nxh, nxh), r * r), 0.0, 0.0);
         if (i == 0u && VIEW == 7u) colour = vec3(geometrySmith(clamp(dot(N, V), kMinNdotV, 1.0), max(NdotL, kMinNdotV), r), 0.0, 0.0);
         if (i == 0u && VIEW == 8u) colour = vec3(F.r, 0.0, 0.0);
     }
     if (VIEW != 0u) {
-        outColour = vec4(colour, 1.0);
+        outColour = vec4(shadeable ? colour : emitted, 1.0);
         return;
     }
 
-    if (!shadeable) {
-        // No material to light: what the surface emits, and nothing reflected.
-    } else if (environmentLight()) {
+    if (environmentLight()) {
         // Split sum: diffuse from the irradiance map; specular from the prefiltered level of this
         // roughness, scaled and biased per F0 by the BRDF table.
         const float NdotV = clamp(dot(N, V), kMinNdotV, 1.0);
-        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0);
+        const float r = clamp(rough, kMinPerceptualRoughness, 1.0);
         const vec3 F0 = mix(vec3(0.04), albedo, metal);
         const vec3 F = fresnelSchlick(F0, NdotV);
         const vec2 ab = texture(brdfLut, vec2(NdotV, r)).xy;
@@ -240,6 +247,8 @@ void main() {
     } else if (ambientLight()) {
         colour += frame.ambient.rgb * albedo * occlusion;
     }
+    // A fragment that is not shadeable has no material to light: what it emits, nothing reflected.
+    colour = shadeable ? colour : emitted;
     // An RGBA16F target may store anything above 65504 as infinity (or as 65504: the conversion
     // may round either way; a sun-strength light on a white surface gets there): clamp to what the
     // target holds. min() of a NaN is undefined (a device
