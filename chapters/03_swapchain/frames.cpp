@@ -224,4 +224,14 @@ void FrameLoop::waitIdle() const {
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
 }
 
+//> finish
+void FrameLoop::writeOutputs(const Options& options, std::vector<OutputFile> more) {
+    waitIdle(); // the harness reads what the frames wrote once the GPU is idle
+    harness_.writeOutputs(options, format(), headless() ? "headless" : "windowed", extent(), frameCounter_,
+                          std::move(more));
+    std::printf("frames rendered: %llu\n", static_cast<unsigned long long>(frameCounter_));
+    if (!headless()) std::printf("swapchain recreations: %u\n", recreations_);
+}
+//< finish
+
 } // namespace vkt

@@ -80,7 +80,6 @@ class FrameLoop {
     // How often the target images were recreated: per-image objects made before the last
     // recreation (framebuffers) are stale.
     uint32_t recreations() const { return recreations_; }
-    uint64_t framesRendered() const { return frameCounter_; }
     VkPresentModeKHR presentMode() const { return config_.presentMode; }
 
     // Waits for the slot's previous frame, acquires an image (recreating the swapchain when it is
@@ -101,6 +100,11 @@ class FrameLoop {
     void end(const Frame& frame, const ImageState& last, const FrameSemaphores& semaphores = {});
 
     void waitIdle() const;
+    // After the loop: waits for the GPU, has the test harness write the outputs the run asked for
+    // (`more`: a chapter's own files, written all or nothing with the others; one at the
+    // --output-float path replaces the default, the 8-bit target decoded to linear) and prints
+    // what ran.
+    void writeOutputs(const Options& options, std::vector<OutputFile> more = {});
 
   private:
     void createTarget();

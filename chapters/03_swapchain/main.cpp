@@ -4,10 +4,11 @@
 // and image count are chosen from what the surface supports (swapchain.*), and the frame loop
 // (frames.*): two frames in flight, acquire, submit, present, recreation when the window changes,
 // and offscreen images that stand in for the swapchain when there is no display. Image views and
-// the synchronization2 barriers the clear needs are taught here too (swapchain.*, barriers.*),
-// and render_app.* bundles the set-up every later chapter repeats. Builds on chapters 01-02.
+// the synchronization2 barriers the clear needs are taught here too (swapchain.*, barriers.*).
+// main makes the set-up one step at a time (setup.*); every later chapter repeats it, bundled
+// (render_app.*). Builds on chapters 01-02.
 #include "app.hpp"
-#include "render_app.hpp"
+#include "setup.hpp"
 
 namespace {
 
@@ -18,10 +19,19 @@ const vkt::ChapterInfo kChapter{
 };
 
 void run(const vkt::Options& options) {
+    //> setup
+    // The instance (with a window, the surface extensions GLFW names), the window and its surface,
+    // a device that can present to it, and the loop over its swapchain; members of one object in
+    // the chapters after this one (render_app.hpp). Destroyed in reverse order, when run returns.
+    const bool headless = vkt::useHeadless(options); // --headless, or no display to open a window on
+    const vkt::Instance instance = vkt::createAppInstance(kChapter, options, headless);
+    const std::unique_ptr<vkt::Window> window = vkt::createAppWindow(kChapter, options, instance, headless);
+    const vkt::Device device =
+        vkt::createAppDevice(instance, window.get(), {.requiredFeatures = {vkt::Feature::Synchronization2}}, options);
     // The frame's image is cleared with a transfer command, so it needs TRANSFER_DST usage.
-    vkt::RenderApp app(kChapter, options, {.requiredFeatures = {vkt::Feature::Synchronization2}},
-                       VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    vkt::FrameLoop& loop = app.loop;
+    vkt::FrameLoop loop(vkt::appLoopConfig(options, device, window.get(), VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+    vkt::announceRun(kChapter, options, device, loop);
+    //< setup
 
     //> loop
     // begin(): wait for this slot's previous frame, acquire an image, begin the command buffer.
@@ -41,7 +51,7 @@ void run(const vkt::Options& options) {
         // end(): end the command buffer, submit it, present (or, headless, keep the image).
         loop.end(*frame, loop.finalState());
     }
-    app.finish(); // --output, --output-float, --timings
+    loop.writeOutputs(options); // --output, --output-float, --timings
     //< loop
 }
 

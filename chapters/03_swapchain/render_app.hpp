@@ -1,15 +1,9 @@
-// Chapter 03: what every rendering chapter sets up the same way (the instance with the window
-// system's extensions, the window or headless mode, the device, the frame loop) and the outputs
-// written after the loop: --output, --output-float and --timings.
+// support: safe to skip on a first read. Chapter 03's set-up (setup.hpp), which its main makes one
+// step at a time, bundled in one object for the chapters after it, with the outputs written
+// after the loop (--output, --output-float, --timings).
 #pragma once
 
-#include "device.hpp"
-#include "frames.hpp"
-#include "instance.hpp"
-#include "options.hpp"
-#include "window.hpp"
-
-#include <memory>
+#include "setup.hpp"
 
 namespace vkt {
 
@@ -19,8 +13,7 @@ namespace vkt {
 // so a RenderApp is neither copied nor moved: it is built in place, where it is used.
 class RenderApp {
   public:
-    // `targetUsage`: what the chapter does to a frame's image besides rendering to it and reading
-    // it back (chapter 03 clears it with a transfer command: TRANSFER_DST).
+    // `targetUsage`: as appLoopConfig's `usage`.
     RenderApp(const ChapterInfo& chapter, const Options& options, DeviceRequirements requirements,
               VkImageUsageFlags targetUsage = 0);
     RenderApp(const RenderApp&) = delete;
@@ -35,17 +28,9 @@ class RenderApp {
     Device device;
     FrameLoop loop;
 
-    // After the frame loop: waits for the GPU, writes the outputs asked for and prints what ran.
-    // `more` are a chapter's own files, written all or nothing with the others; one at the
-    // --output-float path replaces the default, the 8-bit target decoded to linear.
-    void finish(std::vector<OutputFile> more = {});
+    // After the frame loop: as FrameLoop::writeOutputs.
+    void finish(std::vector<OutputFile> more = {}) { loop.writeOutputs(options, std::move(more)); }
 };
 //< render-app
-
-//> clear-colour
-// The clear colour of chapters 03 and 04 at time `seconds`, linear RGB: three sines a third of a
-// turn apart, so the colour cycles smoothly. The tests compute it independently.
-VkClearColorValue animatedClearColour(double seconds);
-//< clear-colour
 
 } // namespace vkt

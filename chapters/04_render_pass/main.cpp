@@ -11,6 +11,7 @@
 #include "pass_target.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "setup.hpp"
 
 #include <optional>
 

@@ -9,6 +9,7 @@
 #include "pipeline.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "setup.hpp"
 #include "shader.hpp"
 
 namespace {
