@@ -7,7 +7,7 @@ left out; the median with its 95% interval). The images must agree within the bo
 or the comparison is void and the run fails.
 
   guard_cost.py BUILD_DIR GLSLANG OUTDIR [--repeats=N (7)] [--frames=N (6)] [--warmup=N (2)]
-                [--width=N (640)] [--height=N (360)] [--variants=FILE]
+                [--width=N (640)] [--height=N (360)] [--variants=FILE [--compile-only]]
 
 Writes OUTDIR/guard_cost.csv (one row per scene and build), OUTDIR/guard_cost.json and
 OUTDIR/guard_cost.md.
@@ -18,7 +18,8 @@ each the guarded sources (FILE relative to shaders/) with OLD replaced by NEW (O
 exactly once) and FILE replaced by PATH (relative to the repository), compiled like the rest.
 Their rows and ratios to the unguarded build are reported beside the two; the verdict is on the
 guarded build alone. bench/guard_attribution.json holds the set: one guard at a time compiled
-out.
+out. --compile-only makes the variants' shaders and stops (CTest's guard_attribution_applies:
+the patches still match the sources).
 
 The bound on the images: the two builds differ only where a guard rescales a vector before it is
 normalized (an exact power of two, then inversesqrt's 2 ULP) or normalizes V + L without
@@ -96,7 +97,8 @@ def largest_code_step(imgcheck, a, b):
 
 def main(argv):
     variants_file = next((a.split("=", 1)[1] for a in argv if a.startswith("--variants=")), None)
-    argv = [a for a in argv if not a.startswith("--variants=")]
+    compile_only = "--compile-only" in argv
+    argv = [a for a in argv if not a.startswith("--variants=") and a != "--compile-only"]
     (build, glslang, out), o = timing.command_line(argv, __doc__, 3, repeats=7, frames=6, warmup=2, width=640,
                                                    height=360)
     variants = json.load(open(variants_file)) if variants_file else []
@@ -109,6 +111,10 @@ def main(argv):
     dirs = {"guarded": os.path.join(build, "shaders"), "unguarded": unguarded_shaders(build, glslang, tmp)}
     for v in variants:
         dirs[v["name"]] = variant_shaders(build, glslang, tmp, v)
+    if compile_only:
+        shutil.rmtree(tmp)
+        print(f"{len(variants)} variant(s) compiled: " + ", ".join(v["name"] for v in variants))
+        return 0
     settings = [(scene, b) for scene, _ in SCENES for b in dirs]
     device, failures = {}, []
 

@@ -7,6 +7,7 @@
 #include <GLFW/glfw3.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -135,10 +136,43 @@ GlfwWindow::GlfwWindow(const std::string& title, Extent2D size) {
     glfwSetWindowIconifyCallback(w, [](GLFWwindow* window, int iconified) {
         static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window))->iconified_ = iconified == GLFW_TRUE;
     });
-    // Escape closes the window, like the close button.
+    // Escape closes the window, like the close button; R resets the view.
     glfwSetKeyCallback(w, [](GLFWwindow* window, int key, int, int action, int) {
         if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
+        if (key == GLFW_KEY_R && action == GLFW_PRESS)
+            static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window))->input_.reset = true;
     });
+    // A drag is the cursor's motion while a button is held: a turn with the left button, a pan
+    // with the right one or with Shift. A non-finite position (which no window system sends) is
+    // ignored, so that nothing downstream sees a NaN.
+    glfwGetCursorPos(w, &cursorX_, &cursorY_);
+    glfwSetCursorPosCallback(w, [](GLFWwindow* window, double x, double y) {
+        auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+        if (!std::isfinite(x) || !std::isfinite(y)) return;
+        const double dx = x - self->cursorX_, dy = y - self->cursorY_;
+        self->cursorX_ = x;
+        self->cursorY_ = y;
+        const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+        const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                           glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        if (right || (left && shift)) {
+            self->input_.panX += dx;
+            self->input_.panY += dy;
+        } else if (left) {
+            self->input_.turnX += dx;
+            self->input_.turnY += dy;
+        }
+    });
+    glfwSetScrollCallback(w, [](GLFWwindow* window, double, double y) {
+        if (std::isfinite(y)) static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window))->input_.scroll += y;
+    });
+}
+
+ViewInput GlfwWindow::takeViewInput() {
+    const ViewInput taken = input_;
+    input_ = {};
+    return taken;
 }
 
 void GlfwWindowDeleter::operator()(GLFWwindow* window) const {

@@ -28,6 +28,17 @@ struct GlfwWindowDeleter {
     void operator()(GLFWwindow* window) const;
 };
 
+// What the pointer and the keyboard asked of the view since it was last taken: drags in pixels of
+// the window (x to the right, y down), the wheel in notches (positive away from the user), and
+// whether R (reset the view) was pressed.
+struct ViewInput {
+    double turnX = 0, turnY = 0; // dragged with the left button
+    double panX = 0, panY = 0;   // dragged with the right button, or with Shift and the left
+    double scroll = 0;
+    bool reset = false;
+    bool any() const { return turnX != 0 || turnY != 0 || panX != 0 || panY != 0 || scroll != 0 || reset; }
+};
+
 // A resizable window with no OpenGL context; Escape closes it. Neither copied nor moved: the
 // GLFW callbacks hold its address.
 class GlfwWindow {
@@ -44,13 +55,16 @@ class GlfwWindow {
     bool shouldClose() const; // closed, or its display lost (the X server went away)
     bool takeResized();       // true once after the framebuffer size callback fired
     void pollEvents() const;
-    void waitEvents() const; // blocks briefly; used while minimized
+    void waitEvents() const;   // blocks briefly; used while minimized
+    ViewInput takeViewInput(); // what the callbacks gathered since the last call, then nothing
 
   private:
     std::unique_ptr<GLFWwindow, GlfwWindowDeleter> window_;
     bool resized_ = false;
     bool iconified_ = false;
     int width_ = 0, height_ = 0; // the framebuffer size, kept current by its callback
+    ViewInput input_;
+    double cursorX_ = 0, cursorY_ = 0; // where the last cursor event was
 };
 
 } // namespace vkt

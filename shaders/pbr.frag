@@ -113,7 +113,7 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
         return light.emission.rgb;
     }
     // Finite and shorter than 2^63: the scene holds lights within 10^6 of the origin, and main
-    // shades only surface points within 10^18 of it. The offset's inverse length is taken of at
+    // shades only surface points within 10^17 of it (pbr.vert). The offset's inverse length is taken of at
     // least 1e-30, so that an offset too short to have a direction (a light on the surface) gives an
     // L shorter than 1 (zero for a light exactly there), whose N.L makes a light that lights next
     // to nothing: one max, where a fallback direction would cost a test and a select per light.
@@ -165,28 +165,20 @@ void main() {
     const vec3 N = shadingNormal();
     //> guards-once
     // cookTorrance's guards on what every light shares, once per fragment instead of once per
-    // light: N is a unit vector already (and V is made one below), the base colour and metallic are clamped to
-    // [0, 1], and a base colour, metallic or roughness that is not a number shades black, as does
-    // a surface point that is not a number or too far out for its offset to a light to have a
-    // squared length in float (the loop below then calls cookTorranceUnit, which guards only what
-    // depends on the light).
-#if BRDF_GUARDS
-    const bool shadeable = allFinite(base.rgb) && isFiniteValue(metallic) && isFiniteValue(roughness) &&
-                           allFinite(worldPosition) && all(lessThan(abs(worldPosition), vec3(1e18)));
-#else
-    const bool shadeable = true;
-#endif
-    // What the lights see is made safe instead of branched around: a fragment that is not
-    // shadeable is shaded as a black, rough point at the origin, and its result replaced by what
-    // it emits (below). So every fragment runs the same code, and the textures the environment
-    // light reads stay in uniform control flow.
-    const vec3 position = shadeable ? worldPosition : vec3(0.0);
-    const vec3 albedo = clamp(shadeable ? base.rgb : vec3(0.0), vec3(0.0), vec3(1.0));
-    const float metal = clamp(shadeable ? metallic : 0.0, 0.0, 1.0);
-    const float rough = shadeable ? roughness : 1.0;
-    // The camera is within 10^6 of the origin (the scene parser), the point within 10^18.
+    // light: N is a unit vector already, V is made one below, and the base colour and metallic are
+    // clamped to [0, 1] (the loop below then calls cookTorranceUnit, which guards only what depends
+    // on the light). They need no test for NaN: each is a factor the scene's parser or the glTF
+    // reader held to [0, 1] times a read of an 8-bit UNORM or sRGB texture, which is in [0, 1] by
+    // the format's conversion; and the vertex shader hands over a position held within 10^17 of the
+    // origin. A test here, measured on an H100, cost more than the rest of the guards together
+    // (bench/results/2026-12-24-h100-guards/).
+    // nan-safe: the parser's [0, 1] factors times 8-bit texture reads
+    const vec3 albedo = clamp(base.rgb, vec3(0.0), vec3(1.0));
+    const float metal = clamp(metallic, 0.0, 1.0); // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
+    const float rough = roughness; // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
+    // The camera is within 10^6 of the origin (the scene parser), the point within 10^17 (pbr.vert).
     // nan-safe in [-1, 1]: a unit vector of normalizeFinite, or N
-    const vec3 V = normalizeFinite(frame.cameraPosition.xyz - position, N);
+    const vec3 V = normalizeFinite(frame.cameraPosition.xyz - worldPosition, N);
     //< guards-once
     if (VIEW == 1u || VIEW == 2u || VIEW == 3u) {
         outColour = vec4(VIEW == 1u ? base.rgb : VIEW == 2u ? N * 0.5 + 0.5 : vec3(0.0, roughness, metallic), 1.0);
@@ -204,7 +196,7 @@ void main() {
     for (uint i = 0u; i < lightCount; ++i) {
         vec3 L;
         // E_i of the sum: the irradiance light i delivers to a surface facing it (not a radiance).
-        const vec3 irradiance = incoming(lights[i], i < points ? 0u : i < points + spots ? 1u : 2u, position, L);
+        const vec3 irradiance = incoming(lights[i], i < points ? 0u : i < points + spots ? 1u : 2u, worldPosition, L);
         if (VIEW == 0u) {
 #ifdef PBR_HALF
             colour += vec3(cookTorranceUnit(f16vec3(N), f16vec3(V), f16vec3(L), f16vec3(albedo), float16_t(metal),
@@ -228,7 +220,7 @@ void main() {
         if (i == 0u && VIEW == 8u) colour = vec3(F.r, 0.0, 0.0);
     }
     if (VIEW != 0u) {
-        outColour = vec4(shadeable ? colour : emitted, 1.0);
+        outColour = vec4(colour, 1.0);
         return;
     }
 
@@ -247,8 +239,6 @@ void main() {
     } else if (ambientLight()) {
         colour += frame.ambient.rgb * albedo * occlusion;
     }
-    // A fragment that is not shadeable has no material to light: what it emits, nothing reflected.
-    colour = shadeable ? colour : emitted;
     // An RGBA16F target may store anything above 65504 as infinity (or as 65504: the conversion
     // may round either way; a sun-strength light on a white surface gets there): clamp to what the
     // target holds. min() of a NaN is undefined (a device

@@ -28,7 +28,15 @@ layout(location = 3) out vec4 tangent;
 
 void main() {
     const vec4 world = push.model * vec4(inPosition, 1.0);
+    // The position the fragment shader lights, made finite and held within 10^17 of the origin
+    // (a NaN becomes 0): what the rasterizer interpolates from it stays within 10^18, so a point's
+    // offset to a light or the camera has a squared length in float, and the fragment shader needs
+    // no test of its own.
+#if BRDF_GUARDS
+    if (WORLD_POSITION) worldPosition = clamp(finiteOr(world.xyz, 0.0), vec3(-1e17), vec3(1e17));
+#else
     if (WORLD_POSITION) worldPosition = world.xyz;
+#endif
     gl_Position = frame.projection * frame.view * world;
     // Normals transform by the inverse transpose: a non-uniform scale would tilt them otherwise.
     // Tangents lie in the surface and transform like positions. Both leave as unit vectors (a zero

@@ -183,7 +183,8 @@ endif()
 add_executable(unit_tests unit/test_options.cpp unit/test_device_scoring.cpp unit/test_memory.cpp unit/test_depth.cpp
                           unit/test_model.cpp
                           unit/test_lifetimes.cpp unit/test_swapchain.cpp unit/test_pbr.cpp unit/test_particles.cpp
-                          unit/test_untrusted.cpp unit/test_image_files.cpp unit/test_limits.cpp unit/test_materials.cpp)
+                          unit/test_untrusted.cpp unit/test_image_files.cpp unit/test_limits.cpp unit/test_materials.cpp
+                          unit/test_orbit.cpp)
 target_link_libraries(unit_tests PRIVATE vkt::particles GTest::gtest_main vkt_warnings)
 target_compile_definitions(unit_tests PRIVATE VKT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VKT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(unit_tests spirv)
@@ -268,13 +269,24 @@ function(vkt_render_test name)
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "VKT_THEN=${check}")
 endfunction()
 
-# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...])
+# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...] [ORBIT]): a run in a window as a
+# person would do it (windowed.sh); ORBIT: the orbit camera steered in it (orbit.sh), alone on the
+# display, whose pointer and keyboard are one for all.
 function(vkt_windowed_test name)
-  cmake_parse_arguments(W "" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
+  cmake_parse_arguments(W "ORBIT" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
+  set(script windowed.sh)
+  set(ok "windowed run ok")
+  if(W_ORBIT)
+    set(script orbit.sh)
+    set(ok "orbit camera ok")
+  endif()
   vkt_test(${name} LABEL "${W_LABEL};windowed" WINDOWED
-           CMD "${CMAKE_CURRENT_SOURCE_DIR}/windowed.sh" $<TARGET_FILE:${W_PROGRAM}> $<TARGET_FILE:xshot>
+           CMD "${CMAKE_CURRENT_SOURCE_DIR}/${script}" $<TARGET_FILE:${W_PROGRAM}> $<TARGET_FILE:xshot>
                $<TARGET_FILE:imgcheck> "${VKT_TEST_OUT}/${name}" ${W_SIZE} ${W_ARGS}
-           STDOUT_HAS "windowed run ok")
+           STDOUT_HAS "${ok}")
+  if(W_ORBIT)
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endfunction()
 
 # ---- chapter 03 ----
@@ -543,6 +555,17 @@ vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x24
                 CHECK coverage ${VKT_TEST_OUT}/09_spider.png 0.05 STDOUT_HAS "19 group\\(s\\), 5 material\\(s\\)")
 set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDERR=warning: material")
 vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
+vkt_windowed_test(09_depth_orbit LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ORBIT)
+# --camera-orbit's values: each outside its range is a bad command line naming the ranges.
+foreach(bad "0,90,1" "0,-89.5,1" "361,0,1" "0,0,0" "0,0,100" "0,0" "0,0,1,2" "0,nan,1" "a,b,c")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  vkt_test(09_depth_camera_orbit_bad_${id} LABEL 09_depth EXIT 2 CMD ${ch09} --headless --camera-orbit "${bad}"
+           --output ${VKT_TEST_OUT}/09_orbit_bad.png
+           STDERR_HAS "--camera-orbit expects YAW,PITCH,DISTANCE with yaw in \\[-360, 360\\], pitch in \\[-89, 89\\]"
+           ABSENT ${VKT_TEST_OUT}/09_orbit_bad.png)
+endforeach()
+vkt_test(09_depth_camera_orbit_demo LABEL 09_depth EXIT 2 CMD ${ch09} --headless --demo overlap --camera-orbit 0,0,1
+         STDERR_HAS "--camera-orbit orbits the model, and --demo draws quads fixed to the screen")
 vkt_dynamic_equals(09_depth_dynamic 09_depth 09_depth_model 09_torus.png ${ch09} --size 320x240 --frames 3 --dt 0.4)
 # A depth format with stencil (where offered): the stencil attachment gets the description's own
 # operations, and the image is still the render pass's.
@@ -719,6 +742,18 @@ add_test(NAME accuracy_check_fails COMMAND ${VKT_DEBIAN_PYTHON} "${CMAKE_CURRENT
 set_tests_properties(accuracy_cost_quick accuracy_check_fails PROPERTIES LABELS "bench" TIMEOUT 300
   ENVIRONMENT "${VKT_BENCH_ENV}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 set_tests_properties(accuracy_check_fails PROPERTIES PASS_REGULAR_EXPRESSION "10 of 10 cases as expected")
+# The guard-cost variants still apply to the shaders (each patch's text found once, each variant
+# compiles), and a patch whose text is gone is refused by name.
+add_test(NAME guard_attribution_applies COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/guard_cost.py"
+         "${PROJECT_BINARY_DIR}" ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} "${CMAKE_CURRENT_BINARY_DIR}/guard-attribution"
+         "--variants=${PROJECT_SOURCE_DIR}/bench/guard_attribution.json" --compile-only)
+set_tests_properties(guard_attribution_applies PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "5 variant\\(s\\) compiled: plain normalizeFinite, plain H, no D floor, plain L, no position clamp")
+add_test(NAME guard_attribution_stale_fails COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/guard_cost.py"
+         "${PROJECT_BINARY_DIR}" ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} "${CMAKE_CURRENT_BINARY_DIR}/guard-attribution-stale"
+         "--variants=${CMAKE_CURRENT_SOURCE_DIR}/data/guard_attribution_stale.json" --compile-only)
+set_tests_properties(guard_attribution_stale_fails PROPERTIES LABELS "bench"
+  PASS_REGULAR_EXPRESSION "variant 'stale': pbr.frag holds 0 copies of")
 # The timing method's interval and Pareto rules (bench/timing.py), and every measured figure on
 # the pages against the committed data it is written from (bench/figures.py).
 add_test(NAME bench_timing_self_test COMMAND ${VKT_DEBIAN_PYTHON} "${PROJECT_SOURCE_DIR}/bench/timing.py" --self-test)

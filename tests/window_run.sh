@@ -33,3 +33,22 @@ clean_run() {
   [ "${n:-0}" -ge 1 ] || { echo "$what: no swapchain recreation was logged"; exit 1; }
   recreations=$n
 }
+
+# window_setup PROGRAM XSHOT IMGCHECK OUTDIR WxH ...: the arguments every windowed script takes
+# first (the caller then shifts 5 to keep the chapter's flags), as prog, xshot, imgcheck, out,
+# size, and the program's name, width and height; makes OUTDIR.
+window_setup() {
+  prog=$1 xshot=$2 imgcheck=$3 out=$4 size=$5
+  name=$(basename "$prog")
+  w=${size%x*} h=${size#*x}
+  mkdir -p "$out"
+}
+
+# headless_frame FILE [flags...]: the frame rendered headless at --dt 0 under strict validation,
+# at the window's size, into FILE (its output in FILE.log).
+headless_frame() {
+  local file=$1
+  shift
+  "$prog" --headless --validation strict --size "$size" --dt 0 --output "$file" "$@" >"$file.log" 2>&1 \
+    || { cat "$file.log"; echo "headless run failed: $*"; exit 1; }
+}

@@ -7,15 +7,10 @@
 # swapchain recreation, and both the screenshot and the frame read back from the swapchain
 # (--output) match the headless image.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_of, close_window, clean_run
-prog=$1 xshot=$2 imgcheck=$3 out=$4 size=$5
+. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, window_of, close_window, clean_run
+window_setup "$@"
 shift 5
-name=$(basename "$prog")
-mkdir -p "$out"
-w=${size%x*} h=${size#*x}
-
-"$prog" --headless --validation strict --size "$size" --dt 0 --output "$out/headless.png" "$@" >"$out/headless.log" 2>&1 \
-  || { cat "$out/headless.log"; echo "headless run failed"; exit 1; }
+headless_frame "$out/headless.png" "$@"
 
 "$prog" --validation strict --size "$size" --dt 0 --frames 100000 --output "$out/window-readback.png" "$@" >"$out/window.log" 2>"$out/window.err" &
 pid=$!

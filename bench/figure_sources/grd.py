@@ -1,7 +1,7 @@
-"""Figures of docs/src/10_pbr_brdf.md's guard-cost paragraph: the PBR pass with the numerical
+"""Figures of docs/src/10_pbr_brdf.md's guard-cost paragraphs: the PBR pass with the numerical
 guards against the same shaders with BRDF_GUARDS 0, from committed runs of bench/guard_cost.py on
-lavapipe and on the H200 (twice: this code, and the code before the normal map's normal went
-through normalizeFinite; each run's README says which commit it measured)."""
+lavapipe (this code) and on the H200 (two earlier versions; each run's README says which commit it
+measured), and the H100's runs that found where the cost lay, with variants of the shaders."""
 import os
 import sys
 
@@ -9,10 +9,14 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from figures import fixed  # noqa: E402
 
 PAGE = "docs/src/10_pbr_brdf.md"
-RUNS = [("lavapipe", "bench/results/2026-12-24-lavapipe/guard_cost", "this code"),
-        ("H200", "bench/results/2026-12-24-h200-guards/guard_cost", "this code"),
+RUNS = [("lavapipe", "bench/results/2026-12-24-lavapipe-guards/guard_cost", "this code"),
+        ("H200", "bench/results/2026-12-24-h200-guards/guard_cost",
+         "60c7e1b, which tested the material and the position in every fragment and gave the half vector a fallback"),
         ("H200 before", "bench/results/2026-12-24-h200-fixes/guard_cost",
          "877a689, before the normals' guards moved to the vertex shader")]
+# The H100's attribution runs (bench/results/2026-12-24-h100-guards/README.md): 3e9ebfd's shaders
+# against variants of them, the last of which this code writes out.
+ATTRIBUTION = "bench/results/2026-12-24-h100-guards"
 
 
 def collect(data):
@@ -43,3 +47,21 @@ def collect(data):
                         "could not measure the difference."))
         lines.append("")
     data.table("p10/guard_cost.md", "\n".join(lines).rstrip() + "\n")
+
+    rows = ["| run | build | what it changes | eight_points | default |", "| --- | --- | --- | --- | --- |"]
+    for run in range(1, 6):
+        report = data.json(f"{ATTRIBUTION}/attribution{run}/guard_cost.json")
+        scenes = {s["scene"]: s for s in report["scenes"]}
+        first = report["scenes"][0]
+        ratio = {n: f"{fixed(scenes[n]['ratio'], 3)}x" for n in scenes}
+        if run == 1:
+            rows.append(f"| 1-5 | 3e9ebfd, guarded | the shaders every run compares against | {ratio['eight_points']} | "
+                        f"{ratio['default']} |")
+        for i, v in enumerate(first["variants"]):
+            cells = [f"{fixed(scenes[n]['variants'][i]['ratio'], 3)}x" for n in ("eight_points", "default")]
+            rows.append(f"| {run} | {v['name']} | {v['why']} | {cells[0]} | {cells[1]} |")
+    device = data.json(f"{ATTRIBUTION}/attribution1/guard_cost.json")
+    data.table("p10/guard_attribution.md",
+               f"<sub>{device['device']}, {device['driver']}, 1920x1080, 7 interleaved repeats of each build in each "
+               f"run; each build's median over the unguarded build's. Data: `{ATTRIBUTION}/`.</sub>\n\n"
+               + "\n".join(rows) + "\n")

@@ -17,6 +17,7 @@
 #include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "setup.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "untrusted.hpp"

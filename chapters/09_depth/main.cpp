@@ -14,10 +14,12 @@
 #include "depth.hpp"
 #include "error.hpp"
 #include "model.hpp"
+#include "orbit_camera.hpp"
 #include "pipeline.hpp"
 #include "pipeline_cache.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
+#include "setup.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "texture.hpp"
@@ -42,6 +44,7 @@ const vkt::ChapterInfo kChapter{
                    {"--infinite-far", "", "with --reverse-z: no far plane at all"},
                    {"--depth-format", "d32|d24|d16", "the depth buffer's format (default: the most precise offered)"},
                    {"--demo", "overlap|overlap-swapped", "two overlapping quads at known depths instead of the model"},
+                   vkt::kCameraOrbitFlag,
                    vkt::kShaderDirFlag,
                    vkt::kDynamicRenderingFlag},
 };
@@ -246,6 +249,13 @@ void run(const vkt::Options& options) {
         quads ? 1.0f : std::max(glm::length(model.mesh.boundsMax - model.mesh.boundsMin) * 0.5f, 1e-3f);
     const glm::vec3 centre = quads ? glm::vec3(0) : (model.mesh.boundsMin + model.mesh.boundsMax) * 0.5f;
     const float zFar = reverseZ && options.has("--infinite-far") ? 0.0f : radius * 20.0f;
+    // --camera-orbit, or a drag in the window, steers the camera around the model's centre
+    // (orbit_camera.hpp); until then, and again after R, the camera turns as it always has.
+    const float nearest = radius * 0.2f, farthest = radius * 10.0f;
+    if (quads && options.has(vkt::kCameraOrbitFlag.name))
+        throw vkt::UsageError("--camera-orbit orbits the model, and --demo draws quads fixed to the screen");
+    vkt::OrbitCamera orbit(centre, quads ? std::nullopt : vkt::orbitFlag(options, nearest, farthest), nearest,
+                           farthest);
     while (const std::optional<vkt::Frame> frame = loop.begin()) {
         if (quads) { // --demo: A at NDC [-0.6,0.2]x[-0.5,0.3], B at [-0.2,0.6]x[-0.3,0.5]; A first
             const bool swapped = demo == "overlap-swapped";
@@ -260,10 +270,14 @@ void run(const vkt::Options& options) {
         //> camera
         // Orbit the model's bounding sphere at 2.5 radii, slightly from above.
         const float angle = static_cast<float>(frame->seconds * 0.5);
-        const glm::vec3 eye = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
+        const glm::vec3 turning = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
+        if (app.window)
+            orbit.reportWhenStill(orbit.apply(app.window->glfw.takeViewInput(), frame->extent,
+                                              vkt::orbitThrough(turning, centre, nearest)));
+        const glm::vec3 eye = orbit.eye().value_or(turning);
         const float aspect = float(frame->extent.width) / float(frame->extent.height);
         const vkt::shared::FrameUniforms transforms{
-            glm::mat4(1), glm::lookAt(eye, centre, glm::vec3(0, 1, 0)),
+            glm::mat4(1), glm::lookAt(eye, orbit.centre(), glm::vec3(0, 1, 0)),
             vkt::perspectiveDepth(glm::radians(45.0f), aspect, radius * 0.05f, zFar, reverseZ)};
         //< camera
         loop.end(*frame, record(*frame, transforms, {}));

@@ -39,6 +39,7 @@ void run(const vkt::Options& options) {
     // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
     // pass, the tone map into the frame's image, and the present (or the headless read-back).
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
+        renderer.steer(*frame); // a window's drag, wheel or R moves the camera
         renderer.recordHdrPass(*frame);
         renderer.recordTonemapPass(*frame);
         renderer.recordFloatReadback(*frame);

@@ -26,12 +26,23 @@ shared::PbrPush materialPush(const PbrMaterial& m, const glm::mat4& model) {
 
 } // namespace
 
+void PbrRenderer::steer(const Frame& frame) {
+    if (!app_.window) return;
+    const Camera& cam = scene_.camera;
+    orbit_.reportWhenStill(orbit_.apply(app_.window->glfw.takeViewInput(), frame.extent,
+                                        orbitThrough(cam.position, cam.target, nearest_)));
+}
+
 shared::PbrFrame PbrRenderer::camera(VkExtent2D extent) const {
     const float aspect = float(extent.width) / float(extent.height);
     const Camera& cam = scene_.camera;
-    return {.view = glm::lookAt(cam.position, cam.target, cam.up),
+    // The scene's camera as it is, until the orbit camera is steered (or started by --camera-orbit).
+    const std::optional<glm::vec3> steered = orbit_.eye();
+    const glm::vec3 eye = steered.value_or(cam.position);
+    return {.view = steered ? glm::lookAt(eye, orbit_.centre(), glm::vec3(0, 1, 0))
+                            : glm::lookAt(cam.position, cam.target, cam.up),
             .projection = perspectiveDepth(cam.fovY, aspect, cam.nearPlane, cam.farPlane, kPbrDepth.reverseZ),
-            .cameraPosition = {cam.position, 1.0f},
+            .cameraPosition = {eye, 1.0f},
             .ambient = {scene_.ambient, 0.0f},
             .environment = {radiance_ ? 1.0f : 0.0f, float(ibl_.levels), hdrMax_, 0.0f},
             .counts = {plan_.scene.pointLights, plan_.scene.spotLights, plan_.scene.directionalLights, 0u}};

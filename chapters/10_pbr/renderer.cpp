@@ -44,7 +44,11 @@ FloatImage environmentRadiance(const Environment& env) {
 
 PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settings, const std::string& shaderDir)
     : app_(app), loop_(app.loop), device_(app.device.handle), submitter_(app.device), scene_(scene),
-      settings_(settings), shaderDir_(shaderDir), cache_(app.device) {
+      settings_(settings), shaderDir_(shaderDir),
+      nearest_(std::max(glm::length(scene.camera.position - scene.camera.target), 1e-3f) * 0.05f),
+      farthest_(std::max(std::min(nearest_ * 400.0f, scene.camera.farPlane * 0.5f), nearest_)),
+      orbit_(scene.camera.target, orbitFlag(app.options, nearest_, farthest_), nearest_, farthest_),
+      cache_(app.device) {
     // Triangles without a material (a glTF primitive may have none) use glTF's default material.
     defaultMaterial_ = int(scene_.materials.size());
     scene_.materials.push_back(PbrMaterial{.name = "default"});

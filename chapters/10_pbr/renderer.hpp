@@ -9,6 +9,7 @@
 #include "depth.hpp"
 #include "effects.hpp"
 #include "environment.hpp"
+#include "orbit_camera.hpp"
 #include "pass_target.hpp"
 #include "pass_timer.hpp"
 #include "pipeline.hpp"
@@ -16,6 +17,7 @@
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "scene.hpp"
+#include "setup.hpp"
 #include "shader.hpp"
 #include "shared.h"
 #include "texture.hpp"
@@ -99,6 +101,10 @@ class PbrRenderer {
     };
     using Hook = std::function<void(const PassContext&)>;
 
+    // Before a frame's passes: a drag, the wheel or R in the window steers the camera around the
+    // scene camera's target (chapter 09's orbit_camera.hpp); --camera-orbit starts it there.
+    void steer(const Frame& frame);
+
     // One frame's passes, in order (chapter 10's main.cpp records them one by one):
     // pass 1 shades the scene into the HDR image (`inside` records more draws in the same pass:
     // chapter 11's particles); pass 2 tone-maps it into the frame's image; then the HDR image's
@@ -159,6 +165,8 @@ class PbrRenderer {
     std::optional<FloatImage> radiance_;
     Ibl ibl_;
     VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
+    float nearest_, farthest_; // how close to and far from its centre the orbit camera may go
+    OrbitCamera orbit_;
     std::optional<PassTarget> hdr_, tonemap_;
     uint32_t maxLevels_ = 1;
     std::map<std::pair<int, bool>, Texture> textures_; // (image, sRGB) -> texture

@@ -40,6 +40,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--prefilter-samples", "N", "environment light: samples per prefiltered texel"},
         {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
         {"--prefilter-width", "N", "environment light: the prefiltered map's width (level 0; default 128)"},
+        kCameraOrbitFlag,
         kShaderDirFlag,
         kDynamicRenderingFlag,
     };

@@ -123,6 +123,7 @@ void run(const vkt::Options& options) {
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
         const double seconds = options.dt ? *options.dt : frame->number == 0 ? 1.0 / 60.0 : frame->seconds - previous;
         previous = frame->seconds;
+        renderer.steer(*frame); // a window's drag, wheel or R moves the camera
         if (!system) {
             app.loop.end(*frame, renderer.record(*frame, {}));
             continue;

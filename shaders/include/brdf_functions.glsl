@@ -55,7 +55,15 @@ real distributionGgxSine(real NdotH, real sinSquared, real alpha) {
     // underflows to 0 near the peak (d = a2 = 6.3e-5 there). `precise` (NoContraction) keeps that
     // order: without it a compiler may reassociate the two divisions into a2 / (pi d d), and the
     // H200's did, so that fp16's d d flushed to 0 and D was infinite (docs/numerics.md).
+#if BRDF_GUARDS
+    // At least a2, which unit vectors give anyway (d = 1 - (1 - a2) N.H^2 >= a2). A half vector
+    // shorter than 1, which cookTorranceUnit passes where V + L has no direction, gives less, and
+    // without the floor D = 1 / (pi a2 N.H^4) would grow without bound as H shrinks.
+    // nan-safe: a2 of a roughness every caller floors and clamps, nh and s2 clamped above
+    precise real d = max(a2 * (nh * nh) + s2, a2);
+#else
     precise real d = a2 * (nh * nh) + s2;
+#endif
     precise real D = (a2 / d) / (real(kPi) * d);
     return BRDF_SATURATE(D);
 }
@@ -157,9 +165,18 @@ real specularGgx(real NdotV, real NdotL, real NdotH, real perceptualRoughness) {
 // vectors, the base colour and metallic in [0, 1], the roughness finite. A renderer guards what
 // every light shares once, and calls this in its loop over the lights.
 real3 cookTorranceUnit(real3 n, real3 v, real3 l, real3 base, real metal, real perceptualRoughness) {
-    // V + L of unit vectors is at most 2 long; where it is too short to have a direction
-    // (L = -V), any unit vector is as good as another.
-    const real3 h = normalizeFinite(v + l, n);
+    // V + L of unit vectors is at most 2 long. Its inverse length is taken of at least
+    // BRDF_MIN_SQUARED, so that where it is too short to have a direction (L = -V) h is shorter
+    // than 1, and zero where L = -V exactly: continuous, and one max per light where a fallback
+    // direction would cost a test and a select (what that saves is measured in
+    // bench/results/2026-12-24-h100-guards/). distributionGgxSine's floor keeps D finite for it.
+#if BRDF_GUARDS
+    const real3 w = v + l;
+    // nan-safe in [-1, 1]: w is the sum of two unit vectors, at most 2 long, over at least its length
+    const real3 h = w * inversesqrt(max(dot(w, w), real(BRDF_MIN_SQUARED)));
+#else
+    const real3 h = normalize(v + l);
+#endif
     const real NdotL = clamp(dot(n, l), real(0.0), real(1.0));
     if (NdotL == real(0.0)) return real3(0.0); // light below the surface
     const real VdotH = clamp(dot(v, h), real(0.0), real(1.0));

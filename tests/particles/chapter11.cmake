@@ -241,3 +241,5 @@ vkt_test(11_particles_signal_during_resizes LABEL "11_compute_particles;windowed
          STDOUT_HAS "resize signal run ok")
 set_tests_properties(11_particles_signal_during_resizes PROPERTIES RUN_SERIAL TRUE)
 vkt_class("signals and pipes" 11_particles_signal_during_resizes)
+# The orbit camera steers the renderer chapter 11 draws with: the scene and its particles move together.
+vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x240 ORBIT)
