@@ -115,8 +115,8 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
     // Finite and shorter than 2^63: the scene holds lights within 10^6 of the origin, and main
     // shades only surface points within 10^17 of it (pbr.vert). The offset's inverse length is taken of at
     // least 1e-30, so that an offset too short to have a direction (a light on the surface) gives an
-    // L shorter than 1 (zero for a light exactly there), whose N.L makes a light that lights next
-    // to nothing: one max, where a fallback direction would cost a test and a select per light.
+    // L shorter than 1 (zero for a light exactly there), whose N.L scales that light down with it:
+    // one max, where a fallback direction would cost a test and a select per light.
     const vec3 toLight = light.position.xyz - position;
     const float squared = dot(toLight, toLight);
     L = toLight * inversesqrt(max(squared, 1e-30)); // nan-safe in [-1, 1]: that finite offset over at least its length
@@ -167,16 +167,17 @@ void main() {
     // cookTorrance's guards on what every light shares, once per fragment instead of once per
     // light: N is a unit vector already, V is made one below, and the base colour and metallic are
     // clamped to [0, 1] (the loop below then calls cookTorranceUnit, which guards only what depends
-    // on the light). They need no test for NaN: each is a factor the scene's parser or the glTF
-    // reader held to [0, 1] times a read of an 8-bit UNORM or sRGB texture, which is in [0, 1] by
-    // the format's conversion; and the vertex shader hands over a position held within 10^17 of the
-    // origin. A test here, measured on an H100, cost more than the rest of the guards together
-    // (bench/results/2026-12-24-h100-guards/).
+    // on the light). They need no test for NaN: each is a factor every reader of materials (the
+    // scene file's, OBJ's, glTF's) holds to [0, 1] times a read of an 8-bit UNORM or sRGB texture,
+    // which is in [0, 1] by the format's conversion; and the vertex shader hands over a position
+    // with each coordinate held within 10^17. A test here, measured on an H100, was most of what the guards cost in the default
+    // scene (bench/results/2026-12-24-h100-guards/).
     // nan-safe: the parser's [0, 1] factors times 8-bit texture reads
     const vec3 albedo = clamp(base.rgb, vec3(0.0), vec3(1.0));
     const float metal = clamp(metallic, 0.0, 1.0); // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
     const float rough = roughness; // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
-    // The camera is within 10^6 of the origin (the scene parser), the point within 10^17 (pbr.vert).
+    // The eye is within 10^8 of the origin (the scene parser's 10^6, and the orbit camera's reach),
+    // each coordinate of the point within 10^17 (pbr.vert).
     // nan-safe in [-1, 1]: a unit vector of normalizeFinite, or N
     const vec3 V = normalizeFinite(frame.cameraPosition.xyz - worldPosition, N);
     //< guards-once
