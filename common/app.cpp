@@ -27,7 +27,14 @@ std::string buildDirectory() {
 
 namespace {
 volatile std::sig_atomic_t stopSignal = 0;
+// Lock-free, so that the handler may read and write them.
+std::atomic<uint64_t> framesBegun{0}, recreations{0}, framesAtStop{0}, recreationsAtStop{0};
+static_assert(std::atomic<uint64_t>::is_always_lock_free);
 extern "C" void onStopSignal(int signal) {
+    if (stopSignal == 0) { // the first signal: where the loop stood
+        framesAtStop = framesBegun.load();
+        recreationsAtStop = recreations.load();
+    }
     stopSignal = signal;
 }
 
@@ -68,6 +75,10 @@ void warn(const std::string& text) {
 
 bool stopRequested() {
     return stopSignal != 0;
+}
+
+void noteLoopEvent(LoopEvent event) {
+    ++(event == LoopEvent::FrameBegun ? framesBegun : recreations);
 }
 
 void throwIfStopRequested() {
@@ -137,8 +148,12 @@ int runChapter(int argc, char** argv, const ChapterInfo& chapter, const std::fun
         return 3;
     }
     if (stopSignal != 0) {
-        std::fprintf(stderr, "%s: stopped by signal %d after a clean teardown\n", chapter.name.c_str(),
-                     int(stopSignal));
+        std::fprintf(stderr,
+                     "%s: stopped by signal %d after a clean teardown; after the signal %llu frame(s) began and %llu "
+                     "swapchain recreation(s) ran\n",
+                     chapter.name.c_str(), int(stopSignal),
+                     static_cast<unsigned long long>(framesBegun.load() - framesAtStop.load()),
+                     static_cast<unsigned long long>(recreations.load() - recreationsAtStop.load()));
         return 128 + int(stopSignal);
     }
     return 0;

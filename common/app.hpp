@@ -33,6 +33,11 @@ std::string buildDirectory();
 // signal's number (130 for SIGINT, 143 for SIGTERM).
 bool stopRequested();
 
+// What the frame loop did after a stop signal, for the run's last line: each frame it begins and
+// each swapchain recreation is noted here, and the signal's handler keeps the counts it found.
+enum class LoopEvent { FrameBegun, Recreation };
+void noteLoopEvent(LoopEvent event);
+
 // Thrown by throwIfStopRequested() from long loops outside the frame loop (loading files,
 // precomputing the environment light), so that a signal is honoured within a fraction of a
 // second there too: runChapter lets every owner release its objects on the way out, then exits

@@ -83,6 +83,7 @@ double FrameHarness::animationSeconds(uint64_t frame) {
 }
 
 void FrameHarness::slotFree(uint32_t slot, uint64_t frame) {
+    noteLoopEvent(LoopEvent::FrameBegun); // past the loop's last check: run control's count of frames begun
     State& s = *state_;
     s.collect(slot); // this slot's, just waited for
     const auto now = std::chrono::steady_clock::now();

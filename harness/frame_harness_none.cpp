@@ -42,7 +42,9 @@ double FrameHarness::animationSeconds(uint64_t) {
     return std::chrono::duration<double>(now - *state_->start).count();
 }
 
-void FrameHarness::slotFree(uint32_t, uint64_t) {}
+void FrameHarness::slotFree(uint32_t, uint64_t) {
+    noteLoopEvent(LoopEvent::FrameBegun); // run control stays: what a stop signal interrupted
+}
 void FrameHarness::commandsBegun(uint32_t, VkCommandBuffer, uint64_t) {}
 void FrameHarness::beginPass(uint32_t, VkCommandBuffer, const char*) {}
 void FrameHarness::endPass(uint32_t, VkCommandBuffer) {}

@@ -95,6 +95,7 @@ void FrameLoop::recreate() {
     while (window_->glfw.minimized() && !window_->glfw.shouldClose() && !stopRequested())
         window_->glfw.waitEvents(); // nothing to draw into
     if (window_->glfw.shouldClose()) return;
+    noteLoopEvent(LoopEvent::Recreation); // for a stop signal's report (app.hpp)
     // Idle: no frame still uses the old images or their semaphores.
     VK_CHECK(vkDeviceWaitIdle(device_.handle));
     destroyTarget();
@@ -137,7 +138,8 @@ std::optional<Frame> FrameLoop::begin() {
         for (;;) {
             const VkResult r = vkAcquireNextImageKHR(device_.handle, swapchain_.handle, UINT64_MAX, slot.imageAvailable,
                                                      VK_NULL_HANDLE, &f.imageIndex);
-            if (r == VK_ERROR_OUT_OF_DATE_KHR) { // cannot render into this swapchain at all
+            if (r == VK_ERROR_OUT_OF_DATE_KHR) {      // cannot render into this swapchain at all
+                if (stopRequested()) return finish(); // a signal during the acquire: no recreation
                 recreate();
                 if (window_->glfw.shouldClose() || stopRequested()) return finish();
                 continue;

@@ -234,8 +234,8 @@ set_property(TEST 11_particles_integrate_semi-implicit 11_particles_bad_integrat
 vkt_test(11_particles_guide_no_lights LABEL 11_compute_particles CMD ${run11} --frames 2 --dt 0.02 --brdf guide
          --scene ${VKT_TEST_SCENES}/plan_no_lights.json STDOUT_HAS "frames rendered: 2")
 
-# SIGINT while the window is resized over and over: no swapchain is recreated and no frame begins
-# after it, so the run ends within one and a half frames (it took two to three: 0.4 to 0.9 s).
+# SIGINT while the window is resized over and over: no swapchain recreation starts and no frame
+# begins after it, as the run's last line counts them (it used to recreate and render once more).
 vkt_test(11_particles_signal_during_resizes LABEL "11_compute_particles;windowed" WINDOWED
          CMD "${CMAKE_CURRENT_SOURCE_DIR}/resize_signal.sh" ${ch11} 800x600 ${VKT_TEST_OUT}/11_resize_signal.json
          STDOUT_HAS "resize signal run ok")
