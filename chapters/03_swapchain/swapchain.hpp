@@ -7,24 +7,12 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
-#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace vkt {
-
-// Move-assignment for an owner that holds owners of its own (a swapchain with its views):
-// what `self` held goes as its destructor takes it, the members first and its own handle last,
-// and then `other` moves in. A defaulted assignment would replace the base's handle first.
-template <typename T> T& replaceOwner(T& self, T&& other) noexcept {
-    if (&self != &other) {
-        self.~T();
-        std::construct_at(&self, std::move(other));
-    }
-    return self;
-}
 
 using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 
@@ -50,10 +38,22 @@ uint32_t chooseImageCount(const VkSurfaceCapabilitiesKHR& caps);
 // A swapchain (its owner base: `swapchain.handle` is the VkSwapchainKHR), the images it owns
 // and a view of each. Move-only; the views go before the swapchain, also when an assignment
 // replaces it (the recreated swapchain replacing the old one).
-struct Swapchain : DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR> {
+using SwapchainHandle = DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR>;
+struct Swapchain : SwapchainHandle {
     Swapchain() = default;
     Swapchain(Swapchain&&) noexcept = default;
-    Swapchain& operator=(Swapchain&& other) noexcept { return replaceOwner(*this, std::move(other)); }
+    // A defaulted assignment would replace the base's handle first, destroying the old swapchain
+    // before the views of its images: the old views go first.
+    Swapchain& operator=(Swapchain&& other) noexcept {
+        if (this == &other) return *this;
+        views = std::move(other.views);
+        SwapchainHandle::operator=(std::move(other));
+        format = other.format;
+        extent = other.extent;
+        presentMode = other.presentMode;
+        images = std::move(other.images);
+        return *this;
+    }
 
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};

@@ -8,6 +8,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -24,6 +25,17 @@ uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_
                           VkMemoryPropertyFlags required, const char* what);
 
 using DeviceMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
+
+// Move-assignment for an owner that holds owners of its own (a buffer or an image with its
+// memory): what `self` held goes as its destructor takes it, the members first and its own handle
+// last, and then `other` moves in, so an assignment releases in the destructor's order.
+template <typename T> T& replaceOwner(T& self, T&& other) noexcept {
+    if (&self != &other) {
+        self.~T();
+        std::construct_at(&self, std::move(other));
+    }
+    return self;
+}
 
 //> buffer
 // A buffer (its owner base: `buffer.handle` is the VkBuffer) and its own memory, mapped when

@@ -1,4 +1,5 @@
 // Ownership that the type system proves: objects that others refer to cannot be moved away.
+#include "memory.hpp"
 #include "render_app.hpp"
 #include "render_pass.hpp"
 #include "sample_stats.hpp"
