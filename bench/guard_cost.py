@@ -147,20 +147,19 @@ def main(argv):
         within = ratio <= MAX_RATIO
         ok = ok and step <= MAX_CODE_STEP and within
         others = {v["name"]: timing.Summary(values[settings.index((scene, v["name"]))]) for v in variants}
+        guarded_png = os.path.join(tmp, f"{scene}-guarded.png")
+        variant_rows = [dict(name=v["name"], why=v["why"], median=t.median, lo=t.lo, hi=t.hi, ratio=t.median / u.median,
+                             largest_code_step=largest_code_step(imgcheck, guarded_png,
+                                                                 os.path.join(tmp, f"{scene}-{v['name']}.png")))
+                        for v in variants for t in [others[v["name"]]]]
         for name, t in [("guarded", g), ("unguarded", u)] + list(others.items()):
             rows.append(dict(scene=scene, build=name, device=device.get("device"), driver=device.get("driver"),
                              size=f"{o['width']}x{o['height']}", pbr_median_ms=f"{t.median:.4f}",
                              pbr_lo_ms=f"{t.lo:.4f}", pbr_hi_ms=f"{t.hi:.4f}", repeats=t.n))
         report["scenes"].append(dict(scene=scene, ratio=ratio, separated=g.separated_from(u), largest_code_step=step,
                                      guarded=dict(median=g.median, lo=g.lo, hi=g.hi),
-                                     unguarded=dict(median=u.median, lo=u.lo, hi=u.hi),
-                                     variants=[dict(name=n, why=v["why"], median=t.median, lo=t.lo, hi=t.hi,
-                                                    ratio=t.median / u.median,
-                                                    largest_code_step=largest_code_step(
-                                                        imgcheck, os.path.join(tmp, f"{scene}-guarded.png"),
-                                                        os.path.join(tmp, f"{scene}-{n}.png")))
-                                               for v in variants for n, t in [(v["name"], others[v["name"]])]]))
-        for v in report["scenes"][-1]["variants"]:
+                                     unguarded=dict(median=u.median, lo=u.lo, hi=u.hi), variants=variant_rows))
+        for v in variant_rows:
             print(f"  {scene}, {v['name']}: {v['median']:.3f} [{v['lo']:.3f}, {v['hi']:.3f}] ms, {v['ratio']:.3f}x "
                   f"the unguarded; {v['largest_code_step']} code value(s) from the guarded image")
         print(f"{scene}: guarded {g.text(3)} ms, unguarded {u.text(3)} ms: {ratio:.3f}x; images differ by at most "

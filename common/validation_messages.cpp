@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <utility>
+#include <vector>
 
 namespace vkt {
 
@@ -35,14 +36,6 @@ void reportValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, co
     std::fprintf(stderr, "[%s %s] %s\n", kind, level, printable(text, 4000, false).c_str());
 }
 
-} // namespace
-
-void countLostValidationMessage(const char* kind) {
-    if (std::strcmp(kind, "loader") != 0) ++validationCounters().errors;
-    std::fputs("[general error] a validation message was lost: out of memory\n", stderr);
-}
-
-namespace {
 struct Held {
     VkDebugUtilsMessageSeverityFlagBitsEXT severity;
     const char* kind;
@@ -57,6 +50,11 @@ Holding& holding() {
     return h;
 }
 } // namespace
+
+void countLostValidationMessage(const char* kind) {
+    if (std::strcmp(kind, "loader") != 0) ++validationCounters().errors;
+    std::fputs("[general error] a validation message was lost: out of memory\n", stderr);
+}
 
 void holdValidationMessages() {
     holding().on = true;

@@ -8,7 +8,6 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
-#include <vector>
 
 namespace vkt {
 

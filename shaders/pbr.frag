@@ -112,11 +112,11 @@ vec3 incoming(GpuLight light, uint type, vec3 position, out vec3 L) {
         L = -light.direction.xyz; // nan-safe in [-1, 1]: the scene's unit direction (scene.cpp)
         return light.emission.rgb;
     }
-    // Finite and shorter than 2^63: the scene holds lights within 10^6 of the origin, and main
-    // shades only surface points within 10^17 of it (pbr.vert). The offset's inverse length is taken of at
-    // least 1e-30, so that an offset too short to have a direction (a light on the surface) gives an
-    // L shorter than 1 (zero for a light exactly there), whose N.L scales that light down with it:
-    // one max, where a fallback direction would cost a test and a select per light.
+    // Finite and shorter than 2^63: the scene holds lights within 10^6 of the origin, and pbr.vert
+    // each coordinate of a surface point within 10^17. The offset's inverse length is taken of at
+    // least 1e-30, so that an offset too short to have a direction (a light on the surface) gives
+    // an L shorter than 1 (zero for a light exactly there), whose N.L scales that light down with
+    // it: one max, where a fallback direction would cost a test and a select per light.
     const vec3 toLight = light.position.xyz - position;
     const float squared = dot(toLight, toLight);
     L = toLight * inversesqrt(max(squared, 1e-30)); // nan-safe in [-1, 1]: that finite offset over at least its length
@@ -169,13 +169,13 @@ void main() {
     // clamped to [0, 1] (the loop below then calls cookTorranceUnit, which guards only what depends
     // on the light). They need no test for NaN: each is a factor every reader of materials (the
     // scene file's, OBJ's, glTF's) holds to [0, 1] times a read of an 8-bit UNORM or sRGB texture,
-    // which is in [0, 1] by the format's conversion; and the vertex shader hands over a position
-    // with each coordinate held within 10^17. A test here, measured on an H100, was most of what the guards cost in the default
-    // scene (bench/results/2026-12-24-h100-guards/).
+    // which is in [0, 1] by the format's conversion (the roughness too); and the vertex shader
+    // hands over a position with each coordinate held within 10^17. A test here, measured on an
+    // H100, was most of what the guards cost in the default scene
+    // (bench/results/2026-12-24-h100-guards/).
     // nan-safe: the parser's [0, 1] factors times 8-bit texture reads
     const vec3 albedo = clamp(base.rgb, vec3(0.0), vec3(1.0));
     const float metal = clamp(metallic, 0.0, 1.0); // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
-    const float rough = roughness; // nan-safe: the parser's [0, 1] factor times an 8-bit texture read
     // The eye is within 10^8 of the origin (the scene parser's 10^6, and the orbit camera's reach),
     // each coordinate of the point within 10^17 (pbr.vert).
     // nan-safe in [-1, 1]: a unit vector of normalizeFinite, or N
@@ -201,9 +201,9 @@ void main() {
         if (VIEW == 0u) {
 #ifdef PBR_HALF
             colour += vec3(cookTorranceUnit(f16vec3(N), f16vec3(V), f16vec3(L), f16vec3(albedo), float16_t(metal),
-                                            float16_t(rough))) * irradiance;
+                                            float16_t(roughness))) * irradiance;
 #else
-            colour += cookTorranceUnit(N, V, L, albedo, metal, rough) * irradiance;
+            colour += cookTorranceUnit(N, V, L, albedo, metal, roughness) * irradiance;
 #endif
             continue;
         }
@@ -211,11 +211,11 @@ void main() {
         // One term alone, from the same functions cookTorrance uses.
         const vec3 h = safeNormalize(V + L, N), nxh = cross(N, h); // nan-safe in [-1, 1]: as N
         const float NdotL = clamp(dot(N, L), 0.0, 1.0), VdotH = clamp(dot(V, h), 0.0, 1.0);
-        const float r = clamp(rough, kMinPerceptualRoughness, 1.0);
+        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0); // nan-safe: as the metallic above
         const vec3 F = fresnelSchlick(mix(vec3(0.04), albedo, metal), VdotH);
         if (VIEW == 4u) colour += (1.0 - F) * (1.0 - metal) * albedo / kPi * NdotL * irradiance;
         if (VIEW == 5u)
-            colour += F * specularGgxSine(dot(N, V), NdotL, dot(N, h), dot(nxh, nxh), rough) * NdotL * irradiance;
+            colour += F * specularGgxSine(dot(N, V), NdotL, dot(N, h), dot(nxh, nxh), roughness) * NdotL * irradiance;
         if (i == 0u && VIEW == 6u) colour = vec3(distributionGgxSine(dot(N, h), dot(nxh, nxh), r * r), 0.0, 0.0);
         if (i == 0u && VIEW == 7u) colour = vec3(geometrySmith(clamp(dot(N, V), kMinNdotV, 1.0), max(NdotL, kMinNdotV), r), 0.0, 0.0);
         if (i == 0u && VIEW == 8u) colour = vec3(F.r, 0.0, 0.0);
@@ -229,7 +229,7 @@ void main() {
         // Split sum: diffuse from the irradiance map; specular from the prefiltered level of this
         // roughness, scaled and biased per F0 by the BRDF table.
         const float NdotV = clamp(dot(N, V), kMinNdotV, 1.0);
-        const float r = clamp(rough, kMinPerceptualRoughness, 1.0);
+        const float r = clamp(roughness, kMinPerceptualRoughness, 1.0); // nan-safe: as the metallic above
         const vec3 F0 = mix(vec3(0.04), albedo, metal);
         const vec3 F = fresnelSchlick(F0, NdotV);
         const vec2 ab = texture(brdfLut, vec2(NdotV, r)).xy;

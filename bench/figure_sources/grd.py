@@ -9,10 +9,11 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from figures import fixed  # noqa: E402
 
 PAGE = "docs/src/10_pbr_brdf.md"
-RUNS = [("lavapipe", "bench/results/2026-12-24-lavapipe-guards/guard_cost", "this code"),
-        ("H200", "bench/results/2026-12-24-h200-guards/guard_cost",
+# (name in the table's caption, name in its sentence, run, what code it measured)
+RUNS = [("lavapipe", "lavapipe", "bench/results/2026-12-24-lavapipe-guards/guard_cost", "this code"),
+        ("H200", "H200", "bench/results/2026-12-24-h200-guards/guard_cost",
          "60c7e1b, which tested the material and the position in every fragment and gave the half vector a fallback"),
-        ("H200 before", "bench/results/2026-12-24-h200-fixes/guard_cost",
+        ("H200 before", "H200, at 877a689", "bench/results/2026-12-24-h200-fixes/guard_cost",
          "877a689, before the normals' guards moved to the vertex shader")]
 # The H100's attribution runs (bench/results/2026-12-24-h100-guards/README.md): 3e9ebfd's shaders
 # against variants of them, the last of which this code writes out.
@@ -21,7 +22,7 @@ ATTRIBUTION = "bench/results/2026-12-24-h100-guards"
 
 def collect(data):
     lines = []
-    for name, run, code in RUNS:
+    for name, said, run, code in RUNS:
         rows = data.csv(f"{run}/guard_cost.csv")
         report = data.json(f"{run}/guard_cost.json")
         first = rows[0]
@@ -40,7 +41,7 @@ def collect(data):
         within = all(s["ratio"] <= 1.05 for s in report["scenes"])
         lines.append("")
         separated = all(s["separated"] for s in report["scenes"])
-        lines.append(f"On {name.replace(' before', ', at 877a689')}, the guarded pass's median is {'within' if within else 'not within'} the 1.05 times "
+        lines.append(f"On {said}, the guarded pass's median is {'within' if within else 'not within'} the 1.05 times "
                      "the unguarded one that the design allows"
                      + ("" if within else f" (at most {fixed(max(s['ratio'] for s in report['scenes']), 2)}x)")
                      + ("." if separated else "; these repeats do not separate the two builds, so the machine "

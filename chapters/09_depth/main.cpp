@@ -271,9 +271,7 @@ void run(const vkt::Options& options) {
         // Orbit the model's bounding sphere at 2.5 radii, slightly from above.
         const float angle = static_cast<float>(frame->seconds * 0.5);
         const glm::vec3 turning = centre + radius * 2.5f * glm::vec3(std::sin(angle), 0.45f, std::cos(angle));
-        if (app.window)
-            orbit.reportWhenStill(orbit.apply(app.window->glfw.takeViewInput(), frame->extent,
-                                              vkt::orbitThrough(turning, centre, nearest)));
+        orbit.steer(app.window.get(), frame->extent, turning);
         const glm::vec3 eye = orbit.eye().value_or(turning);
         const float aspect = float(frame->extent.width) / float(frame->extent.height);
         const vkt::shared::FrameUniforms transforms{

@@ -75,8 +75,11 @@ std::string orbitFlagText(const Orbit& o) {
 OrbitCamera::OrbitCamera(glm::vec3 centre, std::optional<Orbit> start, float minDistance, float maxDistance)
     : home_(centre), centre_(centre), start_(start), minDistance_(minDistance), maxDistance_(maxDistance) {}
 
-//> orbit-apply
-bool OrbitCamera::apply(const ViewInput& in, VkExtent2D extent, const Orbit& from) {
+void OrbitCamera::steer(Window* window, VkExtent2D extent, glm::vec3 ownEye) {
+    if (window) reportWhenStill(apply(window->glfw.takeViewInput(), extent, ownEye));
+}
+
+bool OrbitCamera::apply(const ViewInput& in, VkExtent2D extent, glm::vec3 ownEye) {
     if (in.reset) {
         const bool was = current_.has_value();
         current_.reset(); // home: the start, or the chapter's own camera
@@ -92,7 +95,7 @@ bool OrbitCamera::apply(const ViewInput& in, VkExtent2D extent, const Orbit& fro
                       .panY = finite(in.panY),
                       .scroll = finite(in.scroll)};
     if (!d.any()) return false;
-    Orbit o = current_.value_or(start_.value_or(from));
+    Orbit o = current_ ? *current_ : start_ ? *start_ : orbitThrough(ownEye, home_, minDistance_);
     // A drag turns the eye about the centre: right moves the eye left around it, down raises
     // it. The pitch stops short of the poles, the yaw wraps.
     o.yaw = wrapYaw(o.yaw - float(d.turnX) * kDegreesPerPixel);
@@ -112,12 +115,12 @@ bool OrbitCamera::apply(const ViewInput& in, VkExtent2D extent, const Orbit& fro
         centre_ += (-float(d.panX) * right + float(d.panY) * up) * perPixel;
         // The centre stays within the farthest distance of home: the scene stays in reach.
         const glm::vec3 offset = centre_ - home_;
-        if (glm::length(offset) > maxDistance_) centre_ = home_ + offset * (maxDistance_ / glm::length(offset));
+        if (const float away = glm::length(offset); away > maxDistance_)
+            centre_ = home_ + offset * (maxDistance_ / away);
     }
     current_ = o;
     return true;
 }
-//< orbit-apply
 
 std::optional<glm::vec3> OrbitCamera::eye() const {
     if (current_) return orbitEye(centre_, *current_);

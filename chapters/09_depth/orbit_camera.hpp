@@ -4,8 +4,8 @@
 // --camera-orbit gives a run, headless too, a fixed orbit to start from.
 #pragma once
 
-#include "glfw_window.hpp"
 #include "options.hpp"
+#include "window.hpp"
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -50,17 +50,20 @@ class OrbitCamera {
   public:
     OrbitCamera(glm::vec3 centre, std::optional<Orbit> start, float minDistance, float maxDistance);
 
-    // One frame's input. `from` is the chapter's own camera as an orbit, where a first move begins
-    // when there is no start. Returns true when the view changed.
-    bool apply(const ViewInput& input, VkExtent2D extent, const Orbit& from);
+    // One frame: what the window's input asks (nothing headless, with no window), applied, and
+    // once the input stops the flag that reproduces the view printed. `ownEye` is where the
+    // chapter's own camera is this frame, where a first move begins when there is no start.
+    void steer(Window* window, VkExtent2D extent, glm::vec3 ownEye);
+    // One frame's input, applied; true when the view changed (steer's work, and the unit tests').
+    bool apply(const ViewInput& input, VkExtent2D extent, glm::vec3 ownEye);
     // The eye and the point it looks at: the current orbit's, or the start's; nothing at home
     // without a start (the chapter's own camera then).
     std::optional<glm::vec3> eye() const;
-    glm::vec3 centre() const { return current_ ? centre_ : home_; }
-    // The orbit once input stops moving it: the flag that reproduces it, printed once.
-    void reportWhenStill(bool moved);
+    glm::vec3 centre() const { return centre_; }
 
   private:
+    void reportWhenStill(bool moved);
+
     glm::vec3 home_, centre_;
     std::optional<Orbit> start_, current_;
     float minDistance_, maxDistance_;

@@ -27,10 +27,7 @@ shared::PbrPush materialPush(const PbrMaterial& m, const glm::mat4& model) {
 } // namespace
 
 void PbrRenderer::steer(const Frame& frame) {
-    if (!app_.window) return;
-    const Camera& cam = scene_.camera;
-    orbit_.reportWhenStill(orbit_.apply(app_.window->glfw.takeViewInput(), frame.extent,
-                                        orbitThrough(cam.position, cam.target, nearest_)));
+    orbit_.steer(app_.window.get(), frame.extent, scene_.camera.position);
 }
 
 shared::PbrFrame PbrRenderer::camera(VkExtent2D extent) const {

@@ -40,15 +40,19 @@ FloatImage environmentRadiance(const Environment& env) {
     return image;
 }
 
+// The orbit camera around the scene camera's target, from a twentieth of the camera's distance to
+// it to twenty times that (within half the far plane).
+OrbitCamera sceneOrbit(const Camera& cam, const Options& options) {
+    const float nearest = std::max(glm::length(cam.position - cam.target), 1e-3f) * 0.05f;
+    const float farthest = std::max(std::min(nearest * 400.0f, cam.farPlane * 0.5f), nearest);
+    return OrbitCamera(cam.target, orbitFlag(options, nearest, farthest), nearest, farthest);
+}
+
 } // namespace
 
 PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settings, const std::string& shaderDir)
     : app_(app), loop_(app.loop), device_(app.device.handle), submitter_(app.device), scene_(scene),
-      settings_(settings), shaderDir_(shaderDir),
-      nearest_(std::max(glm::length(scene.camera.position - scene.camera.target), 1e-3f) * 0.05f),
-      farthest_(std::max(std::min(nearest_ * 400.0f, scene.camera.farPlane * 0.5f), nearest_)),
-      orbit_(scene.camera.target, orbitFlag(app.options, nearest_, farthest_), nearest_, farthest_),
-      cache_(app.device) {
+      settings_(settings), shaderDir_(shaderDir), orbit_(sceneOrbit(scene.camera, app.options)), cache_(app.device) {
     // Triangles without a material (a glTF primitive may have none) use glTF's default material.
     defaultMaterial_ = int(scene_.materials.size());
     scene_.materials.push_back(PbrMaterial{.name = "default"});

@@ -165,8 +165,7 @@ class PbrRenderer {
     std::optional<FloatImage> radiance_;
     Ibl ibl_;
     VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
-    float nearest_, farthest_; // how close to and far from its centre the orbit camera may go
-    OrbitCamera orbit_;
+    OrbitCamera orbit_; // around the scene camera's target
     std::optional<PassTarget> hdr_, tonemap_;
     uint32_t maxLevels_ = 1;
     std::map<std::pair<int, bool>, Texture> textures_; // (image, sRGB) -> texture

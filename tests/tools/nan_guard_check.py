@@ -2773,9 +2773,10 @@ PLANTS = [
      "!BRDF_ALL_FINITE(baseColour) ||", "false ||",
      r"UNGUARDED shaders/include/brdf_functions\.glsl:\d+: clamp\(baseColour, real3\(0\.0\), real3\(1\.0\)\)"),
     ("pbr.frag's roughness no longer vouched for (a push constant times a texture read)", "shaders/pbr.frag",
-     "const float rough = roughness; // nan-safe: the parser's [0, 1] factor times an 8-bit texture read",
-     "const float rough = roughness;",
-     r"UNGUARDED shaders/pbr\.frag:\d+: clamp\(rough, kMinPerceptualRoughness, 1\.0\)"),
+     "const float r = clamp(roughness, kMinPerceptualRoughness, 1.0); // nan-safe: as the metallic above\n"
+     "        const vec3 F0",
+     "const float r = clamp(roughness, kMinPerceptualRoughness, 1.0);\n        const vec3 F0",
+     r"UNGUARDED shaders/pbr\.frag:\d+: clamp\(roughness, kMinPerceptualRoughness, 1\.0\)"),
     ("pbr.frag's metallic clamped without its reason", "shaders/pbr.frag",
      "const float metal = clamp(metallic, 0.0, 1.0); // nan-safe: the parser's [0, 1] factor times an 8-bit texture read",
      "const float metal = clamp(metallic, 0.0, 1.0);",

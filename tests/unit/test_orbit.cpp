@@ -17,6 +17,9 @@ bool finite(const glm::mat4& m) {
     return true;
 }
 
+// Where a chapter's own camera is: the first move of a camera without a start begins there.
+const glm::vec3 kOwnEye(0.0f, 1.0f, 5.0f);
+
 glm::mat4 viewOf(const vkt::OrbitCamera& camera) {
     return glm::lookAt(*camera.eye(), camera.centre(), glm::vec3(0, 1, 0));
 }
@@ -25,7 +28,7 @@ TEST(OrbitCamera, PitchStopsShortOfThePoles) {
     const vkt::Orbit start{10.0f, 0.0f, 5.0f};
     vkt::OrbitCamera camera(glm::vec3(1, 2, 3), start, 0.5f, 50.0f);
     for (double drag : {1e3, 1e9, -1e9, 1e30}) {
-        camera.apply({.turnY = drag}, {320, 240}, start);
+        camera.apply({.turnY = drag}, {320, 240}, kOwnEye);
         const glm::vec3 eye = *camera.eye();
         const glm::vec3 d = glm::normalize(eye - camera.centre());
         EXPECT_LE(std::abs(d.y), std::sin(glm::radians(vkt::kMaxPitch)) + 1e-6f) << drag;
@@ -37,7 +40,7 @@ TEST(OrbitCamera, DistanceStaysWithinItsRange) {
     const vkt::Orbit start{0.0f, 20.0f, 5.0f};
     vkt::OrbitCamera camera(glm::vec3(0), start, 0.5f, 50.0f);
     for (double notches : {1e6, 1e6, -1e6, -1e300, 1e300}) {
-        camera.apply({.scroll = notches}, {320, 240}, start);
+        camera.apply({.scroll = notches}, {320, 240}, kOwnEye);
         const float distance = glm::length(*camera.eye() - camera.centre());
         EXPECT_GE(distance, 0.5f * 0.999f) << notches;
         EXPECT_LE(distance, 50.0f * 1.001f) << notches;
@@ -50,9 +53,9 @@ TEST(OrbitCamera, InputThatIsNotANumberMovesNothing) {
     vkt::OrbitCamera camera(glm::vec3(0), start, 0.5f, 50.0f);
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
     EXPECT_FALSE(
-        camera.apply({.turnX = nan, .turnY = inf, .panX = -inf, .panY = nan, .scroll = nan}, {320, 240}, start));
+        camera.apply({.turnX = nan, .turnY = inf, .panX = -inf, .panY = nan, .scroll = nan}, {320, 240}, kOwnEye));
     EXPECT_EQ(*camera.eye(), vkt::orbitEye(glm::vec3(0), start));
-    camera.apply({.turnX = 1e300, .panX = 1e30, .panY = -1e30}, {320, 240}, start);
+    camera.apply({.turnX = 1e300, .panX = 1e30, .panY = -1e30}, {320, 240}, kOwnEye);
     EXPECT_TRUE(finite(viewOf(camera)));
 }
 
@@ -60,15 +63,15 @@ TEST(OrbitCamera, ResetGoesHome) {
     const vkt::Orbit start{30.0f, 20.0f, 5.0f};
     vkt::OrbitCamera camera(glm::vec3(1, 0, 0), start, 0.5f, 50.0f);
     const glm::vec3 home = *camera.eye();
-    camera.apply({.turnX = 100, .panX = 40, .scroll = 3}, {320, 240}, start);
+    camera.apply({.turnX = 100, .panX = 40, .scroll = 3}, {320, 240}, kOwnEye);
     EXPECT_NE(*camera.eye(), home);
-    EXPECT_TRUE(camera.apply({.reset = true}, {320, 240}, start));
+    EXPECT_TRUE(camera.apply({.reset = true}, {320, 240}, kOwnEye));
     EXPECT_EQ(*camera.eye(), home);
     EXPECT_EQ(camera.centre(), glm::vec3(1, 0, 0));
     // Without a start, home is the chapter's own camera: no eye of the orbit's.
     vkt::OrbitCamera own(glm::vec3(0), std::nullopt, 0.5f, 50.0f);
     EXPECT_FALSE(own.eye().has_value());
-    own.apply({.turnX = 10}, {320, 240}, start);
+    own.apply({.turnX = 10}, {320, 240}, kOwnEye);
     EXPECT_TRUE(own.eye().has_value());
 }
 
