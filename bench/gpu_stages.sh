@@ -9,7 +9,8 @@
 # (bench/guard_cost.py at 1920x1080, 9 repeats), guard_attribution (the same, 7 repeats, with the
 # variants of VKT_GUARD_VARIANTS, default bench/guard_attribution.json: where the cost lies), ctest
 # (bench/gpu_ctest.sh: CTest itself over the test tree bench/pack_ctest_for_gpu.sh packed, the
-# labels in VKT_GPU_CTEST_LABELS, default numerics|10_pbr|11_compute_particles).
+# labels in VKT_GPU_CTEST_LABELS, default numerics|10_pbr|11_compute_particles, less those that need
+# a display or the build machine's Debian test models).
 set -uo pipefail
 out=${1:?output directory}
 tarball=${2:?tarball to pack into}
@@ -31,7 +32,7 @@ stage() {
     "$g/bin/02_device" --validation strict >"$out/device.txt" 2>&1
     "$g/bin/bandwidth" --validation strict --mib 1024 --repeats 20 --csv "$out/bandwidth.csv" >"$out/bandwidth.txt" 2>&1 ;;
   numerics) bash "$root/bench/numerics_gpu.sh" "$g/bin" "$g/assets" "$out/numerics" ;;
-  ctest) bash "$root/bench/gpu_ctest.sh" "$out/ctest" -L "${VKT_GPU_CTEST_LABELS:-numerics|10_pbr|11_compute_particles}" -LE "xvfb|windowed" ;;
+  ctest) bash "$root/bench/gpu_ctest.sh" "$out/ctest" -L "${VKT_GPU_CTEST_LABELS:-numerics|10_pbr|11_compute_particles}" -LE "xvfb|windowed|system_models" ;;
   particles) bash "$root/bench/particles_gpu.sh" "$g/bin" "$g/assets" "$out/particles" 26 24 ;;
   guard_cost) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_cost" --repeats=9 --width=1920 --height=1080 ;;
   guard_attribution) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_attribution" --repeats=7 --width=1920 --height=1080 "--variants=${VKT_GUARD_VARIANTS:-$root/bench/guard_attribution.json}" ;;

@@ -17,12 +17,12 @@ if(NOT VKT_LAVAPIPE_ICD)
 endif()
 list(GET VKT_LAVAPIPE_ICD 0 VKT_LAVAPIPE_ICD)
 
-# vkt_test(NAME LABEL <label> CMD <program args...> [EXIT n] [STDOUT_HAS re...] [STDERR_HAS re...]
+# vkt_test(NAME LABEL <label>... CMD <program args...> [EXIT n] [STDOUT_HAS re...] [STDERR_HAS re...]
 #          [STDERR_LACKS re...] [STDERR_LINES_MAX n] [ENV NAME=VALUE...] [ABSENT file...] [WINDOWED] [ALLOW_VALIDATION])
 # ABSENT: files the run must not leave behind (a failed run writes nothing half-done).
 # WINDOWED tests run on the Xvfb fixture's display; the others have DISPLAY unset, so they are headless.
 function(vkt_test name)
-  cmake_parse_arguments(T "WINDOWED;ALLOW_VALIDATION" "LABEL;EXIT;STDERR_LINES_MAX" "CMD;STDOUT_HAS;STDERR_HAS;STDERR_LACKS;ENV;ABSENT" ${ARGN})
+  cmake_parse_arguments(T "WINDOWED;ALLOW_VALIDATION" "EXIT;STDERR_LINES_MAX" "LABEL;CMD;STDOUT_HAS;STDERR_HAS;STDERR_LACKS;ENV;ABSENT" ${ARGN})
   set(args "")
   foreach(var CMD STDOUT_HAS STDERR_HAS STDERR_LACKS ENV ABSENT)
     if(T_${var})

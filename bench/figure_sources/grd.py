@@ -10,7 +10,8 @@ from figures import fixed  # noqa: E402
 
 PAGE = "docs/src/10_pbr_brdf.md"
 # (name in the table's caption, name in its sentence, run, what code it measured)
-RUNS = [("lavapipe", "lavapipe", "bench/results/2026-12-24-lavapipe-guards/guard_cost", "this code"),
+RUNS = [("H100", "the H100", "bench/results/2026-12-25-h100/guard_cost", "this code"),
+        ("lavapipe", "lavapipe", "bench/results/2026-12-24-lavapipe-guards/guard_cost", "this code"),
         ("H200", "H200", "bench/results/2026-12-24-h200-guards/guard_cost",
          "60c7e1b, which tested the material and the position in every fragment and gave the half vector a fallback"),
         ("H200 before", "H200, at 877a689", "bench/results/2026-12-24-h200-fixes/guard_cost",

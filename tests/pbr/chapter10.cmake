@@ -229,7 +229,7 @@ endforeach()
 
 # Real and broken glTF files from Debian's assimp-testmodels: each renders clean or is refused in one line.
 if(EXISTS /usr/share/assimp/models/glTF2)
-  vkt_test(10_pbr_gltf_sweep LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/gltf_sweep.sh" ${ch10}
+  vkt_test(10_pbr_gltf_sweep LABEL 10_pbr system_models CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/gltf_sweep.sh" ${ch10}
            /usr/share/assimp/models/glTF2 ${VKT_TEST_OUT}/10_sweep STDOUT_HAS "glTF sweep: [0-9]+ rendered, [0-9]+ refused with one line, 0 bad")
 endif()
 
@@ -245,7 +245,8 @@ vkt_test(10_pbr_shared_variant LABEL 10_pbr CMD ${ch10} --headless --validation 
          STDOUT_HAS "2 pipeline\\(s\\) built for 2 variant\\(s\\) of the plan")
 vkt_test(10_pbr_shared_variant_double_sided LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
          --scene ${VKT_TEST_SCENES}/plan_double_sided.json STDOUT_HAS "2 pipeline\\(s\\) built for 2 variant\\(s\\) of the plan")
-# Specialized and uber agree on every test scene: 8-bit within 1, float within 1e-5 relative.
+# Specialized and uber agree on every test scene: 8-bit within 1, float within the bound that
+# tests/pbr/uber_equal.sh derives (4.5e-5 relative, plus 2^-19 of the brightest channel).
 set(VKT_EFFECT_SCENES ${VKT_SCENES}/default.json ${VKT_SCENES}/environment.json ${VKT_TEST_SCENES}/panel.json
     ${VKT_TEST_SCENES}/furnace.json)
 foreach(s environment_only one_directional eight_points textured foliage)
@@ -265,6 +266,22 @@ foreach(scene IN LISTS VKT_EFFECT_SCENES)
            $<TARGET_FILE:imgcheck> $<TARGET_FILE:pbr_reference> ${scene} ${VKT_TEST_OUT}/10_uber_${dir}_${name}
            STDOUT_HAS "uber equal")
 endforeach()
+# The bound holds for what another conformant compiler may make of the source: the uber pipeline
+# from pbr.frag with every dot and cross product contracted into fmas (an NVIDIA H100 put 3
+# channels of plan_one_directional past the relative bound alone, next to the terminator).
+set(uber_contracted ${ch10} $<TARGET_FILE:imgcheck> $<TARGET_FILE:pbr_reference> ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
+vkt_test(10_pbr_uber_equal_contracted LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/uber_contracted.sh" ${uber_contracted}
+         ${VKT_TEST_SCENES}/plan_one_directional.json ${VKT_TEST_OUT}/10_uber_contracted 480x270 STDOUT_HAS "uber equal")
+vkt_test(10_pbr_uber_equal_contracted_eight_points LABEL 10_pbr CMD "${CMAKE_CURRENT_SOURCE_DIR}/pbr/uber_contracted.sh"
+         ${uber_contracted} ${VKT_SCENES}/effects/eight_points.json ${VKT_TEST_OUT}/10_uber_contracted_eight 192x108
+         STDOUT_HAS "uber equal")
+# Without the terminator's absolute term (the bound before the H100 run: 2e-5 relative alone) the
+# same images fail.
+vkt_test(10_pbr_uber_equal_relative_only_fails LABEL 10_pbr EXIT 1 CMD $<TARGET_FILE:pbr_reference> --compare
+         ${VKT_TEST_OUT}/10_uber_contracted-specialized.pfm ${VKT_TEST_OUT}/10_uber_contracted-uber.pfm 2e-5
+         STDOUT_HAS "channels differ by more than 2e-05 relative")
+set_tests_properties(10_pbr_uber_equal_relative_only_fails PROPERTIES DEPENDS 10_pbr_uber_equal_contracted)
 
 # Under the sanitizers too (scripts/test.sh, the asan-smoke preset): the scene parser, the glTF
 # loader on good and broken files, the HDR decoder, the plan and the specialized pipelines.

@@ -5,10 +5,12 @@
 //   pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]
 //   pbr_reference SCENE.json IMAGE.pfm --furnace LIMIT
 //   pbr_reference --finite IMAGE.pfm MAX_LUMINANCE
-//   pbr_reference --compare A.pfm B.pfm REL
+//   pbr_reference --compare A.pfm B.pfm REL [FLOOR]
 //
 // --compare: the two images have the same size and every channel agrees within REL relative
-// (to the larger magnitude, with 1e-6 as the floor): specialized pipelines against --uber.
+// (to the larger magnitude, with 1e-6 as the floor) plus FLOOR (default 0) times the brightest
+// channel of the two images, an absolute term for values that are the small remainder of a
+// cancellation: specialized pipelines against --uber (tests/pbr/uber_equal.sh derives both).
 //
 // --finite: every channel of every pixel is a finite number, none negative, and the largest
 // luminance (Rec. 709 weights) is at most MAX_LUMINANCE.
@@ -130,20 +132,26 @@ int main(int argc, char** argv) try {
         std::fprintf(stderr, "usage: pbr_reference SCENE.json IMAGE.pfm [--min-samples N] [--tolerance REL]\n");
         return 2;
     }
-    if (std::strcmp(argv[1], "--compare") == 0 && argc == 5) {
+    if (std::strcmp(argv[1], "--compare") == 0 && (argc == 5 || argc == 6)) {
         const Pfm a = readPfm(argv[2]), b = readPfm(argv[3]);
-        const double rel = std::stod(argv[4]);
+        const double rel = std::stod(argv[4]), floorFraction = argc == 6 ? std::stod(argv[5]) : 0.0;
         if (a.width != b.width || a.height != b.height) throw vkt::Error("the images differ in size");
+        double brightest = 0;
+        for (size_t i = 0; i < a.rgb.size(); ++i)
+            brightest = std::max({brightest, std::abs(double(a.rgb[i])), std::abs(double(b.rgb[i]))}); // NaN: no effect
+        const double absolute = floorFraction * brightest;
         double worst = 0;
         size_t outside = 0;
         for (size_t i = 0; i < a.rgb.size(); ++i) {
-            const double x = a.rgb[i], y = b.rgb[i];
-            const double err = std::abs(x - y) / std::max({std::abs(x), std::abs(y), 1e-6});
-            if (!(err <= rel)) ++outside; // a NaN on either side counts
+            const double x = a.rgb[i], y = b.rgb[i], larger = std::max({std::abs(x), std::abs(y), 1e-6});
+            // The error in units of the allowance: at most 1 passes.
+            const double err = std::abs(x - y) / (rel * larger + absolute);
+            if (!(err <= 1.0)) ++outside; // a NaN on either side counts
             worst = std::max(worst, std::isfinite(err) ? err : 1e300);
         }
-        std::printf("compare: %zu of %zu channels differ by more than %.3g relative, largest %.3g\n", outside,
-                    a.rgb.size(), rel, worst);
+        std::printf("compare: %zu of %zu channels differ by more than %.3g relative + %.3g absolute (%.3g of the "
+                    "brightest, %.7g); the largest difference is %.3g of its allowance\n",
+                    outside, a.rgb.size(), rel, absolute, floorFraction, brightest, worst);
         return outside ? 1 : 0;
     }
     if (std::strcmp(argv[1], "--finite") == 0 && argc == 4) { //> finite
