@@ -136,11 +136,13 @@ GlfwWindow::GlfwWindow(const std::string& title, Extent2D size) {
     glfwSetWindowIconifyCallback(w, [](GLFWwindow* window, int iconified) {
         static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window))->iconified_ = iconified == GLFW_TRUE;
     });
-    // Escape closes the window, like the close button; R resets the view.
+    // Escape closes the window, like the close button; R resets the view; every other press is kept
+    // for takePressed.
     glfwSetKeyCallback(w, [](GLFWwindow* window, int key, int, int action, int) {
         if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
-        if (key == GLFW_KEY_R && action == GLFW_PRESS)
-            static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window))->input_.reset = true;
+        auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+        if (key == GLFW_KEY_R && action == GLFW_PRESS) self->input_.reset = true;
+        if (action == GLFW_PRESS) self->pressed_.insert(key);
     });
     // A drag is the cursor's motion while a button is held: a turn with the left button, a pan
     // with the right one or with Shift. A non-finite position (which no window system sends) is
@@ -173,6 +175,10 @@ ViewInput GlfwWindow::takeViewInput() {
     const ViewInput taken = input_;
     input_ = {};
     return taken;
+}
+
+bool GlfwWindow::takePressed(int key) {
+    return pressed_.erase(key) != 0;
 }
 
 void GlfwWindowDeleter::operator()(GLFWwindow* window) const {

@@ -7,6 +7,7 @@
 #include "options.hpp"
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,8 @@ class GlfwWindow {
     void pollEvents() const;
     void waitEvents() const;   // blocks briefly; used while minimized
     ViewInput takeViewInput(); // what the callbacks gathered since the last call, then nothing
+    // Whether `key` (a GLFW_KEY_*) was pressed since the last call for it: a toggle's key.
+    bool takePressed(int key);
 
   private:
     std::unique_ptr<GLFWwindow, GlfwWindowDeleter> window_;
@@ -64,6 +67,7 @@ class GlfwWindow {
     bool iconified_ = false;
     int width_ = 0, height_ = 0; // the framebuffer size, kept current by its callback
     ViewInput input_;
+    std::set<int> pressed_;            // keys pressed and not yet taken
     double cursorX_ = 0, cursorY_ = 0; // where the last cursor event was
 };
 

@@ -63,6 +63,7 @@ struct Options {
     std::string presentMode = "fifo";
     std::string scene;
     bool printPlan = false;
+    bool liveTimings = false; // pass times every frame for a live display (chapter 10's overlay), no file
     bool help = false;
     // The chapter's own flags: name -> value ("" for a switch that was given).
     std::map<std::string, std::string> extra;

@@ -15,6 +15,22 @@ void SampleWindow::add(double value) {
         values_[next_++ % capacity] = value; // overwrite the oldest
 }
 
+std::vector<double> SampleWindow::last(size_t n) const {
+    n = std::min(n, values_.size());
+    std::vector<double> newest;
+    newest.reserve(n);
+    // Before the window is full the newest are at the end; after, just before next_ (mod capacity).
+    const size_t end = values_.size() < capacity ? values_.size() : next_ % capacity + capacity;
+    for (size_t i = end - n; i < end; ++i) newest.push_back(values_[i % values_.size()]);
+    return newest;
+}
+
+FrameTimings::Recent FrameTimings::recent(size_t n) const {
+    Recent r{.cpuMs = percentile(cpu_.last(n), 0.5), .gpuMs = {}};
+    for (const auto& [name, window] : gpu_) r.gpuMs.emplace_back(name, percentile(window.last(n), 0.5));
+    return r;
+}
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());

@@ -22,6 +22,8 @@ class SampleWindow {
     static constexpr size_t capacity = 4096;
     void add(double value);
     const std::vector<double>& values() const { return values_; }
+    // The newest `n` samples (all of them when there are fewer).
+    std::vector<double> last(size_t n) const;
 
   private:
     std::vector<double> values_;
@@ -42,6 +44,13 @@ class FrameTimings {
     // The timings file: `fields` first (each a name and a value already in JSON), then
     // "cpu_frame_ms" and "gpu_ms" (one entry per pass), each as statsJson.
     std::string json(const std::vector<std::pair<std::string, std::string>>& fields) const;
+    // The medians of the newest `n` samples, for a live display: the CPU frame time, and each
+    // pass by name.
+    struct Recent {
+        double cpuMs = 0;
+        std::vector<std::pair<std::string, double>> gpuMs;
+    };
+    Recent recent(size_t n) const;
 
   private:
     SampleWindow cpu_;

@@ -104,6 +104,10 @@ void FrameHarness::endPass(uint32_t slot, VkCommandBuffer cmd) {
     state_->slots[slot].timer.end(cmd);
 }
 
+FrameTimings::Recent FrameHarness::recentTimes(size_t n) const {
+    return state_->timings.recent(n);
+}
+
 PassTimer& FrameHarness::timer(uint32_t slot) {
     return state_->slots[slot].timer;
 }
@@ -166,7 +170,7 @@ void FrameHarness::writeOutputs(const Options& options, VkFormat format, const c
     std::optional<Image8> lastFrame;
     if (frames > 0 && state_->config.readback) lastFrame = state_->lastImage(format);
     std::optional<std::string> timings;
-    if (state_->config.timestamps) timings = state_->timingsJson(mode, extent, frames);
+    if (state_->config.timestamps && !options.timings.empty()) timings = state_->timingsJson(mode, extent, frames);
     // Every output is encoded first and written all or nothing: a failure leaves none of them.
     std::vector<OutputFile> files = std::move(more);
     if (lastFrame) {

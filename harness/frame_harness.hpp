@@ -9,6 +9,7 @@
 #include "barriers.hpp"
 #include "image_io.hpp"
 #include "options.hpp"
+#include "sample_stats.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -36,7 +37,7 @@ struct HarnessConfig {
     uint64_t frames = 0;      // the run is over after this many frames (--frames); 0: when the window closes
     std::optional<double> dt; // animation time per frame (--dt); without it, the time since the first frame
     bool readback = false;    // keep the last frame's image (--output, --output-float)
-    bool timestamps = false;  // GPU timestamps around passes (--timings)
+    bool timestamps = false;  // GPU timestamps around passes (--timings, or a live display of them)
     uint64_t warmup = 0;      // the first frames, left out of the timings
 };
 // The harness's part of a run, from the command line: a headless run renders one frame unless
@@ -70,6 +71,9 @@ class FrameHarness {
     PassTimer& timer(uint32_t slot);
     // A pass timed elsewhere (another queue), counted unless its frame is a warm-up frame.
     void addPassTime(uint64_t frame, const char* name, double ms);
+    // The medians of the last `n` frames' CPU time and pass times read back so far (empty unless
+    // timestamps were asked for): what a live display shows.
+    FrameTimings::Recent recentTimes(size_t n) const;
     // Last in a frame's command buffer, when the frame is to be read back: copies `image` (in
     // state `last`) to a host buffer, and leaves it in `last`'s layout again.
     void readBack(uint32_t slot, VkCommandBuffer cmd, VkImage image, VkExtent2D extent, const ImageState& last);

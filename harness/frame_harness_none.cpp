@@ -52,6 +52,10 @@ PassTimer& FrameHarness::timer(uint32_t) {
     return state_->none;
 }
 void FrameHarness::addPassTime(uint64_t, const char*, double) {}
+
+FrameTimings::Recent FrameHarness::recentTimes(size_t) const {
+    return {};
+}
 void FrameHarness::readBack(uint32_t, VkCommandBuffer, VkImage, VkExtent2D, const ImageState&) {}
 
 // --output, --output-float and --timings were refused when the harness was made.

@@ -15,7 +15,7 @@ HarnessConfig harnessConfig(const Options& options, bool windowed) {
     return {.frames = options.frames.value_or(windowed ? 0 : 1),
             .dt = options.dt,
             .readback = !options.output.empty() || !options.outputFloat.empty(),
-            .timestamps = !options.timings.empty(),
+            .timestamps = !options.timings.empty() || options.liveTimings,
             .warmup = options.warmup};
 }
 

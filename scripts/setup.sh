@@ -12,7 +12,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libx11-dev
-  nlohmann-json3-dev libtinygltf-dev
+  nlohmann-json3-dev libtinygltf-dev libimgui-dev
   libgtest-dev
   clang libclang-rt-14-dev
   xvfb xdotool x11-utils

@@ -8,6 +8,7 @@
 // image (renderer.*). --output-float writes the HDR target before tone mapping.
 // Builds on chapters 01-09.
 #include "app.hpp"
+#include "overlay.hpp"
 #include "renderer.hpp"
 #include "untrusted.hpp"
 
@@ -34,14 +35,19 @@ void run(const vkt::Options& options) {
     }
     std::printf("%s\n", vkt::printableLines(vkt::sceneSummary(scene)).c_str());
 
-    vkt::RenderApp app(kChapter, options, vkt::pbrDeviceRequirements(settings));
+    vkt::RenderApp app(kChapter, vkt::withOverlayTimings(options), vkt::pbrDeviceRequirements(settings));
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
+    // The pass times and the plan over the image (overlay.hpp: support, safe to skip).
+    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name,
+                               vkt::pbrPlanReport(scene, settings, shaderDir));
     // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
     // pass, the tone map into the frame's image, and the present (or the headless read-back).
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
         renderer.steer(*frame); // a window's drag, wheel or R moves the camera
+        overlay.steer();        // O shows or hides the overlay
         renderer.recordHdrPass(*frame);
         renderer.recordTonemapPass(*frame);
+        overlay.record(*frame);
         renderer.recordFloatReadback(*frame);
         app.loop.end(*frame, vkt::renderPassResult(app.loop.finalLayout()));
     }

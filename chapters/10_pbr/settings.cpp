@@ -4,6 +4,7 @@
 
 #include "app.hpp"
 #include "error.hpp"
+#include "overlay.hpp"
 #include "untrusted.hpp"
 
 #include <algorithm>
@@ -41,6 +42,7 @@ std::vector<ExtraFlag> pbrFlags() {
         {"--lut-samples", "N", "environment light: samples per BRDF-table texel"},
         {"--prefilter-width", "N", "environment light: the prefiltered map's width (level 0; default 128)"},
         kCameraOrbitFlag,
+        kOverlayFlag,
         kShaderDirFlag,
         kDynamicRenderingFlag,
     };

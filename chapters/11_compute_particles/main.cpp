@@ -8,6 +8,7 @@
 #include "emitters.hpp"
 #include "error.hpp"
 #include "image_io.hpp"
+#include "overlay.hpp"
 #include "particles.hpp"
 #include "renderer.hpp"
 #include "untrusted.hpp"
@@ -104,17 +105,21 @@ void run(const vkt::Options& options) {
     std::printf(
         "%s", vkt::printableLines(vkt::sceneSummary(scene) + "\n" + vkt::particlePlanReport(particles, plan)).c_str());
 
-    vkt::RenderApp app(kChapter, options, vkt::pbrDeviceRequirements(settings));
+    vkt::RenderApp app(kChapter, vkt::withOverlayTimings(options), vkt::pbrDeviceRequirements(settings));
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     std::optional<vkt::ParticleSystem> system;
     if (particles.count > 0) {
-        particleOptions.timed = !options.timings.empty(); // --timings: the compute queue's passes are timed too
+        particleOptions.timed = app.options.liveTimings || !options.timings.empty(); // the compute queue's passes too
         system.emplace(app.device, particles, plan, particleOptions, shaderDir, renderer.pipelineCache(),
                        renderer.hdrPass(), renderer.samples());
         std::printf("particle update: %u invocations per workgroup, %zu SPIR-V instructions, %.1f MiB of particles\n",
                     system->workgroup(), system->updateInstructions(), double(system->bytes()) / (1 << 20));
         std::printf("%s", system->queueReport().c_str());
     }
+    // The pass times and both plans over the image (chapter 10's overlay.hpp: support, safe to skip).
+    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name,
+                               vkt::pbrPlanReport(scene, settings, shaderDir) +
+                                   vkt::particlePlanReport(particles, plan));
 
     //> frame
     // Each frame: the update in compute, then the scene and the particles in the HDR pass. The
@@ -124,14 +129,18 @@ void run(const vkt::Options& options) {
         const double seconds = options.dt ? *options.dt : frame->number == 0 ? 1.0 / 60.0 : frame->seconds - previous;
         previous = frame->seconds;
         renderer.steer(*frame); // a window's drag, wheel or R moves the camera
+        overlay.steer();        // O shows or hides the overlay
         if (!system) {
-            app.loop.end(*frame, renderer.record(*frame, {}));
+            const vkt::ImageState last = renderer.record(*frame, {});
+            overlay.record(*frame); // leaves the image as the tone map did
+            app.loop.end(*frame, last);
             continue;
         }
         system->collect(app.loop, frame->slot);
         system->recordUpdate(app.loop, *frame, clock.advance(seconds));
         const vkt::ImageState last =
             renderer.record(*frame, [&](const vkt::PbrRenderer::PassContext& pass) { system->recordDraw(pass); });
+        overlay.record(*frame);
         app.loop.end(*frame, last, system->endFrame(*frame));
     }
     //< frame

@@ -188,16 +188,16 @@ vkt_test(11_particles_quality_exact_kept LABEL 11_compute_particles CMD ${ch11} 
 vkt_test(11_particles_quality_flag_wins LABEL 11_compute_particles CMD ${ch11} --print-plan --quality reference
          --integrator euler --scene ${VKT_PARTICLES}/everything.json STDOUT_HAS "integrator euler")
 vkt_windowed_test(11_particles_windowed LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
-                  ARGS --particles 4096)
+                  ARGS --particles 4096 --overlay off)
 vkt_windowed_test(11_particles_windowed_compute_queue LABEL 11_compute_particles PROGRAM 11_compute_particles
-                  SIZE 320x180 ARGS --particles 4096 --update-queue compute)
+                  SIZE 320x180 ARGS --particles 4096 --update-queue compute --overlay off)
 # Dynamic rendering: the particles drawn inside chapter 10's HDR pass the same, bit for bit.
 vkt_render_test(11_particles_pass LABEL 11_compute_particles CMD ${ch11} --size 160x90 --frames 4 --dt 0.05
                 --particles 4096 --output ${VKT_TEST_OUT}/11_pass.png CHECK coverage ${VKT_TEST_OUT}/11_pass.png 0.05)
 vkt_dynamic_equals(11_particles_dynamic 11_compute_particles 11_particles_pass 11_pass.png ${ch11} --size 160x90
                    --frames 4 --dt 0.05 --particles 4096)
 vkt_windowed_test(11_particles_windowed_dynamic LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
-                  ARGS --particles 4096 --dynamic-rendering)
+                  ARGS --particles 4096 --dynamic-rendering --overlay off)
 
 # Bad input: one line naming the file and the field, or the flag; nothing written.
 foreach(c IN ITEMS "bad_integrator;particles.integrator: unknown integrator \"leapfrog\""
@@ -242,4 +242,8 @@ vkt_test(11_particles_signal_during_resizes LABEL "11_compute_particles;windowed
 set_tests_properties(11_particles_signal_during_resizes PROPERTIES RUN_SERIAL TRUE)
 vkt_class("signals and pipes" 11_particles_signal_during_resizes)
 # The orbit camera steers the renderer chapter 11 draws with: the scene and its particles move together.
-vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x240 ORBIT)
+vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x240 ORBIT ARGS --overlay off)
+# Chapter 10's overlay over the particles, headless, with the compute queue's passes timed in it.
+vkt_test(11_particles_overlay LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
+         --particles 4096 --update-queue compute --frames 4 --overlay on --output ${VKT_TEST_OUT}/11_overlay.png
+         STDOUT_HAS "wrote .*11_overlay.png")
