@@ -11,3 +11,6 @@ r() { "$ch" --headless --validation strict "$@" >/dev/null; }
 r --size 960x540 --frames 90 --dt 0.033 --output "$out/11_compute_particles.png"
 # The occlusion test's scene: in front of the sphere, behind it (hidden), beside it.
 r --size 320x320 --frames 4 --dt 0.05 --scene "$root/tests/data/particles/occlusion.json" --output "$out/11_occlusion.png"
+# The README's picture: the same scene with the overlay (chapter 10's overlay.hpp) shown. Its times
+# are this run's, on the machine that made it: a picture of the overlay, not a measurement.
+r --size 960x540 --frames 90 --dt 0.033 --overlay on --output "$out/11_overlay.png"
