@@ -26,7 +26,6 @@ normalized (an exact power of two, then inversesqrt's 2 ULP) or normalizes V + L
 rescaling, so each cosine may move by a few ULP of float, and a pixel of the 8-bit image by at
 most one step where it lies next to a rounding boundary: at most one code value in any channel.
 """
-import csv
 import json
 import os
 import shutil
@@ -164,11 +163,7 @@ def main(argv):
                   f"the unguarded; {v['largest_code_step']} code value(s) from the guarded image")
         print(f"{scene}: guarded {g.text(3)} ms, unguarded {u.text(3)} ms: {ratio:.3f}x; images differ by at most "
               f"{step} code value(s)")
-    with open(os.path.join(out, "guard_cost.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    json.dump(report, open(os.path.join(out, "guard_cost.json"), "w"), indent=1)
+    timing.write_results(out, "guard_cost", rows, report)
     with open(os.path.join(out, "guard_cost.md"), "w") as f:
         f.write(f"Guard cost on {device.get('device')} ({device.get('driver')}), {o['width']}x{o['height']}, "
                 f"{o['repeats']} interleaved repeats\n\n| scene | guarded (ms) | unguarded (ms) | ratio | "

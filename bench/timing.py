@@ -124,6 +124,18 @@ def pareto(points, key_time, key_error, same):
     return front
 
 
+def write_results(out, stem, rows, report):
+    """A benchmark's OUT/STEM.csv (the rows, dicts with the same keys) and OUT/STEM.json (the report)."""
+    import csv
+    import json
+    with open(os.path.join(out, stem + ".csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(out, stem + ".json"), "w") as f:
+        json.dump(report, f, indent=1)
+
+
 def build_tool(build, name):
     """A test program of a build (BUILD/tests/NAME), or of a packed one (BUILD/bin/NAME); None if neither."""
     return next((os.path.join(build, d, name) for d in ("tests", "bin")

@@ -269,12 +269,12 @@ function(vkt_render_test name)
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "VKT_THEN=${check}")
 endfunction()
 
-# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...] [ORBIT|OVERLAY]): a run in a window
-# as a person would do it (windowed.sh); ORBIT: the orbit camera steered in it (orbit.sh); OVERLAY:
-# chapter 10's overlay toggled in it (overlay.sh). Those two run alone on the display, whose
-# pointer and keyboard are one for all.
+# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...] [ORBIT|OVERLAY|KNOBS]): a run in a
+# window as a person would do it (windowed.sh); ORBIT: the orbit camera steered in it (orbit.sh);
+# OVERLAY: chapter 10's overlay toggled in it (overlay.sh); KNOBS: chapter 10's knobs turned in it
+# (knobs.sh). Those three run alone on the display, whose pointer and keyboard are one for all.
 function(vkt_windowed_test name)
-  cmake_parse_arguments(W "ORBIT;OVERLAY" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
+  cmake_parse_arguments(W "ORBIT;OVERLAY;KNOBS" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
   set(script windowed.sh)
   set(ok "windowed run ok")
   if(W_ORBIT)
@@ -283,12 +283,15 @@ function(vkt_windowed_test name)
   elseif(W_OVERLAY)
     set(script overlay.sh)
     set(ok "overlay ok")
+  elseif(W_KNOBS)
+    set(script knobs.sh)
+    set(ok "knobs ok")
   endif()
   vkt_test(${name} LABEL "${W_LABEL};windowed" WINDOWED
            CMD "${CMAKE_CURRENT_SOURCE_DIR}/${script}" $<TARGET_FILE:${W_PROGRAM}> $<TARGET_FILE:xshot>
                $<TARGET_FILE:imgcheck> "${VKT_TEST_OUT}/${name}" ${W_SIZE} ${W_ARGS}
            STDOUT_HAS "${ok}")
-  if(W_ORBIT OR W_OVERLAY)
+  if(W_ORBIT OR W_OVERLAY OR W_KNOBS)
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endfunction()

@@ -6,24 +6,12 @@
 # is the same image; R brings back the first frame bit for bit; the wheel and a right drag each
 # change it again. Exit 0, no validation message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, window_of, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
 window_setup "$@"
 shift 5
 headless_frame "$out/home.png" "$@"
 
-"$prog" --validation strict --size "$size" --dt 0 --frames 100000 "$@" >"$out/window.log" 2>"$out/window.err" &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wid=$(window_of "$name") || { cat <<<"$wid"; exit 1; }
-sleep 1
-
-shot() { # shot NAME: a screenshot once the program has rendered what the last input asked for
-  sleep 1
-  "$xshot" "$wid" "$out/$1.png"
-}
-differs() { # differs A B WHAT
-  if "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1; then echo "$3 did not change the image"; exit 1; fi
-}
+start_window "$@"
 resize_storm() {
   for s in 400x300 300x200 "$w"x"$h"; do
     xdotool windowsize "$wid" "${s%x*}" "${s#*x}"

@@ -8,7 +8,7 @@
 # screenshot is then the headless image), resizes in between; O shows it again. Exit 0, no
 # validation message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, window_of, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
 window_setup "$@"
 shift 5
 headless_frame "$out/default.png" --frames 3 "$@"
@@ -29,15 +29,7 @@ if (on[h // 2:, w // 2:] != off[h // 2:, w // 2:]).any():
     sys.exit("the panel reached the bottom-right quarter")
 PY
 
-"$prog" --validation strict --size "$size" --dt 0 --frames 100000 "$@" >"$out/window.log" 2>"$out/window.err" &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wid=$(window_of "$name") || { cat <<<"$wid"; exit 1; }
-sleep 1
-shot() { # shot NAME: a screenshot once the program has rendered what the last input asked for
-  sleep 1
-  "$xshot" "$wid" "$out/$1.png"
-}
+start_window "$@"
 shot shown
 if "$imgcheck" compare "$out/shown.png" "$out/off.png" 2 0.001 >/dev/null 2>&1; then echo "a window starts without the overlay"; exit 1; fi
 xdotool windowfocus --sync "$wid" 2>/dev/null || true

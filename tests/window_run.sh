@@ -1,5 +1,5 @@
 # Sourced by the tests that drive a chapter's window under the Xvfb fixture's display (windowed.sh,
-# lesson_only.sh): finding the window, closing it as a close button does, and judging the run.
+# lesson_only.sh): starting the program in a window, finding it, taking screenshots, closing it as a close button does, and judging the run.
 # Each function prints what failed and exits 1.
 
 # window_of NAME: the id of the visible window titled NAME, waited for up to 30 s.
@@ -51,4 +51,27 @@ headless_frame() {
   shift
   "$prog" --headless --validation strict --size "$size" --dt 0 --output "$file" "$@" >"$file.log" 2>&1 \
     || { cat "$file.log"; echo "headless run failed: $*"; exit 1; }
+}
+
+# start_window [flags...]: the program in a window at --dt 0 under strict validation, until it is
+# closed, its output in OUTDIR/window.log and window.err; sets pid and wid (the window's id), and
+# kills the program if the script ends before it does.
+start_window() {
+  "$prog" --validation strict --size "$size" --dt 0 --frames 100000 "$@" >"$out/window.log" 2>"$out/window.err" &
+  pid=$!
+  trap 'kill $pid 2>/dev/null || true' EXIT
+  wid=$(window_of "$name") || { cat <<<"$wid"; exit 1; }
+  sleep 1
+}
+
+# shot NAME: a screenshot of the window into OUTDIR/NAME.png, once the program has rendered what
+# the last input asked for.
+shot() {
+  sleep 1
+  "$xshot" "$wid" "$out/$1.png"
+}
+
+# differs A B WHAT: OUTDIR/A.png and OUTDIR/B.png differ somewhere, or WHAT did not change the image.
+differs() {
+  if "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1; then echo "$3 did not change the image"; exit 1; fi
 }

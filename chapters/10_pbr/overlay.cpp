@@ -54,8 +54,7 @@ Options withOverlayTimings(const Options& options) {
     return timed;
 }
 
-Overlay::Overlay(RenderApp& app, std::string title, std::vector<std::string> lines)
-    : app_(app), title_(std::move(title)), lines_(std::move(lines)) {
+Overlay::Overlay(RenderApp& app, std::string title) : app_(app), title_(std::move(title)) {
     const VkDevice device = app_.device.handle;
     // One combined image sampler: the font atlas's, which the backend allocates a set for (and
     // never frees: the pool goes with the overlay).
@@ -109,7 +108,7 @@ Overlay::~Overlay() {
     ImGui::DestroyContext();
 }
 
-void Overlay::record(const Frame& frame) {
+void Overlay::record(const Frame& frame, const std::vector<std::string>& lines) {
     static_assert(kRecentFrames > 0);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(frame.extent.width), float(frame.extent.height));
@@ -127,7 +126,7 @@ void Overlay::record(const Frame& frame) {
     ImGui::Text("%-16s %8.3f ms", "CPU frame", recent.cpuMs);
     for (const auto& [pass, ms] : recent.gpuMs) ImGui::Text("%-16s %8.3f ms GPU", pass.c_str(), ms);
     ImGui::Separator();
-    for (const std::string& line : lines_) ImGui::TextUnformatted(line.c_str());
+    for (const std::string& line : lines) ImGui::TextUnformatted(line.c_str());
     if (!app_.loop.headless()) ImGui::TextUnformatted("O: overlay  R: reset view  Esc: quit");
     ImGui::End();
     ImGui::Render();
@@ -141,7 +140,13 @@ void Overlay::record(const Frame& frame) {
 
 OverlaySwitch::OverlaySwitch(RenderApp& app, bool shown, std::string title, const std::string& report)
     : app_(app), title_(std::move(title)) {
+    setReport(report);
+    if (shown) overlay_ = std::make_unique<Overlay>(app_, title_);
+}
+
+void OverlaySwitch::setReport(const std::string& report) {
     constexpr size_t kWidest = 60; // characters of a panel line
+    lines_.clear();
     size_t start = 0;
     while (start < report.size()) {
         const size_t end = std::min(report.find('\n', start), report.size());
@@ -150,7 +155,6 @@ OverlaySwitch::OverlaySwitch(RenderApp& app, bool shown, std::string title, cons
         if (!line.empty()) lines_.push_back(std::move(line));
         start = end + 1;
     }
-    if (shown) overlay_ = std::make_unique<Overlay>(app_, title_, lines_);
 }
 
 void OverlaySwitch::steer() {
@@ -158,7 +162,7 @@ void OverlaySwitch::steer() {
     if (overlay_)
         overlay_.reset();
     else
-        overlay_ = std::make_unique<Overlay>(app_, title_, lines_);
+        overlay_ = std::make_unique<Overlay>(app_, title_);
     std::printf("overlay %s (O)\n", overlay_ ? "on" : "off");
     std::fflush(stdout);
 }

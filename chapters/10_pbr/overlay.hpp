@@ -34,18 +34,18 @@ Options withOverlayTimings(const Options& options);
 // context, font atlas and buffers. All of it goes with the object, on every path out.
 class Overlay {
   public:
-    // `title` heads the panel; `lines` (the plan's effects, as --print-plan lists them) follow the times.
-    Overlay(RenderApp& app, std::string title, std::vector<std::string> lines);
+    // `title` heads the panel.
+    Overlay(RenderApp& app, std::string title);
     Overlay(const Overlay&) = delete;
     Overlay& operator=(const Overlay&) = delete;
     ~Overlay();
     // After the tone map, in the same command buffer; leaves the image as the tone map did.
-    void record(const Frame& frame);
+    // `lines` (the knobs and the plan) follow the times.
+    void record(const Frame& frame, const std::vector<std::string>& lines);
 
   private:
     RenderApp& app_;
     std::string title_;
-    std::vector<std::string> lines_;
     DescriptorPool pool_;
     std::optional<PassTarget> pass_;
     bool backend_ = false; // ImGui's Vulkan backend initialized (its objects to destroy)
@@ -55,12 +55,15 @@ class Overlay {
 // overlay records nothing and holds nothing.
 class OverlaySwitch {
   public:
-    // `report`: the plan as --print-plan prints it, one panel line per line (long ones cut short).
+    // `report`: the plan as --print-plan prints it (and a chapter's knobs), one panel line per
+    // line, long ones cut short.
     OverlaySwitch(RenderApp& app, bool shown, std::string title, const std::string& report);
     // Before a frame's passes: O in the window shows or hides it (waiting for the GPU before it goes).
     void steer();
+    // The report again, after a knob changed it.
+    void setReport(const std::string& report);
     void record(const Frame& frame) {
-        if (overlay_) overlay_->record(frame);
+        if (overlay_) overlay_->record(frame, lines_);
     }
     bool shown() const { return overlay_ != nullptr; }
 

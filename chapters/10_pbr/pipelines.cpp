@@ -106,6 +106,22 @@ const PbrRenderer::Built& PbrRenderer::pipelineFor(const PbrMaterial& m, uint32_
 
 void PbrRenderer::createPipelines() {
     pushRange_ = {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::PbrPush)};
+    createScenePipelines();
+
+    // The tone-map pass: a screen-filling triangle that reads the HDR image.
+    const std::vector<VkDescriptorSetLayoutBinding> tonemapBindings = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    tonemapSetLayout_ = createSetLayout(device_, tonemapBindings);
+    tonemapPool_ = createPoolFor(device_, tonemapBindings, 1);
+    tonemapSet_ = allocateSets(device_, tonemapPool_, tonemapSetLayout_, 1)[0];
+    const VkPushConstantRange tonemapRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::TonemapPush)};
+    tonemapLayout_ = createPipelineLayout(device_, {tonemapSetLayout_}, {tonemapRange});
+    createTonemapPipeline();
+}
+
+// The draws of the scene in the HDR pass, and the background behind them: made for the pass's
+// sample count, so the MSAA knob makes them again (turnKnobs).
+void PbrRenderer::createScenePipelines() {
     // Every draw of the frame, in drawing order, with its pipeline: built (or found) once, here,
     // not looked up again in every frame.
     const auto buildStart = std::chrono::steady_clock::now();
@@ -121,16 +137,11 @@ void PbrRenderer::createPipelines() {
     std::printf("%zu pipeline(s) built for %zu variant(s) of the plan%s in %.1f ms\n", pipelines_.size(),
                 plan_.variants.size(), settings_.uber ? " (uber shader)" : "",
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart).count());
+    if (scene_.environmentBackground) createBackgroundPipeline();
+}
 
-    // The tone-map pass: a screen-filling triangle that reads the HDR image.
-    constexpr VkShaderStageFlags kFrag = VK_SHADER_STAGE_FRAGMENT_BIT;
-    const std::vector<VkDescriptorSetLayoutBinding> tonemapBindings = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kFrag, nullptr}};
-    tonemapSetLayout_ = createSetLayout(device_, tonemapBindings);
-    tonemapPool_ = createPoolFor(device_, tonemapBindings, 1);
-    tonemapSet_ = allocateSets(device_, tonemapPool_, tonemapSetLayout_, 1)[0];
-    const VkPushConstantRange tonemapRange{kFrag, 0, sizeof(shared::TonemapPush)};
-    tonemapLayout_ = createPipelineLayout(device_, {tonemapSetLayout_}, {tonemapRange});
+// The tone map's pipeline for the scene's operator: the tone-map knob makes it again (turnKnobs).
+void PbrRenderer::createTonemapPipeline() {
     // The scene's operator as the shader's specialization constant: the driver compiles that
     // operator alone, not a branch over all of them.
     const uint32_t toneMap = uint32_t(scene_.toneMap);
@@ -149,7 +160,6 @@ void PbrRenderer::createPipelines() {
                                                .layout = tonemapLayout_,
                                                .renderPass = tonemap_->renderPass(),
                                                .rendering = &tonemap_->desc()});
-    if (scene_.environmentBackground) createBackgroundPipeline();
 }
 //< pipelines
 

@@ -118,46 +118,9 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
                     settings_.ibl.prefilterSamples);
     //< ibl
 
-    //> hdr-pass
-    // Pass 1 renders into the HDR image and leaves it for the tone-map pass to sample. All frames
-    // in flight share that image (and the depth and multisampled ones): this frame's writes wait
-    // for the previous frame's tone-map reads (write-after-read: FRAGMENT_SHADER, added to the
-    // incoming dependency) and float read-back (a transfer, which chapter 04's already covers).
     depthFormat_ = chooseDepthFormat(app.device);
-    RenderPassDesc hdrDesc = colourPass(settings_.hdr, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    hdrDesc.attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    hdrDesc.in.srcStages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    hdrDesc.out = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   .dstStages = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                   .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                   .dstAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
-    if (msaa_ > 1) addMultisampling(hdrDesc, samples_); // attachment 0 multisampled, 1 the HDR image
-    addDepth(hdrDesc, depthFormat_);
-    //< hdr-pass
-    //> targets
-    // The HDR image, the multisampled colour and the depth follow the display's size: recreated
-    // with the swapchain, and the tone-map pass's descriptor pointed at the new HDR image (the
-    // frame loop has waited for the GPU before a recreation, so no frame uses the old one).
-    hdr_.emplace(
-        device_, hdrDesc, settings_.dynamicRendering,
-        [this](VkExtent2D extent) {
-            hdrImage_ = createImage2D(app_.device, extent, settings_.hdr,
-                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-            if (msaa_ > 1)
-                msaaImage_ = createImage2D(
-                    app_.device, extent, settings_.hdr,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_);
-            depthImage_ = createDepthImage(app_.device, extent, depthFormat_, samples_);
-            writeSamplerDescriptor(device_, tonemapSet_, 0, hdrImage_.view, hdrSampler_);
-        },
-        [this](PassImage) { // the HDR pass renders into its own images, not the frame's
-            const PassImage hdr{hdrImage_.handle, hdrImage_.view}, depth{depthImage_.handle, depthImage_.view};
-            return msaa_ > 1 ? std::vector<PassImage>{{msaaImage_.handle, msaaImage_.view}, hdr, depth}
-                             : std::vector<PassImage>{hdr, depth};
-        });
+    createHdrPass();
     tonemap_.emplace(device_, colourPass(loop_.format(), loop_.finalLayout()), settings_.dynamicRendering);
-    //< targets
 
     // Samplers: one for material textures (trilinear, anisotropic where offered), one for the
     // environment maps (u wraps around, v clamps at the poles), one nearest for the HDR image.
@@ -193,6 +156,49 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     hdrMax_ = texelBytes_ == 8 ? 65504.0f : 3.0e38f; // the largest finite half, or nearly float's
     floatReadback_.resize(kFramesInFlight);
     floatExtent_.resize(kFramesInFlight);
+}
+
+// The HDR pass and the images it renders into, for the sample count msaa_: made in the
+// constructor, and again when the MSAA knob changes it (turnKnobs).
+void PbrRenderer::createHdrPass() {
+    //> hdr-pass
+    // Pass 1 renders into the HDR image and leaves it for the tone-map pass to sample. All frames
+    // in flight share that image (and the depth and multisampled ones): this frame's writes wait
+    // for the previous frame's tone-map reads (write-after-read: FRAGMENT_SHADER, added to the
+    // incoming dependency) and float read-back (a transfer, which chapter 04's already covers).
+    RenderPassDesc hdrDesc = colourPass(settings_.hdr, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    hdrDesc.attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    hdrDesc.in.srcStages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    hdrDesc.out = {.srcStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   .dstStages = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   .srcAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   .dstAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    if (msaa_ > 1) addMultisampling(hdrDesc, samples_); // attachment 0 multisampled, 1 the HDR image
+    addDepth(hdrDesc, depthFormat_);
+    //< hdr-pass
+    //> targets
+    // The HDR image, the multisampled colour and the depth follow the display's size: recreated
+    // with the swapchain, and the tone-map pass's descriptor pointed at the new HDR image (the
+    // frame loop has waited for the GPU before a recreation, so no frame uses the old one).
+    hdr_.emplace(
+        device_, hdrDesc, settings_.dynamicRendering,
+        [this](VkExtent2D extent) {
+            hdrImage_ = createImage2D(app_.device, extent, settings_.hdr,
+                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+            if (msaa_ > 1)
+                msaaImage_ = createImage2D(
+                    app_.device, extent, settings_.hdr,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples_);
+            depthImage_ = createDepthImage(app_.device, extent, depthFormat_, samples_);
+            writeSamplerDescriptor(device_, tonemapSet_, 0, hdrImage_.view, hdrSampler_);
+        },
+        [this](PassImage) { // the HDR pass renders into its own images, not the frame's
+            const PassImage hdr{hdrImage_.handle, hdrImage_.view}, depth{depthImage_.handle, depthImage_.view};
+            return msaa_ > 1 ? std::vector<PassImage>{{msaaImage_.handle, msaaImage_.view}, hdr, depth}
+                             : std::vector<PassImage>{hdr, depth};
+        });
+    //< targets
 }
 
 const Texture& PbrRenderer::textureFor(int image, bool srgb) {

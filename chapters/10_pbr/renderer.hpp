@@ -104,6 +104,16 @@ class PbrRenderer {
     // Before a frame's passes: a drag, the wheel or R in the window steers the camera around the
     // scene camera's target (chapter 09's orbit_camera.hpp); --camera-orbit starts it there.
     void steer(const Frame& frame);
+    // Chapter 10's knobs, in a window (knobs.cpp: support): + and - scale the exposure (a push
+    // constant: nothing is rebuilt), T takes the next tone map (its pipeline is rebuilt), M the
+    // next sample count the device offers (the HDR pass, its images and the scene's pipelines).
+    // Whether one turned; what it rebuilt is printed. Chapter 11's particles are drawn with
+    // pipelines of their own in the HDR pass, so chapter 11 turns none of these.
+    bool turnKnobs();
+    // What the knobs are set to, with what the committed accuracy data measured for each setting,
+    // and the plan as --print-plan prints it for the sample count in use.
+    std::string knobReport() const;
+    std::string planReport() const;
 
     // One frame's passes, in order (chapter 10's main.cpp records them one by one):
     // pass 1 shades the scene into the HDR image (`inside` records more draws in the same pass:
@@ -145,7 +155,10 @@ class PbrRenderer {
     uint32_t materialTextureBits(const PbrMaterial& m) const;
     const Built& pipelineFor(const PbrMaterial& m, uint32_t variant);
     void createDescriptors();
-    void createPipelines();
+    void createHdrPass();
+    void createPipelines(); // the three below, and the tone map's layout
+    void createScenePipelines();
+    void createTonemapPipeline();
     void createBackgroundPipeline();
     shared::PbrFrame camera(VkExtent2D extent) const;
 

@@ -1,0 +1,149 @@
+// support: safe to skip on a first read. Chapter 10's knobs at run time (renderer.hpp): keys in
+// the window that change the exposure, the tone map and the sample count while the program runs,
+// each rebuilding only what depends on it, and what the committed accuracy data measured for each
+// setting (bench/results/2026-12-25-h100/accuracy10, copied into the build's assets/accuracy/).
+#include "renderer.hpp"
+
+#include "app.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace vkt {
+
+namespace {
+
+// One row of an accuracy CSV: the setting's mean CIEDE2000 from the knob's reference, the timed
+// pass's median, and the device that measured them.
+struct Measured {
+    std::string deltaE, passMs, pass, reference, device;
+};
+
+std::vector<std::string> csvFields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    std::string f;
+    while (std::getline(in, f, ',')) fields.push_back(f);
+    return fields;
+}
+
+// The row of `setting` in assets/accuracy/FILE, if the file and the row are there (a build without
+// the data shows none).
+std::optional<Measured> measured(const std::string& file, const std::string& setting) {
+    std::ifstream in(buildDirectory() + "/assets/accuracy/" + file);
+    std::string line;
+    if (!std::getline(in, line)) return std::nullopt;
+    const std::vector<std::string> header = csvFields(line);
+    const auto column = [&](const char* name) {
+        return size_t(std::find(header.begin(), header.end(), name) - header.begin());
+    };
+    const size_t s = column("setting"), de = column("de00_mean"), ms = column("time_ms_median"),
+                 pass = column("time_pass"), ref = column("reference"), dev = column("device");
+    while (std::getline(in, line)) {
+        const std::vector<std::string> f = csvFields(line);
+        const auto at = [&](size_t i) { return i < f.size() ? f[i] : std::string(); };
+        if (at(s) == setting) return Measured{at(de), at(ms), at(pass), at(ref), at(dev)};
+    }
+    return std::nullopt;
+}
+
+std::string describe(const std::optional<Measured>& m) {
+    if (!m || m->passMs.empty()) return "";
+    char text[200];
+    const double de = m->deltaE.empty() ? -1.0 : std::stod(m->deltaE);
+    if (de >= 0)
+        std::snprintf(text, sizeof text, ": dE00 %.2f from the %s, %s %.3f ms (%s)", de, m->reference.c_str(),
+                      m->pass.c_str(), std::stod(m->passMs), m->device.c_str());
+    else
+        std::snprintf(text, sizeof text, ": %s %.3f ms (%s)", m->pass.c_str(), std::stod(m->passMs), m->device.c_str());
+    return text;
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+bool PbrRenderer::turnKnobs() {
+    if (!app_.window) return false;
+    GlfwWindow& w = app_.window->glfw;
+    bool turned = false;
+    // Exposure: a push constant of the tone-map pass, read every frame; nothing is rebuilt.
+    for (const auto& [keys, factor] : {std::pair(std::array{GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD}, 1.4142135f),
+                                       std::pair(std::array{GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT}, 0.70710677f)})
+        for (const int key : keys)
+            if (w.takePressed(key)) {
+                scene_.exposure = std::clamp(scene_.exposure * factor, 1e-6f, 1e6f);
+                std::printf("knob: exposure %.9g (+/-): nothing rebuilt\n", double(scene_.exposure));
+                turned = true;
+            }
+    // The tone map: the specialization constant of the tone-map pipeline, which alone is rebuilt.
+    if (w.takePressed(GLFW_KEY_T)) {
+        const auto start = std::chrono::steady_clock::now();
+        loop_.waitIdle(); // no frame in flight may still use the old pipeline
+        scene_.toneMap = ToneMap((int(scene_.toneMap) + 1) % (int(ToneMap::AcesReference) + 1));
+        createTonemapPipeline();
+        std::printf("knob: tone map %s (T): the tone-map pipeline rebuilt in %.1f ms\n", toneMapName(scene_.toneMap),
+                    msSince(start));
+        turned = true;
+    }
+    // The sample count: the next one the device offers (after the largest, 1). The HDR pass, its
+    // images and every pipeline drawn in it depend on it; the meshes, textures, environment maps
+    // and descriptors do not, and stay.
+    if (w.takePressed(GLFW_KEY_M)) {
+        const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
+        const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+        const bool perSample = settings_.sampleShading || settings_.sampleInputs; // these need more than 1
+        uint32_t next = msaa_;
+        do next = next >= 64 ? 1 : next * 2;
+        while (!(offered & next) || (perSample && next == 1));
+        const auto start = std::chrono::steady_clock::now();
+        loop_.waitIdle();
+        msaa_ = next;
+        samples_ = VkSampleCountFlagBits(msaa_);
+        plan_ = makePlan(scene_, msaa_);
+        draws_.clear();
+        pipelines_.clear();
+        backgroundPipeline_ = {};
+        msaaImage_ = {};
+        depthImage_ = {};
+        createHdrPass(); // its images are made at the next frame's begin, as after a resize
+        createScenePipelines();
+        std::printf("knob: MSAA %ux (M): the HDR pass, its images and the scene's pipelines rebuilt in %.1f ms\n",
+                    msaa_, msSince(start));
+        turned = true;
+    }
+    std::fflush(stdout);
+    return turned;
+}
+
+std::string PbrRenderer::knobReport() const {
+    const std::string msaa = std::to_string(msaa_) + "x";
+    std::string report = "knobs (the data: bench/results/2026-12-25-h100/accuracy10)\n";
+    char exposure[64];
+    std::snprintf(exposure, sizeof exposure, "  exposure %.3g (+/-)\n", double(scene_.exposure));
+    report += exposure;
+    report += std::string("  tone map ") + toneMapName(scene_.toneMap) + " (T)" +
+              describe(measured("tone_map.csv", toneMapName(scene_.toneMap))) + "\n";
+    report += "  MSAA " + msaa + " (M)" + describe(measured("pbr_msaa.csv", msaa)) + "\n";
+    return report;
+}
+
+std::string PbrRenderer::planReport() const {
+    PbrSettings now = settings_;
+    now.msaa = msaa_; // what the MSAA knob chose, which the device offers
+    now.msaaExact = true;
+    return pbrPlanReport(scene_, now, shaderDir_);
+}
+
+} // namespace vkt

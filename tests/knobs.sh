@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Chapter 10's knobs as a person turns them, under the Xvfb fixture's display:
+#   knobs.sh PROGRAM XSHOT IMGCHECK OUTDIR WxH [chapter flags...]
+# In a window at --dt 0 with the overlay hidden: + brightens the image and rebuilds nothing; T
+# takes the next tone map, rebuilds its pipeline alone and prints the plan with it; M takes the
+# next sample count the device offers, rebuilds the HDR pass and the scene's pipelines and prints
+# the plan with it; resizes in between. Each changes the image; the headless run with the flags
+# the knobs reached (--exposure, --tonemap, --msaa) renders what the window showed. Exit 0, no
+# validation message, at least one swapchain recreation.
+set -euo pipefail
+. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
+window_setup "$@"
+shift 5
+headless_frame "$out/start-headless.png" --overlay off "$@"
+
+start_window --overlay off "$@"
+logged() { # logged REGEX WHAT
+  grep -qE "$1" "$out/window.log" || { cat "$out/window.log"; echo "$2"; exit 1; }
+}
+shot start
+xdotool windowfocus --sync "$wid" 2>/dev/null || true
+xdotool key --window "$wid" equal
+shot brighter
+differs brighter start "+"
+exposure=$(sed -n 's/^knob: exposure \([0-9.e+-]*\) (+\/-): nothing rebuilt$/\1/p' "$out/window.log" | tail -1)
+[ -n "$exposure" ] || { cat "$out/window.log"; echo "+ printed no exposure"; exit 1; }
+tonemap=$("$prog" --print-plan "$@" | grep -oE 'tone map [a-z-]+' | head -1 | sed 's/tone map //')
+xdotool key --window "$wid" t
+for s in 400x300 300x200 "$w"x"$h"; do
+  xdotool windowsize "$wid" "${s%x*}" "${s#*x}"
+  sleep 0.3
+done
+shot toned
+differs toned brighter "T"
+next=$(sed -n 's/^knob: tone map \([a-z-]*\) (T): the tone-map pipeline rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
+[ -n "$next" ] && [ "$next" != "$tonemap" ] || { cat "$out/window.log"; echo "T printed no other tone map"; exit 1; }
+logged "^  every draw: .*tone map $next" "the plan printed after T does not name tone map $next"
+xdotool key --window "$wid" m
+shot sampled
+differs sampled toned "M"
+samples=$(sed -n 's/^knob: MSAA \([0-9]*\)x (M): the HDR pass, its images and the scene.s pipelines rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
+[ -n "$samples" ] || { cat "$out/window.log"; echo "M printed no sample count"; exit 1; }
+logged "^  every draw: .*; $samples sample\\(s\\) per pixel" "the plan printed after M does not name $samples samples"
+close_window "$xshot" $pid "$wid"
+trap - EXIT
+clean_run "knobs run" "$exit_code" "$out/window.log" "$out/window.err"
+# What the knobs reached, as flags, headless: the same image as the window's last.
+headless_frame "$out/flags.png" --overlay off --exposure "$exposure" --tonemap "$next" --msaa "$samples" "$@"
+"$imgcheck" compare "$out/sampled.png" "$out/flags.png" 2 0.001 || { echo "the knobs' settings as flags render another image"; exit 1; }
+echo "knobs ok"
