@@ -10,7 +10,8 @@
 # variants of VKT_GUARD_VARIANTS, default bench/guard_attribution.json: where the cost lies), ctest
 # (bench/gpu_ctest.sh: CTest itself over the test tree bench/pack_ctest_for_gpu.sh packed, the
 # labels in VKT_GPU_CTEST_LABELS, default numerics|10_pbr|11_compute_particles, less those that need
-# a display or the build machine's Debian test models).
+# a display or the build machine's Debian test models), overlay_cost (bench/overlay_cost.py at
+# 1920x1080, 9 repeats, against the build in .gpu/base when the pack holds one).
 set -uo pipefail
 out=${1:?output directory}
 tarball=${2:?tarball to pack into}
@@ -36,6 +37,7 @@ stage() {
   particles) bash "$root/bench/particles_gpu.sh" "$g/bin" "$g/assets" "$out/particles" 26 24 ;;
   guard_cost) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_cost" --repeats=9 --width=1920 --height=1080 ;;
   guard_attribution) python3 "$root/bench/guard_cost.py" "$root/.gpu-build" "$g/bin/glslangValidator" "$out/guard_attribution" --repeats=7 --width=1920 --height=1080 "--variants=${VKT_GUARD_VARIANTS:-$root/bench/guard_attribution.json}" ;;
+  overlay_cost) python3 "$root/bench/overlay_cost.py" "$root/.gpu-build" "$out/overlay_cost" $([ -d "$g/base" ] && echo "$g/base") --repeats=9 --width=1920 --height=1080 ;;
   accuracy10) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy10" --only=$ten ;;
   accuracy11) python3 "$root/bench/accuracy_cost.py" "$root/.gpu-build" "$out/accuracy11" --only=particle_integrators,depth ;;
   *) echo "unknown stage $1" ;;
