@@ -269,29 +269,24 @@ function(vkt_render_test name)
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "VKT_THEN=${check}")
 endfunction()
 
-# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...] [ORBIT|OVERLAY|KNOBS]): a run in a
-# window as a person would do it (windowed.sh); ORBIT: the orbit camera steered in it (orbit.sh);
-# OVERLAY: chapter 10's overlay toggled in it (overlay.sh); KNOBS: chapter 10's knobs turned in it
-# (knobs.sh). Those three run alone on the display, whose pointer and keyboard are one for all.
+# vkt_windowed_test(NAME LABEL l PROGRAM target SIZE WxH [ARGS ...] [STEERED script.sh "its last line"]):
+# a run in a window as a person would do it (windowed.sh); STEERED: a script that steers the run
+# with the pointer and the keyboard (orbit.sh: the orbit camera; overlay.sh: the overlay's key;
+# knobs.sh, particle_knobs.sh: the knobs), which runs alone on the display, whose pointer and
+# keyboard are one for all.
 function(vkt_windowed_test name)
-  cmake_parse_arguments(W "ORBIT;OVERLAY;KNOBS" "LABEL;PROGRAM;SIZE" "ARGS" ${ARGN})
+  cmake_parse_arguments(W "" "LABEL;PROGRAM;SIZE" "ARGS;STEERED" ${ARGN})
   set(script windowed.sh)
   set(ok "windowed run ok")
-  if(W_ORBIT)
-    set(script orbit.sh)
-    set(ok "orbit camera ok")
-  elseif(W_OVERLAY)
-    set(script overlay.sh)
-    set(ok "overlay ok")
-  elseif(W_KNOBS)
-    set(script knobs.sh)
-    set(ok "knobs ok")
+  if(W_STEERED)
+    list(GET W_STEERED 0 script)
+    list(GET W_STEERED 1 ok)
   endif()
   vkt_test(${name} LABEL "${W_LABEL};windowed" WINDOWED
            CMD "${CMAKE_CURRENT_SOURCE_DIR}/${script}" $<TARGET_FILE:${W_PROGRAM}> $<TARGET_FILE:xshot>
                $<TARGET_FILE:imgcheck> "${VKT_TEST_OUT}/${name}" ${W_SIZE} ${W_ARGS}
            STDOUT_HAS "${ok}")
-  if(W_ORBIT OR W_OVERLAY OR W_KNOBS)
+  if(W_STEERED)
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endfunction()
@@ -562,7 +557,7 @@ vkt_render_test(09_depth_real_world_obj LABEL 09_depth CMD ${ch09} --size 320x24
                 CHECK coverage ${VKT_TEST_OUT}/09_spider.png 0.05 STDOUT_HAS "19 group\\(s\\), 5 material\\(s\\)")
 set_property(TEST 09_depth_real_world_obj APPEND PROPERTY ENVIRONMENT "VKT_FORBID_STDERR=warning: material")
 vkt_windowed_test(09_depth_windowed LABEL 09_depth PROGRAM 09_depth SIZE 320x240)
-vkt_windowed_test(09_depth_orbit LABEL 09_depth PROGRAM 09_depth SIZE 320x240 ORBIT)
+vkt_windowed_test(09_depth_orbit LABEL 09_depth PROGRAM 09_depth SIZE 320x240 STEERED orbit.sh "orbit camera ok")
 # --camera-orbit's values: each outside its range is a bad command line naming the ranges.
 foreach(bad "0,90,1" "0,-89.5,1" "361,0,1" "0,0,0" "0,0,100" "0,0" "0,0,1,2" "0,nan,1" "a,b,c")
   string(MAKE_C_IDENTIFIER "${bad}" id)

@@ -128,8 +128,13 @@ void run(const vkt::Options& options) {
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
         const double seconds = options.dt ? *options.dt : frame->number == 0 ? 1.0 / 60.0 : frame->seconds - previous;
         previous = frame->seconds;
-        renderer.steer(*frame); // a window's drag, wheel or R moves the camera
-        overlay.steer();        // O shows or hides the overlay
+        renderer.steer(*frame);                                          // a window's drag, wheel or R moves the camera
+        overlay.steer();                                                 // O shows or hides the overlay
+        if (system && vkt::turnParticleKnobs(app, particles, *system)) { // I: the plan with the new integrator
+            std::printf("%s", vkt::printableLines(vkt::particlePlanReport(particles, plan)).c_str());
+            overlay.setReport(vkt::pbrPlanReport(scene, settings, shaderDir) +
+                              vkt::particlePlanReport(particles, plan));
+        }
         if (!system) {
             const vkt::ImageState last = renderer.record(*frame, {});
             overlay.record(*frame); // leaves the image as the tone map did

@@ -71,7 +71,7 @@ void fullBarrier(VkCommandBuffer cmd) {
 ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                                const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
                                const PassTarget& hdrPass, VkSampleCountFlagBits samples)
-    : device_(device), submitter_(device), scene_(scene), options_(options), tick_(options.startTick) {
+    : device_(device), submitter_(device), scene_(scene), plan_(plan), options_(options), tick_(options.startTick) {
     const VkDevice vk = device.handle;
     const VkPhysicalDeviceLimits& limits = device.info.limits;
     const bool onCompute = options.queue == UpdateQueue::Compute;
@@ -145,23 +145,10 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
         writeBufferDescriptor(vk, set_, m, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, members_[soa ? m : 0].handle);
     writeBufferDescriptor(vk, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
 
-    // The update, specialized like chapter 10's fragment shaders: the plan's forces, the
-    // integrator, the layout and the workgroup size frozen, and the code they make dead removed.
-    const SpirvShader updateCode = loadSpirv(shaderDir + "/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
-    const SpirvShader updateVariant = checkSpirv(updateCode.path + " (specialized)", VK_SHADER_STAGE_COMPUTE_BIT,
-                                                 specializeSpirv(updateCode.words, {{0, workgroup_},
-                                                                                    {1, uint32_t(scene.integrator)},
-                                                                                    {2, plan.gravity},
-                                                                                    {3, plan.drag},
-                                                                                    {4, plan.attractor},
-                                                                                    {5, plan.ground},
-                                                                                    {6, uint32_t(scene.layout)}}));
-    updateInstructions_ = instructionCount(updateVariant.words);
-    // The shader modules of this constructor go at its end: a pipeline keeps what it needs of them.
-    const ShaderModule updateModule = createShaderModule(vk, updateVariant);
+    updateCode_ = loadSpirv(shaderDir + "/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
     updateLayout_ = createPipelineLayout(vk, {setLayout_},
                                          {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(shared::ParticlePush))}});
-    update_ = createComputePipeline(vk, updateModule, updateLayout_);
+    createUpdatePipeline();
 
     // The draw reads the particle members as per-instance vertex attributes: one binding with a
     // 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time).
@@ -265,6 +252,29 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
             if (timed) c.timer = PassTimer(device, updateFamily_, kComputePasses);
         }
     }
+}
+
+// The update, specialized like chapter 10's fragment shaders: the plan's forces, the scene's
+// integrator, the layout and the workgroup size frozen, and the code they make dead removed. Made
+// in the constructor, and again when the integrator knob changes the scene's (rebuildUpdate).
+void ParticleSystem::createUpdatePipeline() {
+    const SpirvShader updateVariant = checkSpirv(updateCode_.path + " (specialized)", VK_SHADER_STAGE_COMPUTE_BIT,
+                                                 specializeSpirv(updateCode_.words, {{0, workgroup_},
+                                                                                     {1, uint32_t(scene_.integrator)},
+                                                                                     {2, plan_.gravity},
+                                                                                     {3, plan_.drag},
+                                                                                     {4, plan_.attractor},
+                                                                                     {5, plan_.ground},
+                                                                                     {6, uint32_t(scene_.layout)}}));
+    updateInstructions_ = instructionCount(updateVariant.words);
+    // The module goes at the end of this function: a pipeline keeps what it needs of it.
+    const ShaderModule updateModule = createShaderModule(device_.handle, updateVariant);
+    update_ = createComputePipeline(device_.handle, updateModule, updateLayout_);
+}
+
+void ParticleSystem::rebuildUpdate() {
+    vkDeviceWaitIdle(device_.handle); // no update in flight, on either queue, may still use the old pipeline
+    createUpdatePipeline();
 }
 
 } // namespace vkt

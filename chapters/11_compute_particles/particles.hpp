@@ -22,6 +22,8 @@
 
 namespace vkt {
 
+class RenderApp;
+
 // A particle as the host reads it back: the three vec4 members, whatever the GPU layout.
 struct ParticleState {
     glm::vec4 positionLife, velocity, colour;
@@ -83,12 +85,17 @@ class ParticleSystem {
     std::vector<ParticleState> readBack(uint32_t count);
     std::vector<ParticleSnapshot> takeSnapshots(FrameLoop& loop);
 
+    // After the scene's integrator changed (chapter 11's knob, knobs.cpp): waits for the device
+    // and rebuilds the update's pipeline for it; nothing else depends on the integrator.
+    void rebuildUpdate();
+
     uint64_t steps() const { return tick_; }
     uint32_t workgroup() const { return workgroup_; }
     size_t updateInstructions() const { return updateInstructions_; }
     VkDeviceSize bytes() const { return bytes_; }
 
   private:
+    void createUpdatePipeline();
     void barrier(VkCommandBuffer cmd, const BufferAccess& from, const BufferAccess& to,
                  uint32_t fromFamily = VK_QUEUE_FAMILY_IGNORED, uint32_t toFamily = VK_QUEUE_FAMILY_IGNORED) const;
     void recordUpdateCommands(VkCommandBuffer cmd, PassTimer& timer, const Frame& frame, const StepPlan& steps);
@@ -101,7 +108,8 @@ class ParticleSystem {
 
     const Device& device_;
     mutable Submitter submitter_; // uploads, ownership hand-overs and read-backs outside the frames
-    const ParticleScene& scene_;
+    const ParticleScene& scene_;  // its integrator may change between frames (rebuildUpdate)
+    const ParticlePlan plan_;
     const ParticleOptions options_;
     // The update's queue and family; `transfer_`: another family than the graphics one, so the
     // buffers change owner twice a frame.
@@ -119,6 +127,7 @@ class ParticleSystem {
     DescriptorSetLayout setLayout_;
     DescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
+    SpirvShader updateCode_;
     PipelineLayout updateLayout_;
     Pipeline update_;
     PipelineLayout drawLayout_;
@@ -150,5 +159,9 @@ class ParticleSystem {
     PipelineLayout copyPipelineLayout_;
     Pipeline copy_;
 };
+
+// Chapter 11's knob, in a window (knobs.cpp: support): I takes the next integrator and rebuilds
+// the update's pipeline. Whether it turned; what it rebuilt is printed.
+bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem& system);
 
 } // namespace vkt

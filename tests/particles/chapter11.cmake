@@ -242,7 +242,12 @@ vkt_test(11_particles_signal_during_resizes LABEL "11_compute_particles;windowed
 set_tests_properties(11_particles_signal_during_resizes PROPERTIES RUN_SERIAL TRUE)
 vkt_class("signals and pipes" 11_particles_signal_during_resizes)
 # The orbit camera steers the renderer chapter 11 draws with: the scene and its particles move together.
-vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x240 ORBIT ARGS --overlay off)
+vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x240
+                  ARGS --overlay off STEERED orbit.sh "orbit camera ok")
+# The integrator knob (knobs.cpp): I in a window prints the rebuilt update and the plan with the
+# next integrator, twice, under strict validation.
+vkt_windowed_test(11_particles_knobs LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
+                  ARGS --particles 4096 --overlay off STEERED particle_knobs.sh "particle knobs ok")
 # Chapter 10's overlay over the particles, headless, with the compute queue's passes timed in it.
 vkt_test(11_particles_overlay LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
          --particles 4096 --update-queue compute --frames 4 --overlay on --output ${VKT_TEST_OUT}/11_overlay.png

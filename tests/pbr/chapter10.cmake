@@ -441,12 +441,12 @@ foreach(format rgba16f rgba32f)
                     CHECK uniform ${VKT_TEST_OUT}/10_max_exponent_${format}_${exposure}.png 255 255 255)
   endforeach()
 endforeach()
-vkt_windowed_test(10_pbr_orbit LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 ORBIT ARGS --overlay off)
+vkt_windowed_test(10_pbr_orbit LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 ARGS --overlay off STEERED orbit.sh "orbit camera ok")
 # The overlay (overlay.hpp): headless off is today's image and records nothing of it, on draws it in
 # the top-left; in a window it starts shown, O hides and shows it, through resizes.
-vkt_windowed_test(10_pbr_overlay LABEL 10_pbr PROGRAM 10_pbr SIZE 960x540 OVERLAY)
+vkt_windowed_test(10_pbr_overlay LABEL 10_pbr PROGRAM 10_pbr SIZE 960x540 STEERED overlay.sh "overlay ok")
 # The knobs (knobs.cpp): +, T and M in a window each change the image and print what they rebuilt
 # and the plan; the flags they reached render the same image headless.
-vkt_windowed_test(10_pbr_knobs LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 KNOBS)
+vkt_windowed_test(10_pbr_knobs LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 STEERED knobs.sh "knobs ok")
 vkt_test(10_pbr_bad_overlay LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --overlay yes
          STDERR_HAS "--overlay expects on or off, not \"yes\"")
