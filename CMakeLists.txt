@@ -72,10 +72,11 @@ endif()
 vkt_write_layering_report()
 
 # The chapters find assets next to their build: <build>/assets, a copy of assets/.
-# Chapter 10's knobs show what the committed accuracy data measured for each setting (knobs.cpp).
-set(VKT_KNOB_DATA "${PROJECT_SOURCE_DIR}/bench/results/2026-12-25-h100/accuracy10")
+# Chapters 10 and 11's knobs show what the committed accuracy data measured for each setting (knobs.cpp).
+set(VKT_KNOB_DATA "${PROJECT_SOURCE_DIR}/bench/results/2026-12-25-h100")
 add_custom_target(assets ALL COMMAND ${CMAKE_COMMAND} -E copy_directory "${PROJECT_SOURCE_DIR}/assets" "${PROJECT_BINARY_DIR}/assets"
                   COMMAND ${CMAKE_COMMAND} -E make_directory "${PROJECT_BINARY_DIR}/assets/accuracy"
-                  COMMAND ${CMAKE_COMMAND} -E copy "${VKT_KNOB_DATA}/tone_map.csv" "${VKT_KNOB_DATA}/pbr_msaa.csv"
+                  COMMAND ${CMAKE_COMMAND} -E copy "${VKT_KNOB_DATA}/accuracy10/tone_map.csv"
+                          "${VKT_KNOB_DATA}/accuracy10/pbr_msaa.csv" "${VKT_KNOB_DATA}/accuracy11/particle_integrators.csv"
                           "${PROJECT_BINARY_DIR}/assets/accuracy/"
                   COMMENT "Copying assets into the build tree")

@@ -8,7 +8,7 @@
 # the knobs reached (--exposure, --tonemap, --msaa) renders what the window showed. Exit 0, no
 # validation message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # the helpers for a run in a window
 window_setup "$@"
 shift 5
 headless_frame "$out/start-headless.png" --overlay off "$@"
@@ -20,8 +20,8 @@ logged() { # logged REGEX WHAT
 shot start
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" equal
-shot brighter
-differs brighter start "+"
+logged_within '^knob: exposure ' "+ printed no exposure"
+shot_changed brighter start "+"
 exposure=$(sed -n 's/^knob: exposure \([0-9.e+-]*\) (+\/-): nothing rebuilt$/\1/p' "$out/window.log" | tail -1)
 [ -n "$exposure" ] || { cat "$out/window.log"; echo "+ printed no exposure"; exit 1; }
 tonemap=$("$prog" --print-plan "$@" | grep -oE 'tone map [a-z-]+' | head -1 | sed 's/tone map //')
@@ -30,14 +30,14 @@ for s in 400x300 300x200 "$w"x"$h"; do
   xdotool windowsize "$wid" "${s%x*}" "${s#*x}"
   sleep 0.3
 done
-shot toned
-differs toned brighter "T"
+logged_within '^knob: tone map ' "T printed no tone map"
+shot_changed toned brighter "T"
 next=$(sed -n 's/^knob: tone map \([a-z-]*\) (T): the tone-map pipeline rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
 [ -n "$next" ] && [ "$next" != "$tonemap" ] || { cat "$out/window.log"; echo "T printed no other tone map"; exit 1; }
 logged "^  every draw: .*tone map $next" "the plan printed after T does not name tone map $next"
 xdotool key --window "$wid" m
-shot sampled
-differs sampled toned "M"
+logged_within '^knob: MSAA ' "M printed no sample count"
+shot_changed sampled toned "M"
 samples=$(sed -n 's/^knob: MSAA \([0-9]*\)x (M): the HDR pass, its images and the scene.s pipelines rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
 [ -n "$samples" ] || { cat "$out/window.log"; echo "M printed no sample count"; exit 1; }
 logged "^  every draw: .*; $samples sample\\(s\\) per pixel" "the plan printed after M does not name $samples samples"

@@ -6,7 +6,7 @@
 # is the same image; R brings back the first frame bit for bit; the wheel and a right drag each
 # change it again. Exit 0, no validation message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # the helpers for a run in a window
 window_setup "$@"
 shift 5
 headless_frame "$out/home.png" "$@"

@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # Chapter 10's overlay as a person toggles it, under the Xvfb fixture's display:
 #   overlay.sh PROGRAM XSHOT IMGCHECK OUTDIR WxH [chapter flags...]
-# Headless first: --overlay off renders the same image bit for bit as no flag, and times no
+# Headless first, one frame each: --overlay off renders the same image bit for bit as no flag, and times no
 # "overlay pass" in --timings; --overlay on draws the panel (the image differs, within the panel's
 # top-left corner of the frame) and times its pass. Then in a window at --dt 0, where the overlay
 # is on by default: the first frame differs from the headless image without it; O hides it (the
 # screenshot is then the headless image), resizes in between; O shows it again. Exit 0, no
 # validation message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, headless_frame, start_window, shot, differs, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # the helpers for a run in a window
 window_setup "$@"
 shift 5
-headless_frame "$out/default.png" --frames 3 "$@"
-headless_frame "$out/off.png" --frames 3 --overlay off --timings "$out/off.json" "$@"
-headless_frame "$out/on.png" --frames 3 --overlay on --timings "$out/on.json" "$@"
+headless_frame "$out/default.png" "$@"
+headless_frame "$out/off.png" --overlay off --timings "$out/off.json" "$@"
+headless_frame "$out/on.png" --overlay on --timings "$out/on.json" "$@"
 "$imgcheck" compare "$out/off.png" "$out/default.png" 0 0 || { echo "--overlay off changed the image"; exit 1; }
 if "$imgcheck" compare "$out/on.png" "$out/off.png" 0 0 >/dev/null 2>&1; then echo "--overlay on drew nothing"; exit 1; fi
 grep -q '"overlay pass"' "$out/on.json" || { echo "--overlay on: no overlay pass timed"; exit 1; }
@@ -34,13 +34,14 @@ shot shown
 if "$imgcheck" compare "$out/shown.png" "$out/off.png" 2 0.001 >/dev/null 2>&1; then echo "a window starts without the overlay"; exit 1; fi
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" o
+logged_within '^overlay off \(O\)$' "O printed nothing"
 for s in 400x300 300x200 "$w"x"$h"; do
   xdotool windowsize "$wid" "${s%x*}" "${s#*x}"
   sleep 0.3
 done
-shot hidden
-"$imgcheck" compare "$out/hidden.png" "$out/off.png" 2 0.001 || { echo "O did not hide the overlay"; exit 1; }
+shot_like hidden off "O did not hide the overlay"
 xdotool key --window "$wid" o
+logged_within '^overlay on \(O\)$' "a second O printed nothing"
 shot again
 if "$imgcheck" compare "$out/again.png" "$out/off.png" 2 0.001 >/dev/null 2>&1; then echo "a second O did not show it again"; exit 1; fi
 close_window "$xshot" $pid "$wid"

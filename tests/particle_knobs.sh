@@ -6,7 +6,7 @@
 # particles' plan naming it; a resize in between. Exit 0, no validation
 # message, at least one swapchain recreation.
 set -euo pipefail
-. "$(dirname "$0")/window_run.sh" # window_setup, start_window, close_window, clean_run
+. "$(dirname "$0")/window_run.sh" # the helpers for a run in a window
 window_setup "$@"
 shift 5
 first=$("$prog" --print-plan "$@" | sed -n 's/.*, integrator \([a-z0-9-]*\),.*/\1/p' | head -1)
@@ -14,14 +14,14 @@ first=$("$prog" --print-plan "$@" | sed -n 's/.*, integrator \([a-z0-9-]*\),.*/\
 start_window "$@"
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" i
-sleep 1
+logged_within '^knob: integrator ' "I printed no integrator"
 xdotool windowsize "$wid" 400 300
 sleep 0.5
 xdotool windowsize "$wid" "$w" "$h"
 sleep 0.5
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" i
-sleep 1
+for _ in $(seq 1 600); do [ "$(grep -c '^knob: integrator ' "$out/window.log")" -ge 2 ] && break; sleep 0.1; done
 close_window "$xshot" $pid "$wid"
 trap - EXIT
 clean_run "particle knobs run" "$exit_code" "$out/window.log" "$out/window.err"

@@ -22,7 +22,10 @@ sleep 1
 w=${size%x*} h=${size#*x}
 (for i in $(seq 1 400); do xdotool windowsize "$wid" $((w - 40 + i % 7 * 20)) $((h - 40 + i % 5 * 20)) 2>/dev/null; sleep 0.03; done) &
 rpid=$!
-sleep 1.5
+# The signal comes once the loop has recreated the swapchain for a resize (the set-up before the
+# first frame can take seconds on a loaded machine), in the middle of the resizes.
+for _ in $(seq 1 300); do grep -q "swapchain recreated" "$dir/out" && break; sleep 0.1; done
+sleep 0.5
 kill -INT "$pid"
 wait "$pid"
 rc=$?

@@ -75,3 +75,36 @@ shot() {
 differs() {
   if "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1; then echo "$3 did not change the image"; exit 1; fi
 }
+
+# logged_within REGEX WHAT: waits up to 60 s for a line of OUTDIR/window.log to match REGEX (what
+# the program prints once an input has taken effect), or WHAT failed.
+logged_within() {
+  for _ in $(seq 1 600); do grep -qE "$1" "$out/window.log" && return; sleep 0.1; done
+  cat "$out/window.log"
+  echo "$2"
+  exit 1
+}
+
+# shot_changed NAME OLD WHAT: a screenshot into OUTDIR/NAME.png that differs from OUTDIR/OLD.png,
+# retaken each second for up to 20 s (a loaded machine may take that long to present the frame an
+# input changed), or WHAT did not change the image.
+shot_changed() {
+  for _ in $(seq 1 20); do
+    shot "$1"
+    "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1 || return 0
+  done
+  echo "$3 did not change the image"
+  exit 1
+}
+
+# shot_like NAME REF WHAT: a screenshot into OUTDIR/NAME.png within 2 of OUTDIR/REF.png in all but
+# 0.1% of the pixels, retaken each second for up to 20 s, or WHAT failed.
+shot_like() {
+  for _ in $(seq 1 20); do
+    shot "$1"
+    "$imgcheck" compare "$out/$1.png" "$out/$2.png" 2 0.001 >/dev/null 2>&1 && return 0
+  done
+  "$imgcheck" compare "$out/$1.png" "$out/$2.png" 2 0.001
+  echo "$3"
+  exit 1
+}

@@ -8,7 +8,7 @@ from figures import fixed  # noqa: E402
 
 PAGE = "docs/src/10_pbr.md"
 # (name in the table's caption, run)
-RUNS = [("lavapipe", "bench/results/2026-12-25-lavapipe-overlay")]
+RUNS = [("H200", "bench/results/2026-12-25-h200-overlay"), ("lavapipe", "bench/results/2026-12-25-lavapipe-overlay")]
 ORDER = ["cpu frame", "pbr pass", "tone-map pass", "overlay pass", "GPU, all passes"]
 
 

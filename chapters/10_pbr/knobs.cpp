@@ -1,7 +1,8 @@
 // support: safe to skip on a first read. Chapter 10's knobs at run time (renderer.hpp): keys in
 // the window that change the exposure, the tone map and the sample count while the program runs,
 // each rebuilding only what depends on it, and what the committed accuracy data measured for each
-// setting (bench/results/2026-12-25-h100/accuracy10, copied into the build's assets/accuracy/).
+// setting (bench/results/2026-12-25-h100/accuracy10 and accuracy11, copied into the build's
+// assets/accuracy/).
 #include "renderer.hpp"
 
 #include "app.hpp"
@@ -25,7 +26,7 @@ namespace {
 // One row of an accuracy CSV: the setting's mean CIEDE2000 from the knob's reference, the timed
 // pass's median, and the device that measured them.
 struct Measured {
-    std::string deltaE, passMs, pass, reference, device;
+    std::string deltaE, physical, physicalUnit, passMs, pass, reference, device;
 };
 
 std::vector<std::string> csvFields(const std::string& line) {
@@ -46,26 +47,15 @@ std::optional<Measured> measured(const std::string& file, const std::string& set
     const auto column = [&](const char* name) {
         return size_t(std::find(header.begin(), header.end(), name) - header.begin());
     };
-    const size_t s = column("setting"), de = column("de00_mean"), ms = column("time_ms_median"),
-                 pass = column("time_pass"), ref = column("reference"), dev = column("device");
+    const size_t s = column("setting"), de = column("de00_mean"), phys = column("physical"),
+                 unit = column("physical_unit"), ms = column("time_ms_median"), pass = column("time_pass"),
+                 ref = column("reference"), dev = column("device");
     while (std::getline(in, line)) {
         const std::vector<std::string> f = csvFields(line);
         const auto at = [&](size_t i) { return i < f.size() ? f[i] : std::string(); };
-        if (at(s) == setting) return Measured{at(de), at(ms), at(pass), at(ref), at(dev)};
+        if (at(s) == setting) return Measured{at(de), at(phys), at(unit), at(ms), at(pass), at(ref), at(dev)};
     }
     return std::nullopt;
-}
-
-std::string describe(const std::optional<Measured>& m) {
-    if (!m || m->passMs.empty()) return "";
-    char text[200];
-    const double de = m->deltaE.empty() ? -1.0 : std::stod(m->deltaE);
-    if (de >= 0)
-        std::snprintf(text, sizeof text, ": dE00 %.2f from the %s, %s %.3f ms (%s)", de, m->reference.c_str(),
-                      m->pass.c_str(), std::stod(m->passMs), m->device.c_str());
-    else
-        std::snprintf(text, sizeof text, ": %s %.3f ms (%s)", m->pass.c_str(), std::stod(m->passMs), m->device.c_str());
-    return text;
 }
 
 double msSince(std::chrono::steady_clock::time_point start) {
@@ -73,6 +63,21 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 } // namespace
+
+std::string measuredSetting(const std::string& file, const std::string& setting) {
+    const std::optional<Measured> m = measured(file, setting);
+    if (!m || m->passMs.empty()) return "";
+    // Two short lines under the setting's, to fit the overlay's panel.
+    char error[160] = "", time[160];
+    if (!m->deltaE.empty())
+        std::snprintf(error, sizeof error, "\n    dE00 %.2f vs %s", std::stod(m->deltaE), m->reference.c_str());
+    else if (!m->physical.empty())
+        std::snprintf(error, sizeof error, "\n    %s %.2g vs %s", m->physicalUnit.c_str(), std::stod(m->physical),
+                      m->reference.c_str());
+    std::snprintf(time, sizeof time, "\n    %s %.4f ms on %s", m->pass.c_str(), std::stod(m->passMs),
+                  m->device.c_str());
+    return std::string(error) + time;
+}
 
 bool PbrRenderer::turnKnobs() {
     if (!app_.window) return false;
@@ -134,8 +139,8 @@ std::string PbrRenderer::knobReport() const {
     std::snprintf(exposure, sizeof exposure, "  exposure %.3g (+/-)\n", double(scene_.exposure));
     report += exposure;
     report += std::string("  tone map ") + toneMapName(scene_.toneMap) + " (T)" +
-              describe(measured("tone_map.csv", toneMapName(scene_.toneMap))) + "\n";
-    report += "  MSAA " + msaa + " (M)" + describe(measured("pbr_msaa.csv", msaa)) + "\n";
+              measuredSetting("tone_map.csv", toneMapName(scene_.toneMap)) + "\n";
+    report += "  MSAA " + msaa + " (M)" + measuredSetting("pbr_msaa.csv", msaa) + "\n";
     return report;
 }
 

@@ -113,23 +113,33 @@ void Overlay::record(const Frame& frame, const std::vector<std::string>& lines) 
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(frame.extent.width), float(frame.extent.height));
     io.DeltaTime = 1.0f / 60.0f; // nothing here animates
-    ImGui_ImplVulkan_NewFrame();
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(8, 8));
-    ImGui::SetNextWindowBgAlpha(0.65f);
-    ImGui::Begin(title_.c_str(), nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
-                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-    ImGui::TextUnformatted(title_.c_str());
-    const FrameTimings::Recent recent = app_.loop.harness().recentTimes(kRecentFrames);
-    ImGui::Text("median of the last %zu frames", kRecentFrames);
-    ImGui::Text("%-16s %8.3f ms", "CPU frame", recent.cpuMs);
-    for (const auto& [pass, ms] : recent.gpuMs) ImGui::Text("%-16s %8.3f ms GPU", pass.c_str(), ms);
-    ImGui::Separator();
-    for (const std::string& line : lines) ImGui::TextUnformatted(line.c_str());
-    if (!app_.loop.headless()) ImGui::TextUnformatted("O: overlay  R: reset view  Esc: quit");
-    ImGui::End();
-    ImGui::Render();
+    // A panel that sizes itself is measured in its first frame and drawn from the second, so the
+    // first frame of an overlay is laid out twice: a one-frame headless run shows it too.
+    for (int layout = 0; layout < (laidOut_ ? 1 : 2); ++layout) {
+        ImGui_ImplVulkan_NewFrame();
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos(ImVec2(8, 8));
+        ImGui::SetNextWindowBgAlpha(0.65f);
+        ImGui::Begin(title_.c_str(), nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
+                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                         ImGuiWindowFlags_NoNav);
+        ImGui::TextUnformatted(title_.c_str());
+        const FrameTimings::Recent recent = app_.loop.harness().recentTimes(kRecentFrames);
+        if (recent.gpuMs.empty()) { // the first frames, before a frame's timestamps have been read back
+            ImGui::TextUnformatted("no frame timed yet");
+        } else {
+            ImGui::Text("median of the last %zu frames", kRecentFrames);
+            ImGui::Text("%-16s %8.3f ms", "CPU frame", recent.cpuMs);
+            for (const auto& [pass, ms] : recent.gpuMs) ImGui::Text("%-16s %8.3f ms GPU", pass.c_str(), ms);
+        }
+        ImGui::Separator();
+        for (const std::string& line : lines) ImGui::TextUnformatted(line.c_str());
+        if (!app_.loop.headless()) ImGui::TextUnformatted("O: overlay  R: reset view  Esc: quit");
+        ImGui::End();
+        ImGui::Render();
+    }
+    laidOut_ = true;
 
     app_.loop.beginPass(frame, "overlay pass");
     pass_->begin(app_.loop, frame.cmd, frame.imageIndex, {frame.image, frame.view}, frame.extent, {});
@@ -144,8 +154,9 @@ OverlaySwitch::OverlaySwitch(RenderApp& app, bool shown, std::string title, cons
     if (shown) overlay_ = std::make_unique<Overlay>(app_, title_);
 }
 
-void OverlaySwitch::setReport(const std::string& report) {
-    constexpr size_t kWidest = 60; // characters of a panel line
+void OverlaySwitch::setReport(const std::string& text) {
+    constexpr size_t kWidest = 60;                   // characters of a panel line
+    const std::string report = printableLines(text); // names from the scene file, escaped as on the terminal
     lines_.clear();
     size_t start = 0;
     while (start < report.size()) {

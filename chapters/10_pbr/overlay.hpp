@@ -49,6 +49,7 @@ class Overlay {
     DescriptorPool pool_;
     std::optional<PassTarget> pass_;
     bool backend_ = false; // ImGui's Vulkan backend initialized (its objects to destroy)
+    bool laidOut_ = false; // a frame was laid out before (the panel knows its size)
 };
 
 // The overlay of a run: built when shown, gone when hidden (O in a window), so that a hidden
@@ -61,7 +62,7 @@ class OverlaySwitch {
     // Before a frame's passes: O in the window shows or hides it (waiting for the GPU before it goes).
     void steer();
     // The report again, after a knob changed it.
-    void setReport(const std::string& report);
+    void setReport(const std::string& text);
     void record(const Frame& frame) {
         if (overlay_) overlay_->record(frame, lines_);
     }

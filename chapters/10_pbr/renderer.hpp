@@ -83,6 +83,12 @@ std::string pbrPlanReport(const Scene& scene, const PbrSettings& settings, const
 // A one-line summary of the scene for the program's output.
 std::string sceneSummary(const Scene& scene);
 
+// What the committed accuracy data (the build's assets/accuracy/FILE, a CSV of
+// bench/accuracy_cost.py) measured for `setting`, as the knobs show it: a line with the error from
+// the knob's reference, and one with the pass's GPU time and the device, each after a line break;
+// empty where the data has no such row.
+std::string measuredSetting(const std::string& file, const std::string& setting);
+
 class PbrRenderer {
   public:
     // Builds everything; `scene` must outlive the renderer (its meshes and materials are drawn).

@@ -28,4 +28,10 @@ bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem&
     return true;
 }
 
+std::string particleKnobReport(const ParticleScene& particles) {
+    const std::string integrator = integratorName(particles.integrator);
+    return "knob (the data: bench/results/2026-12-25-h100/accuracy11)\n  integrator " + integrator + " (I)" +
+           measuredSetting("particle_integrators.csv", integrator + " x" + std::to_string(particles.substeps)) + "\n";
+}
+
 } // namespace vkt

@@ -117,9 +117,11 @@ void run(const vkt::Options& options) {
         std::printf("%s", system->queueReport().c_str());
     }
     // The pass times and both plans over the image (chapter 10's overlay.hpp: support, safe to skip).
-    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name,
-                               vkt::pbrPlanReport(scene, settings, shaderDir) +
-                                   vkt::particlePlanReport(particles, plan));
+    const auto report = [&] { // the knob, then both plans
+        return vkt::particleKnobReport(particles) + vkt::pbrPlanReport(scene, settings, shaderDir) +
+               vkt::particlePlanReport(particles, plan);
+    };
+    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name, report());
 
     //> frame
     // Each frame: the update in compute, then the scene and the particles in the HDR pass. The
@@ -132,8 +134,7 @@ void run(const vkt::Options& options) {
         overlay.steer();                                                 // O shows or hides the overlay
         if (system && vkt::turnParticleKnobs(app, particles, *system)) { // I: the plan with the new integrator
             std::printf("%s", vkt::printableLines(vkt::particlePlanReport(particles, plan)).c_str());
-            overlay.setReport(vkt::pbrPlanReport(scene, settings, shaderDir) +
-                              vkt::particlePlanReport(particles, plan));
+            overlay.setReport(report());
         }
         if (!system) {
             const vkt::ImageState last = renderer.record(*frame, {});

@@ -163,5 +163,7 @@ class ParticleSystem {
 // Chapter 11's knob, in a window (knobs.cpp: support): I takes the next integrator and rebuilds
 // the update's pipeline. Whether it turned; what it rebuilt is printed.
 bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem& system);
+// The knob's setting, with what the committed accuracy data measured for it at the scene's substeps.
+std::string particleKnobReport(const ParticleScene& particles);
 
 } // namespace vkt
