@@ -18,6 +18,7 @@ logged() { # logged REGEX WHAT
   grep -qE "$1" "$out/window.log" || { cat "$out/window.log"; echo "$2"; exit 1; }
 }
 shot start
+"$imgcheck" compare "$out/start.png" "$out/start-headless.png" 2 0.001 || { echo "the window's first frame is not the headless image"; exit 1; }
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" equal
 logged_within '^knob: exposure ' "+ printed no exposure"

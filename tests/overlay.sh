@@ -15,7 +15,7 @@ headless_frame "$out/default.png" "$@"
 headless_frame "$out/off.png" --overlay off --timings "$out/off.json" "$@"
 headless_frame "$out/on.png" --overlay on --timings "$out/on.json" "$@"
 "$imgcheck" compare "$out/off.png" "$out/default.png" 0 0 || { echo "--overlay off changed the image"; exit 1; }
-if "$imgcheck" compare "$out/on.png" "$out/off.png" 0 0 >/dev/null 2>&1; then echo "--overlay on drew nothing"; exit 1; fi
+"$imgcheck" differ "$out/on.png" "$out/off.png" 0 1e-9 >/dev/null || { echo "--overlay on drew nothing"; exit 1; }
 grep -q '"overlay pass"' "$out/on.json" || { echo "--overlay on: no overlay pass timed"; exit 1; }
 if grep -q '"overlay pass"' "$out/off.json"; then echo "--overlay off: an overlay pass was recorded"; exit 1; fi
 # The panel is the image's top-left part: the bottom-right quarter is untouched.
@@ -31,7 +31,7 @@ PY
 
 start_window "$@"
 shot shown
-if "$imgcheck" compare "$out/shown.png" "$out/off.png" 2 0.001 >/dev/null 2>&1; then echo "a window starts without the overlay"; exit 1; fi
+"$imgcheck" differ "$out/shown.png" "$out/off.png" 2 0.001 >/dev/null || { echo "a window starts without the overlay"; exit 1; }
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" o
 logged_within '^overlay off \(O\)$' "O printed nothing"
@@ -42,8 +42,7 @@ done
 shot_like hidden off "O did not hide the overlay"
 xdotool key --window "$wid" o
 logged_within '^overlay on \(O\)$' "a second O printed nothing"
-shot again
-if "$imgcheck" compare "$out/again.png" "$out/off.png" 2 0.001 >/dev/null 2>&1; then echo "a second O did not show it again"; exit 1; fi
+shot_changed again hidden "a second O"
 close_window "$xshot" $pid "$wid"
 trap - EXIT
 clean_run "overlay run" "$exit_code" "$out/window.log" "$out/window.err"

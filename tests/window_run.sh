@@ -71,9 +71,10 @@ shot() {
   "$xshot" "$wid" "$out/$1.png"
 }
 
-# differs A B WHAT: OUTDIR/A.png and OUTDIR/B.png differ somewhere, or WHAT did not change the image.
+# differs A B WHAT: OUTDIR/A.png and OUTDIR/B.png, of the same size, differ in at least one pixel,
+# or WHAT did not change the image (a missing file or another size fails too).
 differs() {
-  if "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1; then echo "$3 did not change the image"; exit 1; fi
+  "$imgcheck" differ "$out/$1.png" "$out/$2.png" 0 1e-9 >/dev/null 2>&1 || { echo "$3 did not change the image"; exit 1; }
 }
 
 # logged_within REGEX WHAT: waits up to 60 s for a line of OUTDIR/window.log to match REGEX (what
@@ -91,7 +92,7 @@ logged_within() {
 shot_changed() {
   for _ in $(seq 1 20); do
     shot "$1"
-    "$imgcheck" compare "$out/$1.png" "$out/$2.png" 0 0 >/dev/null 2>&1 || return 0
+    "$imgcheck" differ "$out/$1.png" "$out/$2.png" 0 1e-9 >/dev/null 2>&1 && return 0
   done
   echo "$3 did not change the image"
   exit 1

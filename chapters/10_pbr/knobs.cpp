@@ -79,10 +79,10 @@ std::string measuredSetting(const std::string& file, const std::string& setting)
     return std::string(error) + time;
 }
 
-bool PbrRenderer::turnKnobs() {
-    if (!app_.window) return false;
+KnobTurn PbrRenderer::turnKnobs() {
+    if (!app_.window) return KnobTurn::None;
     GlfwWindow& w = app_.window->glfw;
-    bool turned = false;
+    KnobTurn turned = KnobTurn::None;
     // Exposure: a push constant of the tone-map pass, read every frame; nothing is rebuilt.
     for (const auto& [keys, factor] : {std::pair(std::array{GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD}, 1.4142135f),
                                        std::pair(std::array{GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT}, 0.70710677f)})
@@ -90,7 +90,7 @@ bool PbrRenderer::turnKnobs() {
             if (w.takePressed(key)) {
                 scene_.exposure = std::clamp(scene_.exposure * factor, 1e-6f, 1e6f);
                 std::printf("knob: exposure %.9g (+/-): nothing rebuilt\n", double(scene_.exposure));
-                turned = true;
+                if (turned == KnobTurn::None) turned = KnobTurn::Setting;
             }
     // The tone map: the specialization constant of the tone-map pipeline, which alone is rebuilt.
     if (w.takePressed(GLFW_KEY_T)) {
@@ -100,11 +100,13 @@ bool PbrRenderer::turnKnobs() {
         createTonemapPipeline();
         std::printf("knob: tone map %s (T): the tone-map pipeline rebuilt in %.1f ms\n", toneMapName(scene_.toneMap),
                     msSince(start));
-        turned = true;
+        turned = KnobTurn::Plan;
     }
     // The sample count: the next one the device offers (after the largest, 1). The HDR pass, its
     // images and every pipeline drawn in it depend on it; the meshes, textures, environment maps
-    // and descriptors do not, and stay.
+    // and the materials' and frames' descriptors do not, and stay; the background's pipeline and
+    // its set are made again with the scene's pipelines, and the tone map's set is pointed at the
+    // new HDR image.
     if (w.takePressed(GLFW_KEY_M)) {
         const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
         const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
@@ -126,7 +128,7 @@ bool PbrRenderer::turnKnobs() {
         createScenePipelines();
         std::printf("knob: MSAA %ux (M): the HDR pass, its images and the scene's pipelines rebuilt in %.1f ms\n",
                     msaa_, msSince(start));
-        turned = true;
+        turned = KnobTurn::Plan;
     }
     std::fflush(stdout);
     return turned;

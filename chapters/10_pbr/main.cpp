@@ -39,15 +39,16 @@ void run(const vkt::Options& options) {
     vkt::PbrRenderer renderer(app, scene, settings, shaderDir);
     // The pass times and the plan over the image (overlay.hpp: support, safe to skip).
     vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name,
-                               renderer.knobReport() + renderer.planReport());
+                               [&] { return renderer.knobReport() + renderer.planReport(); });
     // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
     // pass, the tone map into the frame's image, and the present (or the headless read-back).
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
-        renderer.steer(*frame);     // a window's drag, wheel or R moves the camera
-        overlay.steer();            // O shows or hides the overlay
-        if (renderer.turnKnobs()) { // +, -, T or M: what it rebuilt is printed, then the plan
-            std::printf("%s", vkt::printableLines(renderer.planReport()).c_str());
-            overlay.setReport(renderer.knobReport() + renderer.planReport());
+        renderer.steer(*frame); // a window's drag, wheel or R moves the camera
+        overlay.steer();        // O shows or hides the overlay
+        // +, -, T or M: what it rebuilt is printed, then the plan where T or M changed it.
+        if (const vkt::KnobTurn turn = renderer.turnKnobs(); turn != vkt::KnobTurn::None) {
+            if (turn == vkt::KnobTurn::Plan) std::printf("%s", vkt::printableLines(renderer.planReport()).c_str());
+            overlay.refresh();
         }
         renderer.recordHdrPass(*frame);
         renderer.recordTonemapPass(*frame);

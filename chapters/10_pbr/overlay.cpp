@@ -96,7 +96,9 @@ Overlay::Overlay(RenderApp& app, std::string title) : app_(app), title_(std::mov
         submitter.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
         ImGui_ImplVulkan_DestroyFontUploadObjects(); // the staging buffer, once the upload has finished
     } catch (...) {
-        if (backend_) ImGui_ImplVulkan_Shutdown();
+        // The backend keeps its state in the context once Init has begun, also when a Vulkan call
+        // of its own threw through checkBackendResult: it is shut down then too.
+        if (backend_ || ImGui::GetIO().BackendRendererUserData) ImGui_ImplVulkan_Shutdown();
         ImGui::DestroyContext();
         throw;
     }
@@ -148,16 +150,19 @@ void Overlay::record(const Frame& frame, const std::vector<std::string>& lines) 
     app_.loop.endPass(frame);
 }
 
-OverlaySwitch::OverlaySwitch(RenderApp& app, bool shown, std::string title, const std::string& report)
-    : app_(app), title_(std::move(title)) {
-    setReport(report);
-    if (shown) overlay_ = std::make_unique<Overlay>(app_, title_);
+OverlaySwitch::OverlaySwitch(RenderApp& app, bool shown, std::string title, Report report)
+    : app_(app), title_(std::move(title)), report_(std::move(report)) {
+    if (shown) {
+        overlay_ = std::make_unique<Overlay>(app_, title_);
+        refresh();
+    }
 }
 
-void OverlaySwitch::setReport(const std::string& text) {
-    constexpr size_t kWidest = 60;                   // characters of a panel line
-    const std::string report = printableLines(text); // names from the scene file, escaped as on the terminal
+void OverlaySwitch::refresh() {
     lines_.clear();
+    if (!overlay_) return;                                // worked out again when it is shown
+    constexpr size_t kWidest = 60;                        // characters of a panel line
+    const std::string report = printableLines(report_()); // names from the scene file, escaped as on the terminal
     size_t start = 0;
     while (start < report.size()) {
         const size_t end = std::min(report.find('\n', start), report.size());
@@ -170,10 +175,12 @@ void OverlaySwitch::setReport(const std::string& text) {
 
 void OverlaySwitch::steer() {
     if (!app_.window || !app_.window->glfw.takePressed(GLFW_KEY_O)) return;
-    if (overlay_)
+    if (overlay_) {
         overlay_.reset();
-    else
+    } else {
         overlay_ = std::make_unique<Overlay>(app_, title_);
+        refresh();
+    }
     std::printf("overlay %s (O)\n", overlay_ ? "on" : "off");
     std::fflush(stdout);
 }

@@ -9,6 +9,7 @@
 #include "pass_target.hpp"
 #include "shader.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,13 +57,15 @@ class Overlay {
 // overlay records nothing and holds nothing.
 class OverlaySwitch {
   public:
-    // `report`: the plan as --print-plan prints it (and a chapter's knobs), one panel line per
-    // line, long ones cut short.
-    OverlaySwitch(RenderApp& app, bool shown, std::string title, const std::string& report);
+    // `report` gives the plan as --print-plan prints it (and a chapter's knobs), one panel line
+    // per line, long ones cut short; it is called only while the overlay is shown (working out a
+    // plan specializes every shader variant), and again by refresh().
+    using Report = std::function<std::string()>;
+    OverlaySwitch(RenderApp& app, bool shown, std::string title, Report report);
     // Before a frame's passes: O in the window shows or hides it (waiting for the GPU before it goes).
     void steer();
-    // The report again, after a knob changed it.
-    void setReport(const std::string& text);
+    // After a knob changed what the report says.
+    void refresh();
     void record(const Frame& frame) {
         if (overlay_) overlay_->record(frame, lines_);
     }
@@ -71,6 +74,7 @@ class OverlaySwitch {
   private:
     RenderApp& app_;
     std::string title_;
+    Report report_;
     std::vector<std::string> lines_;
     std::unique_ptr<Overlay> overlay_;
 };

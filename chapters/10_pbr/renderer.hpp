@@ -89,6 +89,10 @@ std::string sceneSummary(const Scene& scene);
 // empty where the data has no such row.
 std::string measuredSetting(const std::string& file, const std::string& setting);
 
+// What a key of chapter 10's knobs changed: nothing, a setting outside the plan (the exposure),
+// or the plan (the tone map, the sample count).
+enum class KnobTurn { None, Setting, Plan };
+
 class PbrRenderer {
   public:
     // Builds everything; `scene` must outlive the renderer (its meshes and materials are drawn).
@@ -113,9 +117,9 @@ class PbrRenderer {
     // Chapter 10's knobs, in a window (knobs.cpp: support): + and - scale the exposure (a push
     // constant: nothing is rebuilt), T takes the next tone map (its pipeline is rebuilt), M the
     // next sample count the device offers (the HDR pass, its images and the scene's pipelines).
-    // Whether one turned; what it rebuilt is printed. Chapter 11's particles are drawn with
-    // pipelines of their own in the HDR pass, so chapter 11 turns none of these.
-    bool turnKnobs();
+    // Which turned (the plan changes with T and M); what it rebuilt is printed. Chapter 11's
+    // particles are drawn with pipelines of their own in the HDR pass, so chapter 11 turns none.
+    KnobTurn turnKnobs();
     // What the knobs are set to, with what the committed accuracy data measured for each setting,
     // and the plan as --print-plan prints it for the sample count in use.
     std::string knobReport() const;

@@ -117,11 +117,9 @@ void run(const vkt::Options& options) {
         std::printf("%s", system->queueReport().c_str());
     }
     // The pass times and both plans over the image (chapter 10's overlay.hpp: support, safe to skip).
-    const auto report = [&] { // the knob, then both plans
-        return vkt::particleKnobReport(particles) + vkt::pbrPlanReport(scene, settings, shaderDir) +
-               vkt::particlePlanReport(particles, plan);
-    };
-    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name, report());
+    vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name, [&] {
+        return vkt::particleKnobReport(particles) + renderer.planReport() + vkt::particlePlanReport(particles, plan);
+    }); // the knob, then both plans
 
     //> frame
     // Each frame: the update in compute, then the scene and the particles in the HDR pass. The
@@ -134,7 +132,7 @@ void run(const vkt::Options& options) {
         overlay.steer();                                                 // O shows or hides the overlay
         if (system && vkt::turnParticleKnobs(app, particles, *system)) { // I: the plan with the new integrator
             std::printf("%s", vkt::printableLines(vkt::particlePlanReport(particles, plan)).c_str());
-            overlay.setReport(report());
+            overlay.refresh();
         }
         if (!system) {
             const vkt::ImageState last = renderer.record(*frame, {});

@@ -252,3 +252,10 @@ vkt_windowed_test(11_particles_knobs LABEL 11_compute_particles PROGRAM 11_compu
 vkt_test(11_particles_overlay LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
          --particles 4096 --update-queue compute --frames 4 --overlay on --output ${VKT_TEST_OUT}/11_overlay.png
          STDOUT_HAS "wrote .*11_overlay.png")
+vkt_test(11_particles_overlay_off LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
+         --particles 4096 --update-queue compute --frames 4 --overlay off --output ${VKT_TEST_OUT}/11_overlay_off.png
+         STDOUT_HAS "wrote .*11_overlay_off.png")
+# The panel is drawn: a twentieth of the image at least differs from the run without it.
+vkt_test(11_particles_overlay_drawn LABEL 11_compute_particles CMD $<TARGET_FILE:imgcheck> differ
+         ${VKT_TEST_OUT}/11_overlay.png ${VKT_TEST_OUT}/11_overlay_off.png 8 0.05)
+set_tests_properties(11_particles_overlay_drawn PROPERTIES DEPENDS "11_particles_overlay;11_particles_overlay_off")

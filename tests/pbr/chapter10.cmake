@@ -246,7 +246,7 @@ vkt_test(10_pbr_shared_variant LABEL 10_pbr CMD ${ch10} --headless --validation 
 vkt_test(10_pbr_shared_variant_double_sided LABEL 10_pbr CMD ${ch10} --headless --validation strict --size 64x48
          --scene ${VKT_TEST_SCENES}/plan_double_sided.json STDOUT_HAS "2 pipeline\\(s\\) built for 2 variant\\(s\\) of the plan")
 # Specialized and uber agree on every test scene: 8-bit within 1, float within the bound that
-# tests/pbr/uber_equal.sh derives (4.5e-5 relative, plus 2^-19 of the brightest channel).
+# tests/pbr/uber_equal.sh derives (6e-5 relative, plus 2^-19 of the image's brightest tenth).
 set(VKT_EFFECT_SCENES ${VKT_SCENES}/default.json ${VKT_SCENES}/environment.json ${VKT_TEST_SCENES}/panel.json
     ${VKT_TEST_SCENES}/furnace.json)
 foreach(s environment_only one_directional eight_points textured foliage)

@@ -8,9 +8,10 @@
 //   pbr_reference --compare A.pfm B.pfm REL [FLOOR]
 //
 // --compare: the two images have the same size and every channel agrees within REL relative
-// (to the larger magnitude, with 1e-6 as the floor) plus FLOOR (default 0) times the brightest
-// channel of the two images, an absolute term for values that are the small remainder of a
-// cancellation: specialized pipelines against --uber (tests/pbr/uber_equal.sh derives both).
+// (to the larger magnitude, with 1e-6 as the floor) plus FLOOR (default 0) times the value that a
+// tenth of the two images' non-zero channels exceed, an absolute term for values that are the
+// small remainder of a cancellation: specialized pipelines against --uber (tests/pbr/uber_equal.sh
+// derives both).
 //
 // --finite: every channel of every pixel is a finite number, none negative, and the largest
 // luminance (Rec. 709 weights) is at most MAX_LUMINANCE.
@@ -136,9 +137,16 @@ int main(int argc, char** argv) try {
         const Pfm a = readPfm(argv[2]), b = readPfm(argv[3]);
         const double rel = std::stod(argv[4]), floorFraction = argc == 6 ? std::stod(argv[5]) : 0.0;
         if (a.width != b.width || a.height != b.height) throw vkt::Error("the images differ in size");
-        double brightest = 0;
-        for (size_t i = 0; i < a.rgb.size(); ++i)
-            brightest = std::max({brightest, std::abs(double(a.rgb[i])), std::abs(double(b.rgb[i]))}); // NaN: no effect
+        std::vector<double> magnitudes;
+        for (const std::vector<float>* image : {&a.rgb, &b.rgb})
+            for (const float v : *image)
+                if (std::isfinite(v) && v != 0.0f) magnitudes.push_back(std::abs(double(v)));
+        double brightest = 0; // the value a tenth of the non-zero channels exceed
+        if (!magnitudes.empty()) {
+            const auto at = magnitudes.begin() + std::ptrdiff_t(magnitudes.size() * 9 / 10);
+            std::nth_element(magnitudes.begin(), at, magnitudes.end());
+            brightest = *at;
+        }
         const double absolute = floorFraction * brightest;
         double worst = 0;
         size_t outside = 0;
@@ -150,7 +158,7 @@ int main(int argc, char** argv) try {
             worst = std::max(worst, std::isfinite(err) ? err : 1e300);
         }
         std::printf("compare: %zu of %zu channels differ by more than %.3g relative + %.3g absolute (%.3g of the "
-                    "brightest, %.7g); the largest difference is %.3g of its allowance\n",
+                    "brightest tenth's least, %.7g); the largest difference is %.3g of its allowance\n",
                     outside, a.rgb.size(), rel, absolute, floorFraction, brightest, worst);
         return outside ? 1 : 0;
     }
