@@ -125,13 +125,8 @@ def main(argv):
                str(o["frames"] + o["warmup"]), "--warmup", str(o["warmup"]), "--dt", "0.01",
                "--scene", os.path.join(assets, dict(SCENES)[scene]), "--shader-dir", dirs[b],
                "--timings", js, "--output", png]
-        done = subprocess.run(cmd, capture_output=True, text=True)
-        if done.returncode != 0:
-            failures.append(f"{scene} {b}: {done.stderr.strip()[-300:]}")
-            return None
-        j = json.load(open(js))
-        device.update(device=j["device"], driver=j["driver"])
-        return j["gpu_ms"]["pbr pass"]["median"]
+        j = timing.timed_run(cmd, js, f"{scene} {b}", failures, device)
+        return j["gpu_ms"]["pbr pass"]["median"] if j else None
 
     values = timing.interleave(settings, o["repeats"], measure,
                                lambda r: print(f"round {r + 1} of {o['repeats']} done", flush=True))

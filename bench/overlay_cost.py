@@ -13,9 +13,7 @@ OUTDIR/overlay_cost.md. With a baseline, the verdict is whether --overlay off is
 build without the overlay in any measure (it should not be: nothing of the overlay is built or
 recorded then).
 """
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -44,12 +42,9 @@ def main(argv):
         cmd = [os.path.join(b, "bin", "10_pbr"), "--validation", "off", "--headless", "--size",
                f"{o['width']}x{o['height']}", "--frames", str(o["frames"] + o["warmup"]), "--warmup",
                str(o["warmup"]), "--dt", "0.01", "--timings", js, "--output", os.path.join(tmp, "frame.png")] + flags
-        done = subprocess.run(cmd, capture_output=True, text=True)
-        if done.returncode != 0:
-            failures.append(f"{name}: {done.stderr.strip()[-300:]}")
+        j = timing.timed_run(cmd, js, name, failures, device)
+        if not j:
             return None
-        j = json.load(open(js))
-        device.update(device=j["device"], driver=j["driver"])
         values = {"cpu frame": j["cpu_frame_ms"]["median"]}
         for p in PASSES:
             if p in j["gpu_ms"]:

@@ -124,6 +124,22 @@ def pareto(points, key_time, key_error, same):
     return front
 
 
+def timed_run(cmd, timings, label, failures, device):
+    """Runs a chapter whose command line writes --timings to TIMINGS: the timings file as a dict,
+    with the run's device and driver noted in DEVICE; None, and LABEL with the end of its error
+    output appended to FAILURES, when it fails."""
+    import json
+    import subprocess
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        failures.append(f"{label}: {done.stderr.strip()[-300:]}")
+        return None
+    with open(timings) as f:
+        j = json.load(f)
+    device.update(device=j["device"], driver=j["driver"])
+    return j
+
+
 def write_results(out, stem, rows, report):
     """A benchmark's OUT/STEM.csv (the rows, dicts with the same keys) and OUT/STEM.json (the report)."""
     import csv

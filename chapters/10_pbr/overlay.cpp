@@ -27,15 +27,13 @@ void checkBackendResult(VkResult result) {
 }
 
 // The tone map's pass with its result loaded instead of cleared: the panel is drawn over it, and
-// the image is left in the layout and with the dependency the tone map's pass leaves it in.
+// the image is left in the layout and with the dependency the tone map's pass leaves it in. The
+// incoming dependency is colourPass's as it is: colour writes before it (the tone map's) made
+// visible to colour reads and writes (the load and the panel).
 RenderPassDesc overPass(VkFormat format, VkImageLayout finalLayout) {
     RenderPassDesc d = colourPass(format, finalLayout);
     d.attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     d.attachments[0].initialLayout = finalLayout;
-    // In: the tone map's colour writes to the same image, which the load reads (read-after-write)
-    // and the panel overwrites (write-after-write).
-    d.in.srcStages |= VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    d.in.srcAccess |= VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     return d;
 }
 
@@ -91,14 +89,13 @@ Overlay::Overlay(RenderApp& app, std::string title) : app_(app), title_(std::mov
     try {
         if (!ImGui_ImplVulkan_Init(&info, pass_->renderPass()))
             throw Error("Dear ImGui's Vulkan backend did not start");
-        backend_ = true;
         Submitter submitter(app_.device);
         submitter.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
         ImGui_ImplVulkan_DestroyFontUploadObjects(); // the staging buffer, once the upload has finished
     } catch (...) {
         // The backend keeps its state in the context once Init has begun, also when a Vulkan call
         // of its own threw through checkBackendResult: it is shut down then too.
-        if (backend_ || ImGui::GetIO().BackendRendererUserData) ImGui_ImplVulkan_Shutdown();
+        if (ImGui::GetIO().BackendRendererUserData) ImGui_ImplVulkan_Shutdown();
         ImGui::DestroyContext();
         throw;
     }
@@ -111,7 +108,6 @@ Overlay::~Overlay() {
 }
 
 void Overlay::record(const Frame& frame, const std::vector<std::string>& lines) {
-    static_assert(kRecentFrames > 0);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(frame.extent.width), float(frame.extent.height));
     io.DeltaTime = 1.0f / 60.0f; // nothing here animates

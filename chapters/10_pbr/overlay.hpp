@@ -49,7 +49,6 @@ class Overlay {
     std::string title_;
     DescriptorPool pool_;
     std::optional<PassTarget> pass_;
-    bool backend_ = false; // ImGui's Vulkan backend initialized (its objects to destroy)
     bool laidOut_ = false; // a frame was laid out before (the panel knows its size)
 };
 
