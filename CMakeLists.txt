@@ -77,6 +77,7 @@ set(VKT_KNOB_DATA "${PROJECT_SOURCE_DIR}/bench/results/2026-12-25-h100")
 add_custom_target(assets ALL COMMAND ${CMAKE_COMMAND} -E copy_directory "${PROJECT_SOURCE_DIR}/assets" "${PROJECT_BINARY_DIR}/assets"
                   COMMAND ${CMAKE_COMMAND} -E make_directory "${PROJECT_BINARY_DIR}/assets/accuracy"
                   COMMAND ${CMAKE_COMMAND} -E copy "${VKT_KNOB_DATA}/accuracy10/tone_map.csv"
-                          "${VKT_KNOB_DATA}/accuracy10/pbr_msaa.csv" "${VKT_KNOB_DATA}/accuracy11/particle_integrators.csv"
+                          "${VKT_KNOB_DATA}/accuracy10/pbr_msaa.csv"
+                          "${VKT_KNOB_DATA}/accuracy10/quality_presets.csv" "${VKT_KNOB_DATA}/accuracy11/particle_integrators.csv"
                           "${PROJECT_BINARY_DIR}/assets/accuracy/"
                   COMMENT "Copying assets into the build tree")

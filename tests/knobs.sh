@@ -4,9 +4,10 @@
 # In a window at --dt 0 with the overlay hidden: + brightens the image and rebuilds nothing; T
 # takes the next tone map, rebuilds its pipeline alone and prints the plan with it; M takes the
 # next sample count the device offers, rebuilds the HDR pass and the scene's pipelines and prints
-# the plan with it; resizes in between. Each changes the image; the headless run with the flags
-# the knobs reached (--exposure, --tonemap, --msaa) renders what the window showed. Exit 0, no
-# validation message, at least one swapchain recreation.
+# the plan with it; Q twice takes the next two quality presets, each printing what it rebuilt;
+# resizes in between. Each changes the image; the headless runs with the flags the knobs reached
+# (--exposure, --tonemap, --msaa before Q; --quality after it) render what the window showed. Exit
+# 0, no validation message, at least one swapchain recreation.
 set -euo pipefail
 . "$(dirname "$0")/window_run.sh" # the helpers for a run in a window
 window_setup "$@"
@@ -42,10 +43,30 @@ shot_changed sampled toned "M"
 samples=$(sed -n 's/^knob: MSAA \([0-9]*\)x (M): the HDR pass, its images and the scene.s pipelines rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
 [ -n "$samples" ] || { cat "$out/window.log"; echo "M printed no sample count"; exit 1; }
 logged "^  every draw: .*; $samples sample\\(s\\) per pixel" "the plan printed after M does not name $samples samples"
+# Q: the next preset after the one the run started with, then the one after it. Each changes the
+# image, and the last is what --quality renders headless with the exposure and tone map reached.
+xdotool key --window "$wid" q
+logged_within '^knob: quality ' "Q printed no quality preset"
+shot_changed preset sampled "the first Q"
+xdotool windowsize "$wid" 400 300
+sleep 0.3
+xdotool windowsize "$wid" "$w" "$h"
+xdotool key --window "$wid" q
+for _ in $(seq 1 600); do [ "$(grep -c '^knob: quality ' "$out/window.log")" -ge 2 ] && break; sleep 0.1; done
+shot_changed preset2 preset "the second Q"
+mapfile -t presets < <(sed -n 's/^knob: quality \([a-z]*\) (Q): .* in .* ms$/\1/p' "$out/window.log")
+[ "${#presets[@]}" -eq 2 ] && [ "${presets[0]}" != "${presets[1]}" ] \
+  || { cat "$out/window.log"; echo "Q twice printed ${#presets[@]} preset(s): ${presets[*]}"; exit 1; }
 close_window "$xshot" $pid "$wid"
 trap - EXIT
 clean_run "knobs run" "$exit_code" "$out/window.log" "$out/window.err"
-# What the knobs reached, as flags, headless: the same image as the window's last.
+# What the knobs reached, as flags, headless: the same images as the window's.
 headless_frame "$out/flags.png" --overlay off --exposure "$exposure" --tonemap "$next" --msaa "$samples" "$@"
 "$imgcheck" compare "$out/sampled.png" "$out/flags.png" 2 0.001 || { echo "the knobs' settings as flags render another image"; exit 1; }
+for i in 0 1; do
+  headless_frame "$out/quality$i.png" --overlay off --exposure "$exposure" --tonemap "$next" --quality "${presets[$i]}" "$@"
+  shot_name=$([ "$i" = 0 ] && echo preset || echo preset2)
+  "$imgcheck" compare "$out/$shot_name.png" "$out/quality$i.png" 2 0.001 \
+    || { echo "Q's preset ${presets[$i]} renders another image than --quality ${presets[$i]}"; exit 1; }
+done
 echo "knobs ok"

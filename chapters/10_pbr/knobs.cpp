@@ -1,8 +1,8 @@
 // support: safe to skip on a first read. Chapter 10's knobs at run time (renderer.hpp): keys in
-// the window that change the exposure, the tone map and the sample count while the program runs,
-// each rebuilding only what depends on it, and what the committed accuracy data measured for each
-// setting (bench/results/2026-12-25-h100/accuracy10 and accuracy11, copied into the build's
-// assets/accuracy/).
+// the window that change the exposure, the tone map, the sample count and the quality preset
+// while the program runs, each rebuilding only what depends on it, and what the committed
+// accuracy data measured for each setting (bench/results/2026-12-25-h100/accuracy10 and
+// accuracy11, copied into the build's assets/accuracy/).
 #include "renderer.hpp"
 
 #include "app.hpp"
@@ -104,34 +104,75 @@ KnobTurn PbrRenderer::turnKnobs() {
     }
     // The sample count: the next one the device offers (after the largest, 1). The HDR pass, its
     // images and every pipeline drawn in it depend on it; the meshes, textures, environment maps
-    // and the materials' and frames' descriptors do not, and stay; the background's pipeline and
-    // its set are made again with the scene's pipelines, and the tone map's set is pointed at the
-    // new HDR image.
+    // and the materials' and frames' descriptors do not, and stay.
+    const bool perSample = settings_.sampleShading || settings_.sampleInputs; // these need more than 1
     if (w.takePressed(GLFW_KEY_M)) {
         const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
         const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
-        const bool perSample = settings_.sampleShading || settings_.sampleInputs; // these need more than 1
         uint32_t next = msaa_;
         do next = next >= 64 ? 1 : next * 2;
         while (!(offered & next) || (perSample && next == 1));
         const auto start = std::chrono::steady_clock::now();
         loop_.waitIdle();
         msaa_ = next;
-        samples_ = VkSampleCountFlagBits(msaa_);
-        plan_ = makePlan(scene_, msaa_);
-        draws_.clear();
-        pipelines_.clear();
-        backgroundPipeline_ = {};
-        msaaImage_ = {};
-        depthImage_ = {};
-        createHdrPass(); // its images are made at the next frame's begin, as after a resize
-        createScenePipelines();
+        rebuildHdrPass();
         std::printf("knob: MSAA %ux (M): the HDR pass, its images and the scene's pipelines rebuilt in %.1f ms\n",
                     msaa_, msSince(start));
         turned = KnobTurn::Plan;
     }
+    // The quality preset: the next one, with all its values (its sample count as the device
+    // offers it; with --sample-shading or --sample-inputs, only presets above 1 sample). New
+    // environment sample counts rebuild the environment maps and point the frames' sets (and the
+    // background's) at them; a new HDR format or sample count rebuilds what M rebuilds.
+    if (w.takePressed(GLFW_KEY_Q)) {
+        PbrSettings next = nextQuality(settings_);
+        while (perSample && offeredSamples(next.msaa) == 1) next = nextQuality(next);
+        const auto start = std::chrono::steady_clock::now();
+        loop_.waitIdle();
+        const IblSettings& a = settings_.ibl;
+        const IblSettings& b = next.ibl;
+        const bool maps = radiance_ && (a.irradianceSamples != b.irradianceSamples ||
+                                        a.prefilterSamples != b.prefilterSamples || a.lutSamples != b.lutSamples);
+        const bool target = next.hdr != settings_.hdr || offeredSamples(next.msaa) != msaa_;
+        settings_ = next;
+        std::string rebuilt;
+        if (maps) {
+            createEnvironment(); // prints the maps' build times
+            writeFrameSets();
+            if (backgroundPipeline_.handle != VK_NULL_HANDLE && !target)
+                writeSamplerDescriptor(device_, backgroundSet_, 0, ibl_.environment.view, environmentSampler_);
+            rebuilt = "the environment maps and the frames' descriptor sets";
+        }
+        if (target) {
+            msaa_ = offeredSamples(settings_.msaa);
+            rebuildHdrPass();
+            rebuilt += std::string(rebuilt.empty() ? "" : ", ") + "the HDR pass, its images and the scene's pipelines";
+        }
+        std::printf("knob: quality %s (Q): HDR %s, MSAA %ux, environment samples %u/%u/%u; %s in %.1f ms\n",
+                    settings_.quality.c_str(), settings_.hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? "rgba16f" : "rgba32f",
+                    msaa_, b.irradianceSamples, b.prefilterSamples, b.lutSamples,
+                    rebuilt.empty() ? "nothing" : (rebuilt + " rebuilt").c_str(), msSince(start));
+        turned = KnobTurn::Plan;
+    }
     std::fflush(stdout);
     return turned;
+}
+
+// After the sample count or the HDR format changed (the GPU idle): the HDR pass and what depends
+// on either. The background's pipeline and its set are made again with the scene's pipelines, the
+// tone map's set is pointed at the new HDR image when it is made (at the next frame's begin, as
+// after a resize), and the float read-back starts again in the new format.
+void PbrRenderer::rebuildHdrPass() {
+    samples_ = VkSampleCountFlagBits(msaa_);
+    plan_ = makePlan(scene_, msaa_);
+    draws_.clear();
+    pipelines_.clear();
+    backgroundPipeline_ = {};
+    msaaImage_ = {};
+    depthImage_ = {};
+    lastFloatSlot_.reset();
+    createHdrPass();
+    createScenePipelines();
 }
 
 std::string PbrRenderer::knobReport() const {
@@ -143,6 +184,8 @@ std::string PbrRenderer::knobReport() const {
     report += std::string("  tone map ") + toneMapName(scene_.toneMap) + " (T)" +
               measuredSetting("tone_map.csv", toneMapName(scene_.toneMap)) + "\n";
     report += "  MSAA " + msaa + " (M)" + measuredSetting("pbr_msaa.csv", msaa) + "\n";
+    report +=
+        "  quality " + settings_.quality + " (Q)" + measuredSetting("quality_presets.csv", settings_.quality) + "\n";
     return report;
 }
 

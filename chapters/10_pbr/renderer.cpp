@@ -69,13 +69,7 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
     // The preset's sample count, or the largest the device offers below it; --msaa exactly, or an error.
     const VkPhysicalDeviceLimits& limits = app.device.info.limits;
     const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
-    msaa_ = settings_.msaaExact ? settings_.msaa : 1;
-    if (!settings_.msaaExact)
-        for (uint32_t n = settings_.msaa; n > 1; n /= 2)
-            if (offered & n) {
-                msaa_ = n;
-                break;
-            }
+    msaa_ = settings_.msaaExact ? settings_.msaa : offeredSamples(settings_.msaa);
     if (settings_.halfShading && !app.device.has(Feature::ShaderFloat16))
         throw Error("--shading-precision fp16: " + app.device.info.name + " does not offer the shaderFloat16 feature");
     if (settings_.sampleInputs && msaa_ == 1) throw UsageError("--sample-inputs needs --msaa (or a preset) above 1");
@@ -104,19 +98,7 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
                          sampleCountsString(limits.framebufferColorSampleCounts) + " samples");
     plan_ = makePlan(scene_, msaa_);
 
-    //> ibl
-    // The environment light's maps are computed once, here. A scene without one builds none of
-    // it (its variants have no such bindings); only the uber shader needs black 1x1 stand-ins.
-    ibl_ = radiance_        ? buildIbl(submitter_, *radiance_, settings_.ibl, shaderDir_)
-           : settings_.uber ? placeholderIbl(submitter_) // the uber shader's layout has the bindings anyway
-                            : Ibl{};
-    if (radiance_)
-        std::printf("environment light: %ux%u, maps built in %.1f ms; GPU ms: irradiance %.3f (%u samples), "
-                    "BRDF table %.3f (%u), prefiltered %.3f (%u)\n",
-                    radiance_->width, radiance_->height, ibl_.buildMs, ibl_.irradianceMs,
-                    settings_.ibl.irradianceSamples, ibl_.tableMs, settings_.ibl.lutSamples, ibl_.prefilterMs,
-                    settings_.ibl.prefilterSamples);
-    //< ibl
+    createEnvironment();
 
     depthFormat_ = chooseDepthFormat(app.device);
     createHdrPass();
@@ -152,15 +134,44 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
              uploadBuffer(submitter_, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
                           VK_ACCESS_2_INDEX_READ_BIT),
              uint32_t(m.indices.size()), VK_INDEX_TYPE_UINT32});
-    texelBytes_ = settings_.hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
-    hdrMax_ = texelBytes_ == 8 ? 65504.0f : 3.0e38f; // the largest finite half, or nearly float's
     floatReadback_.resize(kFramesInFlight);
     floatExtent_.resize(kFramesInFlight);
 }
 
-// The HDR pass and the images it renders into, for the sample count msaa_: made in the
-// constructor, and again when the MSAA knob changes it (turnKnobs).
+// The environment light's maps, for settings_.ibl: made in the constructor, and again when the
+// quality knob changes the sample counts (turnKnobs).
+void PbrRenderer::createEnvironment() {
+    //> ibl
+    // The environment light's maps are computed once, here, before any frame. A scene without
+    // one builds none of it (its variants have no such bindings); only the uber shader needs
+    // black 1x1 stand-ins.
+    ibl_ = radiance_        ? buildIbl(submitter_, *radiance_, settings_.ibl, shaderDir_)
+           : settings_.uber ? placeholderIbl(submitter_) // the uber shader's layout has the bindings anyway
+                            : Ibl{};
+    if (radiance_)
+        std::printf("environment light: %ux%u, maps built in %.1f ms; GPU ms: irradiance %.3f (%u samples), "
+                    "BRDF table %.3f (%u), prefiltered %.3f (%u)\n",
+                    radiance_->width, radiance_->height, ibl_.buildMs, ibl_.irradianceMs,
+                    settings_.ibl.irradianceSamples, ibl_.tableMs, settings_.ibl.lutSamples, ibl_.prefilterMs,
+                    settings_.ibl.prefilterSamples);
+    //< ibl
+}
+
+// The largest sample count the device offers up to `asked` (1 at least): a preset's count.
+uint32_t PbrRenderer::offeredSamples(uint32_t asked) const {
+    const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
+    const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+    for (uint32_t n = asked; n > 1; n /= 2)
+        if (offered & n) return n;
+    return 1;
+}
+
+// The HDR pass and the images it renders into, for the format settings_.hdr and the sample
+// count msaa_: made in the constructor, and again when the MSAA or quality knob changes them
+// (turnKnobs).
 void PbrRenderer::createHdrPass() {
+    texelBytes_ = settings_.hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? 8 : 16;
+    hdrMax_ = texelBytes_ == 8 ? 65504.0f : 3.0e38f; // the largest finite half, or nearly float's
     //> hdr-pass
     // Pass 1 renders into the HDR image and leaves it for the tone-map pass to sample. All frames
     // in flight share that image (and the depth and multisampled ones): this frame's writes wait
@@ -235,17 +246,7 @@ void PbrRenderer::createDescriptors() {
     lights_ = uploadBuffer(submitter_, lightData, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     frameSets_ = allocateSets(device_, framePool_, frameLayout_, kFramesInFlight);
-    for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        for (const VkDescriptorSetLayoutBinding& b : frameBindings_) {
-            if (b.binding == 0) writeUniformDescriptor(device_, frameSets_[i], 0, uniforms_[i]);
-            if (b.binding == 1)
-                writeBufferDescriptor(device_, frameSets_[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_.handle);
-            if (b.binding == 2)
-                writeSamplerDescriptor(device_, frameSets_[i], 2, ibl_.irradiance.view, environmentSampler_);
-            if (b.binding == 3)
-                writeSamplerDescriptor(device_, frameSets_[i], 3, ibl_.prefiltered.view, environmentSampler_);
-            if (b.binding == 4) writeSamplerDescriptor(device_, frameSets_[i], 4, ibl_.brdfLut.view, lutSampler_);
-        }
+    writeFrameSets();
     // One set layout per combination of textures that materials have (uber: one for all).
     const uint32_t materialCount = uint32_t(scene_.materials.size()); // at least the default
     materialPool_ = createPoolFor(device_, materialBindings(0, true), materialCount);
@@ -268,6 +269,22 @@ void PbrRenderer::createDescriptors() {
             writeSamplerDescriptor(device_, materialSets_[i], b.binding, views[b.binding], materialSampler_);
     }
     //< descriptors
+}
+
+// What each frame's set holds: the uniforms, the lights and the environment maps (written again
+// when the quality knob rebuilds the maps).
+void PbrRenderer::writeFrameSets() {
+    for (uint32_t i = 0; i < kFramesInFlight; ++i)
+        for (const VkDescriptorSetLayoutBinding& b : frameBindings_) {
+            if (b.binding == 0) writeUniformDescriptor(device_, frameSets_[i], 0, uniforms_[i]);
+            if (b.binding == 1)
+                writeBufferDescriptor(device_, frameSets_[i], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_.handle);
+            if (b.binding == 2)
+                writeSamplerDescriptor(device_, frameSets_[i], 2, ibl_.irradiance.view, environmentSampler_);
+            if (b.binding == 3)
+                writeSamplerDescriptor(device_, frameSets_[i], 3, ibl_.prefiltered.view, environmentSampler_);
+            if (b.binding == 4) writeSamplerDescriptor(device_, frameSets_[i], 4, ibl_.brdfLut.view, lutSampler_);
+        }
 }
 
 PbrRenderer::~PbrRenderer() {

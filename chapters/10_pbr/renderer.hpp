@@ -41,6 +41,7 @@ inline constexpr DepthMode kPbrDepth{.reverseZ = true};
 
 // What the flags ask of the renderer (defaults: the "medium" quality preset).
 struct PbrSettings {
+    std::string quality = "medium"; // --quality: the preset the values below started from
     VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
     uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
     bool msaaExact = false; // --msaa given
@@ -59,6 +60,10 @@ struct PbrSettings {
 // change).
 std::string pbrFragmentFile(const PbrSettings& settings);
 PbrSettings pbrSettings(const Options& options); // vkt::UsageError for a bad value
+// The --quality preset after `settings.quality` ("reference" is followed by "low"), applied as
+// --quality applies it with no flag overriding it: its HDR format, its sample count (the largest
+// the device offers up to it) and its environment sample counts. The quality knob's step.
+PbrSettings nextQuality(PbrSettings settings);
 // What the renderer asks of the device: synchronization 2, dynamic rendering when the settings
 // ask for it, and the optional features that settings may use (anisotropy, sample shading,
 // float16 shading, the fragment count).
@@ -116,8 +121,9 @@ class PbrRenderer {
     void steer(const Frame& frame);
     // Chapter 10's knobs, in a window (knobs.cpp: support): + and - scale the exposure (a push
     // constant: nothing is rebuilt), T takes the next tone map (its pipeline is rebuilt), M the
-    // next sample count the device offers (the HDR pass, its images and the scene's pipelines).
-    // Which turned (the plan changes with T and M); what it rebuilt is printed. Chapter 11's
+    // next sample count the device offers (the HDR pass, its images and the scene's pipelines),
+    // Q the next quality preset (what of those and of the environment maps its values change).
+    // Which turned (the plan changes with T, M and Q); what it rebuilt is printed. Chapter 11's
     // particles are drawn with pipelines of their own in the HDR pass, so chapter 11 turns none.
     KnobTurn turnKnobs();
     // What the knobs are set to, with what the committed accuracy data measured for each setting,
@@ -164,8 +170,12 @@ class PbrRenderer {
     const Texture& textureFor(int image, bool srgb);
     uint32_t materialTextureBits(const PbrMaterial& m) const;
     const Built& pipelineFor(const PbrMaterial& m, uint32_t variant);
+    void createEnvironment();
+    uint32_t offeredSamples(uint32_t asked) const;
     void createDescriptors();
+    void writeFrameSets();
     void createHdrPass();
+    void rebuildHdrPass();  // the knobs: the HDR pass, its images and the pipelines drawn in it
     void createPipelines(); // the three below, and the tone map's layout
     void createScenePipelines();
     void createTonemapPipeline();
@@ -177,7 +187,7 @@ class PbrRenderer {
     const VkDevice device_;
     Submitter submitter_; // the uploads of meshes, textures and lights, and the environment's precompute
     Scene& scene_;
-    const PbrSettings settings_;
+    PbrSettings settings_; // the quality knob changes its preset's values
     const std::string shaderDir_;
     int defaultMaterial_ = 0;
     Plan plan_;

@@ -86,6 +86,16 @@ const Quality& quality(const Options& options) {
 }
 //< quality
 
+void applyPreset(PbrSettings& s, const Quality& q) {
+    s.quality = q.name;
+    s.hdr = q.hdr;
+    s.msaa = q.msaa;
+    s.msaaExact = false;
+    s.ibl.irradianceSamples = q.irradianceSamples;
+    s.ibl.prefilterSamples = q.prefilterSamples;
+    s.ibl.lutSamples = q.lutSamples;
+}
+
 VkFormat hdrFormat(const Options& options, VkFormat preset) {
     if (!options.has("--hdr-format")) return preset;
     const std::string name = options.value("--hdr-format", "");
@@ -118,6 +128,7 @@ void keepStrongestLights(Scene& scene, uint32_t n) {
 PbrSettings pbrSettings(const Options& options) {
     PbrSettings s;
     const Quality& preset = quality(options);
+    s.quality = preset.name;
     s.hdr = hdrFormat(options, preset.hdr);
     s.shading.view = debugView(options);
     const std::string brdf = options.value("--brdf", "ours");
@@ -152,6 +163,13 @@ PbrSettings pbrSettings(const Options& options) {
     s.ibl.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
     s.ibl.prefilterWidth = options.uintValue("--prefilter-width", s.ibl.prefilterWidth, 16, 4096);
     return s;
+}
+
+PbrSettings nextQuality(PbrSettings settings) {
+    size_t i = 0;
+    while (i < std::size(kQualities) && settings.quality != kQualities[i].name) ++i;
+    applyPreset(settings, kQualities[i < std::size(kQualities) ? (i + 1) % std::size(kQualities) : 0]);
+    return settings;
 }
 
 DeviceRequirements pbrDeviceRequirements(const PbrSettings& settings) {

@@ -445,8 +445,10 @@ vkt_windowed_test(10_pbr_orbit LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 ARGS --o
 # The overlay (overlay.hpp): headless off is today's image and records nothing of it, on draws it in
 # the top-left; in a window it starts shown, O hides and shows it, through resizes.
 vkt_windowed_test(10_pbr_overlay LABEL 10_pbr PROGRAM 10_pbr SIZE 960x540 STEERED overlay.sh "overlay ok")
-# The knobs (knobs.cpp): +, T and M in a window each change the image and print what they rebuilt
-# and the plan; the flags they reached render the same image headless.
-vkt_windowed_test(10_pbr_knobs LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 STEERED knobs.sh "knobs ok")
+# The knobs (knobs.cpp): +, T, M and Q twice in a window each change the image and print what they
+# rebuilt and the plan; the flags they reached render the same images headless. The scene has an
+# environment image, so that Q rebuilds its maps.
+vkt_windowed_test(10_pbr_knobs LABEL 10_pbr PROGRAM 10_pbr SIZE 320x240 ARGS --scene ${VKT_SCENES}/environment.json
+                  STEERED knobs.sh "knobs ok")
 vkt_test(10_pbr_bad_overlay LABEL 10_pbr EXIT 2 CMD ${ch10} --headless --overlay yes
          STDERR_HAS "--overlay expects on or off, not \"yes\"")
