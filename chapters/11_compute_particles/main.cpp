@@ -81,7 +81,8 @@ void run(const vkt::Options& options) {
     vkt::applyParticleFlags(options, particles);
     const vkt::PbrSettings settings = vkt::pbrSettings(options);
     const vkt::ParticlePlan plan = vkt::makeParticlePlan(particles);
-    vkt::StepClock clock(particles, options.dt.value_or(1.0 / 60));
+    const double nominal = options.dt.value_or(1.0 / 60);
+    vkt::StepClock clock(particles, nominal);
     vkt::ParticleOptions particleOptions{.queue = updateQueue(options),
                                          .workgroup = options.uintValue("--workgroup", 256, 1, 1u << 30),
                                          .workgroupGiven = options.has("--workgroup"),
@@ -128,10 +129,11 @@ void run(const vkt::Options& options) {
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
         const double seconds = options.dt ? *options.dt : frame->number == 0 ? 1.0 / 60.0 : frame->seconds - previous;
         previous = frame->seconds;
-        renderer.steer(*frame);                                          // a window's drag, wheel or R moves the camera
-        overlay.steer();                                                 // O shows or hides the overlay
-        if (system && vkt::turnParticleKnobs(app, particles, *system)) { // I: the plan with the new integrator
+        renderer.steer(*frame); // a window's drag, wheel or R moves the camera
+        overlay.steer();        // O shows or hides the overlay
+        if (system && vkt::turnParticleKnobs(app, particles, *system, clock, nominal)) { // I, S: the plan again
             std::printf("%s", vkt::printableLines(vkt::particlePlanReport(particles, plan)).c_str());
+            std::fflush(stdout); // for whoever watches the output of a run in a window
             overlay.refresh();
         }
         if (!system) {

@@ -36,7 +36,10 @@ std::string mib(VkDeviceSize bytes) {
     return text;
 }
 
-// The emitters as the update reads them, each with the particles it owns.
+constexpr uint32_t kComputePasses = 3; // timed on the compute queue: the update and the two copies
+
+} // namespace
+
 std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& s, float step) {
     const std::vector<EmitterRange> ranges = emitterRanges(s);
     std::vector<shared::GpuEmitter> out;
@@ -50,10 +53,6 @@ std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& s, float step) 
     }
     return out;
 }
-
-constexpr uint32_t kComputePasses = 3; // timed on the compute queue: the update and the two copies
-
-} // namespace
 
 //> full-barrier
 void fullBarrier(VkCommandBuffer cmd) {
@@ -71,7 +70,8 @@ void fullBarrier(VkCommandBuffer cmd) {
 ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                                const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
                                const PassTarget& hdrPass, VkSampleCountFlagBits samples)
-    : device_(device), submitter_(device), scene_(scene), plan_(plan), options_(options), tick_(options.startTick) {
+    : device_(device), submitter_(device), scene_(scene), plan_(plan), options_(options), cache_(cache),
+      hdrPass_(hdrPass), samples_(samples), step_(options.step), tick_(options.startTick) {
     const VkDevice vk = device.handle;
     const VkPhysicalDeviceLimits& limits = device.info.limits;
     const bool onCompute = options.queue == UpdateQueue::Compute;
@@ -131,10 +131,6 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
         barrier(cmd, {VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, kUpdateAccess);
     });
     //< allocate
-    emitters_ = uploadBuffer(submitter_, gpuEmitters(scene, options.step), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    handOver(emitters_, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
-
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (uint32_t b = 0; b < 4; ++b)
         bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
@@ -143,51 +139,18 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
     set_ = allocateSets(vk, pool_, setLayout_, 1)[0];
     for (uint32_t m = 0; m < 3; ++m) // AoS: the one buffer behind all three (only binding 0 is read)
         writeBufferDescriptor(vk, set_, m, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, members_[soa ? m : 0].handle);
-    writeBufferDescriptor(vk, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
+    uploadEmitters(gpuEmitters(scene, step_));
 
     updateCode_ = loadSpirv(shaderDir + "/particles.comp.spv", VK_SHADER_STAGE_COMPUTE_BIT);
     updateLayout_ = createPipelineLayout(vk, {setLayout_},
                                          {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(sizeof(shared::ParticlePush))}});
     createUpdatePipeline();
 
-    // The draw reads the particle members as per-instance vertex attributes: one binding with a
-    // 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time).
-    const SpirvShader vertexCode = loadSpirv(shaderDir + "/particle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
-    const uint32_t fadeInSteps = uint32_t(std::max(1.0, std::round(0.05 / double(options.step))));
-    const SpirvShader vertexVariant =
-        checkSpirv(vertexCode.path + " (specialized)", VK_SHADER_STAGE_VERTEX_BIT,
-                   specializeSpirv(vertexCode.words, {{0, scene.billboards}, {1, fadeInSteps}}));
-    const SpirvShader fragmentCode = loadSpirv(shaderDir + "/particle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
-    const ShaderModule vertexModule = createShaderModule(vk, vertexVariant);
-    const ShaderModule fragmentModule = createShaderModule(vk, fragmentCode);
     drawLayout_ =
         createPipelineLayout(vk, {}, {{VK_SHADER_STAGE_VERTEX_BIT, 0, uint32_t(sizeof(shared::ParticleDrawPush))}});
-    //> draw-pipeline
-    GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
-                              .fragment = fragmentModule.handle,
-                              .vertexCode = &vertexVariant,
-                              .fragmentCode = &fragmentCode,
-                              .topology = scene.billboards ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
-                                                           : VK_PRIMITIVE_TOPOLOGY_POINT_LIST,
-                              .cullMode = VK_CULL_MODE_NONE,
-                              .samples = samples,
-                              .colourBlend = kAdditive,              // light adds up in any order: no sorting needed
-                              .depthStencil = depthState(kPbrDepth), // chapter 10's reverse-Z
-                              .layout = drawLayout_,
-                              .renderPass = hdrPass.renderPass(),
-                              .rendering = &hdrPass.desc()};
-    desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against the scene, never hiding each other
-    if (scene.layout == ParticleLayout::Aos) {
-        desc.bindings = {{0, sizeof(shared::Particle), VK_VERTEX_INPUT_RATE_INSTANCE}};
-        for (uint32_t m = 0; m < 3; ++m) desc.attributes.push_back({m, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16 * m});
-    } else {
-        for (uint32_t m = 0; m < 3; ++m) {
-            desc.bindings.push_back({m, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_INSTANCE});
-            desc.attributes.push_back({m, m, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
-        }
-    }
-    draw_ = createGraphicsPipeline(vk, cache, desc);
-    //< draw-pipeline
+    drawCode_ = loadSpirv(shaderDir + "/particle.vert.spv", VK_SHADER_STAGE_VERTEX_BIT);
+    drawFragmentCode_ = loadSpirv(shaderDir + "/particle.frag.spv", VK_SHADER_STAGE_FRAGMENT_BIT);
+    createDrawPipeline();
 
     if (options.snapshotEvery > 0) {
         pending_.resize(kFramesInFlight);
@@ -252,6 +215,53 @@ ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene,
             if (timed) c.timer = PassTimer(device, updateFamily_, kComputePasses);
         }
     }
+}
+
+// The emitters as the update reads them, in a buffer of the update's family, bound at binding 3:
+// made in the constructor, and again when the substeps knob changes the step (changeStep).
+void ParticleSystem::uploadEmitters(const std::vector<shared::GpuEmitter>& emitters) {
+    emitters_ = uploadBuffer(submitter_, emitters, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    handOver(emitters_, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
+    writeBufferDescriptor(device_.handle, set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, emitters_.handle);
+}
+
+// The draw reads the particle members as per-instance vertex attributes: one binding with a
+// 48-byte stride (AoS), or one binding per member array (SoA, offsets set at bind time). Made in
+// the constructor, and again when the substeps knob changes the step that the fade-in counts in.
+void ParticleSystem::createDrawPipeline() {
+    const uint32_t fadeInSteps = uint32_t(std::max(1.0, std::round(0.05 / double(step_))));
+    const SpirvShader vertexVariant =
+        checkSpirv(drawCode_.path + " (specialized)", VK_SHADER_STAGE_VERTEX_BIT,
+                   specializeSpirv(drawCode_.words, {{0, scene_.billboards}, {1, fadeInSteps}}));
+    const ShaderModule vertexModule = createShaderModule(device_.handle, vertexVariant);
+    const ShaderModule fragmentModule = createShaderModule(device_.handle, drawFragmentCode_);
+    //> draw-pipeline
+    GraphicsPipelineDesc desc{.vertex = vertexModule.handle,
+                              .fragment = fragmentModule.handle,
+                              .vertexCode = &vertexVariant,
+                              .fragmentCode = &drawFragmentCode_,
+                              .topology = scene_.billboards ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
+                                                            : VK_PRIMITIVE_TOPOLOGY_POINT_LIST,
+                              .cullMode = VK_CULL_MODE_NONE,
+                              .samples = samples_,
+                              .colourBlend = kAdditive,              // light adds up in any order: no sorting needed
+                              .depthStencil = depthState(kPbrDepth), // chapter 10's reverse-Z
+                              .layout = drawLayout_,
+                              .renderPass = hdrPass_.renderPass(),
+                              .rendering = &hdrPass_.desc()};
+    desc.depthStencil->depthWriteEnable = VK_FALSE; // tested against the scene, never hiding each other
+    if (scene_.layout == ParticleLayout::Aos) {
+        desc.bindings = {{0, sizeof(shared::Particle), VK_VERTEX_INPUT_RATE_INSTANCE}};
+        for (uint32_t m = 0; m < 3; ++m) desc.attributes.push_back({m, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16 * m});
+    } else {
+        for (uint32_t m = 0; m < 3; ++m) {
+            desc.bindings.push_back({m, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_INSTANCE});
+            desc.attributes.push_back({m, m, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
+        }
+    }
+    draw_ = createGraphicsPipeline(device_.handle, cache_, desc);
+    //< draw-pipeline
 }
 
 // The update, specialized like chapter 10's fragment shaders: the plan's forces, the scene's

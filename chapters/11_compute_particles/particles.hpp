@@ -50,6 +50,10 @@ struct ParticleOptions {
     uint32_t snapshotCount = 64; // particles per snapshot
 };
 
+// The emitters as the update reads them, each with the particles it owns and its lives in whole
+// steps of `step` (lifeSteps: a vkt::Error for a life of more than 2^24 steps).
+std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& scene, float step);
+
 // Every earlier command finished and its writes visible to every later command: timed work that
 // must not overlap what comes before or after it (--compare-bandwidth, bench/bandwidth). Far too
 // coarse for ordinary synchronization.
@@ -88,14 +92,25 @@ class ParticleSystem {
     // After the scene's integrator changed (chapter 11's knob, knobs.cpp): waits for the device
     // and rebuilds the update's pipeline for it; nothing else depends on the integrator.
     void rebuildUpdate();
+    // After the scene's substeps changed the run's step length to `step` (the substeps knob,
+    // knobs.cpp): waits for the device and counts what was counted in steps again in the new
+    // ones: every particle's wait and life (each the nearest whole number of new steps, a live
+    // particle keeping one at least), the emitters' lives (uploaded again) and the draw's fade-in
+    // (its pipeline rebuilt). A vkt::Error (an emitter's life more than 2^24 new steps) leaves
+    // everything as it was.
+    void changeStep(float step);
 
     uint64_t steps() const { return tick_; }
+    float step() const { return step_; }
     uint32_t workgroup() const { return workgroup_; }
     size_t updateInstructions() const { return updateInstructions_; }
     VkDeviceSize bytes() const { return bytes_; }
 
   private:
     void createUpdatePipeline();
+    void createDrawPipeline();
+    void uploadEmitters(const std::vector<shared::GpuEmitter>& emitters);
+    void rescaleSteps(double ratio); // changeStep: the waits and lives of the particles
     void barrier(VkCommandBuffer cmd, const BufferAccess& from, const BufferAccess& to,
                  uint32_t fromFamily = VK_QUEUE_FAMILY_IGNORED, uint32_t toFamily = VK_QUEUE_FAMILY_IGNORED) const;
     void recordUpdateCommands(VkCommandBuffer cmd, PassTimer& timer, const Frame& frame, const StepPlan& steps);
@@ -111,6 +126,10 @@ class ParticleSystem {
     const ParticleScene& scene_;  // its integrator may change between frames (rebuildUpdate)
     const ParticlePlan plan_;
     const ParticleOptions options_;
+    const VkPipelineCache cache_;
+    const PassTarget& hdrPass_; // what the draw is made for
+    const VkSampleCountFlagBits samples_;
+    float step_; // the run's step length (s): lives and waits are counted in it (changeStep)
     // The update's queue and family; `transfer_`: another family than the graphics one, so the
     // buffers change owner twice a frame.
     VkQueue updateQueue_ = VK_NULL_HANDLE;
@@ -130,6 +149,7 @@ class ParticleSystem {
     SpirvShader updateCode_;
     PipelineLayout updateLayout_;
     Pipeline update_;
+    SpirvShader drawCode_, drawFragmentCode_;
     PipelineLayout drawLayout_;
     Pipeline draw_;
     // --dump-every: per frame in flight, a host buffer and which frame it holds.
@@ -160,10 +180,13 @@ class ParticleSystem {
     Pipeline copy_;
 };
 
-// Chapter 11's knob, in a window (knobs.cpp: support): I takes the next integrator and rebuilds
-// the update's pipeline. Whether it turned; what it rebuilt is printed.
-bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem& system);
-// The knob's setting, with what the committed accuracy data measured for it at the scene's substeps.
+// Chapter 11's knobs, in a window (knobs.cpp: support): I takes the next integrator and rebuilds
+// the update's pipeline; S takes the next of 1, 2, 4 and 8 substeps, which gives the run another
+// step length: `clock` is made again for frames of `nominal` seconds, and the system counts its
+// lives in the new steps (changeStep). Whether one turned; what it rebuilt is printed.
+bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem& system, StepClock& clock,
+                       double nominal);
+// The knobs' settings, with what the committed accuracy data measured for the two together.
 std::string particleKnobReport(const ParticleScene& particles);
 
 } // namespace vkt

@@ -248,6 +248,14 @@ vkt_windowed_test(11_particles_orbit LABEL 11_compute_particles PROGRAM 11_compu
 # next integrator, twice, under strict validation.
 vkt_windowed_test(11_particles_knobs LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
                   ARGS --particles 4096 --overlay off STEERED particle_knobs.sh "particle knobs ok")
+# The substeps knob (knobs.cpp): S three times in a window; the particles it leaves have their lives
+# in the last step, and are where the closed form puts them after the frames' time. Both layouts,
+# the second with the update on the compute queue (the knob's copies on its family).
+vkt_windowed_test(11_particles_substeps_knob LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
+                  ARGS ${VKT_PARTICLES}/substeps_knob.json STEERED particle_substeps.sh "particle substeps ok")
+vkt_windowed_test(11_particles_substeps_knob_aos LABEL 11_compute_particles PROGRAM 11_compute_particles SIZE 320x180
+                  ARGS ${VKT_PARTICLES}/substeps_knob.json --layout aos --update-queue compute
+                  STEERED particle_substeps.sh "particle substeps ok")
 # Chapter 10's overlay over the particles, headless, with the compute queue's passes timed in it.
 vkt_test(11_particles_overlay LABEL 11_compute_particles CMD ${ch11} --headless --validation strict --size 320x180
          --particles 4096 --update-queue compute --frames 4 --overlay on --output ${VKT_TEST_OUT}/11_overlay.png
