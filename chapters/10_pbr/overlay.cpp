@@ -5,6 +5,7 @@
 #include "check.hpp"
 #include "descriptors.hpp"
 #include "error.hpp"
+#include "glfw_window.hpp"
 #include "render_app.hpp"
 #include "submitter.hpp"
 #include "untrusted.hpp"
@@ -47,8 +48,10 @@ bool overlayWanted(const Options& options, bool windowed) {
 
 Options withOverlayTimings(const Options& options) {
     Options timed = options;
-    const bool on = overlayWanted(options, !options.headless); // a bad value fails here, before any Vulkan object
-    timed.liveTimings = on || (!options.headless && options.value(kOverlayFlag.name, "") != "off");
+    // Windowed as RenderApp decides it (useHeadless): not --headless, and a display to open on.
+    const bool windowed = !options.headless && displayAvailable();
+    const bool on = overlayWanted(options, windowed); // a bad value fails here, before any Vulkan object
+    timed.liveTimings = on || (windowed && options.value(kOverlayFlag.name, "") != "off");
     return timed;
 }
 
