@@ -28,7 +28,8 @@ inline const ExtraFlag kOverlayFlag{"--overlay", "on|off",
 // passes every frame (Options::liveTimings).
 bool overlayWanted(const Options& options, bool windowed);
 // `options` with liveTimings set where the overlay can be shown: a run that opens a window (not
-// --headless, and a display to open it on), unless --overlay off, and any run with --overlay on. Checks --overlay's value (exit 2).
+// --headless, and a display to open it on), unless --overlay off, and any run with --overlay on.
+// Checks --overlay's value (exit 2).
 Options withOverlayTimings(const Options& options);
 
 // The overlay while it is shown: its own render pass (loading the tone map's result), ImGui's
