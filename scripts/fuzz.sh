@@ -21,20 +21,37 @@ cmake --build "$build" --target fuzz_spirv fuzz_image fuzz_obj fuzz_pipeline_cac
 mkdir -p "$build/findings"
 summary=${FUZZ_SUMMARY:-$build/fuzz_summary.csv}
 echo "target,seconds,executions,corpus_inputs" >"$summary"
-for target in "${targets[@]}"; do
-  work=$build/corpus/$target
+# One target, from a fresh copy of its seeds: its summary row into fuzz_TARGET.row when it found
+# nothing (a failure leaves no row, and its log and findings).
+fuzz_one() {
+  local target=$1 work=$build/corpus/$1 log=$build/fuzz_$1.log runs
   rm -rf "$work"; mkdir -p "$work"
   if [ "$target" = spirv ]; then cp "$build"/shaders/*.spv "$work/"; else cp "$root/tests/fuzz/corpus/$target"/* "$work/"; fi
-  log=$build/fuzz_$target.log
   # detect_leaks=0: the loaders hold no memory across inputs, and stb/tinyobj's allocation
   # patterns are not the question; -timeout catches a hang, -rss_limit_mb a runaway allocation.
-  if ! ASAN_OPTIONS=detect_leaks=0 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -artifact_prefix="$build/findings/$target-" "$work" >"$log" 2>&1; then
-    tail -40 "$log"
-    echo "fuzz_$target found a problem: see $build/findings/ and $log"
-    exit 1
-  fi
+  ASAN_OPTIONS=detect_leaks=0 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$build/findings/$target-" "$work" >"$log" 2>&1 || return 0
   runs=$(grep -o 'Done [0-9]* runs' "$log" | tail -1 | awk '{print $2}')
-  echo "$target,$seconds,${runs:-0},$(ls "$work" | wc -l)" >>"$summary"
-  echo "fuzz_$target: ${runs:-0} executions in ${seconds} s, no problem found"
+  echo "$target,$seconds,${runs:-0},$(ls "$work" | wc -l)" >"$build/fuzz_$target.row"
+}
+# Each fuzzer is one process on one core: as many run at once as there are cores (FUZZ_JOBS),
+# each still for SECONDS.
+jobs=${FUZZ_JOBS:-$(nproc)}
+for target in "${targets[@]}"; do
+  rm -f "$build/fuzz_$target.row"
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  fuzz_one "$target" &
 done
+wait
+failed=0
+for target in "${targets[@]}"; do
+  if [ -f "$build/fuzz_$target.row" ]; then
+    cat "$build/fuzz_$target.row" >>"$summary"
+    echo "fuzz_$target: $(cut -d, -f3 "$build/fuzz_$target.row") executions in ${seconds} s, no problem found"
+  else
+    tail -40 "$build/fuzz_$target.log" || true
+    echo "fuzz_$target found a problem: see $build/findings/ and $build/fuzz_$target.log"
+    failed=1
+  fi
+done
+exit $failed

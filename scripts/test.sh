@@ -9,7 +9,7 @@ cd "$root"
 ctest --preset ci "$@"
 # The full run (no arguments) also builds the asan preset and runs the unit tests and a few
 # headless chapters under AddressSanitizer (stack-use-after-return on) and UBSan.
-# Then every libFuzzer target runs for 20 seconds (scripts/fuzz.sh).
+# Then every libFuzzer target runs for 20 seconds, one per core at a time (scripts/fuzz.sh).
 if [ $# -eq 0 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan

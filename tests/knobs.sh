@@ -57,6 +57,13 @@ shot_changed preset2 preset "the second Q"
 mapfile -t presets < <(sed -n 's/^knob: quality \([a-z]*\) (Q): .* in .* ms$/\1/p' "$out/window.log")
 [ "${#presets[@]}" -eq 2 ] && [ "${presets[0]}" != "${presets[1]}" ] \
   || { cat "$out/window.log"; echo "Q twice printed ${#presets[@]} preset(s): ${presets[*]}"; exit 1; }
+# Each Q rebuilt the environment maps with its preset's sample counts (the scene has an image).
+mapfile -t counts < <(sed -n 's/^knob: quality [a-z]* (Q): .*, environment samples \([0-9]*\)\/.*; the environment maps .* rebuilt in .* ms$/\1/p' "$out/window.log")
+[ "${#counts[@]}" -eq 2 ] || { cat "$out/window.log"; echo "Q did not rebuild the environment maps each time"; exit 1; }
+for c in "${counts[@]}"; do
+  grep -qE "^environment light: .* irradiance [0-9.]+ \($c samples\)" "$out/window.log" \
+    || { cat "$out/window.log"; echo "no environment map was built with $c irradiance samples"; exit 1; }
+done
 close_window "$xshot" $pid "$wid"
 trap - EXIT
 clean_run "knobs run" "$exit_code" "$out/window.log" "$out/window.err"
@@ -69,4 +76,6 @@ for i in 0 1; do
   "$imgcheck" compare "$out/$shot_name.png" "$out/quality$i.png" 2 0.001 \
     || { echo "Q's preset ${presets[$i]} renders another image than --quality ${presets[$i]}"; exit 1; }
 done
+# The comparisons can tell the presets apart: their headless images differ.
+differs quality0 quality1 "--quality ${presets[1]} instead of ${presets[0]}"
 echo "knobs ok"

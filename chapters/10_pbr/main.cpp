@@ -40,14 +40,16 @@ void run(const vkt::Options& options) {
     // The pass times and the plan over the image (overlay.hpp: support, safe to skip).
     vkt::OverlaySwitch overlay(app, vkt::overlayWanted(options, !app.headless), kChapter.name,
                                [&] { return renderer.knobReport() + renderer.planReport(); });
-    // Once, in the constructor: the environment light's precomputation. Then per frame: the PBR
+    // In the constructor: the environment light's precomputation (again only when the quality
+    // knob changes its sample counts). Then per frame: the PBR
     // pass, the tone map into the frame's image, and the present (or the headless read-back).
     while (const std::optional<vkt::Frame> frame = app.loop.begin()) {
         renderer.steer(*frame); // a window's drag, wheel or R moves the camera
         overlay.steer();        // O shows or hides the overlay
-        // +, -, T or M: what it rebuilt is printed, then the plan where T or M changed it.
+        // +, -, T, M or Q: what it rebuilt is printed, then the plan where T, M or Q changed it.
         if (const vkt::KnobTurn turn = renderer.turnKnobs(); turn != vkt::KnobTurn::None) {
             if (turn == vkt::KnobTurn::Plan) std::printf("%s", vkt::printableLines(renderer.planReport()).c_str());
+            std::fflush(stdout); // for whoever watches the output of a run in a window
             overlay.refresh();
         }
         renderer.recordHdrPass(*frame);

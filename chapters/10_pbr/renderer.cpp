@@ -142,9 +142,9 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
 // quality knob changes the sample counts (turnKnobs).
 void PbrRenderer::createEnvironment() {
     //> ibl
-    // The environment light's maps are computed once, here, before any frame. A scene without
-    // one builds none of it (its variants have no such bindings); only the uber shader needs
-    // black 1x1 stand-ins.
+    // The environment light's maps are computed here, before any frame (and again only for the
+    // quality knob). A scene without one builds none of it (its variants have no such
+    // bindings); only the uber shader needs black 1x1 stand-ins.
     ibl_ = radiance_        ? buildIbl(submitter_, *radiance_, settings_.ibl, shaderDir_)
            : settings_.uber ? placeholderIbl(submitter_) // the uber shader's layout has the bindings anyway
                             : Ibl{};

@@ -7,6 +7,7 @@
 
 #include "app.hpp"
 #include "barriers.hpp"
+#include "check.hpp"
 #include "error.hpp"
 #include "particle_access.hpp"
 #include "untrusted.hpp"
@@ -40,7 +41,8 @@ uint32_t nextSubsteps(uint32_t n) {
 float inNewSteps(float steps, double ratio) {
     if (!std::isfinite(steps) || steps == 0.0f) return steps;
     const double scaled = std::round(std::fabs(double(steps)) * ratio);
-    return steps > 0.0f ? float(std::max(scaled, 1.0)) : -float(scaled);
+    if (steps > 0.0f) return float(std::max(scaled, 1.0));
+    return scaled == 0.0 ? 0.0f : -float(scaled); // a wait that ends now: born at the next step
 }
 
 } // namespace
@@ -50,7 +52,7 @@ void ParticleSystem::rescaleSteps(double ratio) {
     // (the life at birth), the first and second vec4 of a particle in AoS. A copy to the host and
     // back, a chunk at a time (a whole number of particles), on the update's queue.
     const bool soa = scene_.layout == ParticleLayout::Soa;
-    const VkDeviceSize chunk = VkDeviceSize(1u << 18) * sizeof(shared::Particle); // 12 MiB
+    const VkDeviceSize chunk = VkDeviceSize(1u << 14) * sizeof(shared::Particle); // 768 KiB
     const VkDeviceSize each = soa ? bytes_ / 3 : bytes_;
     Buffer host = createBuffer(device_, std::min(chunk, std::max<VkDeviceSize>(each, 16)),
                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -74,16 +76,20 @@ void ParticleSystem::rescaleSteps(double ratio) {
             submitter_.submitAndWait(updateFamily_, [&](VkCommandBuffer cmd) {
                 const VkBufferCopy back{0, at, n}; // the host's writes are visible to it: the submission
                 vkCmdCopyBuffer(cmd, host.handle, members_[m].handle, 1, &back);
-                bufferBarrier(cmd, members_[m].handle, kCopy, kUpdateAccess); // the next frame's update
+                // The next frame's update, or (a frame of no step) its draw and copies.
+                const BufferAccess& readers = compute_.empty() ? kReadersAccess : kCopyReadAccess;
+                bufferBarrier(cmd, members_[m].handle, kCopy,
+                              {kUpdateAccess.stage | readers.stage, kUpdateAccess.access | readers.access});
             });
         }
 }
 
 void ParticleSystem::changeStep(float step) {
     const std::vector<shared::GpuEmitter> emitters = gpuEmitters(scene_, step); // may refuse: nothing changed yet
-    vkDeviceWaitIdle(device_.handle); // no update or draw in flight may still use what changes
+    VK_CHECK(vkDeviceWaitIdle(device_.handle)); // no update or draw in flight may still use what changes
     rescaleSteps(double(step_) / double(step));
     step_ = step;
+    stepChanged_ = true;
     uploadEmitters(emitters);
     createDrawPipeline();
 }
@@ -113,17 +119,20 @@ bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem&
         const StepClock nextClock(next, nominal);
         const float step = nextClock.nominal().steps ? nextClock.nominal().step : system.step();
         try {
-            system.changeStep(step);
-            particles.substeps = next.substeps;
-            clock = nextClock;
-            std::printf("knob: substeps %u (S): steps of %.9g s, %u a frame; the particles' waits and lives counted "
-                        "again, the emitters uploaded and the draw rebuilt in %.1f ms\n",
-                        particles.substeps, double(step), nextClock.nominal().steps, msSince(start));
-            turned = true;
+            (void)gpuEmitters(particles, step); // the one refusal: a life the new step cannot count
         } catch (const Error& e) {
             std::printf("knob: substeps %u (S) refused, the run keeps %u: %s\n", next.substeps, particles.substeps,
                         printable(e.what(), 300).c_str());
+            std::fflush(stdout);
+            return turned;
         }
+        system.changeStep(step); // any other error ends the run, as it would at the start
+        particles.substeps = next.substeps;
+        clock = nextClock;
+        std::printf("knob: substeps %u (S): steps of %.9g s, %u a frame; the particles' waits and lives counted "
+                    "again, the emitters uploaded and the draw rebuilt in %.1f ms\n",
+                    particles.substeps, double(step), nextClock.nominal().steps, msSince(start));
+        turned = true;
     }
     std::fflush(stdout);
     return turned;

@@ -157,14 +157,16 @@ void run(const vkt::Options& options) {
     std::vector<vkt::OutputFile> outputs; // written with --output and the others, all or nothing
     if (!dumpPath.empty()) {
         // The state as the GPU left it, with what the reference needs to repeat the run (its
-        // frames all have --dt's steps).
+        // frames all have --dt's steps), unless the substeps knob changed the step: then "steps"
+        // counts steps of more than one length, and "step" and "frame_steps" are the last ones.
         const vkt::StepPlan frameSteps = clock.nominal();
         const nlohmann::json head{{"integrator", vkt::integratorName(particles.integrator)},
                                   {"count", particles.count},
                                   {"steps", system ? system->steps() - particleOptions.startTick : 0},
                                   {"start_tick", particleOptions.startTick},
                                   {"frame_steps", particles.count ? frameSteps.steps : 0u},
-                                  {"step", particles.count ? frameSteps.step : 0.0f}};
+                                  {"step", particles.count ? frameSteps.step : 0.0f},
+                                  {"step_changed", system && system->stepChanged()}};
         // The snapshots (taken before the final read-back), each written as text, as the particles
         // are: particlesText's rows, not a JSON value of the library.
         std::string snapshots;

@@ -96,12 +96,13 @@ class ParticleSystem {
     // knobs.cpp): waits for the device and counts what was counted in steps again in the new
     // ones: every particle's wait and life (each the nearest whole number of new steps, a live
     // particle keeping one at least), the emitters' lives (uploaded again) and the draw's fade-in
-    // (its pipeline rebuilt). A vkt::Error (an emitter's life more than 2^24 new steps) leaves
-    // everything as it was.
+    // (its pipeline rebuilt). An emitter's life of more than 2^24 new steps (gpuEmitters' error)
+    // is refused before anything changes.
     void changeStep(float step);
 
     uint64_t steps() const { return tick_; }
     float step() const { return step_; }
+    bool stepChanged() const { return stepChanged_; } // the run has had steps of more than one length
     uint32_t workgroup() const { return workgroup_; }
     size_t updateInstructions() const { return updateInstructions_; }
     VkDeviceSize bytes() const { return bytes_; }
@@ -130,6 +131,7 @@ class ParticleSystem {
     const PassTarget& hdrPass_; // what the draw is made for
     const VkSampleCountFlagBits samples_;
     float step_; // the run's step length (s): lives and waits are counted in it (changeStep)
+    bool stepChanged_ = false;
     // The update's queue and family; `transfer_`: another family than the graphics one, so the
     // buffers change owner twice a frame.
     VkQueue updateQueue_ = VK_NULL_HANDLE;

@@ -53,7 +53,12 @@ Json readJson(const std::string& path) {
     if (!in) throw vkt::Error(path + ": cannot open");
     std::stringstream text;
     text << in.rdbuf();
-    return Json::parse(text.str());
+    Json dump = Json::parse(text.str());
+    // A run whose step the substeps knob changed has steps of more than one length: "steps" and
+    // "step" do not describe it, and no reference here repeats it.
+    if (dump.is_object() && dump.value("step_changed", false))
+        throw vkt::Error(path + ": the run changed its step length (the substeps knob): it cannot be repeated");
+    return dump;
 }
 
 struct Setup {
