@@ -46,6 +46,19 @@ Image createEnvironment(const Device& device, const FloatImage& radiance, uint32
 
 } // namespace
 
+//> full-barrier
+void fullBarrier(VkCommandBuffer cmd) {
+    const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                               .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
+                               .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                               .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+    const VkDependencyInfo dep{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+//< full-barrier
+
 Ibl buildIbl(Submitter& submitter, const FloatImage& radiance, const IblSettings& settings,
              const std::string& shaderDir) {
     const Device& device = submitter.device;
@@ -236,8 +249,12 @@ Ibl buildIbl(Submitter& submitter, const FloatImage& radiance, const IblSettings
         throwIfStopRequested();
         submitter.submitAndWait([&](VkCommandBuffer cmd) {
             timer.reset(cmd, i);
+            // lavapipe writes a timestamp's value at its next flush, which a barrier causes: a
+            // barrier on each side keeps the work between the two timestamps.
             timer.begin(cmd, "precompute");
+            fullBarrier(cmd);
             work[i].record(cmd);
+            fullBarrier(cmd);
             timer.end(cmd);
         });
         timer.collect([&](uint64_t, const char*, double ms) {

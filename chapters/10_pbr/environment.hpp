@@ -37,6 +37,11 @@ struct Ibl {
     double irradianceMs = 0, tableMs = 0, prefilterMs = 0; // each pass's GPU time (timestamps)
 };
 
+// Every earlier command finished and its writes visible to every later command: timed work that
+// must not overlap what comes before or after it (the precompute's passes here; chapter 11's
+// --compare-bandwidth, bench/bandwidth). Far too coarse for ordinary synchronization.
+void fullBarrier(VkCommandBuffer cmd);
+
 // Uploads `radiance` and runs ibl.comp's three passes; every image ends in SHADER_READ_ONLY_OPTIMAL.
 Ibl buildIbl(Submitter& submitter, const FloatImage& radiance, const IblSettings& settings,
              const std::string& shaderDir);

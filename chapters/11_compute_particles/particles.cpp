@@ -54,19 +54,6 @@ std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& s, float step) 
     return out;
 }
 
-//> full-barrier
-void fullBarrier(VkCommandBuffer cmd) {
-    const VkMemoryBarrier2 all{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
-                               .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                               .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,
-                               .dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                               .dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-    const VkDependencyInfo dep{
-        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &all};
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
-//< full-barrier
-
 ParticleSystem::ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
                                const ParticleOptions& options, const std::string& shaderDir, VkPipelineCache cache,
                                const PassTarget& hdrPass, VkSampleCountFlagBits samples)

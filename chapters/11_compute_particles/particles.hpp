@@ -54,11 +54,6 @@ struct ParticleOptions {
 // steps of `step` (lifeSteps: a vkt::Error for a life of more than 2^24 steps).
 std::vector<shared::GpuEmitter> gpuEmitters(const ParticleScene& scene, float step);
 
-// Every earlier command finished and its writes visible to every later command: timed work that
-// must not overlap what comes before or after it (--compare-bandwidth, bench/bandwidth). Far too
-// coarse for ordinary synchronization.
-void fullBarrier(VkCommandBuffer cmd);
-
 class ParticleSystem {
   public:
     ParticleSystem(const Device& device, const ParticleScene& scene, const ParticlePlan& plan,
