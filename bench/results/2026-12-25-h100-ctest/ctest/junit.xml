@@ -5,10 +5,10 @@
 	disabled="0"
 	skipped="0"
 	hostname=""
-	time="287"
-	timestamp="2026-12-25T04:55:13"
+	time="300"
+	timestamp="2026-12-25T05:59:25"
 	>
-	<testcase name="10_pbr_address_space_300mb" classname="10_pbr_address_space_300mb" time="0.254421" status="run">
+	<testcase name="10_pbr_address_space_300mb" classname="10_pbr_address_space_300mb" time="0.363629" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -21,7 +21,7 @@
 
 </system-out>
 	</testcase>
-	<testcase name="11_compute_particles_address_space_300mb" classname="11_compute_particles_address_space_300mb" time="0.203561" status="run">
+	<testcase name="11_compute_particles_address_space_300mb" classname="11_compute_particles_address_space_300mb" time="0.211349" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -34,7 +34,7 @@
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_address_space_350000kb" classname="10_pbr_address_space_350000kb" time="0.204056" status="run">
+	<testcase name="10_pbr_address_space_350000kb" classname="10_pbr_address_space_350000kb" time="0.213354" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -47,7 +47,7 @@
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_address_space_450000kb" classname="10_pbr_address_space_450000kb" time="0.202109" status="run">
+	<testcase name="10_pbr_address_space_450000kb" classname="10_pbr_address_space_450000kb" time="0.211162" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -60,7 +60,7 @@
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_address_space_550000kb" classname="10_pbr_address_space_550000kb" time="0.202012" status="run">
+	<testcase name="10_pbr_address_space_550000kb" classname="10_pbr_address_space_550000kb" time="0.209711" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -73,7 +73,7 @@
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_address_space_1100mb" classname="10_pbr_address_space_1100mb" time="1.04425" status="run">
+	<testcase name="10_pbr_address_space_1100mb" classname="10_pbr_address_space_1100mb" time="1.09462" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -82,15 +82,15 @@
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 8.1 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.032 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 233.0 ms
+environment light: 256x128, maps built in 14.2 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.548 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 237.9 ms
 frames rendered: 2
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="11_compute_particles_address_space_1100mb" classname="11_compute_particles_address_space_1100mb" time="0.860455" status="run">
+	<testcase name="11_compute_particles_address_space_1100mb" classname="11_compute_particles_address_space_1100mb" time="0.920165" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -101,15 +101,15 @@ scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 tria
 particles: 0 from 0 emitter(s), integrator semi-implicit, 1 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   no particles: no update, no draw
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 12.1 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 117.7 ms
+environment light: 256x128, maps built in 13.6 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.548 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 117.5 ms
 frames rendered: 2
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="numerics_harness" classname="numerics_harness" time="19.7174" status="run">
+	<testcase name="numerics_harness" classname="numerics_harness" time="19.6192" status="run">
 		<properties>
 			<property name="cmake_labels" value="numerics"/>
 		</properties>
@@ -124,7 +124,7 @@ coverage: distinct values per input: N.x 1012080 N.y 1011919 N.z 1021761 V.x 101
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="numerics_planted_bugs" classname="numerics_planted_bugs" time="80.8168" status="run">
+	<testcase name="numerics_planted_bugs" classname="numerics_planted_bugs" time="81.962" status="run">
 		<properties>
 			<property name="cmake_labels" value="numerics"/>
 		</properties>
@@ -140,7 +140,7 @@ ok   Reinhard without its cap, on a device that divides through the reciprocal: 
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="nan_guard" classname="nan_guard" time="0.767062" status="run">
+	<testcase name="nan_guard" classname="nan_guard" time="0.78027" status="run">
 		<properties>
 			<property name="cmake_labels" value="numerics"/>
 		</properties>
@@ -149,7 +149,7 @@ ok   Reinhard without its cap, on a device that divides through the reciprocal: 
 0 unguarded, 0 stale, 0 malformed: PASS
 </system-out>
 	</testcase>
-	<testcase name="nan_guard_can_fail" classname="nan_guard_can_fail" time="13.2402" status="run">
+	<testcase name="nan_guard_can_fail" classname="nan_guard_can_fail" time="13.2906" status="run">
 		<properties>
 			<property name="cmake_labels" value="numerics"/>
 		</properties>
@@ -164,7 +164,7 @@ caught: PBR Neutral without its return for a dark peak (newPeak / peak is then 0
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_ibl_reference_self_check" classname="10_ibl_reference_self_check" time="4.36185" status="run">
+	<testcase name="10_ibl_reference_self_check" classname="10_ibl_reference_self_check" time="4.41613" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -186,7 +186,7 @@ A + B at r 0.1 n.v 0.50: 0.9899971, expected 0.9899282 within 4.8e-04...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_ibl_reference_refuses_lights" classname="10_ibl_reference_refuses_lights" time="0.201058" status="run">
+	<testcase name="10_ibl_reference_refuses_lights" classname="10_ibl_reference_refuses_lights" time="0.227948" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -199,7 +199,7 @@ ibl_reference: /work/main/assets/scenes/default.json: the scene has lights; this
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_reference" classname="10_pbr_reference" time="1.36315" status="run">
+	<testcase name="10_pbr_reference" classname="10_pbr_reference" time="1.45485" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -208,7 +208,7 @@ ibl_reference: /work/main/assets/scenes/default.json: the scene has lights; this
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 300.2 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 298.6 ms
 wrote /work/main/build/ci/tests/out/10_reference.pfm
 wrote /work/main/build/ci/tests/out/10_reference.png
 frames rendered: 1
@@ -219,7 +219,7 @@ reference ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_reference_planted" classname="10_pbr_reference_planted" time="2.77761" status="run">
+	<testcase name="10_pbr_reference_planted" classname="10_pbr_reference_planted" time="2.98158" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -229,7 +229,7 @@ ok   nothing planted: exit 0; compared 244 pixels, 190 of them textured (skipped
 1 of 1 planted bugs caught; the copy without one passes
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_furnace" classname="10_pbr_furnace" time="3.60411" status="run">
+	<testcase name="10_pbr_furnace" classname="10_pbr_furnace" time="3.51786" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -238,8 +238,8 @@ ok   nothing planted: exit 0; compared 244 pixels, 190 of them textured (skipped
 ---- stdout:
 scene /work/main/tests/data/scenes/furnace.json: 5 objects, 1 meshes (3968 triangles), 5 materials, 0 images, 0 lights, a constant environment
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-environment light: 1x1, maps built in 8.3 ms; GPU ms: irradiance 0.025 (64 samples), BRDF table 0.031 (256), prefiltered 0.463 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 50.6 ms
+environment light: 1x1, maps built in 8.8 ms; GPU ms: irradiance 0.031 (64 samples), BRDF table 0.038 (256), prefiltered 0.496 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 49.2 ms
 wrote /work/main/build/ci/tests/out/10_furnace.pfm
 wrote /work/main/build/ci/tests/out/10_furnace.png
 frames rendered: 1
@@ -248,7 +248,7 @@ roughness 0.25 metallic 1.00: mean 0.9485 min 0.6378 max 0.9974 of 1 (874 pixels
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_furnace_too_dark" classname="10_pbr_furnace_too_dark" time="3.54864" status="run">
+	<testcase name="10_pbr_furnace_too_dark" classname="10_pbr_furnace_too_dark" time="3.49545" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -257,8 +257,8 @@ roughness 0.25 metallic 1.00: mean 0.9485 min 0.6378 max 0.9974 of 1 (874 pixels
 ---- stdout:
 scene /work/main/tests/data/scenes/furnace.json: 5 objects, 1 meshes (3968 triangles), 5 materials, 0 images, 0 lights, a constant environment
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-environment light: 1x1, maps built in 5.4 ms; GPU ms: irradiance 0.025 (64 samples), BRDF table 0.005 (4), prefiltered 0.463 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 49.7 ms
+environment light: 1x1, maps built in 9.4 ms; GPU ms: irradiance 0.032 (64 samples), BRDF table 0.012 (4), prefiltered 0.495 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 49.9 ms
 wrote /work/main/build/ci/tests/out/10_furnace_dark.pfm
 wrote /work/main/build/ci/tests/out/10_furnace_dark.png
 frames rendered: 1
@@ -267,7 +267,7 @@ roughness 0.25 metallic 1.00: mean 0.9513 min 0.4493...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_reference_fp16" classname="10_pbr_reference_fp16" time="1.14982" status="run">
+	<testcase name="10_pbr_reference_fp16" classname="10_pbr_reference_fp16" time="1.16639" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -276,7 +276,7 @@ roughness 0.25 metallic 1.00: mean 0.9513 min 0.4493...
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 107.9 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 104.5 ms
 wrote /work/main/build/ci/tests/out/10_reference16.pfm
 wrote /work/main/build/ci/tests/out/10_reference16.png
 frames rendered: 1
@@ -287,7 +287,7 @@ reference ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_tonemap_reference_self_check" classname="10_tonemap_reference_self_check" time="0.200249" status="run">
+	<testcase name="10_tonemap_reference_self_check" classname="10_tonemap_reference_self_check" time="0.211077" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -307,7 +307,7 @@ self-check ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_filmic" classname="10_pbr_tonemap_filmic" time="0.698695" status="run">
+	<testcase name="10_pbr_tonemap_filmic" classname="10_pbr_tonemap_filmic" time="0.779389" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -316,7 +316,7 @@ self-check ok
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 100.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 110.7 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_filmic.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_filmic.png
 frames rendered: 1
@@ -326,7 +326,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_fitted" classname="10_pbr_tonemap_fitted" time="0.730028" status="run">
+	<testcase name="10_pbr_tonemap_fitted" classname="10_pbr_tonemap_fitted" time="0.806735" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -335,7 +335,7 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 103.2 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 109.3 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_fitted.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_fitted.png
 frames rendered: 1
@@ -345,7 +345,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_aces_reference" classname="10_pbr_tonemap_aces_reference" time="0.842967" status="run">
+	<testcase name="10_pbr_tonemap_aces_reference" classname="10_pbr_tonemap_aces_reference" time="0.95566" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -354,8 +354,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-environment light: 256x128, maps built in 7.6 ms; GPU ms: irradiance 0.027 (64 samples), BRDF table 0.031 (256), prefiltered 0.513 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 97.2 ms
+environment light: 256x128, maps built in 13.9 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 101.5 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_reference.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_reference.png
 frames rendered: 1
@@ -365,7 +365,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_aces_reference_sun" classname="10_pbr_tonemap_aces_reference_sun" time="0.685445" status="run">
+	<testcase name="10_pbr_tonemap_aces_reference_sun" classname="10_pbr_tonemap_aces_reference_sun" time="0.7884" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -374,7 +374,7 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/hard/sun_fp16.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 79.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 84.3 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_sun.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_sun.png
 frames rendered: 1
@@ -384,7 +384,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_tonemap_reference_published" classname="10_tonemap_reference_published" time="0.187337" status="run">
+	<testcase name="10_tonemap_reference_published" classname="10_tonemap_reference_published" time="0.210509" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -397,7 +397,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_reinhard_reference" classname="10_pbr_tonemap_reinhard_reference" time="0.782026" status="run">
+	<testcase name="10_pbr_tonemap_reinhard_reference" classname="10_pbr_tonemap_reinhard_reference" time="0.871484" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -406,8 +406,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-environment light: 256x128, maps built in 8.3 ms; GPU ms: irradiance 0.027 (64 samples), BRDF table 0.031 (256), prefiltered 0.513 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 106.2 ms
+environment light: 256x128, maps built in 14.1 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 102.1 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_reinhard_ref.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_reinhard_ref.png
 frames rendered: 1
@@ -417,7 +417,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_neutral_reference" classname="10_pbr_tonemap_neutral_reference" time="0.794085" status="run">
+	<testcase name="10_pbr_tonemap_neutral_reference" classname="10_pbr_tonemap_neutral_reference" time="0.866113" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -426,8 +426,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-environment light: 256x128, maps built in 9.7 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.513 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 104.4 ms
+environment light: 256x128, maps built in 14.5 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 101.9 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_neutral_ref.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_neutral_ref.png
 frames rendered: 1
@@ -437,7 +437,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_none_reference" classname="10_pbr_tonemap_none_reference" time="0.77837" status="run">
+	<testcase name="10_pbr_tonemap_none_reference" classname="10_pbr_tonemap_none_reference" time="0.810196" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -446,8 +446,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-environment light: 256x128, maps built in 11.5 ms; GPU ms: irradiance 0.027 (64 samples), BRDF table 0.031 (256), prefiltered 0.513 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 104.9 ms
+environment light: 256x128, maps built in 12.8 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 102.1 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_none_ref.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_none_ref.png
 frames rendered: 1
@@ -457,7 +457,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_fitted_near_aces" classname="10_pbr_tonemap_fitted_near_aces" time="0.798511" status="run">
+	<testcase name="10_pbr_tonemap_fitted_near_aces" classname="10_pbr_tonemap_fitted_near_aces" time="0.841299" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -466,8 +466,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-environment light: 256x128, maps built in 11.7 ms; GPU ms: irradiance 0.027 (64 samples), BRDF table 0.031 (256), prefiltered 0.513 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 109.5 ms
+environment light: 256x128, maps built in 13.0 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 99.5 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_aces.pfm
 wrote /work/main/build/ci/tests/out/10_tonemap_aces.png
 frames rendered: 1
@@ -477,16 +477,16 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_msaa" classname="10_pbr_msaa" time="0.685131" status="run">
+	<testcase name="10_pbr_msaa" classname="10_pbr_msaa" time="0.748114" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;320x180;--msaa;4;--output;/work/main/build/ci/tests/out/10_msaa.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 320x180, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 111.3 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 110.9 ms
 wrote /work/main/build/ci/tests/out/10_msaa.png
 frames rendered: 1
 
@@ -494,7 +494,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_msaa_changes_edges" classname="10_pbr_msaa_changes_edges" time="0.202413" status="run">
+	<testcase name="10_pbr_msaa_changes_edges" classname="10_pbr_msaa_changes_edges" time="0.211714" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -507,7 +507,7 @@ differ: 4060 of 57600 pixels differ by more than 0 (at least 576 wanted)
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_msaa_keeps_interiors" classname="10_pbr_msaa_keeps_interiors" time="0.20324" status="run">
+	<testcase name="10_pbr_msaa_keeps_interiors" classname="10_pbr_msaa_keeps_interiors" time="0.206334" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -520,16 +520,16 @@ compare: 1685 of 57600 pixels differ by more than 2 (budget 2880), worst 155
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_default" classname="10_pbr_default" time="0.702252" status="run">
+	<testcase name="10_pbr_default" classname="10_pbr_default" time="0.743971" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;320x180;--output;/work/main/build/ci/tests/out/10_default.png;--output-float;/work/main/build/ci/tests/out/10_default.pfm
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 320x180, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 108.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 107.1 ms
 wrote /work/main/build/ci/tests/out/10_default.pfm
 wrote /work/main/build/ci/tests/out/10_default.png
 frames rendered: 1
@@ -538,7 +538,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_default_finite" classname="10_pbr_default_finite" time="0.200856" status="run">
+	<testcase name="10_pbr_default_finite" classname="10_pbr_default_finite" time="0.209226" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -552,7 +552,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_gltf" classname="10_pbr_model_gltf" time="0.635358" status="run">
+	<testcase name="10_pbr_model_gltf" classname="10_pbr_model_gltf" time="0.663152" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -561,14 +561,14 @@ finite ok
 ---- stdout:
 scene /work/main/assets/models/panel.gltf: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 55.7 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_panel_gltf" classname="10_pbr_panel_gltf" time="0.635897" status="run">
+	<testcase name="10_pbr_panel_gltf" classname="10_pbr_panel_gltf" time="0.664619" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -577,7 +577,7 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/models/panel.gltf: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 57.0 ms
 wrote /work/main/build/ci/tests/out/10_panel_gltf.png
 frames rendered: 1
 
@@ -585,7 +585,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_panel_glb" classname="10_pbr_panel_glb" time="0.623175" status="run">
+	<testcase name="10_pbr_panel_glb" classname="10_pbr_panel_glb" time="0.685499" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -594,7 +594,7 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/models/panel.glb: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 57.5 ms
 wrote /work/main/build/ci/tests/out/10_panel_glb.png
 frames rendered: 1
 
@@ -602,7 +602,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_glb_equals_gltf" classname="10_pbr_glb_equals_gltf" time="0.194025" status="run">
+	<testcase name="10_pbr_glb_equals_gltf" classname="10_pbr_glb_equals_gltf" time="0.204517" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -615,7 +615,7 @@ compare: 0 of 19200 pixels differ by more than 0 (budget 0), worst 0
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_obj" classname="10_pbr_model_obj" time="0.711673" status="run">
+	<testcase name="10_pbr_model_obj" classname="10_pbr_model_obj" time="0.768094" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -624,23 +624,23 @@ compare: 0 of 19200 pixels differ by more than 0 (budget 0), worst 0
 ---- stdout:
 scene /work/main/assets/models/torus.obj: 1 objects, 1 meshes (1024 triangles), 1 materials, 1 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 139.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 140.4 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_none" classname="10_pbr_tonemap_none" time="0.6719" status="run">
+	<testcase name="10_pbr_tonemap_none" classname="10_pbr_tonemap_none" time="0.730575" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;96x54;--tonemap;none;--output;/work/main/build/ci/tests/out/10_tonemap_none.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 106.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 106.0 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_none.png
 frames rendered: 1
 
@@ -648,16 +648,16 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_reinhard" classname="10_pbr_tonemap_reinhard" time="0.689451" status="run">
+	<testcase name="10_pbr_tonemap_reinhard" classname="10_pbr_tonemap_reinhard" time="0.729774" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;96x54;--tonemap;reinhard;--output;/work/main/build/ci/tests/out/10_tonemap_reinhard.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 106.4 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 106.2 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_reinhard.png
 frames rendered: 1
 
@@ -665,16 +665,16 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_aces" classname="10_pbr_tonemap_aces" time="0.673419" status="run">
+	<testcase name="10_pbr_tonemap_aces" classname="10_pbr_tonemap_aces" time="0.720615" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;96x54;--tonemap;aces;--output;/work/main/build/ci/tests/out/10_tonemap_aces.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 109.2 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 107.5 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_aces.png
 frames rendered: 1
 
@@ -682,16 +682,16 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_tonemap_neutral" classname="10_pbr_tonemap_neutral" time="0.711532" status="run">
+	<testcase name="10_pbr_tonemap_neutral" classname="10_pbr_tonemap_neutral" time="0.720764" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;96x54;--tonemap;neutral;--output;/work/main/build/ci/tests/out/10_tonemap_neutral.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 104.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 106.6 ms
 wrote /work/main/build/ci/tests/out/10_tonemap_neutral.png
 frames rendered: 1
 
@@ -699,7 +699,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_tonemap" classname="10_pbr_bad_tonemap" time="0.202376" status="run">
+	<testcase name="10_pbr_bad_tonemap" classname="10_pbr_bad_tonemap" time="0.210886" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -726,7 +726,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_hdr_format" classname="10_pbr_bad_hdr_format" time="0.199804" status="run">
+	<testcase name="10_pbr_bad_hdr_format" classname="10_pbr_bad_hdr_format" time="0.213381" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -754,14 +754,14 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_msaa" classname="10_pbr_bad_msaa" time="0.545756" status="run">
+	<testcase name="10_pbr_bad_msaa" classname="10_pbr_bad_msaa" time="0.584584" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--msaa;3
 ---- exit: 2
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 800x600, headless
 
 ---- stderr:
@@ -781,7 +781,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_scene_and_model" classname="10_pbr_scene_and_model" time="0.196256" status="run">
+	<testcase name="10_pbr_scene_and_model" classname="10_pbr_scene_and_model" time="0.20604" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -809,7 +809,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_environment" classname="10_pbr_environment" time="0.65525" status="run">
+	<testcase name="10_pbr_environment" classname="10_pbr_environment" time="0.689787" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -818,15 +818,15 @@ options:
 ---- stdout:
 scene /work/main/tests/data/scenes/furnace.json: 5 objects, 1 meshes (3968 triangles), 5 materials, 0 images, 0 lights, a constant environment
 10_pbr on NVIDIA H100 80GB HBM3, 160x90, headless
-environment light: 1x1, maps built in 7.0 ms; GPU ms: irradiance 0.025 (64 samples), BRDF table 0.011 (64), prefiltered 0.136 (64)
-1 pipeline(s) built for 1 variant(s) of the plan in 47.9 ms
+environment light: 1x1, maps built in 8.2 ms; GPU ms: irradiance 0.031 (64 samples), BRDF table 0.018 (64), prefiltered 0.168 (64)
+1 pipeline(s) built for 1 variant(s) of the plan in 49.1 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_million_lights" classname="10_pbr_bad_million_lights" time="1.8855" status="run">
+	<testcase name="10_pbr_bad_million_lights" classname="10_pbr_bad_million_lights" time="2.0565" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -839,7 +839,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_environment" classname="10_pbr_bad_environment" time="0.5424" status="run">
+	<testcase name="10_pbr_bad_environment" classname="10_pbr_bad_environment" time="0.577693" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -854,7 +854,7 @@ scene /work/main/tests/data/scenes/bad_environment.json: 1 objects, 1 meshes (39
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_unknown_key_warns" classname="10_pbr_unknown_key_warns" time="0.652542" status="run">
+	<testcase name="10_pbr_unknown_key_warns" classname="10_pbr_unknown_key_warns" time="0.686517" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -863,7 +863,7 @@ scene /work/main/tests/data/scenes/bad_environment.json: 1 objects, 1 meshes (39
 ---- stdout:
 scene /work/main/tests/data/scenes/warn_unknown_key.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 76.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 77.6 ms
 frames rendered: 1
 
 ---- stderr:
@@ -871,7 +871,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_syntax" classname="10_pbr_bad_syntax" time="0.202595" status="run">
+	<testcase name="10_pbr_bad_syntax" classname="10_pbr_bad_syntax" time="0.209624" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -884,7 +884,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_unknown_material" classname="10_pbr_bad_unknown_material" time="0.200613" status="run">
+	<testcase name="10_pbr_bad_unknown_material" classname="10_pbr_bad_unknown_material" time="0.212231" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -897,7 +897,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_unknown_shape" classname="10_pbr_bad_unknown_shape" time="0.199045" status="run">
+	<testcase name="10_pbr_bad_unknown_shape" classname="10_pbr_bad_unknown_shape" time="0.213878" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -910,7 +910,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_missing_model" classname="10_pbr_bad_missing_model" time="0.201936" status="run">
+	<testcase name="10_pbr_bad_missing_model" classname="10_pbr_bad_missing_model" time="0.213786" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -923,7 +923,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_missing_texture" classname="10_pbr_bad_missing_texture" time="0.202405" status="run">
+	<testcase name="10_pbr_bad_missing_texture" classname="10_pbr_bad_missing_texture" time="0.214914" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -936,7 +936,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_negative_roughness" classname="10_pbr_bad_negative_roughness" time="0.202768" status="run">
+	<testcase name="10_pbr_bad_negative_roughness" classname="10_pbr_bad_negative_roughness" time="0.208691" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -949,7 +949,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_nan" classname="10_pbr_bad_nan" time="0.203743" status="run">
+	<testcase name="10_pbr_bad_nan" classname="10_pbr_bad_nan" time="0.205292" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -962,7 +962,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_infinite" classname="10_pbr_bad_infinite" time="0.198264" status="run">
+	<testcase name="10_pbr_bad_infinite" classname="10_pbr_bad_infinite" time="0.212189" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -975,7 +975,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_light_type" classname="10_pbr_bad_light_type" time="0.201932" status="run">
+	<testcase name="10_pbr_bad_light_type" classname="10_pbr_bad_light_type" time="0.219941" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -988,7 +988,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_zero_scale" classname="10_pbr_bad_zero_scale" time="0.198287" status="run">
+	<testcase name="10_pbr_bad_zero_scale" classname="10_pbr_bad_zero_scale" time="0.208407" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1001,7 +1001,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_camera" classname="10_pbr_bad_camera" time="0.199467" status="run">
+	<testcase name="10_pbr_bad_camera" classname="10_pbr_bad_camera" time="0.20874" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1014,7 +1014,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_gltf_buffer" classname="10_pbr_bad_gltf_buffer" time="0.200782" status="run">
+	<testcase name="10_pbr_bad_gltf_buffer" classname="10_pbr_bad_gltf_buffer" time="0.211946" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1027,7 +1027,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_gltf_index" classname="10_pbr_bad_gltf_index" time="0.199737" status="run">
+	<testcase name="10_pbr_bad_gltf_index" classname="10_pbr_bad_gltf_index" time="0.21582" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1040,7 +1040,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_background_kind" classname="10_pbr_bad_background_kind" time="0.20038" status="run">
+	<testcase name="10_pbr_bad_background_kind" classname="10_pbr_bad_background_kind" time="0.211043" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1053,7 +1053,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_background_no_environment" classname="10_pbr_bad_background_no_environment" time="0.196204" status="run">
+	<testcase name="10_pbr_bad_background_no_environment" classname="10_pbr_bad_background_no_environment" time="0.209386" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1066,7 +1066,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_background_colour" classname="10_pbr_bad_background_colour" time="0.200376" status="run">
+	<testcase name="10_pbr_bad_background_colour" classname="10_pbr_bad_background_colour" time="0.213298" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1079,7 +1079,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_background_negative" classname="10_pbr_bad_background_negative" time="0.200435" status="run">
+	<testcase name="10_pbr_bad_background_negative" classname="10_pbr_bad_background_negative" time="0.206563" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1092,7 +1092,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_bad_skin" classname="10_pbr_model_bad_skin" time="0.204722" status="run">
+	<testcase name="10_pbr_model_bad_skin" classname="10_pbr_model_bad_skin" time="0.212439" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -1105,7 +1105,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_bad_morph" classname="10_pbr_model_bad_morph" time="0.203666" status="run">
+	<testcase name="10_pbr_model_bad_morph" classname="10_pbr_model_bad_morph" time="0.212562" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1118,7 +1118,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_bad_required_extension" classname="10_pbr_model_bad_required_extension" time="0.204275" status="run">
+	<testcase name="10_pbr_model_bad_required_extension" classname="10_pbr_model_bad_required_extension" time="0.21" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1131,7 +1131,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_bad_accessor_count" classname="10_pbr_model_bad_accessor_count" time="0.203125" status="run">
+	<testcase name="10_pbr_model_bad_accessor_count" classname="10_pbr_model_bad_accessor_count" time="0.210927" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -1144,7 +1144,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_model_bad_index_range" classname="10_pbr_model_bad_index_range" time="0.20304" status="run">
+	<testcase name="10_pbr_model_bad_index_range" classname="10_pbr_model_bad_index_range" time="0.210643" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -1157,7 +1157,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_grazing_rgba16f" classname="10_pbr_hard_grazing_rgba16f" time="0.68744" status="run">
+	<testcase name="10_pbr_hard_grazing_rgba16f" classname="10_pbr_hard_grazing_rgba16f" time="0.743496" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1166,7 +1166,7 @@ warning: scene /work/main/tests/data/scenes/warn_unknown_key.json: objects[0]: u
 ---- stdout:
 scene /work/main/assets/scenes/hard/grazing.json: 1 objects, 1 meshes (2 triangles), 1 materials, 0 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 94.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 97.8 ms
 wrote /work/main/build/ci/tests/out/10_hard_grazing_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_grazing_rgba16f.png
 frames rendered: 1
@@ -1177,7 +1177,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_grazing_rgba32f" classname="10_pbr_hard_grazing_rgba32f" time="0.648519" status="run">
+	<testcase name="10_pbr_hard_grazing_rgba32f" classname="10_pbr_hard_grazing_rgba32f" time="0.671183" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1186,7 +1186,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/grazing.json: 1 objects, 1 meshes (2 triangles), 1 materials, 0 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 52.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.0 ms
 wrote /work/main/build/ci/tests/out/10_hard_grazing_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_grazing_rgba32f.png
 frames rendered: 1
@@ -1197,7 +1197,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_light_on_surface_rgba16f" classname="10_pbr_hard_light_on_surface_rgba16f" time="0.678164" status="run">
+	<testcase name="10_pbr_hard_light_on_surface_rgba16f" classname="10_pbr_hard_light_on_surface_rgba16f" time="0.710859" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1206,7 +1206,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/light_on_surface.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 86.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 88.4 ms
 wrote /work/main/build/ci/tests/out/10_hard_light_on_surface_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_light_on_surface_rgba16f.png
 frames rendered: 1
@@ -1217,7 +1217,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_light_on_surface_rgba32f" classname="10_pbr_hard_light_on_surface_rgba32f" time="0.644583" status="run">
+	<testcase name="10_pbr_hard_light_on_surface_rgba32f" classname="10_pbr_hard_light_on_surface_rgba32f" time="0.660547" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1226,7 +1226,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/light_on_surface.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 52.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 52.4 ms
 wrote /work/main/build/ci/tests/out/10_hard_light_on_surface_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_light_on_surface_rgba32f.png
 frames rendered: 1
@@ -1237,7 +1237,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_mirror_highlight_rgba16f" classname="10_pbr_hard_mirror_highlight_rgba16f" time="0.645394" status="run">
+	<testcase name="10_pbr_hard_mirror_highlight_rgba16f" classname="10_pbr_hard_mirror_highlight_rgba16f" time="0.67184" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1246,7 +1246,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 52.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 50.5 ms
 wrote /work/main/build/ci/tests/out/10_hard_mirror_highlight_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_mirror_highlight_rgba16f.png
 frames rendered: 1
@@ -1257,7 +1257,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_mirror_highlight_rgba32f" classname="10_pbr_hard_mirror_highlight_rgba32f" time="0.641211" status="run">
+	<testcase name="10_pbr_hard_mirror_highlight_rgba32f" classname="10_pbr_hard_mirror_highlight_rgba32f" time="0.685673" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1266,7 +1266,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 52.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 50.9 ms
 wrote /work/main/build/ci/tests/out/10_hard_mirror_highlight_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_mirror_highlight_rgba32f.png
 frames rendered: 1
@@ -1277,7 +1277,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_sun_fp16_rgba16f" classname="10_pbr_hard_sun_fp16_rgba16f" time="0.639042" status="run">
+	<testcase name="10_pbr_hard_sun_fp16_rgba16f" classname="10_pbr_hard_sun_fp16_rgba16f" time="0.672562" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1286,7 +1286,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/sun_fp16.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 51.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 50.1 ms
 wrote /work/main/build/ci/tests/out/10_hard_sun_fp16_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_sun_fp16_rgba16f.png
 frames rendered: 1
@@ -1297,7 +1297,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_sun_fp16_rgba32f" classname="10_pbr_hard_sun_fp16_rgba32f" time="0.652859" status="run">
+	<testcase name="10_pbr_hard_sun_fp16_rgba32f" classname="10_pbr_hard_sun_fp16_rgba32f" time="0.683396" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1306,7 +1306,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/sun_fp16.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 51.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 52.1 ms
 wrote /work/main/build/ci/tests/out/10_hard_sun_fp16_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_sun_fp16_rgba32f.png
 frames rendered: 1
@@ -1317,7 +1317,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_normal_away_rgba16f" classname="10_pbr_hard_normal_away_rgba16f" time="0.730866" status="run">
+	<testcase name="10_pbr_hard_normal_away_rgba16f" classname="10_pbr_hard_normal_away_rgba16f" time="0.783573" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1326,7 +1326,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/normal_away.json: 1 objects, 1 meshes (2 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 143.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 143.6 ms
 wrote /work/main/build/ci/tests/out/10_hard_normal_away_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_normal_away_rgba16f.png
 frames rendered: 1
@@ -1337,7 +1337,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_normal_away_rgba32f" classname="10_pbr_hard_normal_away_rgba32f" time="0.64733" status="run">
+	<testcase name="10_pbr_hard_normal_away_rgba32f" classname="10_pbr_hard_normal_away_rgba32f" time="0.682988" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1346,7 +1346,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/normal_away.json: 1 objects, 1 meshes (2 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 54.3 ms
 wrote /work/main/build/ci/tests/out/10_hard_normal_away_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_normal_away_rgba32f.png
 frames rendered: 1
@@ -1357,7 +1357,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_degenerate_rgba16f" classname="10_pbr_hard_degenerate_rgba16f" time="0.668401" status="run">
+	<testcase name="10_pbr_hard_degenerate_rgba16f" classname="10_pbr_hard_degenerate_rgba16f" time="0.683782" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1366,7 +1366,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/degenerate.json: 1 objects, 1 meshes (3 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 54.2 ms
 wrote /work/main/build/ci/tests/out/10_hard_degenerate_rgba16f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_degenerate_rgba16f.png
 frames rendered: 1
@@ -1377,7 +1377,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_degenerate_rgba32f" classname="10_pbr_hard_degenerate_rgba32f" time="0.644819" status="run">
+	<testcase name="10_pbr_hard_degenerate_rgba32f" classname="10_pbr_hard_degenerate_rgba32f" time="0.681532" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1386,7 +1386,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/degenerate.json: 1 objects, 1 meshes (3 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 54.7 ms
 wrote /work/main/build/ci/tests/out/10_hard_degenerate_rgba32f.pfm
 wrote /work/main/build/ci/tests/out/10_hard_degenerate_rgba32f.png
 frames rendered: 1
@@ -1397,7 +1397,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_hard_mirror_highlight_guide" classname="10_pbr_hard_mirror_highlight_guide" time="0.667278" status="run">
+	<testcase name="10_pbr_hard_mirror_highlight_guide" classname="10_pbr_hard_mirror_highlight_guide" time="0.705653" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1406,7 +1406,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 75.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 75.8 ms
 wrote /work/main/build/ci/tests/out/10_hard_guide.pfm
 wrote /work/main/build/ci/tests/out/10_hard_guide.png
 frames rendered: 1
@@ -1417,7 +1417,7 @@ render_finite: not finite, as expected
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_gltf_panel" classname="10_pbr_gltf_panel" time="0.744967" status="run">
+	<testcase name="10_pbr_gltf_panel" classname="10_pbr_gltf_panel" time="0.778483" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1426,7 +1426,7 @@ render_finite: not finite, as expected
 ---- stdout:
 scene /work/main/tests/data/scenes/panel.json: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 102.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 106.9 ms
 wrote /work/main/build/ci/tests/out/10_panel.pfm
 wrote /work/main/build/ci/tests/out/10_panel.png
 frames rendered: 1
@@ -1437,7 +1437,7 @@ reference ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_gltf_panel_no_basecolor_fails" classname="10_pbr_gltf_panel_no_basecolor_fails" time="0.764146" status="run">
+	<testcase name="10_pbr_gltf_panel_no_basecolor_fails" classname="10_pbr_gltf_panel_no_basecolor_fails" time="0.816119" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1446,7 +1446,7 @@ reference ok
 ---- stdout:
 scene /work/main/tests/data/scenes/panel_no_basecolor.json: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 145.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 149.6 ms
 wrote /work/main/build/ci/tests/out/10_panel_no_basecolor.pfm
 wrote /work/main/build/ci/tests/out/10_panel_no_basecolor.png
 frames rendered: 1
@@ -1457,7 +1457,7 @@ pixe...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_gltf_panel_no_mr_fails" classname="10_pbr_gltf_panel_no_mr_fails" time="0.765209" status="run">
+	<testcase name="10_pbr_gltf_panel_no_mr_fails" classname="10_pbr_gltf_panel_no_mr_fails" time="0.837093" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1466,7 +1466,7 @@ pixe...
 ---- stdout:
 scene /work/main/tests/data/scenes/panel_no_mr.json: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 143.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 149.6 ms
 wrote /work/main/build/ci/tests/out/10_panel_no_mr.pfm
 wrote /work/main/build/ci/tests/out/10_panel_no_mr.png
 frames rendered: 1
@@ -1477,7 +1477,7 @@ pixel (159, 45) objects[0] channel ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_gltf_panel_no_normal_fails" classname="10_pbr_gltf_panel_no_normal_fails" time="0.750052" status="run">
+	<testcase name="10_pbr_gltf_panel_no_normal_fails" classname="10_pbr_gltf_panel_no_normal_fails" time="0.826126" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1486,7 +1486,7 @@ pixel (159, 45) objects[0] channel ...
 ---- stdout:
 scene /work/main/tests/data/scenes/panel_no_normal.json: 1 objects, 1 meshes (2 triangles), 1 materials, 3 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 480x270, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 125.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 133.1 ms
 wrote /work/main/build/ci/tests/out/10_panel_no_normal.pfm
 wrote /work/main/build/ci/tests/out/10_panel_no_normal.png
 frames rendered: 1
@@ -1497,7 +1497,7 @@ pixel (261, 45)...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_print_plan" classname="10_pbr_print_plan" time="0.32654" status="run">
+	<testcase name="10_pbr_print_plan" classname="10_pbr_print_plan" time="0.338266" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;asan"/>
 		</properties>
@@ -1511,23 +1511,23 @@ plan: 2 variant(s)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_shared_variant" classname="10_pbr_shared_variant" time="0.696807" status="run">
+	<testcase name="10_pbr_shared_variant" classname="10_pbr_shared_variant" time="0.750096" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;64x48
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 64x48, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 108.4 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 106.9 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_shared_variant_double_sided" classname="10_pbr_shared_variant_double_sided" time="0.776717" status="run">
+	<testcase name="10_pbr_shared_variant_double_sided" classname="10_pbr_shared_variant_double_sided" time="0.843759" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1536,22 +1536,22 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_double_sided.json: 3 objects, 2 meshes (3970 triangles), 3 materials, 0 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 64x48, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 200.6 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 207.6 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_default" classname="10_pbr_uber_equal_scenes_default" time="1.27241" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_default" classname="10_pbr_uber_equal_scenes_default" time="1.39025" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/default.json;/work/main/build/ci/tests/out/10_uber_scenes_default
 ---- exit: 0
 ---- stdout:
-2 pipeline(s) built for 2 variant(s) of the plan in 105.9 ms
-1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 171.5 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 107.7 ms
+1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 172.5 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 8.11e-07 absolute (1.91e-06 of the brightest tenth's least, 0.4250664); the largest difference is 0.00167 of its allowance
 uber equal
@@ -1560,15 +1560,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_environment" classname="10_pbr_uber_equal_scenes_environment" time="1.26371" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_environment" classname="10_pbr_uber_equal_scenes_environment" time="1.36465" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/environment.json;/work/main/build/ci/tests/out/10_uber_scenes_environment
 ---- exit: 0
 ---- stdout:
-2 pipeline(s) built for 2 variant(s) of the plan in 105.1 ms
-1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 59.3 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 101.8 ms
+1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 59.8 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.96e-06 absolute (1.91e-06 of the brightest tenth's least, 1.02533); the largest difference is 0 of its allowance
 uber equal
@@ -1577,15 +1577,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_panel" classname="10_pbr_uber_equal_scenes_panel" time="1.09641" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_panel" classname="10_pbr_uber_equal_scenes_panel" time="1.216" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/panel.json;/work/main/build/ci/tests/out/10_uber_scenes_panel
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 57.9 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 55.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 62.4 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 7.75e-07 absolute (1.91e-06 of the brightest tenth's least, 0.4063435); the largest difference is 0.00173 of its allowance
 uber equal
@@ -1594,15 +1594,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_furnace" classname="10_pbr_uber_equal_scenes_furnace" time="1.15011" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_furnace" classname="10_pbr_uber_equal_scenes_furnace" time="1.26151" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/furnace.json;/work/main/build/ci/tests/out/10_uber_scenes_furnace
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 51.8 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 50.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.3 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.91e-06 absolute (1.91e-06 of the brightest tenth's least, 1); the largest difference is 0 of its allowance
 uber equal
@@ -1611,15 +1611,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_effects_environment_only" classname="10_pbr_uber_equal_effects_environment_only" time="1.16181" status="run">
+	<testcase name="10_pbr_uber_equal_effects_environment_only" classname="10_pbr_uber_equal_effects_environment_only" time="1.29556" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/effects/environment_only.json;/work/main/build/ci/tests/out/10_uber_effects_environment_only
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 50.2 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 49.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.0 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 2.45e-06 absolute (1.91e-06 of the brightest tenth's least, 1.284664); the largest difference is 0 of its allowance
 uber equal
@@ -1628,15 +1628,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_effects_one_directional" classname="10_pbr_uber_equal_effects_one_directional" time="1.09338" status="run">
+	<testcase name="10_pbr_uber_equal_effects_one_directional" classname="10_pbr_uber_equal_effects_one_directional" time="1.17656" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/effects/one_directional.json;/work/main/build/ci/tests/out/10_uber_effects_one_directional
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 51.1 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.7 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 8.71e-07 absolute (1.91e-06 of the brightest tenth's least, 0.4568844); the largest difference is 0.0232 of its allowance
 uber equal
@@ -1645,15 +1645,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_effects_eight_points" classname="10_pbr_uber_equal_effects_eight_points" time="1.13721" status="run">
+	<testcase name="10_pbr_uber_equal_effects_eight_points" classname="10_pbr_uber_equal_effects_eight_points" time="1.21957" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/effects/eight_points.json;/work/main/build/ci/tests/out/10_uber_effects_eight_points
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 89.1 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 93.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.2 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 6.89e-07 absolute (1.91e-06 of the brightest tenth's least, 0.3611329); the largest difference is 0 of its allowance
 uber equal
@@ -1662,15 +1662,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_effects_textured" classname="10_pbr_uber_equal_effects_textured" time="1.40974" status="run">
+	<testcase name="10_pbr_uber_equal_effects_textured" classname="10_pbr_uber_equal_effects_textured" time="1.51728" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/effects/textured.json;/work/main/build/ci/tests/out/10_uber_effects_textured
 ---- exit: 0
 ---- stdout:
-2 pipeline(s) built for 2 variant(s) of the plan in 193.2 ms
-1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 60.3 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 200.5 ms
+1 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 60.1 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.18e-06 absolute (1.91e-06 of the brightest tenth's least, 0.6181769); the largest difference is 0.00184 of its allowance
 uber equal
@@ -1679,15 +1679,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_effects_foliage" classname="10_pbr_uber_equal_effects_foliage" time="1.27813" status="run">
+	<testcase name="10_pbr_uber_equal_effects_foliage" classname="10_pbr_uber_equal_effects_foliage" time="1.36156" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/effects/foliage.json;/work/main/build/ci/tests/out/10_uber_effects_foliage
 ---- exit: 0
 ---- stdout:
-2 pipeline(s) built for 2 variant(s) of the plan in 180.9 ms
-2 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 116.5 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 183.8 ms
+2 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 122.2 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 9.62e-07 absolute (1.91e-06 of the brightest tenth's least, 0.5041213); the largest difference is 0.00574 of its allowance
 uber equal
@@ -1696,15 +1696,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_plan_no_lights" classname="10_pbr_uber_equal_scenes_plan_no_lights" time="1.08066" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_plan_no_lights" classname="10_pbr_uber_equal_scenes_plan_no_lights" time="1.17401" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/plan_no_lights.json;/work/main/build/ci/tests/out/10_uber_scenes_plan_no_lights
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 61.6 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 66.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.3 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 3.05e-07 absolute (1.91e-06 of the brightest tenth's least, 0.16); the largest difference is 0 of its allowance
 uber equal
@@ -1713,15 +1713,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_plan_one_directional" classname="10_pbr_uber_equal_scenes_plan_one_directional" time="1.05434" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_plan_one_directional" classname="10_pbr_uber_equal_scenes_plan_one_directional" time="1.1595" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/plan_one_directional.json;/work/main/build/ci/tests/out/10_uber_scenes_plan_one_directional
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 54.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.5 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.34e-06 absolute (1.91e-06 of the brightest tenth's least, 0.6999319); the largest difference is 0.0158 of its allowance
 uber equal
@@ -1730,15 +1730,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_plan_textures" classname="10_pbr_uber_equal_scenes_plan_textures" time="1.13546" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_plan_textures" classname="10_pbr_uber_equal_scenes_plan_textures" time="1.226" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/plan_textures.json;/work/main/build/ci/tests/out/10_uber_scenes_plan_textures
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 84.4 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 55.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 88.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.3 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 4.59e-07 absolute (1.91e-06 of the brightest tenth's least, 0.2408623); the largest difference is 0 of its allowance
 uber equal
@@ -1747,15 +1747,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_plan_mask" classname="10_pbr_uber_equal_scenes_plan_mask" time="1.12808" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_plan_mask" classname="10_pbr_uber_equal_scenes_plan_mask" time="1.23595" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/plan_mask.json;/work/main/build/ci/tests/out/10_uber_scenes_plan_mask
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 80.7 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 88.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.8 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 4.81e-07 absolute (1.91e-06 of the brightest tenth's least, 0.2520169); the largest difference is 0 of its allowance
 uber equal
@@ -1764,15 +1764,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_scenes_plan_double_sided" classname="10_pbr_uber_equal_scenes_plan_double_sided" time="1.20332" status="run">
+	<testcase name="10_pbr_uber_equal_scenes_plan_double_sided" classname="10_pbr_uber_equal_scenes_plan_double_sided" time="1.32316" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/tests/data/scenes/plan_double_sided.json;/work/main/build/ci/tests/out/10_uber_scenes_plan_double_sided
 ---- exit: 0
 ---- stdout:
-2 pipeline(s) built for 2 variant(s) of the plan in 104.5 ms
-2 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 122.6 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 107.1 ms
+2 pipeline(s) built for 2 variant(s) of the plan (uber shader) in 119.6 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.67e-06 absolute (1.91e-06 of the brightest tenth's least, 0.8780341); the largest difference is 0 of its allowance
 uber equal
@@ -1781,15 +1781,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_grazing" classname="10_pbr_uber_equal_hard_grazing" time="1.06429" status="run">
+	<testcase name="10_pbr_uber_equal_hard_grazing" classname="10_pbr_uber_equal_hard_grazing" time="1.18734" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/grazing.json;/work/main/build/ci/tests/out/10_uber_hard_grazing
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 52.6 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.9 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.32e-06 absolute (1.91e-06 of the brightest tenth's least, 0.6931642); the largest difference is 0 of its allowance
 uber equal
@@ -1798,15 +1798,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_light_on_surface" classname="10_pbr_uber_equal_hard_light_on_surface" time="1.08981" status="run">
+	<testcase name="10_pbr_uber_equal_hard_light_on_surface" classname="10_pbr_uber_equal_hard_light_on_surface" time="1.18887" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/light_on_surface.json;/work/main/build/ci/tests/out/10_uber_hard_light_on_surface
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 52.7 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.2 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 0.000469 absolute (1.91e-06 of the brightest tenth's least, 245.7984); the largest difference is 0 of its allowance
 uber equal
@@ -1815,15 +1815,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_mirror_highlight" classname="10_pbr_uber_equal_hard_mirror_highlight" time="1.1024" status="run">
+	<testcase name="10_pbr_uber_equal_hard_mirror_highlight" classname="10_pbr_uber_equal_hard_mirror_highlight" time="1.22666" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/mirror_highlight.json;/work/main/build/ci/tests/out/10_uber_hard_mirror_highlight
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 53.4 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.7 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 7.27e-08 absolute (1.91e-06 of the brightest tenth's least, 0.03809672); the largest difference is 0 of its allowance
 uber equal
@@ -1832,15 +1832,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_sun_fp16" classname="10_pbr_uber_equal_hard_sun_fp16" time="1.10239" status="run">
+	<testcase name="10_pbr_uber_equal_hard_sun_fp16" classname="10_pbr_uber_equal_hard_sun_fp16" time="1.20184" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/sun_fp16.json;/work/main/build/ci/tests/out/10_uber_hard_sun_fp16
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 53.8 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.0 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 0.0418 absolute (1.91e-06 of the brightest tenth's least, 21892.76); the largest difference is 0 of its allowance
 uber equal
@@ -1849,15 +1849,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_normal_away" classname="10_pbr_uber_equal_hard_normal_away" time="1.09312" status="run">
+	<testcase name="10_pbr_uber_equal_hard_normal_away" classname="10_pbr_uber_equal_hard_normal_away" time="1.20365" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/normal_away.json;/work/main/build/ci/tests/out/10_uber_hard_normal_away
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 55.8 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 54.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 60.4 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 2.02e-06 absolute (1.91e-06 of the brightest tenth's least, 1.057235); the largest difference is 0 of its allowance
 uber equal
@@ -1866,15 +1866,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_hard_degenerate" classname="10_pbr_uber_equal_hard_degenerate" time="1.09601" status="run">
+	<testcase name="10_pbr_uber_equal_hard_degenerate" classname="10_pbr_uber_equal_hard_degenerate" time="1.19615" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_equal.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/work/main/assets/scenes/hard/degenerate.json;/work/main/build/ci/tests/out/10_uber_hard_degenerate
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 56.7 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 61.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 57.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 59.4 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 1.66e-06 absolute (1.91e-06 of the brightest tenth's least, 0.871291); the largest difference is 0 of its allowance
 uber equal
@@ -1883,15 +1883,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_contracted" classname="10_pbr_uber_equal_contracted" time="1.43869" status="run">
+	<testcase name="10_pbr_uber_equal_contracted" classname="10_pbr_uber_equal_contracted" time="1.56184" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_contracted.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/bin/glslangValidator;/work/main/shaders;/work/main/build/ci/shaders;/work/main/tests/data/scenes/plan_one_directional.json;/work/main/build/ci/tests/out/10_uber_contracted;480x270
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 52.3 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 141.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 147.5 ms
 compare: 0 of 129600 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 388800 channels differ by more than 6e-05 relative + 1.33e-06 absolute (1.91e-06 of the brightest tenth's least, 0.6995434); the largest difference is 0.0205 of its allowance
 uber equal
@@ -1900,15 +1900,15 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_contracted_eight_points" classname="10_pbr_uber_equal_contracted_eight_points" time="1.30003" status="run">
+	<testcase name="10_pbr_uber_equal_contracted_eight_points" classname="10_pbr_uber_equal_contracted_eight_points" time="1.40262" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/tests/pbr/uber_contracted.sh;/work/main/build/ci/bin/10_pbr;/work/main/build/ci/tests/imgcheck;/work/main/build/ci/tests/pbr_reference;/bin/glslangValidator;/work/main/shaders;/work/main/build/ci/shaders;/work/main/assets/scenes/effects/eight_points.json;/work/main/build/ci/tests/out/10_uber_contracted_eight;192x108
 ---- exit: 0
 ---- stdout:
-1 pipeline(s) built for 1 variant(s) of the plan in 54.9 ms
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 70.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 51.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 72.2 ms
 compare: 0 of 20736 pixels differ by more than 1 (budget 0), worst 0
 compare: 0 of 62208 channels differ by more than 6e-05 relative + 6.89e-07 absolute (1.91e-06 of the brightest tenth's least, 0.3611329); the largest difference is 0.0405 of its allowance
 uber equal
@@ -1917,7 +1917,7 @@ uber equal
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_uber_equal_relative_only_fails" classname="10_pbr_uber_equal_relative_only_fails" time="0.210135" status="run">
+	<testcase name="10_pbr_uber_equal_relative_only_fails" classname="10_pbr_uber_equal_relative_only_fails" time="0.226234" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1930,7 +1930,7 @@ compare: 24 of 388800 channels differ by more than 2e-05 relative + 0 absolute (
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_quality_low" classname="10_pbr_quality_low" time="0.731144" status="run">
+	<testcase name="10_pbr_quality_low" classname="10_pbr_quality_low" time="0.790685" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1939,15 +1939,15 @@ compare: 24 of 388800 channels differ by more than 2e-05 relative + 0 absolute (
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-environment light: 256x128, maps built in 7.7 ms; GPU ms: irradiance 0.011 (16 samples), BRDF table 0.011 (64), prefiltered 0.151 (64)
-2 pipeline(s) built for 2 variant(s) of the plan in 104.7 ms
+environment light: 256x128, maps built in 9.4 ms; GPU ms: irradiance 0.018 (16 samples), BRDF table 0.018 (64), prefiltered 0.182 (64)
+2 pipeline(s) built for 2 variant(s) of the plan in 102.5 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_quality_medium" classname="10_pbr_quality_medium" time="0.745254" status="run">
+	<testcase name="10_pbr_quality_medium" classname="10_pbr_quality_medium" time="0.794966" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1956,15 +1956,15 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-environment light: 256x128, maps built in 11.4 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 104.2 ms
+environment light: 256x128, maps built in 13.7 ms; GPU ms: irradiance 0.036 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 103.1 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_quality_high" classname="10_pbr_quality_high" time="0.745138" status="run">
+	<testcase name="10_pbr_quality_high" classname="10_pbr_quality_high" time="0.791736" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1973,15 +1973,15 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-environment light: 256x128, maps built in 10.3 ms; GPU ms: irradiance 0.094 (256 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 106.5 ms
+environment light: 256x128, maps built in 13.4 ms; GPU ms: irradiance 0.100 (256 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 105.6 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_quality_reference" classname="10_pbr_quality_reference" time="0.76714" status="run">
+	<testcase name="10_pbr_quality_reference" classname="10_pbr_quality_reference" time="0.807975" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -1990,15 +1990,15 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 96x54, headless
-environment light: 256x128, maps built in 11.7 ms; GPU ms: irradiance 0.358 (1024 samples), BRDF table 0.222 (1024), prefiltered 1.971 (1024)
-2 pipeline(s) built for 2 variant(s) of the plan in 104.2 ms
+environment light: 256x128, maps built in 20.2 ms; GPU ms: irradiance 0.362 (1024 samples), BRDF table 0.233 (1024), prefiltered 1.987 (1024)
+2 pipeline(s) built for 2 variant(s) of the plan in 105.6 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_quality" classname="10_pbr_bad_quality" time="0.204529" status="run">
+	<testcase name="10_pbr_bad_quality" classname="10_pbr_bad_quality" time="0.214609" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2026,16 +2026,16 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_shading" classname="10_pbr_sample_shading" time="0.884148" status="run">
+	<testcase name="10_pbr_sample_shading" classname="10_pbr_sample_shading" time="0.924131" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;160x90;--msaa;4;--sample-shading;--output;/work/main/build/ci/tests/out/10_sample_shading.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x90, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 274.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 281.9 ms
 wrote /work/main/build/ci/tests/out/10_sample_shading.png
 frames rendered: 1
 
@@ -2043,7 +2043,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_shading_invocations" classname="10_pbr_sample_shading_invocations" time="1.206" status="run">
+	<testcase name="10_pbr_sample_shading_invocations" classname="10_pbr_sample_shading_invocations" time="1.3" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2057,14 +2057,14 @@ ratio 4.00, at least 3.5: ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_shading_without_msaa" classname="10_pbr_sample_shading_without_msaa" time="0.5455" status="run">
+	<testcase name="10_pbr_sample_shading_without_msaa" classname="10_pbr_sample_shading_without_msaa" time="0.582719" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--sample-shading
 ---- exit: 2
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 800x600, headless
 
 ---- stderr:
@@ -2084,7 +2084,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_variant_smith-ggx_schlick" classname="10_pbr_variant_smith-ggx_schlick" time="0.684532" status="run">
+	<testcase name="10_pbr_variant_smith-ggx_schlick" classname="10_pbr_variant_smith-ggx_schlick" time="0.738194" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2093,7 +2093,7 @@ options:
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 86.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 90.9 ms
 wrote /work/main/build/ci/tests/out/10_variant_smith-ggx_schlick.pfm
 wrote /work/main/build/ci/tests/out/10_variant_smith-ggx_schlick.png
 frames rendered: 1
@@ -2104,7 +2104,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_variant_height-correlated_schlick" classname="10_pbr_variant_height-correlated_schlick" time="0.68669" status="run">
+	<testcase name="10_pbr_variant_height-correlated_schlick" classname="10_pbr_variant_height-correlated_schlick" time="0.745781" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2113,7 +2113,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 88.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 89.7 ms
 wrote /work/main/build/ci/tests/out/10_variant_height-correlated_schlick.pfm
 wrote /work/main/build/ci/tests/out/10_variant_height-correlated_schlick.png
 frames rendered: 1
@@ -2124,7 +2124,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_variant_height-correlated_exact" classname="10_pbr_variant_height-correlated_exact" time="0.710493" status="run">
+	<testcase name="10_pbr_variant_height-correlated_exact" classname="10_pbr_variant_height-correlated_exact" time="0.731328" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2133,7 +2133,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 89.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 93.1 ms
 wrote /work/main/build/ci/tests/out/10_variant_height-correlated_exact.pfm
 wrote /work/main/build/ci/tests/out/10_variant_height-correlated_exact.png
 frames rendered: 1
@@ -2144,7 +2144,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_variant_schlick-ggx_exact" classname="10_pbr_variant_schlick-ggx_exact" time="0.686214" status="run">
+	<testcase name="10_pbr_variant_schlick-ggx_exact" classname="10_pbr_variant_schlick-ggx_exact" time="0.734086" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2153,7 +2153,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 92.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 90.7 ms
 wrote /work/main/build/ci/tests/out/10_variant_schlick-ggx_exact.pfm
 wrote /work/main/build/ci/tests/out/10_variant_schlick-ggx_exact.png
 frames rendered: 1
@@ -2164,7 +2164,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_mirror_highlight" classname="10_pbr_fp16_mirror_highlight" time="0.694772" status="run">
+	<testcase name="10_pbr_fp16_mirror_highlight" classname="10_pbr_fp16_mirror_highlight" time="0.741987" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2173,7 +2173,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/mirror_highlight.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 98.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 97.1 ms
 wrote /work/main/build/ci/tests/out/10_fp16_mirror_highlight.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_mirror_highlight.png
 frames rendered: 1
@@ -2184,7 +2184,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_sun_fp16" classname="10_pbr_fp16_sun_fp16" time="0.699231" status="run">
+	<testcase name="10_pbr_fp16_sun_fp16" classname="10_pbr_fp16_sun_fp16" time="0.760867" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2193,7 +2193,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/sun_fp16.json: 2 objects, 2 meshes (3970 triangles), 2 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 91.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 93.7 ms
 wrote /work/main/build/ci/tests/out/10_fp16_sun_fp16.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_sun_fp16.png
 frames rendered: 1
@@ -2204,7 +2204,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_grazing" classname="10_pbr_fp16_grazing" time="0.691687" status="run">
+	<testcase name="10_pbr_fp16_grazing" classname="10_pbr_fp16_grazing" time="0.746026" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2213,7 +2213,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/grazing.json: 1 objects, 1 meshes (2 triangles), 1 materials, 0 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 102.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 107.2 ms
 wrote /work/main/build/ci/tests/out/10_fp16_grazing.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_grazing.png
 frames rendered: 1
@@ -2224,7 +2224,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_light_on_surface" classname="10_pbr_fp16_light_on_surface" time="0.65644" status="run">
+	<testcase name="10_pbr_fp16_light_on_surface" classname="10_pbr_fp16_light_on_surface" time="0.701004" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2233,7 +2233,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/light_on_surface.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 1 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 55.8 ms
 wrote /work/main/build/ci/tests/out/10_fp16_light_on_surface.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_light_on_surface.png
 frames rendered: 1
@@ -2244,7 +2244,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_normal_away" classname="10_pbr_fp16_normal_away" time="0.704113" status="run">
+	<testcase name="10_pbr_fp16_normal_away" classname="10_pbr_fp16_normal_away" time="0.760199" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2253,7 +2253,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/normal_away.json: 1 objects, 1 meshes (2 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 113.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 115.3 ms
 wrote /work/main/build/ci/tests/out/10_fp16_normal_away.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_normal_away.png
 frames rendered: 1
@@ -2264,7 +2264,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_degenerate" classname="10_pbr_fp16_degenerate" time="0.667626" status="run">
+	<testcase name="10_pbr_fp16_degenerate" classname="10_pbr_fp16_degenerate" time="0.716233" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2273,7 +2273,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/hard/degenerate.json: 1 objects, 1 meshes (3 triangles), 1 materials, 1 images, 2 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 61.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 59.6 ms
 wrote /work/main/build/ci/tests/out/10_fp16_degenerate.pfm
 wrote /work/main/build/ci/tests/out/10_fp16_degenerate.png
 frames rendered: 1
@@ -2284,7 +2284,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_precise" classname="10_pbr_precise" time="0.869959" status="run">
+	<testcase name="10_pbr_precise" classname="10_pbr_precise" time="0.910454" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2293,7 +2293,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 245.6 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 251.1 ms
 wrote /work/main/build/ci/tests/out/10_precise.pfm
 wrote /work/main/build/ci/tests/out/10_precise.png
 frames rendered: 1
@@ -2304,7 +2304,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_inputs" classname="10_pbr_sample_inputs" time="0.818408" status="run">
+	<testcase name="10_pbr_sample_inputs" classname="10_pbr_sample_inputs" time="0.889208" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2313,7 +2313,7 @@ finite ok
 ---- stdout:
 scene /work/main/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 321x181, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 214.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 213.8 ms
 wrote /work/main/build/ci/tests/out/10_sample_inputs.pfm
 wrote /work/main/build/ci/tests/out/10_sample_inputs.png
 frames rendered: 1
@@ -2324,16 +2324,16 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_default" classname="10_pbr_fp16_default" time="0.838857" status="run">
+	<testcase name="10_pbr_fp16_default" classname="10_pbr_fp16_default" time="0.898783" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;320x180;--shading-precision;fp16;--output;/work/main/build/ci/tests/out/10_fp16_default.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 320x180, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 245.7 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 241.8 ms
 wrote /work/main/build/ci/tests/out/10_fp16_default.png
 frames rendered: 1
 
@@ -2341,7 +2341,7 @@ frames rendered: 1
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_close" classname="10_pbr_fp16_close" time="0.201396" status="run">
+	<testcase name="10_pbr_fp16_close" classname="10_pbr_fp16_close" time="0.221805" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2354,7 +2354,7 @@ compare: 148 of 57600 pixels differ by more than 2 (budget 576), worst 138
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_fp16_used" classname="10_pbr_fp16_used" time="0.20584" status="run">
+	<testcase name="10_pbr_fp16_used" classname="10_pbr_fp16_used" time="0.214035" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2367,7 +2367,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_precise_spirv" classname="10_pbr_precise_spirv" time="0.209089" status="run">
+	<testcase name="10_pbr_precise_spirv" classname="10_pbr_precise_spirv" time="0.224539" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2396,7 +2396,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_spirv" classname="10_pbr_sample_spirv" time="0.209721" status="run">
+	<testcase name="10_pbr_sample_spirv" classname="10_pbr_sample_spirv" time="0.222949" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2425,7 +2425,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_ggx_d_precise_pbr.frag" classname="10_pbr_ggx_d_precise_pbr.frag" time="0.212182" status="run">
+	<testcase name="10_pbr_ggx_d_precise_pbr.frag" classname="10_pbr_ggx_d_precise_pbr.frag" time="0.220364" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2454,7 +2454,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_ggx_d_precise_pbr_half.frag" classname="10_pbr_ggx_d_precise_pbr_half.frag" time="0.207299" status="run">
+	<testcase name="10_pbr_ggx_d_precise_pbr_half.frag" classname="10_pbr_ggx_d_precise_pbr_half.frag" time="0.22526" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2482,7 +2482,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_ggx_d_precise_numerics_half.comp" classname="10_pbr_ggx_d_precise_numerics_half.comp" time="0.217738" status="run">
+	<testcase name="10_pbr_ggx_d_precise_numerics_half.comp" classname="10_pbr_ggx_d_precise_numerics_half.comp" time="0.234938" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2513,7 +2513,7 @@ differ: 1878 of 57600 pixels differ by more than 0 (at least 6 wanted)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_max_lights" classname="10_pbr_max_lights" time="0.289491" status="run">
+	<testcase name="10_pbr_max_lights" classname="10_pbr_max_lights" time="0.298088" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2527,7 +2527,7 @@ plan: 1 variant(s)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_precision" classname="10_pbr_bad_precision" time="0.202658" status="run">
+	<testcase name="10_pbr_bad_precision" classname="10_pbr_bad_precision" time="0.216416" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2555,14 +2555,14 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_sample_inputs_without_msaa" classname="10_pbr_sample_inputs_without_msaa" time="0.564512" status="run">
+	<testcase name="10_pbr_sample_inputs_without_msaa" classname="10_pbr_sample_inputs_without_msaa" time="0.592249" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--sample-inputs
 ---- exit: 2
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 800x600, headless
 
 ---- stderr:
@@ -2582,7 +2582,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_max_lights" classname="10_pbr_bad_max_lights" time="0.206944" status="run">
+	<testcase name="10_pbr_bad_max_lights" classname="10_pbr_bad_max_lights" time="0.215486" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2610,7 +2610,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_geometry" classname="10_pbr_bad_geometry" time="0.206162" status="run">
+	<testcase name="10_pbr_bad_geometry" classname="10_pbr_bad_geometry" time="0.216307" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2637,7 +2637,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_fresnel" classname="10_pbr_bad_fresnel" time="0.205759" status="run">
+	<testcase name="10_pbr_bad_fresnel" classname="10_pbr_bad_fresnel" time="0.218915" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2665,16 +2665,16 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_pass" classname="10_pbr_pass" time="0.72165" status="run">
+	<testcase name="10_pbr_pass" classname="10_pbr_pass" time="0.781827" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--size;160x120;--frames;2;--dt;0;--output;/work/main/build/ci/tests/out/10_pass.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 109.0 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 109.3 ms
 wrote /work/main/build/ci/tests/out/10_pass.png
 frames rendered: 2
 
@@ -2686,16 +2686,16 @@ coverage: 19200 of 19200 pixels drawn (at least 960 wanted)
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_dynamic" classname="10_pbr_dynamic" time="0.737497" status="run">
+	<testcase name="10_pbr_dynamic" classname="10_pbr_dynamic" time="0.759826" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--size;160x120;--frames;2;--dt;0;--dynamic-rendering;--output;/work/main/build/ci/tests/out/10_pbr_dynamic.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 110.9 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 110.4 ms
 wrote /work/main/build/ci/tests/out/10_pbr_dynamic.png
 frames rendered: 2
 
@@ -2707,16 +2707,16 @@ compare: 0 of 19200 pixels differ by more than 0 (budget 0), worst 0
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_pass_msaa4" classname="10_pbr_pass_msaa4" time="0.710139" status="run">
+	<testcase name="10_pbr_pass_msaa4" classname="10_pbr_pass_msaa4" time="0.753595" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--size;160x120;--frames;2;--dt;0;--msaa;4;--output;/work/main/build/ci/tests/out/10_pass_msaa4.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 110.0 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 107.9 ms
 wrote /work/main/build/ci/tests/out/10_pass_msaa4.png
 frames rendered: 2
 
@@ -2728,16 +2728,16 @@ coverage: 19200 of 19200 pixels drawn (at least 960 wanted)
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_dynamic_msaa4" classname="10_pbr_dynamic_msaa4" time="0.71325" status="run">
+	<testcase name="10_pbr_dynamic_msaa4" classname="10_pbr_dynamic_msaa4" time="0.771661" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--size;160x120;--frames;2;--dt;0;--msaa;4;--dynamic-rendering;--output;/work/main/build/ci/tests/out/10_pbr_dynamic_msaa4.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 111.9 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 111.1 ms
 wrote /work/main/build/ci/tests/out/10_pbr_dynamic_msaa4.png
 frames rendered: 2
 
@@ -2749,7 +2749,7 @@ compare: 0 of 19200 pixels differ by more than 0 (budget 0), worst 0
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_background_msaa1" classname="10_pbr_background_msaa1" time="0.664567" status="run">
+	<testcase name="10_pbr_background_msaa1" classname="10_pbr_background_msaa1" time="0.687787" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2758,7 +2758,7 @@ compare: 0 of 19200 pixels differ by more than 0 (budget 0), worst 0
 ---- stdout:
 scene /work/main/tests/data/scenes/background_only.json: 0 objects, 0 meshes (0 triangles), 0 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-environment light: 256x128, maps built in 11.3 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.512 (256)
+environment light: 256x128, maps built in 13.5 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
 0 pipeline(s) built for 0 variant(s) of the plan in 0.0 ms
 wrote /work/main/build/ci/tests/out/10_background_1.pfm
 frames rendered: 2
@@ -2771,7 +2771,7 @@ frames rendered: 2
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_background_msaa4" classname="10_pbr_background_msaa4" time="0.63669" status="run">
+	<testcase name="10_pbr_background_msaa4" classname="10_pbr_background_msaa4" time="0.689384" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2780,7 +2780,7 @@ frames rendered: 2
 ---- stdout:
 scene /work/main/tests/data/scenes/background_only.json: 0 objects, 0 meshes (0 triangles), 0 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 160x120, headless
-environment light: 256x128, maps built in 8.5 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.512 (256)
+environment light: 256x128, maps built in 15.0 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.546 (256)
 0 pipeline(s) built for 0 variant(s) of the plan in 0.0 ms
 wrote /work/main/build/ci/tests/out/10_background_4.pfm
 frames rendered: 2
@@ -2789,11 +2789,11 @@ frames rendered: 2
 
 ---- then: /work/main/build/ci/tests/ibl_reference;--background-check;/work/main/tests/data/scenes/background_only.json;/work/main/build/ci/tests/out/10_background_4.pfm
 ---- exit: 0
-160x120 pixels against the lookup in double: 0 channel(s) outside the ...
+160x120 pixels against the lookup in double: 0 channel(s) outside the...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_background_in_plan" classname="10_pbr_background_in_plan" time="0.32555" status="run">
+	<testcase name="10_pbr_background_in_plan" classname="10_pbr_background_in_plan" time="0.338969" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2807,7 +2807,7 @@ plan: 2 variant(s)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_background_absent" classname="10_pbr_background_absent" time="0.325822" status="run">
+	<testcase name="10_pbr_background_absent" classname="10_pbr_background_absent" time="0.337854" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2821,7 +2821,7 @@ plan: 2 variant(s)
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_background_flag_needs_environment" classname="10_pbr_background_flag_needs_environment" time="0.208334" status="run">
+	<testcase name="10_pbr_background_flag_needs_environment" classname="10_pbr_background_flag_needs_environment" time="0.214342" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2848,7 +2848,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_brdf_guide" classname="10_pbr_no_lights_brdf_guide" time="0.620523" status="run">
+	<testcase name="10_pbr_no_lights_brdf_guide" classname="10_pbr_no_lights_brdf_guide" time="0.694758" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2857,14 +2857,14 @@ options:
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.6 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_brdf_guide_uber" classname="10_pbr_no_lights_brdf_guide_uber" time="0.694199" status="run">
+	<testcase name="10_pbr_no_lights_brdf_guide_uber" classname="10_pbr_no_lights_brdf_guide_uber" time="0.722927" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2873,14 +2873,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 111.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan (uber shader) in 115.2 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_show_D" classname="10_pbr_no_lights_show_D" time="0.626392" status="run">
+	<testcase name="10_pbr_no_lights_show_D" classname="10_pbr_no_lights_show_D" time="0.661513" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2889,14 +2889,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 56.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 56.1 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_show_diffuse" classname="10_pbr_no_lights_show_diffuse" time="0.623751" status="run">
+	<testcase name="10_pbr_no_lights_show_diffuse" classname="10_pbr_no_lights_show_diffuse" time="0.659894" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2905,14 +2905,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 55.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 58.8 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_show_normal" classname="10_pbr_no_lights_show_normal" time="0.652484" status="run">
+	<testcase name="10_pbr_no_lights_show_normal" classname="10_pbr_no_lights_show_normal" time="0.680763" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2921,14 +2921,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 80.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 84.0 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_geometry_smith_ggx" classname="10_pbr_no_lights_geometry_smith_ggx" time="0.632654" status="run">
+	<testcase name="10_pbr_no_lights_geometry_smith_ggx" classname="10_pbr_no_lights_geometry_smith_ggx" time="0.677496" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2937,14 +2937,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 61.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 65.0 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_no_lights_fresnel_exact" classname="10_pbr_no_lights_fresnel_exact" time="0.630364" status="run">
+	<testcase name="10_pbr_no_lights_fresnel_exact" classname="10_pbr_no_lights_fresnel_exact" time="0.690786" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2953,14 +2953,14 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 63.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 65.5 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_guide_environment_only" classname="10_pbr_guide_environment_only" time="0.836326" status="run">
+	<testcase name="10_pbr_guide_environment_only" classname="10_pbr_guide_environment_only" time="0.885989" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -2969,31 +2969,31 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/assets/scenes/environment.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-environment light: 256x128, maps built in 10.1 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.011 (64), prefiltered 0.150 (64)
-2 pipeline(s) built for 2 variant(s) of the plan in 205.4 ms
+environment light: 256x128, maps built in 11.7 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.018 (64), prefiltered 0.182 (64)
+2 pipeline(s) built for 2 variant(s) of the plan in 212.2 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_guide_max_lights_0" classname="10_pbr_guide_max_lights_0" time="0.735007" status="run">
+	<testcase name="10_pbr_guide_max_lights_0" classname="10_pbr_guide_max_lights_0" time="0.781918" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--validation;strict;--size;32x24;--brdf;guide;--max-lights;0
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 0 lights, ambient light
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-2 pipeline(s) built for 2 variant(s) of the plan in 146.5 ms
+2 pipeline(s) built for 2 variant(s) of the plan in 150.2 ms
 frames rendered: 1
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_max_exponent_rgba16f_exposure_2" classname="10_pbr_max_exponent_rgba16f_exposure_2" time="0.673229" status="run">
+	<testcase name="10_pbr_max_exponent_rgba16f_exposure_2" classname="10_pbr_max_exponent_rgba16f_exposure_2" time="0.72182" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -3002,8 +3002,8 @@ frames rendered: 1
 ---- stdout:
 scene /work/main/tests/data/scenes/max_exponent_environment.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-environment light: 8x4, maps built in 7.9 ms; GPU ms: irradiance 0.026 (64 samples), BRDF table 0.031 (256), prefiltered 0.465 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
+environment light: 8x4, maps built in 12.0 ms; GPU ms: irradiance 0.032 (64 samples), BRDF table 0.038 (256), prefiltered 0.498 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 51.3 ms
 wrote /work/main/build/ci/tests/out/10_max_exponent_rgba16f_2.png
 frames rendered: 1
 
@@ -3015,7 +3015,7 @@ uniform: 0 of 768 pixels are not 255 255 255
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_max_exponent_rgba16f_exposure_1e6" classname="10_pbr_max_exponent_rgba16f_exposure_1e6" time="0.68333" status="run">
+	<testcase name="10_pbr_max_exponent_rgba16f_exposure_1e6" classname="10_pbr_max_exponent_rgba16f_exposure_1e6" time="0.706368" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -3024,8 +3024,8 @@ uniform: 0 of 768 pixels are not 255 255 255
 ---- stdout:
 scene /work/main/tests/data/scenes/max_exponent_environment.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-environment light: 8x4, maps built in 8.7 ms; GPU ms: irradiance 0.026 (64 samples), BRDF table 0.031 (256), prefiltered 0.469 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 51.7 ms
+environment light: 8x4, maps built in 9.9 ms; GPU ms: irradiance 0.032 (64 samples), BRDF table 0.038 (256), prefiltered 0.498 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
 wrote /work/main/build/ci/tests/out/10_max_exponent_rgba16f_1e6.png
 frames rendered: 1
 
@@ -3037,7 +3037,7 @@ uniform: 0 of 768 pixels are not 255 255 255
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_max_exponent_rgba32f_exposure_2" classname="10_pbr_max_exponent_rgba32f_exposure_2" time="0.667418" status="run">
+	<testcase name="10_pbr_max_exponent_rgba32f_exposure_2" classname="10_pbr_max_exponent_rgba32f_exposure_2" time="0.720961" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -3046,8 +3046,8 @@ uniform: 0 of 768 pixels are not 255 255 255
 ---- stdout:
 scene /work/main/tests/data/scenes/max_exponent_environment.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-environment light: 8x4, maps built in 7.6 ms; GPU ms: irradiance 0.026 (64 samples), BRDF table 0.031 (256), prefiltered 0.469 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 51.0 ms
+environment light: 8x4, maps built in 10.2 ms; GPU ms: irradiance 0.032 (64 samples), BRDF table 0.038 (256), prefiltered 0.498 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 51.9 ms
 wrote /work/main/build/ci/tests/out/10_max_exponent_rgba32f_2.png
 frames rendered: 1
 
@@ -3059,7 +3059,7 @@ uniform: 0 of 768 pixels are not 255 255 255
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_max_exponent_rgba32f_exposure_1e6" classname="10_pbr_max_exponent_rgba32f_exposure_1e6" time="0.679313" status="run">
+	<testcase name="10_pbr_max_exponent_rgba32f_exposure_1e6" classname="10_pbr_max_exponent_rgba32f_exposure_1e6" time="0.719193" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
@@ -3068,8 +3068,8 @@ uniform: 0 of 768 pixels are not 255 255 255
 ---- stdout:
 scene /work/main/tests/data/scenes/max_exponent_environment.json: 1 objects, 1 meshes (3968 triangles), 1 materials, 0 images, 0 lights, an environment image
 10_pbr on NVIDIA H100 80GB HBM3, 32x24, headless
-environment light: 8x4, maps built in 7.2 ms; GPU ms: irradiance 0.026 (64 samples), BRDF table 0.031 (256), prefiltered 0.469 (256)
-1 pipeline(s) built for 1 variant(s) of the plan in 50.3 ms
+environment light: 8x4, maps built in 11.8 ms; GPU ms: irradiance 0.032 (64 samples), BRDF table 0.040 (256), prefiltered 0.498 (256)
+1 pipeline(s) built for 1 variant(s) of the plan in 51.4 ms
 wrote /work/main/build/ci/tests/out/10_max_exponent_rgba32f_1e6.png
 frames rendered: 1
 
@@ -3081,14 +3081,14 @@ uniform: 0 of 768 pixels are not 255 255 255
 
 </system-out>
 	</testcase>
-	<testcase name="10_pbr_bad_overlay" classname="10_pbr_bad_overlay" time="0.204045" status="run">
+	<testcase name="10_pbr_bad_overlay" classname="10_pbr_bad_overlay" time="0.216014" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/10_pbr;--headless;--overlay;yes
 ---- exit: 2
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/default.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, ambient light
 
 ---- stderr:
 10_pbr: error: --overlay expects on or off, not "yes"
@@ -3108,7 +3108,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_integrate_euler" classname="11_particles_integrate_euler" time="0.929084" status="run">
+	<testcase name="11_particles_integrate_euler" classname="11_particles_integrate_euler" time="0.981067" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3122,13 +3122,13 @@ particles: 256 from 2 emitter(s), integrator euler, 2 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 59.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 61.2 ms
 particle update: 256 invocations per workgroup, 990 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buffer;...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_integrate_semi-implicit" classname="11_particles_integrate_semi-implicit" time="0.85596" status="run">
+	<testcase name="11_particles_integrate_semi-implicit" classname="11_particles_integrate_semi-implicit" time="0.942881" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
@@ -3142,13 +3142,13 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.5 ms
 particle update: 256 invocations per workgroup, 990 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_integrate_verlet" classname="11_particles_integrate_verlet" time="0.876586" status="run">
+	<testcase name="11_particles_integrate_verlet" classname="11_particles_integrate_verlet" time="0.91763" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3162,13 +3162,13 @@ particles: 256 from 2 emitter(s), integrator verlet, 2 substep(s) per frame at l
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.5 ms
 particle update: 256 invocations per workgroup, 1005 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buf...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_integrate_rk4" classname="11_particles_integrate_rk4" time="0.887503" status="run">
+	<testcase name="11_particles_integrate_rk4" classname="11_particles_integrate_rk4" time="0.934574" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3182,13 +3182,13 @@ particles: 256 from 2 emitter(s), integrator rk4, 2 substep(s) per frame at leas
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.6 ms
 particle update: 256 invocations per workgroup, 1042 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buffer; buff...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_same_events" classname="11_particles_same_events" time="0.717151" status="run">
+	<testcase name="11_particles_same_events" classname="11_particles_same_events" time="0.764608" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3202,13 +3202,13 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 44.3 ms
 particle update: 256 invocations per workgroup, 990 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the f...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_integrate_exact" classname="11_particles_integrate_exact" time="0.863429" status="run">
+	<testcase name="11_particles_integrate_exact" classname="11_particles_integrate_exact" time="0.916051" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3222,13 +3222,13 @@ particles: 4 from 1 emitter(s), integrator exact, 1 substep(s) per frame at leas
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.0 ms
 particle update: 256 invocations per workgroup, 1017 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buffer; buffer barri...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_closed_form_projectile" classname="11_particles_closed_form_projectile" time="0.863935" status="run">
+	<testcase name="11_particles_closed_form_projectile" classname="11_particles_closed_form_projectile" time="0.945108" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3242,13 +3242,13 @@ particles: 4 from 1 emitter(s), integrator exact, 1 substep(s) per frame at leas
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 46.5 ms
 particle update: 256 invocations per workgroup, 952 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_closed_form_drag" classname="11_particles_closed_form_drag" time="0.721047" status="run">
+	<testcase name="11_particles_closed_form_drag" classname="11_particles_closed_form_drag" time="0.812103" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3262,13 +3262,13 @@ particles: 4 from 1 emitter(s), integrator exact, 1 substep(s) per frame at leas
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.8 ms
 particle update: 256 invocations per workgroup, 1017 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buffer; buffer bar...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_euler_64" classname="11_particles_order_orbit_order_euler_64" time="0.854735" status="run">
+	<testcase name="11_particles_order_orbit_order_euler_64" classname="11_particles_order_orbit_order_euler_64" time="0.916031" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3282,13 +3282,13 @@ particles: 2 from 2 emitter(s), integrator euler, 64 substep(s) per frame at lea
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 39.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.9 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_euler_128" classname="11_particles_order_orbit_order_euler_128" time="0.712872" status="run">
+	<testcase name="11_particles_order_orbit_order_euler_128" classname="11_particles_order_orbit_order_euler_128" time="0.771075" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3302,13 +3302,13 @@ particles: 2 from 2 emitter(s), integrator euler, 128 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.5 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles
 particle update: on ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_euler_256" classname="11_particles_order_orbit_order_euler_256" time="0.697504" status="run">
+	<testcase name="11_particles_order_orbit_order_euler_256" classname="11_particles_order_orbit_order_euler_256" time="0.765924" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3322,13 +3322,13 @@ particles: 2 from 2 emitter(s), integrator euler, 256 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.9 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles
 particle update: on ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_euler" classname="11_particles_order_orbit_order_euler" time="0.191153" status="run">
+	<testcase name="11_particles_order_orbit_order_euler" classname="11_particles_order_orbit_order_euler" time="0.216269" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3346,7 +3346,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_euler_64" classname="11_particles_order_orbit_drag_order_euler_64" time="0.830757" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_euler_64" classname="11_particles_order_orbit_drag_order_euler_64" time="0.909727" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3360,13 +3360,13 @@ particles: 2 from 2 emitter(s), integrator euler, 64 substep(s) per frame at lea
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
 particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB of particles
 particle upda...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_euler_128" classname="11_particles_order_orbit_drag_order_euler_128" time="0.704808" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_euler_128" classname="11_particles_order_orbit_drag_order_euler_128" time="0.76323" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3380,13 +3380,13 @@ particles: 2 from 2 emitter(s), integrator euler, 128 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.7 ms
 particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB of particles
 particle u...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_euler_256" classname="11_particles_order_orbit_drag_order_euler_256" time="0.715583" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_euler_256" classname="11_particles_order_orbit_drag_order_euler_256" time="0.753359" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3400,13 +3400,13 @@ particles: 2 from 2 emitter(s), integrator euler, 256 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.7 ms
 particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB of particles
 particle u...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_euler" classname="11_particles_order_orbit_drag_order_euler" time="0.199968" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_euler" classname="11_particles_order_orbit_drag_order_euler" time="0.212527" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3424,7 +3424,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_semi-implicit_64" classname="11_particles_order_orbit_order_semi-implicit_64" time="0.8509" status="run">
+	<testcase name="11_particles_order_orbit_order_semi-implicit_64" classname="11_particles_order_orbit_order_semi-implicit_64" time="0.938324" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3438,12 +3438,12 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 64 substep(s) per fram
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 43.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.9 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_semi-implicit_128" classname="11_particles_order_orbit_order_semi-implicit_128" time="0.701851" status="run">
+	<testcase name="11_particles_order_orbit_order_semi-implicit_128" classname="11_particles_order_orbit_order_semi-implicit_128" time="0.766271" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3457,12 +3457,12 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 128 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.6 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of partic...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_semi-implicit_256" classname="11_particles_order_orbit_order_semi-implicit_256" time="0.699955" status="run">
+	<testcase name="11_particles_order_orbit_order_semi-implicit_256" classname="11_particles_order_orbit_order_semi-implicit_256" time="0.753062" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3476,12 +3476,12 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 256 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.3 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of partic...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_semi-implicit" classname="11_particles_order_orbit_order_semi-implicit" time="0.202182" status="run">
+	<testcase name="11_particles_order_orbit_order_semi-implicit" classname="11_particles_order_orbit_order_semi-implicit" time="0.216749" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3499,7 +3499,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_64" classname="11_particles_order_orbit_drag_order_semi-implicit_64" time="0.843399" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_64" classname="11_particles_order_orbit_drag_order_semi-implicit_64" time="0.910567" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3513,12 +3513,12 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 64 substep(s) per fram
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.3 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 44.0 ms
 particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB of...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_128" classname="11_particles_order_orbit_drag_order_semi-implicit_128" time="0.701225" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_128" classname="11_particles_order_orbit_drag_order_semi-implicit_128" time="0.75231" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3532,12 +3532,12 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 128 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.7 ms
 particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_256" classname="11_particles_order_orbit_drag_order_semi-implicit_256" time="0.71817" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_semi-implicit_256" classname="11_particles_order_orbit_drag_order_semi-implicit_256" time="0.755443" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3556,7 +3556,7 @@ particle update: 256 invocations per workgroup, 964 SPIR-V instructions, 0.0 MiB
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_semi-implicit" classname="11_particles_order_orbit_drag_order_semi-implicit" time="0.199866" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_semi-implicit" classname="11_particles_order_orbit_drag_order_semi-implicit" time="0.213759" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3574,7 +3574,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_verlet_8" classname="11_particles_order_orbit_order_verlet_8" time="0.864431" status="run">
+	<testcase name="11_particles_order_orbit_order_verlet_8" classname="11_particles_order_orbit_order_verlet_8" time="0.926273" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3588,13 +3588,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 8 substep(s) per frame at lea
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.1 ms
 particle update: 256 invocations per workgroup, 973 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the g...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_verlet_16" classname="11_particles_order_orbit_order_verlet_16" time="0.699938" status="run">
+	<testcase name="11_particles_order_orbit_order_verlet_16" classname="11_particles_order_orbit_order_verlet_16" time="0.76053" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3608,13 +3608,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 16 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.5 ms
 particle update: 256 invocations per workgroup, 973 SPIR-V instructions, 0.0 MiB of particles
 particle update: on th...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_verlet_32" classname="11_particles_order_orbit_order_verlet_32" time="0.698588" status="run">
+	<testcase name="11_particles_order_orbit_order_verlet_32" classname="11_particles_order_orbit_order_verlet_32" time="0.76258" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3628,13 +3628,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 32 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.4 ms
 particle update: 256 invocations per workgroup, 973 SPIR-V instructions, 0.0 MiB of particles
 particle update: on th...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_verlet" classname="11_particles_order_orbit_order_verlet" time="0.199905" status="run">
+	<testcase name="11_particles_order_orbit_order_verlet" classname="11_particles_order_orbit_order_verlet" time="0.211921" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3652,7 +3652,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_verlet_8" classname="11_particles_order_orbit_drag_order_verlet_8" time="0.854308" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_verlet_8" classname="11_particles_order_orbit_drag_order_verlet_8" time="0.916949" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3666,13 +3666,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 8 substep(s) per frame at lea
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.0 ms
 particle update: 256 invocations per workgroup, 978 SPIR-V instructions, 0.0 MiB of particles
 particle update...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_verlet_16" classname="11_particles_order_orbit_drag_order_verlet_16" time="0.692077" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_verlet_16" classname="11_particles_order_orbit_drag_order_verlet_16" time="0.774524" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3686,13 +3686,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 16 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.9 ms
 particle update: 256 invocations per workgroup, 978 SPIR-V instructions, 0.0 MiB of particles
 particle upd...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_verlet_32" classname="11_particles_order_orbit_drag_order_verlet_32" time="0.695725" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_verlet_32" classname="11_particles_order_orbit_drag_order_verlet_32" time="0.756474" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3706,13 +3706,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 32 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 43.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.6 ms
 particle update: 256 invocations per workgroup, 978 SPIR-V instructions, 0.0 MiB of particles
 particle upd...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_verlet" classname="11_particles_order_orbit_drag_order_verlet" time="0.202492" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_verlet" classname="11_particles_order_orbit_drag_order_verlet" time="0.216588" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3730,7 +3730,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_rk4_8" classname="11_particles_order_orbit_order_rk4_8" time="0.85599" status="run">
+	<testcase name="11_particles_order_orbit_order_rk4_8" classname="11_particles_order_orbit_order_rk4_8" time="0.918635" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3744,13 +3744,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 8 substep(s) per frame at least,
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.5 ms
 particle update: 256 invocations per workgroup, 1008 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_rk4_16" classname="11_particles_order_orbit_order_rk4_16" time="0.699263" status="run">
+	<testcase name="11_particles_order_orbit_order_rk4_16" classname="11_particles_order_orbit_order_rk4_16" time="0.746833" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3764,13 +3764,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 16 substep(s) per frame at least
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 41.7 ms
 particle update: 256 invocations per workgroup, 1008 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphi...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_rk4_32" classname="11_particles_order_orbit_order_rk4_32" time="0.703727" status="run">
+	<testcase name="11_particles_order_orbit_order_rk4_32" classname="11_particles_order_orbit_order_rk4_32" time="0.749787" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3784,13 +3784,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 32 substep(s) per frame at least
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.9 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.2 ms
 particle update: 256 invocations per workgroup, 1008 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphi...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_order_rk4" classname="11_particles_order_orbit_order_rk4" time="0.200252" status="run">
+	<testcase name="11_particles_order_orbit_order_rk4" classname="11_particles_order_orbit_order_rk4" time="0.214266" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3808,7 +3808,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_rk4_8" classname="11_particles_order_orbit_drag_order_rk4_8" time="0.858898" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_rk4_8" classname="11_particles_order_orbit_drag_order_rk4_8" time="0.907952" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3822,13 +3822,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 8 substep(s) per frame at least,
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.5 ms
 particle update: 256 invocations per workgroup, 1013 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_rk4_16" classname="11_particles_order_orbit_drag_order_rk4_16" time="0.719099" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_rk4_16" classname="11_particles_order_orbit_drag_order_rk4_16" time="0.743767" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3842,13 +3842,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 16 substep(s) per frame at least
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.3 ms
 particle update: 256 invocations per workgroup, 1013 SPIR-V instructions, 0.0 MiB of particles
 particle update: on ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_rk4_32" classname="11_particles_order_orbit_drag_order_rk4_32" time="0.707406" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_rk4_32" classname="11_particles_order_orbit_drag_order_rk4_32" time="0.763418" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3862,13 +3862,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 32 substep(s) per frame at least
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.1 ms
 particle update: 256 invocations per workgroup, 1013 SPIR-V instructions, 0.0 MiB of particles
 particle update: on ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_order_orbit_drag_order_rk4" classname="11_particles_order_orbit_drag_order_rk4" time="0.202976" status="run">
+	<testcase name="11_particles_order_orbit_drag_order_rk4" classname="11_particles_order_orbit_drag_order_rk4" time="0.217088" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3886,7 +3886,7 @@ order ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_energy_semi-implicit" classname="11_particles_energy_semi-implicit" time="0.903332" status="run">
+	<testcase name="11_particles_energy_semi-implicit" classname="11_particles_energy_semi-implicit" time="0.963597" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3900,13 +3900,13 @@ particles: 2 from 2 emitter(s), integrator semi-implicit, 20 substep(s) per fram
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.8 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles
 particl...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_energy_verlet" classname="11_particles_energy_verlet" time="0.878302" status="run">
+	<testcase name="11_particles_energy_verlet" classname="11_particles_energy_verlet" time="0.956398" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3920,13 +3920,13 @@ particles: 2 from 2 emitter(s), integrator verlet, 20 substep(s) per frame at le
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.7 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.9 ms
 particle update: 256 invocations per workgroup, 973 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the grap...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_energy_rk4" classname="11_particles_energy_rk4" time="0.894003" status="run">
+	<testcase name="11_particles_energy_rk4" classname="11_particles_energy_rk4" time="0.925587" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3940,13 +3940,13 @@ particles: 2 from 2 emitter(s), integrator rk4, 20 substep(s) per frame at least
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.6 ms
 particle update: 256 invocations per workgroup, 1008 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics que...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_energy_euler" classname="11_particles_energy_euler" time="0.886974" status="run">
+	<testcase name="11_particles_energy_euler" classname="11_particles_energy_euler" time="0.923827" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -3960,93 +3960,93 @@ particles: 2 from 2 emitter(s), integrator euler, 20 substep(s) per frame at lea
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 16x16, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.4 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.7 ms
 particle update: 256 invocations per workgroup, 959 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphic...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_finite_dt_half" classname="11_particles_finite_dt_half" time="1.19982" status="run">
+	<testcase name="11_particles_finite_dt_half" classname="11_particles_finite_dt_half" time="1.26929" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;6;--particles;4096;--dt;0.5;--dump-particles;/work/main/build/ci/tests/out/11_finite_dt_half.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.6 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 291.0 ms
+environment light: 256x128, maps built in 11.8 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.549 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 300.7 ms
 particle update: 256 invocations per workgrou...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_finite_hitch" classname="11_particles_finite_hitch" time="0.881591" status="run">
+	<testcase name="11_particles_finite_hitch" classname="11_particles_finite_hitch" time="0.949857" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;6;--particles;4096;--dt;10;--dump-particles;/work/main/build/ci/tests/out/11_finite_hitch.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 12.3 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.7 ms
+environment light: 256x128, maps built in 16.2 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 114.1 ms
 particle update: 256 invocations per workgroup, ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_finite_late" classname="11_particles_finite_late" time="0.870687" status="run">
+	<testcase name="11_particles_finite_late" classname="11_particles_finite_late" time="0.948659" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;6;--particles;4096;--start-tick;6000000;--dump-particles;/work/main/build/ci/tests/out/11_finite_late.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 8.9 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 113.5 ms
-particle update: 256 invocations per ...
+environment light: 256x128, maps built in 12.1 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 110.5 ms
+particle update: 256 invocations per...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_finite_wrap" classname="11_particles_finite_wrap" time="0.847323" status="run">
+	<testcase name="11_particles_finite_wrap" classname="11_particles_finite_wrap" time="0.912177" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;6;--particles;4096;--start-tick;4294967290;--dump-particles;/work/main/build/ci/tests/out/11_finite_wrap.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.3 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.1 ms
-particle update: 256 invocations ...
+environment light: 256x128, maps built in 9.2 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 110.3 ms
+particle update: 256 invocations p...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_finite_nonfinite" classname="11_particles_finite_nonfinite" time="0.72586" status="run">
+	<testcase name="11_particles_finite_nonfinite" classname="11_particles_finite_nonfinite" time="0.790027" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
@@ -4060,13 +4060,13 @@ particles: 4096 from 1 emitter(s), integrator verlet, 1 substep(s) per frame at 
   attractor: compiled in (forces.attractor)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 46.4 ms
 particle update: 256 invocations per workgroup, 973 SPIR-V instructions, 0.2 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_layout_aos" classname="11_particles_layout_aos" time="0.853842" status="run">
+	<testcase name="11_particles_layout_aos" classname="11_particles_layout_aos" time="0.898934" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4080,13 +4080,13 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.0 ms
 particle update: 256 invocations per workgroup, 968 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buff...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_layout_soa" classname="11_particles_layout_soa" time="0.706463" status="run">
+	<testcase name="11_particles_layout_soa" classname="11_particles_layout_soa" time="0.756618" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4100,13 +4100,13 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.0 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.9 ms
 particle update: 256 invocations per workgroup, 990 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buff...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_layouts_equal" classname="11_particles_layouts_equal" time="0.387889" status="run">
+	<testcase name="11_particles_layouts_equal" classname="11_particles_layouts_equal" time="0.413083" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4118,7 +4118,7 @@ particle update: on the graphics queue (family 0), in the frame's command buff..
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_queue_graphics" classname="11_particles_queue_graphics" time="0.75353" status="run">
+	<testcase name="11_particles_queue_graphics" classname="11_particles_queue_graphics" time="0.785772" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4132,12 +4132,12 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.7 ms
 particle update: 256 invocations per workgroup, 990...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_queue_compute" classname="11_particles_queue_compute" time="0.922695" status="run">
+	<testcase name="11_particles_queue_compute" classname="11_particles_queue_compute" time="0.996402" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4151,12 +4151,12 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 43.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 40.8 ms
 particle update: 256 invocations per workgroup, 990 SP...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_queues_equal" classname="11_particles_queues_equal" time="0.388393" status="run">
+	<testcase name="11_particles_queues_equal" classname="11_particles_queues_equal" time="0.412121" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4168,7 +4168,7 @@ particle update: 256 invocations per workgroup, 990 SP...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_queue_compute_integrate" classname="11_particles_queue_compute_integrate" time="0.751112" status="run">
+	<testcase name="11_particles_queue_compute_integrate" classname="11_particles_queue_compute_integrate" time="0.829219" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4182,13 +4182,13 @@ particles: 256 from 2 emitter(s), integrator verlet, 2 substep(s) per frame at l
   attractor: compiled in (forces.attractor)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.2 ms
 particle update: 256 invocations per workgroup, 1005 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the dedicated compute family 2: its...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_queue_compute_occlusion" classname="11_particles_queue_compute_occlusion" time="0.87668" status="run">
+	<testcase name="11_particles_queue_compute_occlusion" classname="11_particles_queue_compute_occlusion" time="0.912987" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4202,12 +4202,12 @@ particles: 3 from 3 emitter(s), integrator semi-implicit, 1 substep(s) per frame
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 128x128, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 51.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 53.5 ms
 particle update: 256 invocations per workgroup, 944 SPIR-V instructions, 0.0 MiB of partic...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_queue" classname="11_particles_bad_queue" time="0.205837" status="run">
+	<testcase name="11_particles_bad_queue" classname="11_particles_bad_queue" time="0.215069" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4234,7 +4234,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_occlusion" classname="11_particles_occlusion" time="0.705521" status="run">
+	<testcase name="11_particles_occlusion" classname="11_particles_occlusion" time="0.773839" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4248,13 +4248,13 @@ particles: 3 from 3 emitter(s), integrator semi-implicit, 1 substep(s) per frame
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 128x128, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 44.2 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.3 ms
 particle update: 256 invocations per workgroup, 944 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the g...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_occlusion_msaa" classname="11_particles_occlusion_msaa" time="0.710064" status="run">
+	<testcase name="11_particles_occlusion_msaa" classname="11_particles_occlusion_msaa" time="0.746754" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4268,25 +4268,25 @@ particles: 3 from 3 emitter(s), integrator semi-implicit, 1 substep(s) per frame
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 128x128, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 42.1 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 43.2 ms
 particle update: 256 invocations per workgroup, 944 SPIR-V instructions, 0.0 MiB of particles
 particle update: on the graphi...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_count_0" classname="11_particles_count_0" time="0.770243" status="run">
+	<testcase name="11_particles_count_0" classname="11_particles_count_0" time="0.80569" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;3;--dt;0.02;--particles;0;--workgroup;64;--timings;/work/main/build/ci/tests/out/11_count_0.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 0 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   no particles: no update, no draw
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.6 ms; GPU ms: irradiance 0.027 (64 samples), BRDF table 0.031 (256), prefiltered 0.509 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 111.8 ms
+environment light: 256x128, maps built in 15.0 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 114.1 ms
 wrote /work/main/build/ci/tests/out/11_count_0.json
 frames rendered: 3
 
@@ -4294,87 +4294,87 @@ frames rendered: 3
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_count_1" classname="11_particles_count_1" time="0.985359" status="run">
+	<testcase name="11_particles_count_1" classname="11_particles_count_1" time="1.03388" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;3;--dt;0.02;--particles;1;--workgroup;64;--timings;/work/main/build/ci/tests/out/11_count_1.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 1 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.8 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.6 ms
+environment light: 256x128, maps built in 15.0 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 113.3 ms
 particle update: 64 invocations per workgroup, 97...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_count_257" classname="11_particles_count_257" time="0.839856" status="run">
+	<testcase name="11_particles_count_257" classname="11_particles_count_257" time="0.869199" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;3;--dt;0.02;--particles;257;--workgroup;64;--timings;/work/main/build/ci/tests/out/11_count_257.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 257 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 8.8 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 113.7 ms
-particle update: 64 invocations per workgrou...
+environment light: 256x128, maps built in 14.1 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 113.8 ms
+particle update: 64 invocations per workgro...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_count_1048576" classname="11_particles_count_1048576" time="0.859615" status="run">
+	<testcase name="11_particles_count_1048576" classname="11_particles_count_1048576" time="0.891927" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;3;--dt;0.02;--particles;1048576;--workgroup;64;--timings;/work/main/build/ci/tests/out/11_count_1048576.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 1048576 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.9 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.8 ms
+environment light: 256x128, maps built in 14.5 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.546 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 112.6 ms
 particle update: 64 invocations...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_default" classname="11_particles_default" time="0.873422" status="run">
+	<testcase name="11_particles_default" classname="11_particles_default" time="0.939976" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;320x180;--frames;30;--dt;0.033;--output;/work/main/build/ci/tests/out/11_default.png;--output-float;/work/main/build/ci/tests/out/11_default.pfm
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 65536 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 320x180, headless
-environment light: 256x128, maps built in 8.8 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 113.9 ms
-particle up...
+environment light: 256x128, maps built in 14.9 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.546 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 111.1 ms
+particle u...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_default_finite" classname="11_particles_default_finite" time="0.206086" status="run">
+	<testcase name="11_particles_default_finite" classname="11_particles_default_finite" time="0.211731" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4388,7 +4388,7 @@ finite ok
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_points" classname="11_particles_points" time="0.848198" status="run">
+	<testcase name="11_particles_points" classname="11_particles_points" time="0.904039" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4402,7 +4402,7 @@ particles: 5000 from 1 emitter(s), integrator semi-implicit, 1 substep(s) per fr
   attractor: left out (no forces.attractor, or zero strength)
   ground: left out (no forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 41.8 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 42.3 ms
 particle update: 256 invocations per workgroup, 928 SPIR-V instructions, 0.2 MiB of particles
 particle update: on the graphics queue (family 0), in the frame's command buffer; buffer barriers order it with the draw
 frames rendered: 10
@@ -4411,27 +4411,27 @@ frames rendered: 10
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_compare_bandwidth" classname="11_particles_compare_bandwidth" time="0.83595" status="run">
+	<testcase name="11_particles_compare_bandwidth" classname="11_particles_compare_bandwidth" time="0.886518" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--frames;3;--particles;65536;--compare-bandwidth;--timings;/work/main/build/ci/tests/out/11_bandwidth.json
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 65536 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.4 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.0 ms
+environment light: 256x128, maps built in 14.0 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.548 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 110.3 ms
 particle update: 256 invocations per workgro...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_print_plan" classname="11_particles_print_plan" time="0.281009" status="run">
+	<testcase name="11_particles_print_plan" classname="11_particles_print_plan" time="0.294011" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
@@ -4450,7 +4450,7 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_print_plan_absent" classname="11_particles_print_plan_absent" time="0.283955" status="run">
+	<testcase name="11_particles_print_plan_absent" classname="11_particles_print_plan_absent" time="0.293935" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4469,7 +4469,7 @@ particles: 4 from 1 emitter(s), integrator exact, 1 substep(s) per frame at leas
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_quality_high" classname="11_particles_quality_high" time="0.287245" status="run">
+	<testcase name="11_particles_quality_high" classname="11_particles_quality_high" time="0.294252" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4488,7 +4488,7 @@ particles: 256 from 2 emitter(s), integrator verlet, 2 substep(s) per frame at l
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_quality_low" classname="11_particles_quality_low" time="0.286651" status="run">
+	<testcase name="11_particles_quality_low" classname="11_particles_quality_low" time="0.292659" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4507,7 +4507,7 @@ particles: 256 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per fra
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_quality_exact_kept" classname="11_particles_quality_exact_kept" time="0.284658" status="run">
+	<testcase name="11_particles_quality_exact_kept" classname="11_particles_quality_exact_kept" time="0.290485" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4526,7 +4526,7 @@ particles: 4 from 1 emitter(s), integrator exact, 1 substep(s) per frame at leas
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_quality_flag_wins" classname="11_particles_quality_flag_wins" time="0.280885" status="run">
+	<testcase name="11_particles_quality_flag_wins" classname="11_particles_quality_flag_wins" time="0.2928" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4544,47 +4544,47 @@ particles: 256 from 2 emitter(s), integrator euler, 2 substep(s) per frame at le
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_pass" classname="11_particles_pass" time="0.842941" status="run">
+	<testcase name="11_particles_pass" classname="11_particles_pass" time="0.890113" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--size;160x90;--frames;4;--dt;0.05;--particles;4096;--output;/work/main/build/ci/tests/out/11_pass.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 160x90, headless
-environment light: 256x128, maps built in 11.9 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.512 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 112.5 ms
+environment light: 256x128, maps built in 15.4 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 113.1 ms
 particle update: 256 invocations per workgroup, 979 SPIR-V in...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_dynamic" classname="11_particles_dynamic" time="0.828441" status="run">
+	<testcase name="11_particles_dynamic" classname="11_particles_dynamic" time="0.891106" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--size;160x90;--frames;4;--dt;0.05;--particles;4096;--dynamic-rendering;--output;/work/main/build/ci/tests/out/11_particles_dynamic.png;--headless;--validation;strict
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 160x90, headless
-environment light: 256x128, maps built in 11.8 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 107.7 ms
+environment light: 256x128, maps built in 13.9 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.544 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 112.9 ms
 particle update: 256 invocat...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_integrator" classname="11_particles_bad_integrator" time="0.204432" status="run">
+	<testcase name="11_particles_bad_integrator" classname="11_particles_bad_integrator" time="0.213834" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
@@ -4597,7 +4597,7 @@ particle update: 256 invocat...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_exact_attractor" classname="11_particles_bad_exact_attractor" time="0.200302" status="run">
+	<testcase name="11_particles_bad_exact_attractor" classname="11_particles_bad_exact_attractor" time="0.215399" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4610,7 +4610,7 @@ particle update: 256 invocat...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_life" classname="11_particles_bad_life" time="0.203299" status="run">
+	<testcase name="11_particles_bad_life" classname="11_particles_bad_life" time="0.215181" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles;asan"/>
 		</properties>
@@ -4623,7 +4623,7 @@ particle update: 256 invocat...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_no_emitter" classname="11_particles_bad_no_emitter" time="0.20208" status="run">
+	<testcase name="11_particles_bad_no_emitter" classname="11_particles_bad_no_emitter" time="0.211528" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4636,7 +4636,7 @@ particle update: 256 invocat...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_restitution" classname="11_particles_bad_restitution" time="0.200287" status="run">
+	<testcase name="11_particles_bad_restitution" classname="11_particles_bad_restitution" time="0.213237" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4649,51 +4649,51 @@ particle update: 256 invocat...
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_too_many" classname="11_particles_too_many" time="0.768169" status="run">
+	<testcase name="11_particles_too_many" classname="11_particles_too_many" time="0.80272" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--particles;268435456;--output;/work/main/build/ci/tests/out/11_too_many.png
 ---- exit: 1
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 268435456 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 12.5 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 111.8 ms
+environment light: 256x128, maps built in 13.2 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 112.7 ms
 
 ---- stderr:
 11_compute_particles: error: --particles 268435456: the ...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_workgroup" classname="11_particles_bad_workgroup" time="0.763517" status="run">
+	<testcase name="11_particles_bad_workgroup" classname="11_particles_bad_workgroup" time="0.802397" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;64x48;--particles;16;--workgroup;100000
 ---- exit: 2
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 16 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-environment light: 256x128, maps built in 11.5 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 113.7 ms
+environment light: 256x128, maps built in 14.7 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.544 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 112.9 ms
 
 ---- stderr:
 11_compute_particles: error: --workgroup 100000: NVIDIA H100 80GB HBM3 allows 1 to 1024 invocations (maxCo...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_layout" classname="11_particles_bad_layout" time="0.204235" status="run">
+	<testcase name="11_particles_bad_layout" classname="11_particles_bad_layout" time="0.21367" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4720,7 +4720,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_bad_integrator_flag" classname="11_particles_bad_integrator_flag" time="0.208802" status="run">
+	<testcase name="11_particles_bad_integrator_flag" classname="11_particles_bad_integrator_flag" time="0.215418" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4747,7 +4747,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_exact_with_attractor" classname="11_particles_exact_with_attractor" time="0.204214" status="run">
+	<testcase name="11_particles_exact_with_attractor" classname="11_particles_exact_with_attractor" time="0.211081" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4773,7 +4773,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_dump_every_alone" classname="11_particles_dump_every_alone" time="0.205911" status="run">
+	<testcase name="11_particles_dump_every_alone" classname="11_particles_dump_every_alone" time="0.212768" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4800,7 +4800,7 @@ options:
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_guide_no_lights" classname="11_particles_guide_no_lights" time="0.647445" status="run">
+	<testcase name="11_particles_guide_no_lights" classname="11_particles_guide_no_lights" time="0.675084" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4811,54 +4811,54 @@ scene /work/main/tests/data/scenes/plan_no_lights.json: 1 objects, 1 meshes (396
 particles: 0 from 0 emitter(s), integrator semi-implicit, 1 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   no particles: no update, no draw
 11_compute_particles on NVIDIA H100 80GB HBM3, 64x48, headless
-1 pipeline(s) built for 1 variant(s) of the plan in 59.6 ms
+1 pipeline(s) built for 1 variant(s) of the plan in 61.9 ms
 frames rendered: 2
 
 ---- stderr:
 
 </system-out>
 	</testcase>
-	<testcase name="11_particles_overlay" classname="11_particles_overlay" time="1.02631" status="run">
+	<testcase name="11_particles_overlay" classname="11_particles_overlay" time="1.05649" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;320x180;--particles;4096;--update-queue;compute;--frames;4;--overlay;on;--output;/work/main/build/ci/tests/out/11_overlay.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 320x180, headless
-environment light: 256x128, maps built in 10.9 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 111.3 ms
+environment light: 256x128, maps built in 14.1 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 112.0 ms
 particle update: 256 invocatio...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_overlay_off" classname="11_particles_overlay_off" time="0.853235" status="run">
+	<testcase name="11_particles_overlay_off" classname="11_particles_overlay_off" time="0.880747" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
 		<system-out>---- command: /work/main/build/ci/bin/11_compute_particles;--headless;--validation;strict;--size;320x180;--particles;4096;--update-queue;compute;--frames;4;--overlay;off;--output;/work/main/build/ci/tests/out/11_overlay_off.png
 ---- exit: 0
 ---- stdout:
-scene /tmp/tmp.GFLpzy8fv2/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
+scene /tmp/tmp.4Dv7H0mL1g/build/assets/scenes/particles.json: 26 objects, 2 meshes (3970 triangles), 26 materials, 3 images, 4 lights, an environment image
 particles: 4096 from 2 emitter(s), integrator semi-implicit, 2 substep(s) per frame at least, steps of at most 0.01667 s, SoA, drawn as billboards
   gravity: compiled in (forces.gravity)
   drag: compiled in (forces.drag &gt; 0)
   attractor: left out (no forces.attractor, or zero strength)
   ground: compiled in (forces.ground)
 11_compute_particles on NVIDIA H100 80GB HBM3, 320x180, headless
-environment light: 256x128, maps built in 10.0 ms; GPU ms: irradiance 0.028 (64 samples), BRDF table 0.031 (256), prefiltered 0.516 (256)
-2 pipeline(s) built for 2 variant(s) of the plan in 111.4 ms
+environment light: 256x128, maps built in 14.3 ms; GPU ms: irradiance 0.034 (64 samples), BRDF table 0.038 (256), prefiltered 0.545 (256)
+2 pipeline(s) built for 2 variant(s) of the plan in 109.7 ms
 particle update: 256 invo...
 [This part of the test output was removed since it exceeds the threshold of 1024 bytes.]
 </system-out>
 	</testcase>
-	<testcase name="11_particles_overlay_drawn" classname="11_particles_overlay_drawn" time="0.204062" status="run">
+	<testcase name="11_particles_overlay_drawn" classname="11_particles_overlay_drawn" time="0.211947" status="run">
 		<properties>
 			<property name="cmake_labels" value="11_compute_particles"/>
 		</properties>
@@ -4871,14 +4871,14 @@ differ: 53658 of 57600 pixels differ by more than 8 (at least 2880 wanted)
 
 </system-out>
 	</testcase>
-	<testcase name="docs_output_10_print_plan" classname="docs_output_10_print_plan" time="0.193824" status="run">
+	<testcase name="docs_output_10_print_plan" classname="docs_output_10_print_plan" time="0.205525" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;docs"/>
 		</properties>
 		<system-out>printed_output: /work/main/docs/data/outputs/10_pbr_print_plan.txt is what the program prints
 </system-out>
 	</testcase>
-	<testcase name="docs_output_10_default_scene" classname="docs_output_10_default_scene" time="0.088146" status="run">
+	<testcase name="docs_output_10_default_scene" classname="docs_output_10_default_scene" time="0.105801" status="run">
 		<properties>
 			<property name="cmake_labels" value="10_pbr;docs"/>
 		</properties>
