@@ -115,6 +115,7 @@ KnobTurn PbrRenderer::turnKnobs() {
         const auto start = std::chrono::steady_clock::now();
         loop_.waitIdle();
         msaa_ = next;
+        settings_.presetChanged = true; // the quality preset's data no longer describes the run
         rebuildHdrPass();
         std::printf("knob: MSAA %ux (M): the HDR pass, its images and the scene's pipelines rebuilt in %.1f ms\n",
                     msaa_, msSince(start));
@@ -184,8 +185,9 @@ std::string PbrRenderer::knobReport() const {
     report += std::string("  tone map ") + toneMapName(scene_.toneMap) + " (T)" +
               measuredSetting("tone_map.csv", toneMapName(scene_.toneMap)) + "\n";
     report += "  MSAA " + msaa + " (M)" + measuredSetting("pbr_msaa.csv", msaa) + "\n";
-    report +=
-        "  quality " + settings_.quality + " (Q)" + measuredSetting("quality_presets.csv", settings_.quality) + "\n";
+    // The preset's data, and whether a flag or M has changed one of its values since.
+    report += "  quality " + settings_.quality + " (Q)" + (settings_.presetChanged ? ", since changed" : "") +
+              measuredSetting("quality_presets.csv", settings_.quality) + "\n";
     return report;
 }
 

@@ -42,6 +42,7 @@ inline constexpr DepthMode kPbrDepth{.reverseZ = true};
 // What the flags ask of the renderer (defaults: the "medium" quality preset).
 struct PbrSettings {
     std::string quality = "medium"; // --quality: the preset the values below started from
+    bool presetChanged = false;     // a flag (or the MSAA knob) changed one of its values
     VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
     uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
     bool msaaExact = false; // --msaa given

@@ -88,6 +88,7 @@ const Quality& quality(const Options& options) {
 
 void applyPreset(PbrSettings& s, const Quality& q) {
     s.quality = q.name;
+    s.presetChanged = false;
     s.hdr = q.hdr;
     s.msaa = q.msaa;
     s.msaaExact = false;
@@ -162,6 +163,8 @@ PbrSettings pbrSettings(const Options& options) {
     s.ibl.prefilterSamples = options.uintValue("--prefilter-samples", preset.prefilterSamples, 1, 1u << 16);
     s.ibl.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
     s.ibl.prefilterWidth = options.uintValue("--prefilter-width", s.ibl.prefilterWidth, 16, 4096);
+    for (const char* flag : {"--hdr-format", "--msaa", "--irradiance-samples", "--prefilter-samples", "--lut-samples"})
+        s.presetChanged = s.presetChanged || options.has(flag);
     return s;
 }
 
