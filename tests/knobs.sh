@@ -15,9 +15,6 @@ shift 5
 headless_frame "$out/start-headless.png" --overlay off "$@"
 
 start_window --overlay off "$@"
-logged() { # logged REGEX WHAT
-  grep -qE "$1" "$out/window.log" || { cat "$out/window.log"; echo "$2"; exit 1; }
-}
 shot start
 "$imgcheck" compare "$out/start.png" "$out/start-headless.png" 2 0.001 || { echo "the window's first frame is not the headless image"; exit 1; }
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
@@ -36,24 +33,24 @@ logged_within '^knob: tone map ' "T printed no tone map"
 shot_changed toned brighter "T"
 next=$(sed -n 's/^knob: tone map \([a-z-]*\) (T): the tone-map pipeline rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
 [ -n "$next" ] && [ "$next" != "$tonemap" ] || { cat "$out/window.log"; echo "T printed no other tone map"; exit 1; }
-logged "^  every draw: .*tone map $next" "the plan printed after T does not name tone map $next"
+logged_within "^  every draw: .*tone map $next" "the plan printed after T does not name tone map $next"
 xdotool key --window "$wid" m
 logged_within '^knob: MSAA ' "M printed no sample count"
 shot_changed sampled toned "M"
 samples=$(sed -n 's/^knob: MSAA \([0-9]*\)x (M): the HDR pass, its images and the scene.s pipelines rebuilt in .* ms$/\1/p' "$out/window.log" | tail -1)
 [ -n "$samples" ] || { cat "$out/window.log"; echo "M printed no sample count"; exit 1; }
-logged "^  every draw: .*; $samples sample\\(s\\) per pixel" "the plan printed after M does not name $samples samples"
+logged_within "^  every draw: .*; $samples sample\\(s\\) per pixel" "the plan printed after M does not name $samples samples"
 # Q: the next preset after the one the run started with, then the one after it. Each changes the
 # image, and the last is what --quality renders headless with the exposure and tone map reached.
 xdotool key --window "$wid" q
 logged_within '^knob: quality ' "Q printed no quality preset"
-shot_changed preset sampled "the first Q"
+shot_changed preset0 sampled "the first Q"
 xdotool windowsize "$wid" 400 300
 sleep 0.3
 xdotool windowsize "$wid" "$w" "$h"
 xdotool key --window "$wid" q
-for _ in $(seq 1 600); do [ "$(grep -c '^knob: quality ' "$out/window.log")" -ge 2 ] && break; sleep 0.1; done
-shot_changed preset2 preset "the second Q"
+logged_within '^knob: quality ' "the second Q printed no quality preset" 2
+shot_changed preset1 preset0 "the second Q"
 mapfile -t presets < <(sed -n 's/^knob: quality \([a-z]*\) (Q): .* in .* ms$/\1/p' "$out/window.log")
 [ "${#presets[@]}" -eq 2 ] && [ "${presets[0]}" != "${presets[1]}" ] \
   || { cat "$out/window.log"; echo "Q twice printed ${#presets[@]} preset(s): ${presets[*]}"; exit 1; }
@@ -72,8 +69,7 @@ headless_frame "$out/flags.png" --overlay off --exposure "$exposure" --tonemap "
 "$imgcheck" compare "$out/sampled.png" "$out/flags.png" 2 0.001 || { echo "the knobs' settings as flags render another image"; exit 1; }
 for i in 0 1; do
   headless_frame "$out/quality$i.png" --overlay off --exposure "$exposure" --tonemap "$next" --quality "${presets[$i]}" "$@"
-  shot_name=$([ "$i" = 0 ] && echo preset || echo preset2)
-  "$imgcheck" compare "$out/$shot_name.png" "$out/quality$i.png" 2 0.001 \
+  "$imgcheck" compare "$out/preset$i.png" "$out/quality$i.png" 2 0.001 \
     || { echo "Q's preset ${presets[$i]} renders another image than --quality ${presets[$i]}"; exit 1; }
 done
 # The comparisons can tell the presets apart: their headless images differ.

@@ -21,7 +21,7 @@ xdotool windowsize "$wid" "$w" "$h"
 sleep 0.5
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 xdotool key --window "$wid" i
-for _ in $(seq 1 600); do [ "$(grep -c '^knob: integrator ' "$out/window.log")" -ge 2 ] && break; sleep 0.1; done
+logged_within '^knob: integrator ' "the second I printed no integrator" 2
 close_window "$xshot" $pid "$wid"
 trap - EXIT
 clean_run "particle knobs run" "$exit_code" "$out/window.log" "$out/window.err"

@@ -1,5 +1,6 @@
 # Sourced by the tests that drive a chapter's window under the Xvfb fixture's display (windowed.sh,
-# lesson_only.sh): starting the program in a window, finding it, taking screenshots, closing it as a close button does, and judging the run.
+# lesson_only.sh, and the scripts that steer a run): starting the program in a window, finding it,
+# taking screenshots, closing it as a close button does, and judging the run.
 # Each function prints what failed and exits 1.
 
 # window_of NAME: the id of the visible window titled NAME, waited for up to 30 s.
@@ -77,10 +78,10 @@ differs() {
   "$imgcheck" differ "$out/$1.png" "$out/$2.png" 0 1e-9 >/dev/null 2>&1 || { echo "$3 did not change the image"; exit 1; }
 }
 
-# logged_within REGEX WHAT: waits up to 60 s for a line of OUTDIR/window.log to match REGEX (what
-# the program prints once an input has taken effect), or WHAT failed.
+# logged_within REGEX WHAT [N]: waits up to 60 s for N lines (default 1) of OUTDIR/window.log to
+# match REGEX (what the program prints once an input has taken effect), or WHAT failed.
 logged_within() {
-  for _ in $(seq 1 600); do grep -qE "$1" "$out/window.log" && return; sleep 0.1; done
+  for _ in $(seq 1 600); do [ "$(grep -cE "$1" "$out/window.log" || true)" -ge "${3:-1}" ] && return; sleep 0.1; done
   cat "$out/window.log"
   echo "$2"
   exit 1

@@ -58,11 +58,17 @@ std::optional<Measured> measured(const std::string& file, const std::string& set
     return std::nullopt;
 }
 
-double msSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+// Whether two settings of the environment light take as many samples in each of its maps.
+bool sameSampleCounts(const IblSettings& a, const IblSettings& b) {
+    return a.irradianceSamples == b.irradianceSamples && a.prefilterSamples == b.prefilterSamples &&
+           a.lutSamples == b.lutSamples;
 }
 
 } // namespace
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 std::string measuredSetting(const std::string& file, const std::string& setting) {
     const std::optional<Measured> m = measured(file, setting);
@@ -107,15 +113,12 @@ KnobTurn PbrRenderer::turnKnobs() {
     // and the materials' and frames' descriptors do not, and stay.
     const bool perSample = settings_.sampleShading || settings_.sampleInputs; // these need more than 1
     if (w.takePressed(GLFW_KEY_M)) {
-        const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
-        const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
         uint32_t next = msaa_;
         do next = next >= 64 ? 1 : next * 2;
-        while (!(offered & next) || (perSample && next == 1));
+        while (!(offeredCounts() & next) || (perSample && next == 1));
         const auto start = std::chrono::steady_clock::now();
         loop_.waitIdle();
         msaa_ = next;
-        settings_.presetChanged = true; // the quality preset's data no longer describes the run
         rebuildHdrPass();
         std::printf("knob: MSAA %ux (M): the HDR pass, its images and the scene's pipelines rebuilt in %.1f ms\n",
                     msaa_, msSince(start));
@@ -130,10 +133,7 @@ KnobTurn PbrRenderer::turnKnobs() {
         while (perSample && offeredSamples(next.msaa) == 1) next = nextQuality(next);
         const auto start = std::chrono::steady_clock::now();
         loop_.waitIdle();
-        const IblSettings& a = settings_.ibl;
-        const IblSettings& b = next.ibl;
-        const bool maps = radiance_ && (a.irradianceSamples != b.irradianceSamples ||
-                                        a.prefilterSamples != b.prefilterSamples || a.lutSamples != b.lutSamples);
+        const bool maps = radiance_ && !sameSampleCounts(settings_.ibl, next.ibl);
         const bool target = next.hdr != settings_.hdr || offeredSamples(next.msaa) != msaa_;
         settings_ = next;
         std::string rebuilt;
@@ -151,7 +151,7 @@ KnobTurn PbrRenderer::turnKnobs() {
         }
         std::printf("knob: quality %s (Q): HDR %s, MSAA %ux, environment samples %u/%u/%u; %s in %.1f ms\n",
                     settings_.quality.c_str(), settings_.hdr == VK_FORMAT_R16G16B16A16_SFLOAT ? "rgba16f" : "rgba32f",
-                    msaa_, b.irradianceSamples, b.prefilterSamples, b.lutSamples,
+                    msaa_, next.ibl.irradianceSamples, next.ibl.prefilterSamples, next.ibl.lutSamples,
                     rebuilt.empty() ? "nothing" : (rebuilt + " rebuilt").c_str(), msSince(start));
         turned = KnobTurn::Plan;
     }
@@ -186,7 +186,10 @@ std::string PbrRenderer::knobReport() const {
               measuredSetting("tone_map.csv", toneMapName(scene_.toneMap)) + "\n";
     report += "  MSAA " + msaa + " (M)" + measuredSetting("pbr_msaa.csv", msaa) + "\n";
     // The preset's data, and whether a flag or M has changed one of its values since.
-    report += "  quality " + settings_.quality + " (Q)" + (settings_.presetChanged ? ", since changed" : "") +
+    const PbrSettings preset = ownPreset(settings_);
+    const bool changed = preset.hdr != settings_.hdr || offeredSamples(preset.msaa) != msaa_ ||
+                         !sameSampleCounts(preset.ibl, settings_.ibl);
+    report += "  quality " + settings_.quality + " (Q)" + (changed ? ", since changed" : "") +
               measuredSetting("quality_presets.csv", settings_.quality) + "\n";
     return report;
 }

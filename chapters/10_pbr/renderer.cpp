@@ -68,7 +68,6 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
 
     // The preset's sample count, or the largest the device offers below it; --msaa exactly, or an error.
     const VkPhysicalDeviceLimits& limits = app.device.info.limits;
-    const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
     msaa_ = settings_.msaaExact ? settings_.msaa : offeredSamples(settings_.msaa);
     if (settings_.halfShading && !app.device.has(Feature::ShaderFloat16))
         throw Error("--shading-precision fp16: " + app.device.info.name + " does not offer the shaderFloat16 feature");
@@ -93,7 +92,7 @@ PbrRenderer::PbrRenderer(RenderApp& app, Scene& scene, const PbrSettings& settin
         }
     }
     samples_ = static_cast<VkSampleCountFlagBits>(msaa_);
-    if ((msaa_ & (msaa_ - 1)) != 0 || (offered & samples_) == 0)
+    if ((msaa_ & (msaa_ - 1)) != 0 || (offeredCounts() & samples_) == 0)
         throw UsageError("--msaa " + std::to_string(msaa_) + ": " + app.device.info.name + " offers " +
                          sampleCountsString(limits.framebufferColorSampleCounts) + " samples");
     plan_ = makePlan(scene_, msaa_);
@@ -157,12 +156,15 @@ void PbrRenderer::createEnvironment() {
     //< ibl
 }
 
+VkSampleCountFlags PbrRenderer::offeredCounts() const {
+    const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
+    return limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+}
+
 // The largest sample count the device offers up to `asked` (1 at least): a preset's count.
 uint32_t PbrRenderer::offeredSamples(uint32_t asked) const {
-    const VkPhysicalDeviceLimits& limits = app_.device.info.limits;
-    const VkSampleCountFlags offered = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
     for (uint32_t n = asked; n > 1; n /= 2)
-        if (offered & n) return n;
+        if (offeredCounts() & n) return n;
     return 1;
 }
 

@@ -22,6 +22,7 @@
 #include "shared.h"
 #include "texture.hpp"
 
+#include <chrono>
 #include <functional>
 #include <map>
 #include <optional>
@@ -42,7 +43,6 @@ inline constexpr DepthMode kPbrDepth{.reverseZ = true};
 // What the flags ask of the renderer (defaults: the "medium" quality preset).
 struct PbrSettings {
     std::string quality = "medium"; // --quality: the preset the values below started from
-    bool presetChanged = false;     // a flag (or the MSAA knob) changed one of its values
     VkFormat hdr = VK_FORMAT_R16G16B16A16_SFLOAT;
     uint32_t msaa = 1;      // asked for: exactly with --msaa, else the largest offered up to it
     bool msaaExact = false; // --msaa given
@@ -65,6 +65,9 @@ PbrSettings pbrSettings(const Options& options); // vkt::UsageError for a bad va
 // --quality applies it with no flag overriding it: its HDR format, its sample count (the largest
 // the device offers up to it) and its environment sample counts. The quality knob's step.
 PbrSettings nextQuality(PbrSettings settings);
+// `settings` with its own preset's values again, as --quality gives them with no flag overriding
+// them: what the quality knob's data describes.
+PbrSettings ownPreset(PbrSettings settings);
 // What the renderer asks of the device: synchronization 2, dynamic rendering when the settings
 // ask for it, and the optional features that settings may use (anisotropy, sample shading,
 // float16 shading, the fragment count).
@@ -94,6 +97,8 @@ std::string sceneSummary(const Scene& scene);
 // the knob's reference, and one with the pass's GPU time and the device, each after a line break;
 // empty where the data has no such row.
 std::string measuredSetting(const std::string& file, const std::string& setting);
+// The milliseconds since `start`, as the knobs print how long a rebuild took.
+double msSince(std::chrono::steady_clock::time_point start);
 
 // What a key of chapter 10's knobs changed: nothing, a setting outside the plan (the exposure),
 // or the plan (the tone map, the sample count).
@@ -172,6 +177,7 @@ class PbrRenderer {
     uint32_t materialTextureBits(const PbrMaterial& m) const;
     const Built& pipelineFor(const PbrMaterial& m, uint32_t variant);
     void createEnvironment();
+    VkSampleCountFlags offeredCounts() const; // the counts both the HDR colour and depth may have
     uint32_t offeredSamples(uint32_t asked) const;
     void createDescriptors();
     void writeFrameSets();

@@ -88,7 +88,6 @@ const Quality& quality(const Options& options) {
 
 void applyPreset(PbrSettings& s, const Quality& q) {
     s.quality = q.name;
-    s.presetChanged = false;
     s.hdr = q.hdr;
     s.msaa = q.msaa;
     s.msaaExact = false;
@@ -163,15 +162,24 @@ PbrSettings pbrSettings(const Options& options) {
     s.ibl.prefilterSamples = options.uintValue("--prefilter-samples", preset.prefilterSamples, 1, 1u << 16);
     s.ibl.lutSamples = options.uintValue("--lut-samples", preset.lutSamples, 1, 1u << 16);
     s.ibl.prefilterWidth = options.uintValue("--prefilter-width", s.ibl.prefilterWidth, 16, 4096);
-    for (const char* flag : {"--hdr-format", "--msaa", "--irradiance-samples", "--prefilter-samples", "--lut-samples"})
-        s.presetChanged = s.presetChanged || options.has(flag);
     return s;
 }
 
-PbrSettings nextQuality(PbrSettings settings) {
+// Where settings.quality stands in kQualities (its size for none).
+size_t presetIndex(const PbrSettings& settings) {
     size_t i = 0;
     while (i < std::size(kQualities) && settings.quality != kQualities[i].name) ++i;
+    return i;
+}
+
+PbrSettings nextQuality(PbrSettings settings) {
+    const size_t i = presetIndex(settings);
     applyPreset(settings, kQualities[i < std::size(kQualities) ? (i + 1) % std::size(kQualities) : 0]);
+    return settings;
+}
+
+PbrSettings ownPreset(PbrSettings settings) {
+    if (const size_t i = presetIndex(settings); i < std::size(kQualities)) applyPreset(settings, kQualities[i]);
     return settings;
 }
 

@@ -23,10 +23,6 @@ namespace vkt {
 
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The substeps after `n`: the next of 1, 2, 4 and 8, the settings the committed accuracy data
 // measured; after 8 (or more), 1.
 uint32_t nextSubsteps(uint32_t n) {
@@ -84,8 +80,7 @@ void ParticleSystem::rescaleSteps(double ratio) {
         }
 }
 
-void ParticleSystem::changeStep(float step) {
-    const std::vector<shared::GpuEmitter> emitters = gpuEmitters(scene_, step); // may refuse: nothing changed yet
+void ParticleSystem::changeStep(float step, const std::vector<shared::GpuEmitter>& emitters) {
     VK_CHECK(vkDeviceWaitIdle(device_.handle)); // no update or draw in flight may still use what changes
     rescaleSteps(double(step_) / double(step));
     step_ = step;
@@ -118,15 +113,16 @@ bool turnParticleKnobs(RenderApp& app, ParticleScene& particles, ParticleSystem&
         next.substeps = nextSubsteps(particles.substeps);
         const StepClock nextClock(next, nominal);
         const float step = nextClock.nominal().steps ? nextClock.nominal().step : system.step();
+        std::vector<shared::GpuEmitter> emitters;
         try {
-            (void)gpuEmitters(particles, step); // the one refusal: a life the new step cannot count
+            emitters = gpuEmitters(particles, step); // the one refusal: a life the new step cannot count
         } catch (const Error& e) {
             std::printf("knob: substeps %u (S) refused, the run keeps %u: %s\n", next.substeps, particles.substeps,
                         printable(e.what(), 300).c_str());
             std::fflush(stdout);
             return turned;
         }
-        system.changeStep(step); // any other error ends the run, as it would at the start
+        system.changeStep(step, emitters); // any other error ends the run, as it would at the start
         particles.substeps = next.substeps;
         clock = nextClock;
         std::printf("knob: substeps %u (S): steps of %.9g s, %u a frame; the particles' waits and lives counted "

@@ -91,9 +91,9 @@ class ParticleSystem {
     // knobs.cpp): waits for the device and counts what was counted in steps again in the new
     // ones: every particle's wait and life (each the nearest whole number of new steps, a live
     // particle keeping one at least), the emitters' lives (uploaded again) and the draw's fade-in
-    // (its pipeline rebuilt). An emitter's life of more than 2^24 new steps (gpuEmitters' error)
-    // is refused before anything changes.
-    void changeStep(float step);
+    // (its pipeline rebuilt). `emitters`: gpuEmitters(scene, step), which the caller makes first,
+    // so that a life of more than 2^24 new steps is refused before anything changes.
+    void changeStep(float step, const std::vector<shared::GpuEmitter>& emitters);
 
     uint64_t steps() const { return tick_; }
     float step() const { return step_; }
